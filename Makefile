@@ -1,0 +1,150 @@
+# tentou -- build, test, bench, install.  `make V=1` shows the commands; `make SAN=1 ...`
+# builds everything with AddressSanitizer + UndefinedBehaviorSanitizer into build-san/.
+
+CC      ?= cc
+CFLAGS  ?= -O2 -g
+PREFIX  ?= /usr/local
+LIBDIR  ?= $(PREFIX)/lib
+INCDIR  ?= $(PREFIX)/include
+BINDIR  ?= $(PREFIX)/bin
+PKGDIR  ?= $(LIBDIR)/pkgconfig
+
+VERSION := $(shell sed -n 's/^\#define TN_VERSION_STRING "\(.*\)"/\1/p' include/tentou.h)
+SOMAJOR := $(firstword $(subst ., ,$(VERSION)))
+
+# flags the build needs, kept apart from the user's CFLAGS
+REQ_CFLAGS := -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L \
+              -Iinclude -MMD -MP
+ifeq ($(SAN),1)
+B := build-san
+REQ_CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+LDSAN := -fsanitize=address,undefined
+else
+B := build
+endif
+ifneq ($(V),1)
+Q := @
+endif
+
+PKGS_LIB := yaml-0.1
+YAML_CFLAGS := $(shell pkg-config --cflags $(PKGS_LIB) 2>/dev/null)
+YAML_LIBS := $(shell pkg-config --libs $(PKGS_LIB) 2>/dev/null || echo -lyaml)
+LIBS := $(YAML_LIBS) -lpthread -lm
+
+LIB_SRC    := $(sort $(wildcard lib/*.c))
+BRIDGE_SRC := $(sort $(wildcard bridge/*.c))
+TOOL_SRC   := $(sort $(wildcard tools/*.c))
+VIEW_SRC   := $(sort $(wildcard viewer/*.c))
+TEST_SRC   := $(sort $(wildcard test/test_*.c))
+BENCH_SRC  := $(sort $(wildcard bench/*.c))
+
+LIB_OBJ    := $(LIB_SRC:%.c=$(B)/obj/%.o)
+PIC_OBJ    := $(LIB_SRC:%.c=$(B)/pic/%.o)
+BRIDGE_OBJ := $(BRIDGE_SRC:%.c=$(B)/obj/%.o)
+TOOL_OBJ   := $(TOOL_SRC:%.c=$(B)/obj/%.o)
+VIEW_OBJ   := $(VIEW_SRC:%.c=$(B)/obj/%.o)
+TESTS      := $(TEST_SRC:test/%.c=$(B)/test/%)
+BENCHES    := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
+
+STATIC  := $(B)/lib/libtentou.a
+SHARED  := $(B)/lib/libtentou.so.$(VERSION)
+BRIDGE  := $(B)/lib/libtentou-bridge.a
+PROGRAM := $(B)/bin/tentou
+VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
+PCFILE  := $(B)/lib/pkgconfig/tentou.pc
+
+.PHONY: all test check bench install uninstall clean paper layering
+all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
+
+# the library never includes GL, windowing, image or socket headers, nor the tools
+layering:
+	$(Q)bad=$$(grep -lE '#include *[<"](GL/|GLFW/|png\.h|sys/socket\.h|netinet/|\.\./(tools|viewer|bridge)/)' lib/*.c lib/*.h include/*.h include/tentou/*.h 2>/dev/null | grep -v 'include/tentou/bridge.h'); \
+	 if [ -n "$$bad" ]; then echo "layering: forbidden include in: $$bad" >&2; exit 1; fi; \
+	 bad=$$(grep -l 'yaml\.h' lib/*.c lib/*.h include/*.h include/tentou/*.h 2>/dev/null | grep -v '^lib/loader'); \
+	 if [ -n "$$bad" ]; then echo "layering: only lib/loader*.c may include yaml.h: $$bad" >&2; exit 1; fi
+
+$(B)/obj/lib/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+$(B)/pic/lib/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+
+$(B)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) -c $< -o $@
+
+$(B)/pic/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) -fPIC -c $< -o $@
+
+$(STATIC): $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && ar rcs $@ $^
+
+$(SHARED): $(PIC_OBJ)
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) -shared -Wl,-soname,libtentou.so.$(SOMAJOR) $(LDSAN) $(LDFLAGS) -o $@ $^ $(LIBS)
+	$(Q)ln -sf libtentou.so.$(VERSION) $(B)/lib/libtentou.so.$(SOMAJOR)
+	$(Q)ln -sf libtentou.so.$(SOMAJOR) $(B)/lib/libtentou.so
+
+$(BRIDGE): $(BRIDGE_OBJ)
+	@mkdir -p $(dir $@)
+	$(Q)rm -f $@ && ar rcs $@ $^ $(if $(BRIDGE_OBJ),,)
+
+$(PROGRAM): $(TOOL_OBJ) $(BRIDGE) $(STATIC)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(TOOL_OBJ) $(BRIDGE) $(STATIC) $(LIBS)
+
+VIEW_PKGS := osmesa glfw3 libpng
+$(B)/obj/viewer/%.o: CFLAGS_EXTRA = $(shell pkg-config --cflags $(VIEW_PKGS) 2>/dev/null)
+$(B)/bin/tentou-view: $(VIEW_OBJ) $(STATIC)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(VIEW_OBJ) $(STATIC) $$(pkg-config --libs $(VIEW_PKGS)) -lGL $(LIBS)
+
+$(PCFILE): include/tentou.h Makefile
+	@mkdir -p $(dir $@)
+	$(Q)printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
+	  '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)' > $@
+
+# tests: each test/test_*.c is one cmocka program; test/run.sh runs them and the script tests
+$(B)/test/%: test/%.c $(STATIC) $(BRIDGE)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST-CC $<")
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
+	   $(if $(findstring test_alloc,$@),-Wl$(,)--wrap=malloc$(,)--wrap=calloc$(,)--wrap=realloc$(,)--wrap=free)
+, := ,
+
+test: all $(TESTS)
+	$(Q)B=$(B) SAN=$(SAN) sh test/run.sh $(TESTS)
+
+# the README's test command: installs what the suite needs, then runs it
+check:
+	$(Q)sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory test
+
+$(B)/bench/%: bench/%.c $(STATIC)
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(REQ_CFLAGS) -O3 -march=native $(CFLAGS) $(LDSAN) -o $@ $< $(STATIC) $(LIBS)
+
+bench: all $(BENCHES)
+	$(Q)B=$(B) sh bench/run.sh $(BENCHES)
+
+install: all
+	install -d $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)
+	install -m 644 include/tentou.h $(DESTDIR)$(INCDIR)/
+	install -m 644 include/tentou/*.h $(DESTDIR)$(INCDIR)/tentou/
+	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
+	ln -sf libtentou.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libtentou.so.$(SOMAJOR)
+	ln -sf libtentou.so.$(SOMAJOR) $(DESTDIR)$(LIBDIR)/libtentou.so
+	install -m 755 $(PROGRAM) $(VIEWER) $(DESTDIR)$(BINDIR)/
+	install -m 644 $(PCFILE) $(DESTDIR)$(PKGDIR)/
+
+uninstall:
+	rm -rf $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(INCDIR)/tentou.h $(DESTDIR)$(PKGDIR)/tentou.pc
+	rm -f $(DESTDIR)$(LIBDIR)/libtentou.* $(DESTDIR)$(BINDIR)/tentou $(DESTDIR)$(BINDIR)/tentou-view
+
+clean:
+	rm -rf build build-san
+
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

@@ -1,0 +1,15 @@
+/* tentou (転倒, "a fall"): simulates how a human body falls.
+ * The umbrella header: include this one. */
+#ifndef TENTOU_H
+#define TENTOU_H
+
+#define TN_VERSION_MAJOR 0
+#define TN_VERSION_MINOR 1
+#define TN_VERSION_PATCH 0
+#define TN_VERSION_STRING "0.1.0"
+
+#include "tentou/base.h"
+#include "tentou/model.h"
+#include "tentou/dynamics.h"
+
+#endif

@@ -1,0 +1,119 @@
+/* tentou: the state of a simulation, its kinematics, dynamics and the fixed step.
+ *
+ * Coordinates. With a floating root, q = [p(3), quat(4: w x y z), joint angles (ndof)] and
+ * v = [linear velocity of the root origin (3), angular velocity (3), joint rates (ndof)], both
+ * root velocities expressed in the root frame (Pinocchio's free-flyer convention). The matching
+ * generalized force is [force (3), torque (3), joint torques] in the root frame. A fixed root
+ * has no root coordinates. World frame: SI units, z up, x forward.
+ *
+ * Every function takes (const tn_model *, tn_state *): one model drives many states. None of
+ * them allocates, prints or exits. */
+#ifndef TENTOU_DYNAMICS_H
+#define TENTOU_DYNAMICS_H
+
+#include "model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A force on a link: applied at a world point, in world axes, for one step. */
+typedef struct tn_link_force {
+    int link;          /* link index */
+    double point[3];   /* world point the force acts at (m) */
+    double force[3];   /* world force (N) */
+} tn_link_force;
+
+#define TN_MAX_LINK_FORCES 16
+
+/* What the caller applies during one step (held constant across its RK4 stages). */
+typedef struct tn_input {
+    double tau[TN_MAX_NV];                       /* generalized forces (nv), see above */
+    int nforce;                                  /* used entries of force */
+    tn_link_force force[TN_MAX_LINK_FORCES];     /* point forces on links */
+} tn_input;
+
+typedef struct tn_state {
+    double time;                    /* simulated time (s) */
+    double q[TN_MAX_NQ];            /* positions (nq) */
+    double v[TN_MAX_NV];            /* velocities (nv) */
+    double qacc[TN_MAX_NV];         /* accelerations of the last dynamics evaluation (nv) */
+
+    /* forces of the current evaluation, rebuilt at every stage */
+    double qfrc[TN_MAX_NV];         /* generalized forces (nv) */
+    double xfrc[TN_MAX_LINKS][6];   /* world force (3) and torque about the link origin (3) */
+
+    /* kinematics, written by tn_kinematics */
+    double link_pos[TN_MAX_LINKS][3];   /* link origin (joint centre) in world (m) */
+    double link_rot[TN_MAX_LINKS][9];   /* link-to-world rotation, row-major */
+    double link_vel[TN_MAX_LINKS][6];   /* world linear velocity of the origin (3), angular (3) */
+
+    /* scratch of the algorithms (private: layout may change) */
+    struct {
+        double E[TN_MAX_BODIES][9];     /* parent-to-body rotation */
+        double r[TN_MAX_BODIES][3];     /* body origin in the parent frame */
+        double R[TN_MAX_BODIES][9];     /* body-to-world rotation */
+        double p[TN_MAX_BODIES][3];     /* body origin in world */
+        double vel[TN_MAX_BODIES][6];   /* spatial velocity [w; v], body coordinates */
+        double c[TN_MAX_BODIES][6];     /* velocity-product acceleration */
+        double IA[TN_MAX_BODIES][21];   /* articulated inertia, packed symmetric 6x6 */
+        double pA[TN_MAX_BODIES][6];    /* articulated bias force */
+        double U[TN_MAX_BODIES][6];
+        double D[TN_MAX_BODIES];
+        double u[TN_MAX_BODIES];
+        double acc[TN_MAX_BODIES][6];   /* spatial acceleration */
+        double f[TN_MAX_BODIES][6];     /* spatial force (RNEA) */
+        double fext[TN_MAX_BODIES][6];  /* external spatial force, body coordinates */
+        double k[4][2][TN_MAX_NV];      /* RK4 stage derivatives: velocity, acceleration */
+        double q0[TN_MAX_NQ], v0[TN_MAX_NV];
+    } work;
+} tn_state;
+
+/* ---- state ---- */
+tn_state *tn_state_new(const tn_model *m); /* allocates a state at the start pose; NULL on failure */
+void tn_state_free(tn_state *s);           /* frees s; s may be NULL */
+void tn_state_reset(const tn_model *m, tn_state *s); /* start pose, at rest, time 0 */
+void tn_input_clear(tn_input *in);         /* zero torques, no forces */
+
+/* ---- kinematics ---- */
+/* Link poses and velocities (link_pos, link_rot, link_vel) from s->q and s->v. */
+void tn_kinematics(const tn_model *m, tn_state *s);
+/* A point given in link coordinates, in world coordinates (needs tn_kinematics). */
+void tn_point_world(const tn_model *m, const tn_state *s, int link, const double local[3],
+                    double world[3]);
+/* World velocity of a point fixed on a link, given in world coordinates (needs tn_kinematics). */
+void tn_point_velocity(const tn_model *m, const tn_state *s, int link, const double world[3],
+                       double vel[3]);
+/* Whole-body centre of mass in world (needs tn_kinematics). */
+void tn_com(const tn_model *m, const tn_state *s, double com[3]);
+
+/* ---- dynamics on s->q, s->v (each runs tn_kinematics itself) ---- */
+/* Forward dynamics by the articulated-body algorithm: qacc from tau (nv, may be NULL) and
+ * link forces xfrc (nlink x 6 in the layout of tn_state.xfrc, may be NULL). */
+void tn_aba(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],
+            double *qacc);
+/* Inverse dynamics by the recursive Newton-Euler algorithm: tau (nv) for qacc (nv). */
+void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*xfrc)[6],
+             double *tau);
+/* Joint-space mass matrix by the composite-rigid-body algorithm, M (nv x nv, row-major). */
+void tn_crba(const tn_model *m, tn_state *s, double *M);
+/* Kinetic and potential energy (J); either pointer may be NULL. */
+void tn_energy(const tn_model *m, tn_state *s, double *kinetic, double *potential);
+/* Linear momentum (kg m/s) and angular momentum about the world origin (kg m^2/s), world axes. */
+void tn_momentum(const tn_model *m, tn_state *s, double linear[3], double angular[3]);
+
+/* ---- integration ---- */
+/* q_out = q advanced along velocity v for dt (quaternion renormalized); q_out may alias q. */
+void tn_integrate_q(const tn_model *m, const double *q, const double *v, double dt,
+                    double *q_out);
+/* Time derivative of q (nq) for velocity v: the root's position and quaternion rates. */
+void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot);
+
+/* Advances s by m->opt.timestep with m->opt.integrator. in may be NULL (no inputs). On a
+ * non-finite result it returns TN_ERR_NONFINITE and leaves s as it was. Never allocates. */
+tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,111 @@
+/* tentou: the model -- everything a simulation reads and never changes.
+ *
+ * A model is a tree of links rooted at link 0. Each other link hangs from its parent by one
+ * joint of 1 to 3 rotational DOFs about the link's own X, Y or Z axis, composed in the order
+ * they were added (the first is nearest the parent). At q = 0 every link frame is parallel to
+ * the root frame; a joint's centre is the child's frame origin. The generalized coordinate of
+ * a DOF is its anatomical angle: the joint rotates by dof_sign * q about dof_axis, so a range
+ * table written in anatomical signs maps onto q directly.
+ *
+ * Build one with tn_model_init / tn_model_add_link / tn_model_add_dof / tn_model_finish, or
+ * load one from YAML (tentou/loader.h). Arrays are named object_attribute; the comment gives
+ * meaning, unit and shape. Only the first nlink / ndof rows are used. */
+#ifndef TENTOU_MODEL_H
+#define TENTOU_MODEL_H
+
+#include "base.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum tn_axis { TN_AXIS_X = 0, TN_AXIS_Y = 1, TN_AXIS_Z = 2 } tn_axis;
+typedef enum tn_integrator { TN_RK4 = 0, TN_SEMI_IMPLICIT = 1 } tn_integrator;
+
+/* Simulation options: how a step advances, and the floor it may hit. */
+typedef struct tn_options {
+    double timestep;       /* fixed step (s); default 0.001 */
+    int integrator;        /* tn_integrator; default TN_RK4 */
+    double gravity[3];     /* world gravity (m/s^2); default (0, 0, -9.81) */
+    int floor_enabled;     /* 1: box corners below floor_height are pushed up; default 0 */
+    double floor_height;   /* floor plane z (m); default 0 */
+    double floor_stiffness;/* per-corner normal stiffness (N/m); default 5e4 */
+    double floor_damping;  /* per-corner normal damping (N s/m); default 150 */
+    double floor_friction; /* Coulomb coefficient; default 0.8 */
+    double floor_slip;     /* tangential speed at which friction saturates (m/s); default 0.01 */
+} tn_options;
+
+typedef struct tn_model {
+    char name[TN_NAME_MAX];     /* model name */
+    int floating;               /* 1: the root is free (position + unit quaternion); 0: fixed */
+    int nlink;                  /* links, root included */
+    int ndof;                   /* joint DOFs, root excluded */
+    int nq;                     /* position coordinates: 7 * floating + ndof */
+    int nv;                     /* velocity coordinates: 6 * floating + ndof */
+    int nbody;                  /* internal bodies: 1 + ndof */
+    double stature;             /* body height the model was scaled to (m), 0 if not scaled */
+    double total_mass;          /* total mass (kg), computed by tn_model_finish */
+    tn_options opt;             /* step and floor options */
+
+    /* links (nlink) */
+    char link_name[TN_MAX_LINKS][TN_NAME_MAX];  /* unique link names */
+    char joint_name[TN_MAX_LINKS][TN_NAME_MAX]; /* the joint to the parent ("" for the root) */
+    int link_parent[TN_MAX_LINKS];              /* parent link, -1 for the root; parent < child */
+    double link_offset[TN_MAX_LINKS][3];        /* joint centre in the parent frame (m) */
+    double link_mass[TN_MAX_LINKS];             /* mass (kg), >= 0 */
+    double link_com[TN_MAX_LINKS][3];           /* centre of mass in the link frame (m) */
+    double link_inertia[TN_MAX_LINKS][6];       /* about the CoM, link axes: xx yy zz xy xz yz (kg m^2) */
+    double link_box_center[TN_MAX_LINKS][3];    /* contact box centre in the link frame (m) */
+    double link_box_size[TN_MAX_LINKS][3];      /* contact box full edge lengths (m); 0 = no box */
+    double link_damage_weight[TN_MAX_LINKS];    /* w_i of the damage sum (5.1); default 1 */
+    int link_dof_adr[TN_MAX_LINKS];             /* first DOF of the link's joint */
+    int link_dof_num[TN_MAX_LINKS];             /* DOFs of the link's joint: 0 (root) .. 3 */
+    int link_body[TN_MAX_LINKS];                /* internal body that carries the link's mass */
+
+    /* joint DOFs (ndof), grouped by link in link order */
+    char dof_name[TN_MAX_DOFS][TN_NAME_MAX];    /* unique, e.g. "r_knee_y" */
+    char dof_motion[TN_MAX_DOFS][TN_NAME_MAX];  /* anatomical meaning of +q, e.g. "flexion" */
+    int dof_link[TN_MAX_DOFS];                  /* link whose joint this DOF belongs to */
+    int dof_axis[TN_MAX_DOFS];                  /* tn_axis in the link frame */
+    double dof_sign[TN_MAX_DOFS];               /* +1 or -1: rotation = dof_sign * q about dof_axis */
+    double dof_range[TN_MAX_DOFS][2];           /* movable range [min, max] of q (rad) */
+    double dof_start[TN_MAX_DOFS];              /* start pose (rad), inside the range */
+    double dof_damping[TN_MAX_DOFS];            /* viscous friction inside the range (N m s/rad) */
+    double dof_limit_stiffness[TN_MAX_DOFS];    /* restoring spring past a limit (N m/rad) */
+    double dof_limit_damping[TN_MAX_DOFS];      /* restoring damper past a limit (N m s/rad) */
+    double dof_torque_limit[TN_MAX_DOFS];       /* |actuator torque| bound (N m); 0 = none */
+
+    /* internal bodies (nbody), derived by tn_model_finish; body 0 is the root */
+    int body_parent[TN_MAX_BODIES];             /* parent body, -1 for the root; parent < child */
+    int body_link[TN_MAX_BODIES];               /* link the body belongs to */
+    int body_axis[TN_MAX_BODIES];               /* tn_axis of its DOF (unused for the root) */
+    double body_sign[TN_MAX_BODIES];            /* its dof_sign */
+    double body_offset[TN_MAX_BODIES][3];       /* origin in the parent body frame at q = 0 (m) */
+    double body_mass[TN_MAX_BODIES];            /* mass (kg); 0 for bodies inside a joint */
+    double body_h[TN_MAX_BODIES][3];            /* first moment m * c (kg m) */
+    double body_I[TN_MAX_BODIES][6];            /* rotational inertia about the body origin */
+} tn_model;
+
+/* Fills m with an empty model: a floating root is added later by the first tn_model_add_link. */
+void tn_model_init(tn_model *m, const char *name, int floating);
+/* Default options (documented in tn_options). */
+tn_options tn_options_default(void);
+/* Appends a link; parent is -1 for the first link (the root) only. Returns its index or -1. */
+int tn_model_add_link(tn_model *m, const char *name, int parent, const char *joint,
+                      const double offset[3], double mass, const double com[3],
+                      const double inertia[6], tn_error *err);
+/* Appends a DOF to the joint of the most recently added link. Returns its index or -1. */
+int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
+                     const char *motion, tn_error *err);
+/* Validates m and derives the internal bodies and totals; call it once after building. */
+tn_status tn_model_finish(tn_model *m, tn_error *err);
+
+int tn_model_link_index(const tn_model *m, const char *name); /* -1 when absent */
+int tn_model_dof_index(const tn_model *m, const char *name);  /* -1 when absent */
+/* Writes the start pose (root at rest at the origin, DOFs at dof_start) into q (nq). */
+void tn_model_start_q(const tn_model *m, double *q);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,141 @@
+/* Fixed-step integrators: RK4 (the paper's) and semi-implicit Euler. */
+#include "internal.h"
+#include "spatial.h"
+
+void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot)
+{
+    int j, rq = 0, rv = 0;
+    if (m->floating) {
+        const double *u = q + 3, *w = v + 3;
+        double R[9];
+        tni_quat_to_mat(u, R);
+        tni_mat_vec(R, v, qdot);
+        /* quat' = 1/2 quat (x) (0, w), w in the body frame */
+        qdot[3] = 0.5 * (-u[1] * w[0] - u[2] * w[1] - u[3] * w[2]);
+        qdot[4] = 0.5 * (u[0] * w[0] + u[2] * w[2] - u[3] * w[1]);
+        qdot[5] = 0.5 * (u[0] * w[1] + u[3] * w[0] - u[1] * w[2]);
+        qdot[6] = 0.5 * (u[0] * w[2] + u[1] * w[1] - u[2] * w[0]);
+        rq = 7;
+        rv = 6;
+    }
+    for (j = 0; j < m->ndof; j++)
+        qdot[rq + j] = v[rv + j];
+}
+
+static void normalize_quat(const tn_model *m, double *q)
+{
+    if (m->floating) {
+        double n = sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]);
+        q[3] /= n; q[4] /= n; q[5] /= n; q[6] /= n;
+    }
+}
+
+void tn_integrate_q(const tn_model *m, const double *q, const double *v, double dt,
+                    double *q_out)
+{
+    int j, rq = 0, rv = 0;
+    if (m->floating) {
+        /* position along the body-frame velocity; rotation by the exact exponential */
+        double R[9], dp[3], u[4], w[3] = {v[3] * dt, v[4] * dt, v[5] * dt}, e[4];
+        double ang = sqrt(tni_dot(w, w)), sh;
+        tni_quat_to_mat(q + 3, R);
+        tni_mat_vec(R, v, dp);
+        memcpy(u, q + 3, sizeof u);
+        e[0] = cos(0.5 * ang);
+        sh = ang > 1e-12 ? sin(0.5 * ang) / ang : 0.5;
+        e[1] = w[0] * sh; e[2] = w[1] * sh; e[3] = w[2] * sh;
+        q_out[0] = q[0] + dp[0] * dt;
+        q_out[1] = q[1] + dp[1] * dt;
+        q_out[2] = q[2] + dp[2] * dt;
+        q_out[3] = u[0] * e[0] - u[1] * e[1] - u[2] * e[2] - u[3] * e[3];
+        q_out[4] = u[0] * e[1] + u[1] * e[0] + u[2] * e[3] - u[3] * e[2];
+        q_out[5] = u[0] * e[2] - u[1] * e[3] + u[2] * e[0] + u[3] * e[1];
+        q_out[6] = u[0] * e[3] + u[1] * e[2] - u[2] * e[1] + u[3] * e[0];
+        normalize_quat(m, q_out);
+        rq = 7;
+        rv = 6;
+    }
+    for (j = 0; j < m->ndof; j++)
+        q_out[rq + j] = q[rq + j] + v[rv + j] * dt;
+}
+
+/* One evaluation of the dynamics at s->q, s->v: forces, then ABA into s->qacc. */
+static void evaluate(const tn_model *m, const tn_input *in, tn_state *s)
+{
+    tn_kinematics(m, s);
+    tni_forces(m, in, s);
+    tni_aba_prepared(m, s, s->qfrc, (const double(*)[6])s->xfrc, s->qacc);
+}
+
+static int all_finite(const double *x, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!isfinite(x[i]))
+            return 0;
+    return 1;
+}
+
+static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
+{
+    static const double stage_dt[4] = {0.0, 0.5, 0.5, 1.0};
+    double h = m->opt.timestep, *q0 = s->work.q0, *v0 = s->work.v0;
+    double qdot[TN_MAX_NQ], t0 = s->time;
+    int nq = m->nq, nv = m->nv, st, i;
+    /* k[st][0] holds the position rate (nq), k[st][1] the acceleration (nv) */
+    for (st = 0; st < 4; st++) {
+        double a = stage_dt[st] * h;
+        if (st > 0) {
+            for (i = 0; i < nq; i++)
+                s->q[i] = q0[i] + a * s->work.k[st - 1][0][i];
+            for (i = 0; i < nv; i++)
+                s->v[i] = v0[i] + a * s->work.k[st - 1][1][i];
+        }
+        s->time = t0 + a; /* forces that depend on time see the stage's time */
+        evaluate(m, in, s);
+        tn_q_rate(m, s->q, s->v, qdot);
+        for (i = 0; i < nq; i++)
+            s->work.k[st][0][i] = qdot[i];
+        for (i = 0; i < nv; i++)
+            s->work.k[st][1][i] = s->qacc[i];
+    }
+    for (i = 0; i < nq; i++)
+        s->q[i] = q0[i] + h / 6.0 * (s->work.k[0][0][i] + 2.0 * s->work.k[1][0][i] +
+                                     2.0 * s->work.k[2][0][i] + s->work.k[3][0][i]);
+    for (i = 0; i < nv; i++)
+        s->v[i] = v0[i] + h / 6.0 * (s->work.k[0][1][i] + 2.0 * s->work.k[1][1][i] +
+                                     2.0 * s->work.k[2][1][i] + s->work.k[3][1][i]);
+    normalize_quat(m, s->q);
+    s->time = t0;
+}
+
+static void step_semi_implicit(const tn_model *m, const tn_input *in, tn_state *s)
+{
+    double h = m->opt.timestep;
+    int i;
+    evaluate(m, in, s);
+    for (i = 0; i < m->nv; i++)
+        s->v[i] += h * s->qacc[i];
+    tn_integrate_q(m, s->q, s->v, h, s->q);
+}
+
+tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
+{
+    double t0 = s->time;
+    memcpy(s->work.q0, s->q, sizeof(double) * (size_t)m->nq);
+    memcpy(s->work.v0, s->v, sizeof(double) * (size_t)m->nv);
+    if (m->opt.integrator == TN_SEMI_IMPLICIT)
+        step_semi_implicit(m, in, s);
+    else
+        step_rk4(m, in, s);
+    if (!all_finite(s->q, m->nq) || !all_finite(s->v, m->nv)) {
+        memcpy(s->q, s->work.q0, sizeof(double) * (size_t)m->nq);
+        memcpy(s->v, s->work.v0, sizeof(double) * (size_t)m->nv);
+        s->time = t0;
+        tn_kinematics(m, s);
+        return TN_ERR_NONFINITE;
+    }
+    s->time = t0 + m->opt.timestep;
+    tn_kinematics(m, s);
+    return TN_OK;
+}

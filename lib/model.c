@@ -1,0 +1,243 @@
+/* The model builder: links and DOFs in, validated tree and internal bodies out. */
+#include "tentou/model.h"
+#include "spatial.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+tn_options tn_options_default(void)
+{
+    tn_options o;
+    memset(&o, 0, sizeof o);
+    o.timestep = 0.001;
+    o.integrator = TN_RK4;
+    o.gravity[2] = -9.81;
+    o.floor_enabled = 0;
+    o.floor_height = 0.0;
+    o.floor_stiffness = 5e4;
+    o.floor_damping = 150.0;
+    o.floor_friction = 0.8;
+    o.floor_slip = 0.01;
+    return o;
+}
+
+void tn_model_init(tn_model *m, const char *name, int floating)
+{
+    memset(m, 0, sizeof *m);
+    snprintf(m->name, sizeof m->name, "%s", name ? name : "");
+    m->floating = floating ? 1 : 0;
+    m->opt = tn_options_default();
+}
+
+static int name_ok(const char *name, tn_error *err, const char *what)
+{
+    if (!name || !name[0]) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "%s name is empty", what);
+        return 0;
+    }
+    if (strlen(name) >= TN_NAME_MAX) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "%s name '%s' is longer than %d bytes",
+                     what, name, TN_NAME_MAX - 1);
+        return 0;
+    }
+    return 1;
+}
+
+int tn_model_add_link(tn_model *m, const char *name, int parent, const char *joint,
+                      const double offset[3], double mass, const double com[3],
+                      const double inertia[6], tn_error *err)
+{
+    int i = m->nlink, k;
+    if (!name_ok(name, err, "link"))
+        return -1;
+    if (i >= TN_MAX_LINKS) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "too many links (at most %d)", TN_MAX_LINKS);
+        return -1;
+    }
+    if (tn_model_link_index(m, name) >= 0) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "link '%s' is defined twice", name);
+        return -1;
+    }
+    if (i == 0 ? parent != -1 : (parent < 0 || parent >= i)) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                     i == 0 ? "the first link '%s' is the root and has no parent"
+                            : "link '%s' needs a parent defined before it", name);
+        return -1;
+    }
+    if (i > 0 && !name_ok(joint, err, "joint"))
+        return -1;
+    if (!(mass >= 0.0) || !isfinite(mass)) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "link '%s' has a negative mass", name);
+        return -1;
+    }
+    snprintf(m->link_name[i], TN_NAME_MAX, "%s", name);
+    snprintf(m->joint_name[i], TN_NAME_MAX, "%s", i > 0 ? joint : "");
+    m->link_parent[i] = parent;
+    m->link_mass[i] = mass;
+    m->link_damage_weight[i] = 1.0;
+    for (k = 0; k < 3; k++) {
+        m->link_offset[i][k] = offset ? offset[k] : 0.0;
+        m->link_com[i][k] = com ? com[k] : 0.0;
+    }
+    for (k = 0; k < 6; k++)
+        m->link_inertia[i][k] = inertia ? inertia[k] : 0.0;
+    m->link_dof_adr[i] = m->ndof;
+    m->link_dof_num[i] = 0;
+    m->nlink++;
+    return i;
+}
+
+int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
+                     const char *motion, tn_error *err)
+{
+    int l = m->nlink - 1, j = m->ndof;
+    if (!name_ok(name, err, "DOF"))
+        return -1;
+    if (l <= 0) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs a non-root link first", name);
+        return -1;
+    }
+    if (m->link_dof_num[l] >= 3) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "joint '%s' has more than 3 DOFs",
+                     m->joint_name[l]);
+        return -1;
+    }
+    if (j >= TN_MAX_DOFS) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "too many DOFs (at most %d)", TN_MAX_DOFS);
+        return -1;
+    }
+    if ((int)axis < 0 || (int)axis > 2 || (sign != 1.0 && sign != -1.0)) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs axis X, Y or Z and sign +1 or -1",
+                     name);
+        return -1;
+    }
+    if (tn_model_dof_index(m, name) >= 0) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' is defined twice", name);
+        return -1;
+    }
+    snprintf(m->dof_name[j], TN_NAME_MAX, "%s", name);
+    snprintf(m->dof_motion[j], TN_NAME_MAX, "%s", motion ? motion : "");
+    m->dof_link[j] = l;
+    m->dof_axis[j] = (int)axis;
+    m->dof_sign[j] = sign;
+    m->dof_range[j][0] = -TNI_PI;
+    m->dof_range[j][1] = TNI_PI;
+    m->dof_start[j] = 0.0;
+    m->link_dof_num[l]++;
+    m->ndof++;
+    return j;
+}
+
+/* Inertia about the body origin from inertia about the CoM: I_o = I_c + m (c.c 1 - c c^T). */
+static void inertia_about_origin(double mass, const double c[3], const double Ic[6], double Io[6])
+{
+    double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    Io[0] = Ic[0] + mass * (cc - c[0] * c[0]);
+    Io[1] = Ic[1] + mass * (cc - c[1] * c[1]);
+    Io[2] = Ic[2] + mass * (cc - c[2] * c[2]);
+    Io[3] = Ic[3] - mass * c[0] * c[1];
+    Io[4] = Ic[4] - mass * c[0] * c[2];
+    Io[5] = Ic[5] - mass * c[1] * c[2];
+}
+
+tn_status tn_model_finish(tn_model *m, tn_error *err)
+{
+    int l, j, k;
+    if (m->nlink < 1)
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the model has no links");
+    m->total_mass = 0.0;
+    for (l = 0; l < m->nlink; l++) {
+        const double *I = m->link_inertia[l];
+        if (l > 0 && m->link_dof_num[l] == 0)
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "joint '%s' of link '%s' has no DOF",
+                                m->joint_name[l], m->link_name[l]);
+        /* a physical inertia: principal moments obey the triangle inequality (diagonal test) */
+        if (I[0] < 0 || I[1] < 0 || I[2] < 0 || I[0] + I[1] < I[2] * (1 - 1e-12) ||
+            I[1] + I[2] < I[0] * (1 - 1e-12) || I[0] + I[2] < I[1] * (1 - 1e-12))
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                                "link '%s' has a non-physical inertia", m->link_name[l]);
+        m->total_mass += m->link_mass[l];
+    }
+    for (j = 0; j < m->ndof; j++) {
+        if (!(m->dof_range[j][0] <= m->dof_range[j][1]))
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' has min > max",
+                                m->dof_name[j]);
+        if (m->dof_damping[j] < 0 || m->dof_limit_stiffness[j] < 0 ||
+            m->dof_limit_damping[j] < 0 || m->dof_torque_limit[j] < 0)
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                                "DOF '%s' has a negative gain or torque limit", m->dof_name[j]);
+    }
+    if (m->floating && !(m->link_mass[0] > 0))
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                            "the floating root '%s' needs a positive mass", m->link_name[0]);
+    if (!(m->opt.timestep > 0))
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "timestep must be positive");
+
+    m->nbody = 1 + m->ndof;
+    m->nq = 7 * m->floating + m->ndof;
+    m->nv = 6 * m->floating + m->ndof;
+
+    /* body 0 is the root link; each DOF is one body, the joint's last one carries the link */
+    memset(m->body_offset, 0, sizeof m->body_offset);
+    m->body_parent[0] = -1;
+    m->body_link[0] = 0;
+    m->link_body[0] = 0;
+    for (l = 1; l < m->nlink; l++) {
+        int first = 1 + m->link_dof_adr[l], n = m->link_dof_num[l];
+        for (k = 0; k < n; k++) {
+            int b = first + k;
+            j = b - 1;
+            m->body_parent[b] = k == 0 ? m->link_body[m->link_parent[l]] : b - 1;
+            m->body_link[b] = l;
+            m->body_axis[b] = m->dof_axis[j];
+            m->body_sign[b] = m->dof_sign[j];
+            if (k == 0)
+                memcpy(m->body_offset[b], m->link_offset[l], sizeof m->body_offset[b]);
+        }
+        m->link_body[l] = first + n - 1;
+    }
+    memset(m->body_mass, 0, sizeof m->body_mass);
+    memset(m->body_h, 0, sizeof m->body_h);
+    memset(m->body_I, 0, sizeof m->body_I);
+    for (l = 0; l < m->nlink; l++) {
+        int b = m->link_body[l];
+        m->body_mass[b] = m->link_mass[l];
+        for (k = 0; k < 3; k++)
+            m->body_h[b][k] = m->link_mass[l] * m->link_com[l][k];
+        inertia_about_origin(m->link_mass[l], m->link_com[l], m->link_inertia[l], m->body_I[b]);
+    }
+    tn_error_clear(err);
+    return TN_OK;
+}
+
+int tn_model_link_index(const tn_model *m, const char *name)
+{
+    int i;
+    for (i = 0; i < m->nlink; i++)
+        if (strcmp(m->link_name[i], name) == 0)
+            return i;
+    return -1;
+}
+
+int tn_model_dof_index(const tn_model *m, const char *name)
+{
+    int j;
+    for (j = 0; j < m->ndof; j++)
+        if (strcmp(m->dof_name[j], name) == 0)
+            return j;
+    return -1;
+}
+
+void tn_model_start_q(const tn_model *m, double *q)
+{
+    int j, base = 0;
+    if (m->floating) {
+        q[0] = q[1] = q[2] = 0.0;
+        q[3] = 1.0;
+        q[4] = q[5] = q[6] = 0.0;
+        base = 7;
+    }
+    for (j = 0; j < m->ndof; j++)
+        q[base + j] = m->dof_start[j];
+}

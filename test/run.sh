@@ -1,0 +1,24 @@
+#!/bin/sh
+# Runs every cmocka program given as an argument, then every test/*.sh script, and prints one
+# closing line "N passed, N failed, N skipped". Exits non-zero when anything failed.
+# A script test exits 0 (pass), 77 (skipped, after printing why) or anything else (fail).
+B=${B:-build}
+export B
+pass=0; fail=0; skip=0; failed=""
+for t in "$@"; do
+    if "$t"; then pass=$((pass + 1)); else fail=$((fail + 1)); failed="$failed $t"; fi
+done
+for s in test/*.sh; do
+    [ "$s" = test/run.sh ] && continue
+    [ -f "$s" ] || continue
+    echo "[ RUN      ] $s"
+    sh "$s"; rc=$?
+    case $rc in
+    0) pass=$((pass + 1)); echo "[       OK ] $s" ;;
+    77) skip=$((skip + 1)); echo "[  SKIPPED ] $s" ;;
+    *) fail=$((fail + 1)); failed="$failed $s"; echo "[  FAILED  ] $s (exit $rc)" ;;
+    esac
+done
+[ -n "$failed" ] && echo "failed:$failed"
+echo "tests: $pass passed, $fail failed, $skip skipped"
+[ "$fail" -eq 0 ]
