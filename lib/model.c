@@ -112,6 +112,12 @@ int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
                      name);
         return -1;
     }
+    if (m->link_dof_num[l] > 0 && m->dof_axis[j - 1] == (int)axis) {
+        /* two coaxial hinges at one point make the mass matrix singular */
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' repeats the axis of the DOF before it",
+                     name);
+        return -1;
+    }
     if (tn_model_dof_index(m, name) >= 0) {
         tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' is defined twice", name);
         return -1;
