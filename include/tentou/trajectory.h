@@ -1,0 +1,63 @@
+/* tentou: trajectory files -- one CSV row per recorded frame.
+ *
+ * Layout: comment lines first ("# tentou trajectory 1", "# body: PATH", optionally
+ * "# ranges: PATH" and "# scenario: PATH"), then a header row
+ *   time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz,<dof names>,<link>_x,<link>_y,<link>_z,...
+ * and one row per frame, SI units, angles in radians (a fixed root has no root columns).
+ * Link positions are the link origins (joint centres) in world, for plotting without a model. */
+#ifndef TENTOU_TRAJECTORY_H
+#define TENTOU_TRAJECTORY_H
+
+#include <stdio.h>
+
+#include "dynamics.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Paths recorded in a trajectory's header ("" when absent). */
+typedef struct tn_trajectory_info {
+    char body[512];
+    char ranges[512];
+    char scenario[512];
+} tn_trajectory_info;
+
+/* A trajectory being written; the file appears only when committed (temp file + rename). */
+typedef struct tn_trajectory_writer {
+    FILE *file;          /* the temp file, NULL when closed */
+    char path[512];      /* final path */
+    char temp[540];      /* temp path beside it */
+    long frames;         /* rows written */
+} tn_trajectory_writer;
+
+/* A loaded trajectory: nframe rows of time and q (nq each); owned, free with tn_trajectory_free. */
+typedef struct tn_trajectory {
+    int nframe;
+    int nq;
+    double *time;        /* (nframe) */
+    double *q;           /* (nframe x nq) */
+    tn_trajectory_info info;
+} tn_trajectory;
+
+/* Opens path for writing (through a temp file) and writes the header. info may be NULL. */
+tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
+                             const tn_trajectory_info *info, tn_error *err);
+/* Appends the state's time, q and link positions (needs tn_kinematics, as tn_step leaves it). */
+tn_status tn_trajectory_append(tn_trajectory_writer *w, const tn_model *m, const tn_state *s,
+                               tn_error *err);
+/* Flushes and renames the temp file into place. */
+tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err);
+/* Discards an unfinished trajectory (the temp file is removed); safe on a closed writer. */
+void tn_trajectory_abort(tn_trajectory_writer *w);
+
+/* Reads the header's recorded paths without a model. */
+tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn_error *err);
+/* Loads a trajectory written for model m: the columns must match m's root and DOF names. */
+tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model *m, tn_error *err);
+void tn_trajectory_free(tn_trajectory *t); /* frees the arrays; t may be NULL */
+
+#ifdef __cplusplus
+}
+#endif
+#endif

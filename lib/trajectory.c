@@ -1,0 +1,244 @@
+/* Trajectory CSV files: atomic writer and a validating reader. */
+#include "tentou/trajectory.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const root_cols[7] = {"root_x", "root_y", "root_z", "root_qw",
+                                         "root_qx", "root_qy", "root_qz"};
+
+tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
+                             const tn_trajectory_info *info, tn_error *err)
+{
+    int i;
+    memset(w, 0, sizeof *w);
+    if (strlen(path) >= sizeof w->path)
+        return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "path is too long");
+    snprintf(w->path, sizeof w->path, "%s", path);
+    snprintf(w->temp, sizeof w->temp, "%s.tmp", path);
+    w->file = fopen(w->temp, "w");
+    if (!w->file)
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the trajectory here");
+    fprintf(w->file, "# tentou trajectory 1\n");
+    if (info && info->body[0])
+        fprintf(w->file, "# body: %s\n", info->body);
+    if (info && info->ranges[0])
+        fprintf(w->file, "# ranges: %s\n", info->ranges);
+    if (info && info->scenario[0])
+        fprintf(w->file, "# scenario: %s\n", info->scenario);
+    fprintf(w->file, "time");
+    if (m->floating)
+        for (i = 0; i < 7; i++)
+            fprintf(w->file, ",%s", root_cols[i]);
+    for (i = 0; i < m->ndof; i++)
+        fprintf(w->file, ",%s", m->dof_name[i]);
+    for (i = 0; i < m->nlink; i++)
+        fprintf(w->file, ",%s_x,%s_y,%s_z", m->link_name[i], m->link_name[i], m->link_name[i]);
+    fprintf(w->file, "\n");
+    return TN_OK;
+}
+
+tn_status tn_trajectory_append(tn_trajectory_writer *w, const tn_model *m, const tn_state *s,
+                               tn_error *err)
+{
+    int i;
+    if (!w->file)
+        return tn_error_set(err, TN_ERR_ARG, w->path, 0, 0, "the trajectory is not open");
+    fprintf(w->file, "%.9g", s->time);
+    for (i = 0; i < m->nq; i++)
+        fprintf(w->file, ",%.17g", s->q[i]);
+    for (i = 0; i < m->nlink; i++)
+        fprintf(w->file, ",%.9g,%.9g,%.9g", s->link_pos[i][0], s->link_pos[i][1],
+                s->link_pos[i][2]);
+    fputc('\n', w->file);
+    w->frames++;
+    return TN_OK;
+}
+
+tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err)
+{
+    int bad;
+    if (!w->file)
+        return tn_error_set(err, TN_ERR_ARG, w->path, 0, 0, "the trajectory is not open");
+    bad = ferror(w->file) | fflush(w->file);
+    bad |= fclose(w->file);
+    w->file = NULL;
+    if (bad || rename(w->temp, w->path) != 0) {
+        remove(w->temp);
+        return tn_error_set(err, TN_ERR_IO, w->path, 0, 0, "cannot write the trajectory");
+    }
+    return TN_OK;
+}
+
+void tn_trajectory_abort(tn_trajectory_writer *w)
+{
+    if (w->file) {
+        fclose(w->file);
+        w->file = NULL;
+        remove(w->temp);
+    }
+}
+
+/* Reads one line of any length into *buf (grown with realloc); returns its length or -1. */
+static long read_line(FILE *f, char **buf, size_t *cap)
+{
+    size_t n = 0;
+    int c;
+    while ((c = fgetc(f)) != EOF) {
+        if (n + 2 > *cap) {
+            size_t nc = *cap ? 2 * *cap : 4096;
+            char *nb = realloc(*buf, nc);
+            if (!nb)
+                return -1;
+            *buf = nb;
+            *cap = nc;
+        }
+        if (c == '\n')
+            break;
+        (*buf)[n++] = (char)c;
+    }
+    if (c == EOF && n == 0)
+        return -1;
+    if (n > 0 && (*buf)[n - 1] == '\r')
+        n--;
+    (*buf)[n] = '\0';
+    return (long)n;
+}
+
+static void header_path(const char *line, const char *key, char *out, size_t size)
+{
+    size_t k = strlen(key);
+    if (strncmp(line, key, k) == 0)
+        snprintf(out, size, "%s", line + k);
+}
+
+tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn_error *err)
+{
+    FILE *f = fopen(path, "r");
+    char *line = NULL;
+    size_t cap = 0;
+    int lineno = 0, ok = 0;
+    memset(info, 0, sizeof *info);
+    if (!f)
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory");
+    while (read_line(f, &line, &cap) >= 0) {
+        lineno++;
+        if (line[0] != '#')
+            break;
+        if (strcmp(line, "# tentou trajectory 1") == 0)
+            ok = 1;
+        header_path(line, "# body: ", info->body, sizeof info->body);
+        header_path(line, "# ranges: ", info->ranges, sizeof info->ranges);
+        header_path(line, "# scenario: ", info->scenario, sizeof info->scenario);
+    }
+    free(line);
+    fclose(f);
+    if (!ok)
+        return tn_error_set(err, TN_ERR_PARSE, path, 1, 1,
+                            "not a tentou trajectory (expected '# tentou trajectory 1')");
+    return TN_OK;
+}
+
+void tn_trajectory_free(tn_trajectory *t)
+{
+    if (!t)
+        return;
+    free(t->time);
+    free(t->q);
+    t->time = t->q = NULL;
+    t->nframe = 0;
+}
+
+/* Checks the header row names time, the root columns and the DOFs, in the model's order. */
+static tn_status check_columns(char *line, const tn_model *m, const char *path, int lineno,
+                               tn_error *err)
+{
+    char *tok = strtok(line, ",");
+    int col = 0, i;
+    if (!tok || strcmp(tok, "time") != 0)
+        return tn_error_set(err, TN_ERR_SCHEMA, path, lineno, 1, "the first column must be 'time'");
+    for (i = 0; i < m->nq; i++) {
+        const char *want = m->floating && i < 7 ? root_cols[i] : m->dof_name[i - 7 * m->floating];
+        tok = strtok(NULL, ",");
+        col++;
+        if (!tok || strcmp(tok, want) != 0)
+            return tn_error_set(err, TN_ERR_SCHEMA, path, lineno, 0,
+                                "column %d is '%s' but the model '%s' expects '%s'", col + 1,
+                                tok ? tok : "(missing)", m->name, want);
+    }
+    return TN_OK;
+}
+
+tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model *m, tn_error *err)
+{
+    FILE *f;
+    char *line = NULL;
+    size_t cap = 0, rows_cap = 0;
+    int lineno = 0, header_done = 0;
+    tn_status st;
+    memset(t, 0, sizeof *t);
+    t->nq = m->nq;
+    if ((st = tn_trajectory_read_info(path, &t->info, err)) != TN_OK)
+        return st;
+    f = fopen(path, "r");
+    if (!f)
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory");
+    while (read_line(f, &line, &cap) >= 0) {
+        char *p, *end;
+        int i;
+        lineno++;
+        if (line[0] == '#' || line[0] == '\0')
+            continue;
+        if (!header_done) {
+            if ((st = check_columns(line, m, path, lineno, err)) != TN_OK)
+                goto fail;
+            header_done = 1;
+            continue;
+        }
+        if ((size_t)t->nframe == rows_cap) {
+            size_t nc = rows_cap ? 2 * rows_cap : 1024;
+            double *nt = realloc(t->time, nc * sizeof *nt), *nq;
+            if (nt)
+                t->time = nt;
+            nq = nt ? realloc(t->q, nc * (size_t)m->nq * sizeof *nq) : NULL;
+            if (!nt || !nq) {
+                st = tn_error_set(err, TN_ERR_NOMEM, path, lineno, 0, "out of memory");
+                goto fail;
+            }
+            t->q = nq;
+            rows_cap = nc;
+        }
+        p = line;
+        for (i = -1; i < m->nq; i++) {
+            double x = strtod(p, &end);
+            if (end == p || (*end != ',' && *end != '\0')) {
+                st = tn_error_set(err, TN_ERR_PARSE, path, lineno, (int)(p - line) + 1,
+                                  "expected a number");
+                goto fail;
+            }
+            if (i < 0)
+                t->time[t->nframe] = x;
+            else
+                t->q[(size_t)t->nframe * (size_t)m->nq + (size_t)i] = x;
+            p = *end ? end + 1 : end;
+            if (!*end && i + 1 < m->nq) {
+                st = tn_error_set(err, TN_ERR_PARSE, path, lineno, 0,
+                                  "row has %d values, the model needs %d", i + 2, m->nq + 1);
+                goto fail;
+            }
+        }
+        t->nframe++;
+    }
+    if (!header_done) {
+        st = tn_error_set(err, TN_ERR_PARSE, path, lineno, 0, "no header row");
+        goto fail;
+    }
+    free(line);
+    fclose(f);
+    return TN_OK;
+fail:
+    free(line);
+    fclose(f);
+    tn_trajectory_free(t);
+    return st;
+}
