@@ -1,30 +1,51 @@
-/* The forces of one evaluation: what the caller applies through tn_input. */
+/* The forces of one evaluation, in order: the caller's input, pushes, joint passive torques,
+ * PD control, floor contact. */
 #include "internal.h"
 #include "spatial.h"
 
+static void add_point_force(const tn_model *m, tn_state *s, int link, const double p[3],
+                            const double f[3])
+{
+    double d[3], t[3];
+    if (link < 0 || link >= m->nlink)
+        return;
+    d[0] = p[0] - s->link_pos[link][0];
+    d[1] = p[1] - s->link_pos[link][1];
+    d[2] = p[2] - s->link_pos[link][2];
+    tni_cross(d, f, t);
+    s->xfrc[link][0] += f[0]; s->xfrc[link][1] += f[1]; s->xfrc[link][2] += f[2];
+    s->xfrc[link][3] += t[0]; s->xfrc[link][4] += t[1]; s->xfrc[link][5] += t[2];
+}
+
 void tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
 {
-    int i;
-    memset(s->qfrc, 0, sizeof(double) * (size_t)m->nv);
+    int i, nv = m->nv;
+    memset(s->qfrc, 0, sizeof(double) * (size_t)nv);
     memset(s->xfrc, 0, sizeof(s->xfrc[0]) * (size_t)m->nlink);
+
+    tn_passive_torques(m, s, s->qfrc_passive);
+    for (i = 0; i < nv; i++)
+        s->qfrc[i] = s->qfrc_passive[i];
+    tn_contact_forces(m, s);
     if (!in)
         return;
-    for (i = 0; i < m->nv; i++)
-        s->qfrc[i] = in->tau[i];
-    for (i = 0; i < in->nforce && i < TN_MAX_LINK_FORCES; i++) {
-        const tn_link_force *f = &in->force[i];
-        double d[3], t[3];
-        if (f->link < 0 || f->link >= m->nlink)
+    for (i = 0; i < nv; i++)
+        s->qfrc[i] += in->tau[i];
+    for (i = 0; i < in->nforce && i < TN_MAX_LINK_FORCES; i++)
+        add_point_force(m, s, in->force[i].link, in->force[i].point, in->force[i].force);
+    for (i = 0; i < in->npush && i < TN_MAX_PUSHES; i++) {
+        const tn_push *p = &in->push[i];
+        double t = s->work.step_start, w[3];
+        /* half-step tolerance so that float rounding of the clock cannot drop a step */
+        if (p->link < 0 || p->link >= m->nlink || t < p->start - 0.5 * m->opt.timestep ||
+            t >= p->start + p->duration - 0.5 * m->opt.timestep)
             continue;
-        d[0] = f->point[0] - s->link_pos[f->link][0];
-        d[1] = f->point[1] - s->link_pos[f->link][1];
-        d[2] = f->point[2] - s->link_pos[f->link][2];
-        tni_cross(d, f->force, t);
-        s->xfrc[f->link][0] += f->force[0];
-        s->xfrc[f->link][1] += f->force[1];
-        s->xfrc[f->link][2] += f->force[2];
-        s->xfrc[f->link][3] += t[0];
-        s->xfrc[f->link][4] += t[1];
-        s->xfrc[f->link][5] += t[2];
+        tn_point_world(m, s, p->link, p->point, w);
+        add_point_force(m, s, p->link, w, p->force);
+    }
+    if (in->control) {
+        tn_control_torques(m, s, in->control, s->time, s->qfrc_control);
+        for (i = 0; i < nv; i++)
+            s->qfrc[i] += s->qfrc_control[i];
     }
 }

@@ -122,6 +122,7 @@ static void step_semi_implicit(const tn_model *m, const tn_input *in, tn_state *
 tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
 {
     double t0 = s->time;
+    s->work.step_start = t0;
     memcpy(s->work.q0, s->q, sizeof(double) * (size_t)m->nq);
     memcpy(s->work.v0, s->v, sizeof(double) * (size_t)m->nv);
     if (m->opt.integrator == TN_SEMI_IMPLICIT)
@@ -137,5 +138,10 @@ tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
     }
     s->time = t0 + m->opt.timestep;
     tn_kinematics(m, s);
+    /* record the floor forces of the end state and move the friction anchors */
+    if (m->opt.floor_enabled) {
+        tn_contact_forces(m, s);
+        tni_contact_commit(m, s);
+    }
     return TN_OK;
 }

@@ -10,4 +10,7 @@ void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const d
 /* Every force of one evaluation into s->qfrc and s->xfrc (needs tn_kinematics). */
 void tni_forces(const tn_model *m, const tn_input *in, tn_state *s);
 
+/* Moves the friction anchors after a completed step (needs tn_contact_forces at its end). */
+void tni_contact_commit(const tn_model *m, tn_state *s);
+
 #endif

@@ -25,12 +25,42 @@ typedef struct tn_link_force {
 } tn_link_force;
 
 #define TN_MAX_LINK_FORCES 16
+#define TN_MAX_PUSHES 4
+#define TN_BOX_CORNERS 8
 
-/* What the caller applies during one step (held constant across its RK4 stages). */
+/* A push: a world force at a point fixed on a link, during a time window. It acts on every
+ * step whose start time lies in [start, start + duration), so its impulse is exactly
+ * force * duration when the window is a whole number of steps. */
+typedef struct tn_push {
+    int link;          /* link pushed */
+    double point[3];   /* point of application in the link frame (m) */
+    double force[3];   /* world force (N) */
+    double start;      /* s */
+    double duration;   /* s */
+} tn_push;
+
+/* PD control toward one keyframe (the paper's 4.1): tau = kp (target - q) + kv (target_vel - qd)
+ * per DOF, bounded by dof_torque_limit. Before onset the body holds its start pose
+ * (dof_start) with the standing gains. */
+typedef struct tn_control {
+    double onset;                     /* reaction time (s) */
+    double stand_kp[TN_MAX_DOFS];     /* holding stiffness before the onset (N m/rad) */
+    double stand_kv[TN_MAX_DOFS];     /* holding damping before the onset (N m s/rad) */
+    double kp[TN_MAX_DOFS];           /* reflex stiffness (N m/rad) */
+    double kv[TN_MAX_DOFS];           /* reflex damping (N m s/rad) */
+    double target[TN_MAX_DOFS];       /* reflex keyframe angles (rad) */
+    double target_vel[TN_MAX_DOFS];   /* reflex keyframe rates (rad/s) */
+} tn_control;
+
+/* What the caller applies during one step. tau and force are held constant across the RK4
+ * stages; the control is evaluated at every stage. */
 typedef struct tn_input {
     double tau[TN_MAX_NV];                       /* generalized forces (nv), see above */
     int nforce;                                  /* used entries of force */
     tn_link_force force[TN_MAX_LINK_FORCES];     /* point forces on links */
+    int npush;                                   /* used entries of push */
+    tn_push push[TN_MAX_PUSHES];                 /* time-windowed pushes */
+    const tn_control *control;                   /* PD control, NULL for none (not owned) */
 } tn_input;
 
 typedef struct tn_state {
@@ -42,6 +72,16 @@ typedef struct tn_state {
     /* forces of the current evaluation, rebuilt at every stage */
     double qfrc[TN_MAX_NV];         /* generalized forces (nv) */
     double xfrc[TN_MAX_LINKS][6];   /* world force (3) and torque about the link origin (3) */
+
+    /* floor contact: friction anchors carried from step to step, and the forces of the last
+     * completed step (evaluated at its end state) */
+    double contact_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2]; /* stick point (x, y) on the floor */
+    unsigned char contact_stuck[TN_MAX_LINKS][TN_BOX_CORNERS]; /* 1: the anchor holds */
+    double contact_pos[TN_MAX_LINKS][TN_BOX_CORNERS][3];   /* corner positions (world) */
+    double contact_force[TN_MAX_LINKS][TN_BOX_CORNERS][3]; /* floor force per corner (N) */
+    double link_floor_force[TN_MAX_LINKS][3];             /* total floor force per link (N) */
+    double qfrc_passive[TN_MAX_NV];  /* joint friction and limit torques of the last evaluation */
+    double qfrc_control[TN_MAX_NV];  /* PD torques of the last evaluation */
 
     /* kinematics, written by tn_kinematics */
     double link_pos[TN_MAX_LINKS][3];   /* link origin (joint centre) in world (m) */
@@ -66,6 +106,7 @@ typedef struct tn_state {
         double fext[TN_MAX_BODIES][6];  /* external spatial force, body coordinates */
         double k[4][2][TN_MAX_NV];      /* RK4 stage derivatives: velocity, acceleration */
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];
+        double step_start;              /* time at the start of the step being taken */
     } work;
 } tn_state;
 
@@ -108,6 +149,22 @@ void tn_integrate_q(const tn_model *m, const double *q, const double *v, double 
                     double *q_out);
 /* Time derivative of q (nq) for velocity v: the root's position and quaternion rates. */
 void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot);
+
+/* ---- forces (each needs tn_kinematics for the current q, v) ---- */
+/* Joint passive torques (nv): viscous friction inside the range (3.4), a restoring
+ * spring-damper past a limit (3.5). Root entries are zero. */
+void tn_passive_torques(const tn_model *m, const tn_state *s, double *tau);
+/* PD torques (nv) at time t, bounded by dof_torque_limit. */
+void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *c, double t,
+                        double *tau);
+/* Floor forces at every box corner below the floor (3.6): a one-sided spring-damper normal
+ * force plus Coulomb friction (a stick spring at the anchor, sliding past mu * normal). Writes
+ * contact_pos, contact_force and link_floor_force of s; returns the number of corners touching.
+ * A no-op returning 0 unless m->opt.floor_enabled. */
+int tn_contact_forces(const tn_model *m, tn_state *s);
+/* Fills a control that holds the start pose (standing gains kp, kv on every DOF) and reacts
+ * with the same gains toward the start pose: a neutral controller to start from. */
+void tn_control_hold(const tn_model *m, tn_control *c, double kp, double kv);
 
 /* Advances s by m->opt.timestep with m->opt.integrator. in may be NULL (no inputs). On a
  * non-finite result it returns TN_ERR_NONFINITE and leaves s as it was. Never allocates. */

@@ -1,0 +1,116 @@
+/* Floor contact (the paper's 3.6): box corners below the floor get a one-sided spring-damper
+ * normal force and Coulomb friction. Friction sticks through a tangential spring to an anchor
+ * on the floor, so a resting foot holds still instead of creeping; past mu * normal the anchor
+ * slides. Anchors change only between steps (tni_contact_commit), never inside RK4 stages.
+ * No link-link contact: the paper's choice. */
+#include "internal.h"
+#include "spatial.h"
+
+/* corner k of a box: bit 0, 1, 2 select the -/+ half of x, y, z */
+static void box_corner(const tn_model *m, int l, int k, double out[3])
+{
+    int a;
+    for (a = 0; a < 3; a++)
+        out[a] = m->link_box_center[l][a] +
+                 ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+}
+
+/* half the box diagonal plus the centre's distance: a sphere around the box at the origin */
+static double box_reach(const tn_model *m, int l)
+{
+    const double *c = m->link_box_center[l], *z = m->link_box_size[l];
+    return sqrt(tni_dot(c, c)) + 0.5 * sqrt(tni_dot(z, z));
+}
+
+int tn_contact_forces(const tn_model *m, tn_state *s)
+{
+    const tn_options *o = &m->opt;
+    int l, k, touching = 0;
+    if (!o->floor_enabled)
+        return 0;
+    for (l = 0; l < m->nlink; l++) {
+        double *total = s->link_floor_force[l];
+        total[0] = total[1] = total[2] = 0.0;
+        memset(s->contact_force[l], 0, sizeof s->contact_force[l]);
+        if (m->link_box_size[l][0] <= 0 || s->link_pos[l][2] - box_reach(m, l) > o->floor_height)
+            continue; /* no box, or the whole box is above the floor */
+        for (k = 0; k < TN_BOX_CORNERS; k++) {
+            double local[3], *p = s->contact_pos[l][k], v[3], f[3], fn, depth;
+            box_corner(m, l, k, local);
+            tn_point_world(m, s, l, local, p);
+            depth = o->floor_height - p[2];
+            if (depth <= 0.0)
+                continue;
+            tn_point_velocity(m, s, l, p, v);
+            fn = o->floor_stiffness * depth - o->floor_damping * v[2];
+            if (fn <= 0.0)
+                continue; /* the floor never pulls */
+            if (s->contact_stuck[l][k]) {
+                /* stick spring to the anchor, saturating at mu * fn */
+                double fx = -o->floor_stiffness * (p[0] - s->contact_anchor[l][k][0]) -
+                            o->floor_damping * v[0];
+                double fy = -o->floor_stiffness * (p[1] - s->contact_anchor[l][k][1]) -
+                            o->floor_damping * v[1];
+                double ft = sqrt(fx * fx + fy * fy), cap = o->floor_friction * fn;
+                if (ft > cap) {
+                    fx *= cap / ft;
+                    fy *= cap / ft;
+                }
+                f[0] = fx;
+                f[1] = fy;
+            } else {
+                /* first touch: regularized Coulomb until the anchor is set */
+                double vt = sqrt(v[0] * v[0] + v[1] * v[1]);
+                double g = o->floor_friction * fn / (vt > o->floor_slip ? vt : o->floor_slip);
+                f[0] = -g * v[0];
+                f[1] = -g * v[1];
+            }
+            f[2] = fn;
+            memcpy(s->contact_force[l][k], f, sizeof f);
+            total[0] += f[0];
+            total[1] += f[1];
+            total[2] += f[2];
+            {
+                double d[3] = {p[0] - s->link_pos[l][0], p[1] - s->link_pos[l][1],
+                               p[2] - s->link_pos[l][2]}, t[3];
+                tni_cross(d, f, t);
+                s->xfrc[l][0] += f[0]; s->xfrc[l][1] += f[1]; s->xfrc[l][2] += f[2];
+                s->xfrc[l][3] += t[0]; s->xfrc[l][4] += t[1]; s->xfrc[l][5] += t[2];
+            }
+            touching++;
+        }
+    }
+    return touching;
+}
+
+void tni_contact_commit(const tn_model *m, tn_state *s)
+{
+    const tn_options *o = &m->opt;
+    int l, k;
+    if (!o->floor_enabled)
+        return;
+    for (l = 0; l < m->nlink; l++)
+        for (k = 0; k < TN_BOX_CORNERS; k++) {
+            const double *p = s->contact_pos[l][k], *f = s->contact_force[l][k];
+            double *a = s->contact_anchor[l][k], dx, dy, d, cap;
+            if (f[2] <= 0.0) {
+                s->contact_stuck[l][k] = 0; /* lifted off: the next touch starts afresh */
+                continue;
+            }
+            if (!s->contact_stuck[l][k]) {
+                a[0] = p[0];
+                a[1] = p[1];
+                s->contact_stuck[l][k] = 1;
+                continue;
+            }
+            /* sliding: drag the anchor so that the spring alone carries mu * fn */
+            dx = p[0] - a[0];
+            dy = p[1] - a[1];
+            d = sqrt(dx * dx + dy * dy);
+            cap = o->floor_friction * f[2] / o->floor_stiffness;
+            if (d > cap) {
+                a[0] = p[0] - dx * cap / d;
+                a[1] = p[1] - dy * cap / d;
+            }
+        }
+}
