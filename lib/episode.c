@@ -1,0 +1,74 @@
+/* The episode: the step loop of one fall, with pushes, control, damage and early stop. */
+#include "tentou/scenario.h"
+#include "spatial.h"
+
+/* the fastest point speed of any link origin or CoM (m/s): a cheap "still moving" test */
+static double max_link_speed(const tn_model *m, const tn_state *s)
+{
+    double top = 0.0;
+    int l;
+    for (l = 0; l < m->nlink; l++) {
+        double c[3], v[3], sp;
+        tn_point_world(m, s, l, m->link_com[l], c);
+        tn_point_velocity(m, s, l, c, v);
+        sp = tni_dot(v, v);
+        if (sp > top)
+            top = sp;
+    }
+    return sqrt(top);
+}
+
+static double pushes_end(const tn_scenario *sc)
+{
+    double t = 0.0;
+    int i;
+    for (i = 0; i < sc->npush; i++)
+        if (sc->push[i].start + sc->push[i].duration > t)
+            t = sc->push[i].start + sc->push[i].duration;
+    return t;
+}
+
+tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s, tn_damage *d,
+                         tn_frame_fn frame, void *user, tn_episode_end *end)
+{
+    const tn_model *m = &sc->model;
+    tn_input in;
+    double h = m->opt.timestep, quiet_from = pushes_end(sc), still = 0.0;
+    long nstep = (long)(sc->duration / h + 0.5), every, k;
+    tn_episode_end why = TN_END_DURATION;
+    tn_status st = TN_OK;
+
+    tn_input_clear(&in);
+    in.npush = sc->npush;
+    memcpy(in.push, sc->push, sizeof in.push);
+    in.control = c ? c : &sc->control;
+    if (in.control->onset > quiet_from)
+        quiet_from = in.control->onset;
+    every = sc->record_rate > 0 ? (long)(1.0 / (sc->record_rate * h) + 0.5) : 0;
+    if (every < 1)
+        every = 1;
+    if (frame && frame(m, s, user))
+        why = TN_END_CALLER;
+    for (k = 1; k <= nstep && why == TN_END_DURATION; k++) {
+        if ((st = tn_step(m, &in, s)) != TN_OK)
+            break;
+        if (d)
+            tn_damage_record(d, m, s);
+        if (frame && (k % every == 0) && frame(m, s, user)) {
+            why = TN_END_CALLER;
+            break;
+        }
+        /* at rest: every link slow for rest_time, once the pushes and the reaction began */
+        if (sc->rest_time > 0 && s->time > quiet_from) {
+            still = max_link_speed(m, s) < sc->rest_speed ? still + h : 0.0;
+            if (still >= sc->rest_time)
+                why = TN_END_REST;
+        }
+    }
+    /* the last state is always a frame, so a trajectory ends where the episode did */
+    if (frame && st == TN_OK && why != TN_END_CALLER && (k - 1) % every != 0)
+        frame(m, s, user);
+    if (end)
+        *end = why;
+    return st;
+}

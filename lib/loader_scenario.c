@@ -1,0 +1,382 @@
+/* Scenario and keyframe files (schema: docs/scenario-format.md). */
+#include "tentou/loader.h"
+#include "tentou/scenario.h"
+#include "loader_yaml.h"
+#include "spatial.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#define DEG (TNI_PI / 180.0)
+
+/* path resolved against the folder of the file that names it */
+static void resolve(const char *base, const char *rel, char *out, size_t size)
+{
+    const char *slash = strrchr(base, '/');
+    if (rel[0] == '/' || !slash)
+        snprintf(out, size, "%s", rel);
+    else
+        snprintf(out, size, "%.*s/%s", (int)(slash - base), base, rel);
+}
+
+static tn_status link_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int *out,
+                              tn_error *err)
+{
+    const char *name;
+    tn_status st = tni_yaml_string(f, n, &name, err);
+    if (st)
+        return st;
+    *out = tn_model_link_index(m, name);
+    if (*out < 0)
+        return tni_yaml_error(f, n, err, "the body has no link '%s'", name);
+    return TN_OK;
+}
+
+static tn_status dof_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int *out,
+                             tn_error *err)
+{
+    const char *name;
+    tn_status st = tni_yaml_string(f, n, &name, err);
+    if (st)
+        return st;
+    *out = tn_model_dof_index(m, name);
+    if (*out < 0)
+        return tni_yaml_error(f, n, err, "the body has no DOF '%s'", name);
+    return TN_OK;
+}
+
+/* A per-DOF value: one number for every DOF, or a mapping of DOF names (and 'default'). */
+static tn_status per_dof(const tni_yfile *f, const tni_ynode *n, const tn_model *m, double *out,
+                         tn_error *err)
+{
+    const tni_ynode *c, *def;
+    double dv = 0;
+    int j, have_def = 0;
+    tn_status st;
+    if (n->kind == TNI_YSCALAR) {
+        if ((st = tni_yaml_nonnegative(f, n, &dv, err)))
+            return st;
+        for (j = 0; j < m->ndof; j++)
+            out[j] = dv;
+        return TN_OK;
+    }
+    if ((st = tni_yaml_map(f, n, NULL, err)))
+        return st;
+    if ((def = tni_yaml_get(n, "default"))) {
+        if ((st = tni_yaml_nonnegative(f, def, &dv, err)))
+            return st;
+        have_def = 1;
+    }
+    for (c = n->child; c; c = c->next)
+        if (strcmp(c->key, "default") && tn_model_dof_index(m, c->key) < 0)
+            return tni_yaml_key_error(f, c, err, "the body has no DOF '%s'", c->key);
+    for (j = 0; j < m->ndof; j++) {
+        const tni_ynode *v = tni_yaml_get(n, m->dof_name[j]);
+        if (v) {
+            if ((st = tni_yaml_nonnegative(f, v, &out[j], err)))
+                return st;
+        } else if (have_def) {
+            out[j] = dv;
+        } else {
+            return tni_yaml_error(f, n, err, "no value for DOF '%s' and no 'default'",
+                                  m->dof_name[j]);
+        }
+    }
+    return TN_OK;
+}
+
+static tn_status read_floor(const tni_yfile *f, const tni_ynode *n, tn_options *o, tn_error *err)
+{
+    static const char *const keys[] = {"height", "stiffness", "damping", "friction", "slip", NULL};
+    tn_status st;
+    o->floor_enabled = 1;
+    if ((st = tni_yaml_map(f, n, keys, err)) ||
+        (st = tni_yaml_key_number(f, n, "height", 0, &o->floor_height, err)) ||
+        (st = tni_yaml_key_positive(f, n, "stiffness", 1, &o->floor_stiffness, err)) ||
+        (st = tni_yaml_key_nonnegative(f, n, "damping", 1, &o->floor_damping, err)) ||
+        (st = tni_yaml_key_nonnegative(f, n, "friction", 1, &o->floor_friction, err)) ||
+        (st = tni_yaml_key_positive(f, n, "slip", 0, &o->floor_slip, err)))
+        return st;
+    return TN_OK;
+}
+
+static tn_status read_pushes(const tni_yfile *f, const tni_ynode *n, tn_scenario *sc,
+                             tn_error *err)
+{
+    static const char *const keys[] = {"link", "point", "force", "start", "duration", NULL};
+    const tni_ynode *c;
+    tn_status st;
+    if ((st = tni_yaml_seq(f, n, err)))
+        return st;
+    for (c = n->child; c; c = c->next) {
+        tn_push *p = &sc->push[sc->npush];
+        const tni_ynode *ln;
+        if (sc->npush == TN_MAX_PUSHES)
+            return tni_yaml_error(f, c, err, "at most %d pushes", TN_MAX_PUSHES);
+        if ((st = tni_yaml_map(f, c, keys, err)) || (st = tni_yaml_need(f, c, "link", &ln, err)) ||
+            (st = link_by_name(f, ln, &sc->model, &p->link, err)) ||
+            (st = tni_yaml_key_vec3(f, c, "point", 1, p->point, err)) ||
+            (st = tni_yaml_key_vec3(f, c, "force", 1, p->force, err)) ||
+            (st = tni_yaml_key_nonnegative(f, c, "start", 1, &p->start, err)) ||
+            (st = tni_yaml_key_positive(f, c, "duration", 1, &p->duration, err)))
+            return st;
+        sc->npush++;
+    }
+    return TN_OK;
+}
+
+static tn_status read_reaction(const tni_yfile *f, const tni_ynode *n, tn_scenario *sc,
+                               tn_error *err)
+{
+    static const char *const keys[] = {"onset", "stand_kp", "stand_kv", "kp", "kv",
+                                       "kp_range", NULL};
+    const tn_model *m = &sc->model;
+    tn_control *c = &sc->control;
+    const tni_ynode *v;
+    tn_status st;
+    if ((st = tni_yaml_map(f, n, keys, err)) ||
+        (st = tni_yaml_key_nonnegative(f, n, "onset", 1, &c->onset, err)) ||
+        (st = tni_yaml_need(f, n, "stand_kp", &v, err)) || (st = per_dof(f, v, m, c->stand_kp, err)) ||
+        (st = tni_yaml_need(f, n, "stand_kv", &v, err)) || (st = per_dof(f, v, m, c->stand_kv, err)) ||
+        (st = tni_yaml_need(f, n, "kp", &v, err)) || (st = per_dof(f, v, m, c->kp, err)) ||
+        (st = tni_yaml_need(f, n, "kv", &v, err)) || (st = per_dof(f, v, m, c->kv, err)))
+        return st;
+    if ((v = tni_yaml_get(n, "kp_range"))) {
+        if ((st = tni_yaml_vector(f, v, 2, sc->reflex_kp_range, err)))
+            return st;
+        if (!(sc->reflex_kp_range[0] > 0 && sc->reflex_kp_range[0] < sc->reflex_kp_range[1]))
+            return tni_yaml_error(f, v, err, "kp_range must be [min, max] with 0 < min < max");
+    }
+    return TN_OK;
+}
+
+static tn_status read_stance(const tni_yfile *f, const tni_ynode *n, tn_scenario *sc,
+                             tn_error *err)
+{
+    static const char *const keys[] = {"feet", "balance", NULL};
+    const tni_ynode *v, *c;
+    tn_status st;
+    int i;
+    if ((st = tni_yaml_map(f, n, keys, err)))
+        return st;
+    if ((v = tni_yaml_get(n, "feet"))) {
+        if ((st = tni_yaml_seq(f, v, err)))
+            return st;
+        if (v->n != 2)
+            return tni_yaml_error(f, v, err, "feet must name two links");
+        for (i = 0, c = v->child; c; c = c->next, i++)
+            if ((st = link_by_name(f, c, &sc->model, &sc->feet[i], err)))
+                return st;
+    }
+    if ((v = tni_yaml_get(n, "balance"))) {
+        if ((st = tni_yaml_seq(f, v, err)))
+            return st;
+        if (v->n != 2)
+            return tni_yaml_error(f, v, err, "balance must name two DOFs");
+        for (i = 0, c = v->child; c; c = c->next, i++)
+            if ((st = dof_by_name(f, c, &sc->model, &sc->balance_dofs[i], err)))
+                return st;
+    }
+    return TN_OK;
+}
+
+static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario *sc,
+                             tn_error *err)
+{
+    static const char *const keys[] = {"head", "weights", NULL};
+    const tni_ynode *v, *c;
+    tn_status st;
+    if ((st = tni_yaml_map(f, n, keys, err)))
+        return st;
+    if ((v = tni_yaml_get(n, "head")) && (st = link_by_name(f, v, &sc->model, &sc->head_link, err)))
+        return st;
+    if ((v = tni_yaml_get(n, "weights"))) {
+        if ((st = tni_yaml_map(f, v, NULL, err)))
+            return st;
+        for (c = v->child; c; c = c->next) {
+            int l = tn_model_link_index(&sc->model, c->key);
+            if (l < 0)
+                return tni_yaml_key_error(f, c, err, "the body has no link '%s'", c->key);
+            if ((st = tni_yaml_nonnegative(f, c, &sc->model.link_damage_weight[l], err)))
+                return st;
+        }
+    }
+    return TN_OK;
+}
+
+/* Explicit integrators go unstable when a gain is too stiff for the inertia it moves: check
+ * every DOF's springs and dampers against its diagonal mass-matrix entry at the stance. */
+static tn_status check_stability(const tn_scenario *sc, tn_error *err)
+{
+    static double M[TN_MAX_NV * TN_MAX_NV];
+    const tn_model *m = &sc->model;
+    double h = m->opt.timestep;
+    tn_state *s = tn_state_new(m);
+    int j;
+    if (!s)
+        return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
+    tn_crba(m, s, M);
+    for (j = 0; j < m->ndof; j++) {
+        int k = 6 * m->floating + j;
+        double I = M[k * m->nv + k];
+        double kmax = sc->control.stand_kp[j], cmax = sc->control.stand_kv[j];
+        const char *what = "reaction gains";
+        if (sc->control.kp[j] > kmax) kmax = sc->control.kp[j];
+        if (sc->reflex_kp_range[1] > kmax) kmax = sc->reflex_kp_range[1];
+        if (sc->control.kv[j] > cmax) cmax = sc->control.kv[j];
+        kmax += m->dof_limit_stiffness[j];
+        cmax += m->dof_limit_damping[j] + m->dof_damping[j];
+        /* RK4 is stable for h * omega < 2.8 and h * c / I < 2.7; keep a margin */
+        if (h * sqrt(kmax / I) > 2.0 || h * cmax / I > 2.0) {
+            tn_state_free(s);
+            return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
+                                "%s of DOF '%s' are too stiff for a %g s step (stiffness %g N m/rad, "
+                                "damping %g N m s/rad on an inertia of %.3g kg m^2): lower them "
+                                "or the step", what, m->dof_name[j], h, kmax, cmax, I);
+        }
+    }
+    tn_state_free(s);
+    return TN_OK;
+}
+
+tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
+                           tn_error *err)
+{
+    static const char *const keys[] = {"body", "ranges", "duration", "timestep", "integrator",
+                                       "gravity", "floor", "push", "reaction", "stance",
+                                       "damage", "record_rate", "rest", NULL};
+    static const char *const integrators[] = {"rk4", "semi-implicit", NULL};
+    tni_yfile f;
+    const tni_ynode *r, *v;
+    const char *text;
+    tn_status st;
+    double rest_speed = 0.05, rest_time = 0.0;
+
+    memset(sc, 0, sizeof *sc);
+    sc->head_link = sc->feet[0] = sc->feet[1] = sc->balance_dofs[0] = sc->balance_dofs[1] = -1;
+    sc->record_rate = 100.0;
+    sc->reflex_kp_range[0] = 10.0;
+    sc->reflex_kp_range[1] = 1000.0;
+    snprintf(sc->path, sizeof sc->path, "%s", path);
+    if ((st = tni_yaml_load(&f, path, err)))
+        return st;
+    r = f.root;
+    if ((st = tni_yaml_map(&f, r, keys, err)) ||
+        (st = tni_yaml_key_string(&f, r, "body", 1, &text, err)))
+        goto done;
+    resolve(path, text, sc->body_path, sizeof sc->body_path);
+    if (ranges_path)
+        snprintf(sc->ranges_path, sizeof sc->ranges_path, "%s", ranges_path);
+    else if ((v = tni_yaml_get(r, "ranges"))) {
+        if ((st = tni_yaml_string(&f, v, &text, err)))
+            goto done;
+        resolve(path, text, sc->ranges_path, sizeof sc->ranges_path);
+    }
+    if ((st = tn_model_load(&sc->model, sc->body_path, sc->ranges_path[0] ? sc->ranges_path : NULL,
+                            err)))
+        goto done;
+    {
+        tn_options *o = &sc->model.opt;
+        int integ = TN_RK4;
+        if ((st = tni_yaml_key_positive(&f, r, "duration", 1, &sc->duration, err)) ||
+            (st = tni_yaml_key_positive(&f, r, "timestep", 0, &o->timestep, err)) ||
+            (st = tni_yaml_key_enum(&f, r, "integrator", 0, integrators, &integ, err)) ||
+            (st = tni_yaml_key_vec3(&f, r, "gravity", 0, o->gravity, err)) ||
+            (st = tni_yaml_key_positive(&f, r, "record_rate", 0, &sc->record_rate, err)))
+            goto done;
+        o->integrator = integ;
+        if ((v = tni_yaml_get(r, "floor")) && (st = read_floor(&f, v, o, err)))
+            goto done;
+    }
+    if ((v = tni_yaml_get(r, "push")) && (st = read_pushes(&f, v, sc, err)))
+        goto done;
+    if ((st = tni_yaml_need(&f, r, "reaction", &v, err)) || (st = read_reaction(&f, v, sc, err)))
+        goto done;
+    if ((v = tni_yaml_get(r, "stance")) && (st = read_stance(&f, v, sc, err)))
+        goto done;
+    if ((v = tni_yaml_get(r, "damage")) && (st = read_damage(&f, v, sc, err)))
+        goto done;
+    if ((v = tni_yaml_get(r, "rest"))) {
+        static const char *const rkeys[] = {"speed", "time", NULL};
+        if ((st = tni_yaml_map(&f, v, rkeys, err)) ||
+            (st = tni_yaml_key_positive(&f, v, "speed", 1, &rest_speed, err)) ||
+            (st = tni_yaml_key_nonnegative(&f, v, "time", 1, &rest_time, err)))
+            goto done;
+    }
+    sc->rest_speed = rest_speed;
+    sc->rest_time = rest_time;
+    {
+        int j;
+        for (j = 0; j < sc->model.ndof; j++)
+            sc->control.target[j] = sc->model.dof_start[j];
+    }
+    if ((st = tn_model_finish(&sc->model, err)) || (st = tn_scenario_balance(sc, err)))
+        goto done;
+    {
+        int j;
+        for (j = 0; j < sc->model.ndof; j++)
+            sc->control.target[j] = sc->model.dof_start[j];
+    }
+    st = check_stability(sc, err);
+done:
+    tni_yaml_free(&f);
+    return st;
+}
+
+tn_status tn_keyframe_load(tn_control *c, const tn_model *m, const char *path, tn_error *err)
+{
+    static const char *const keys[] = {"keyframe", "damage", "comment", NULL};
+    static const char *const dkeys[] = {"kp", "target", NULL};
+    tni_yfile f;
+    const tni_ynode *k, *d;
+    tn_control out = *c;
+    tn_status st;
+    if ((st = tni_yaml_load(&f, path, err)))
+        return st;
+    if ((st = tni_yaml_map(&f, f.root, keys, err)) ||
+        (st = tni_yaml_need(&f, f.root, "keyframe", &k, err)) || (st = tni_yaml_map(&f, k, NULL, err)))
+        goto done;
+    for (d = k->child; d; d = d->next) {
+        int j = tn_model_dof_index(m, d->key);
+        double target;
+        if (j < 0) {
+            st = tni_yaml_key_error(&f, d, err, "the body has no DOF '%s'", d->key);
+            goto done;
+        }
+        if ((st = tni_yaml_map(&f, d, dkeys, err)) ||
+            (st = tni_yaml_key_nonnegative(&f, d, "kp", 1, &out.kp[j], err)) ||
+            (st = tni_yaml_key_number(&f, d, "target", 1, &target, err)))
+            goto done;
+        out.target[j] = target * DEG;
+    }
+    *c = out;
+done:
+    tni_yaml_free(&f);
+    return st;
+}
+
+tn_status tn_keyframe_write(const tn_control *c, const tn_model *m, const char *path,
+                            const char *comment, tn_error *err)
+{
+    char temp[600];
+    FILE *f;
+    int j, bad;
+    snprintf(temp, sizeof temp, "%s.tmp", path);
+    f = fopen(temp, "w");
+    if (!f)
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the keyframe here");
+    fprintf(f, "# tentou keyframe: reflex stiffness kp (N m/rad) and target angle (degrees) per DOF\n");
+    if (comment && comment[0])
+        fprintf(f, "# %s\n", comment);
+    fprintf(f, "keyframe:\n");
+    for (j = 0; j < m->ndof; j++)
+        fprintf(f, "  %s: {kp: %.17g, target: %.17g}\n", m->dof_name[j], c->kp[j],
+                c->target[j] / DEG);
+    bad = ferror(f);
+    bad |= fclose(f);
+    if (bad || rename(temp, path) != 0) {
+        remove(temp);
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the keyframe");
+    }
+    return TN_OK;
+}

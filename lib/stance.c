@@ -1,0 +1,129 @@
+/* The start of an episode: the range table's stance, balanced over the feet, on the floor. */
+#include "tentou/scenario.h"
+#include "spatial.h"
+
+#include <stdio.h>
+
+/* feet level and centre of mass over the feet: residuals of the stance for pitch p, balance a */
+static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double a, double r[2])
+{
+    const tn_model *m = &sc->model;
+    double com[3], mid = 0.0;
+    int i, rq = 7;
+    s->q[3] = cos(0.5 * p); s->q[4] = 0.0; s->q[5] = sin(0.5 * p); s->q[6] = 0.0;
+    for (i = 0; i < 2; i++)
+        if (sc->balance_dofs[i] >= 0)
+            s->q[rq + sc->balance_dofs[i]] = a;
+    tn_kinematics(m, s);
+    tn_com(m, s, com);
+    r[0] = 0.0;
+    for (i = 0; i < 2; i++) {
+        double c[3];
+        int f = sc->feet[i];
+        tn_point_world(m, s, f, m->link_box_center[f], c);
+        mid += 0.5 * c[0];
+        r[0] += 0.5 * s->link_rot[f][6]; /* z of the foot's x axis: zero when level */
+    }
+    r[1] = com[0] - mid;
+}
+
+static tn_status balance(tn_scenario *sc, tn_state *s, tn_error *err)
+{
+    tn_model *m = &sc->model;
+    double p = 0.0, a = sc->balance_dofs[0] >= 0 ? m->dof_start[sc->balance_dofs[0]] : 0.0;
+    double r[2], rp[2], ra[2], eps = 1e-7;
+    int it, j = sc->balance_dofs[0];
+    for (it = 0; it < 50; it++) {
+        double J[4], det, dp, da;
+        stance_residual(sc, s, p, a, r);
+        if (fabs(r[0]) < 1e-12 && fabs(r[1]) < 1e-12)
+            break;
+        stance_residual(sc, s, p + eps, a, rp);
+        stance_residual(sc, s, p, a + eps, ra);
+        J[0] = (rp[0] - r[0]) / eps; J[1] = (ra[0] - r[0]) / eps;
+        J[2] = (rp[1] - r[1]) / eps; J[3] = (ra[1] - r[1]) / eps;
+        det = J[0] * J[3] - J[1] * J[2];
+        if (fabs(det) < 1e-12)
+            return tn_error_set(err, TN_ERR_MODEL, sc->path, 0, 0,
+                                "cannot balance the stance: the balance DOFs do not move the "
+                                "centre of mass over the feet");
+        dp = (J[3] * r[0] - J[1] * r[1]) / det;
+        da = (-J[2] * r[0] + J[0] * r[1]) / det;
+        p -= dp;
+        a -= da;
+    }
+    stance_residual(sc, s, p, a, r);
+    if (fabs(r[0]) > 1e-9 || fabs(r[1]) > 1e-9)
+        return tn_error_set(err, TN_ERR_MODEL, sc->path, 0, 0,
+                            "cannot balance the stance over the feet");
+    if (j >= 0 && (a < m->dof_range[j][0] || a > m->dof_range[j][1]))
+        return tn_error_set(err, TN_ERR_MODEL, sc->path, 0, 0,
+                            "balancing the stance needs %s = %.1f deg, outside its range "
+                            "[%.1f, %.1f] deg", m->dof_name[j], a * 180 / TNI_PI,
+                            m->dof_range[j][0] * 180 / TNI_PI, m->dof_range[j][1] * 180 / TNI_PI);
+    for (it = 0; it < 2; it++)
+        if (sc->balance_dofs[it] >= 0)
+            m->dof_start[sc->balance_dofs[it]] = a;
+    sc->start_pitch = p;
+    return TN_OK;
+}
+
+tn_status tn_scenario_balance(tn_scenario *sc, tn_error *err)
+{
+    tn_state *s;
+    tn_status st;
+    if (!sc->model.floating || sc->feet[0] < 0 || sc->feet[1] < 0)
+        return TN_OK;
+    s = tn_state_new(&sc->model);
+    if (!s)
+        return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
+    st = balance(sc, s, err);
+    tn_state_free(s);
+    return st;
+}
+
+/* the lowest box corner of the body (m) */
+static double lowest_corner(const tn_model *m, const tn_state *s)
+{
+    double low = 1e300;
+    int l, k, a;
+    for (l = 0; l < m->nlink; l++) {
+        if (m->link_box_size[l][0] <= 0)
+            continue;
+        for (k = 0; k < TN_BOX_CORNERS; k++) {
+            double c[3], w[3];
+            for (a = 0; a < 3; a++)
+                c[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+            tn_point_world(m, s, l, c, w);
+            if (w[2] < low)
+                low = w[2];
+        }
+    }
+    return low;
+}
+
+tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err)
+{
+    const tn_model *m = &sc->model;
+    (void)err;
+    tn_state_reset(m, s);
+    if (!m->floating)
+        return TN_OK;
+    s->q[3] = cos(0.5 * sc->start_pitch);
+    s->q[5] = sin(0.5 * sc->start_pitch);
+    tn_kinematics(m, s);
+    if (sc->feet[0] >= 0 && sc->feet[1] >= 0) {
+        /* centre the feet on the origin */
+        double c0[3], c1[3];
+        tn_point_world(m, s, sc->feet[0], m->link_box_center[sc->feet[0]], c0);
+        tn_point_world(m, s, sc->feet[1], m->link_box_center[sc->feet[1]], c1);
+        s->q[0] -= 0.5 * (c0[0] + c1[0]);
+        s->q[1] -= 0.5 * (c0[1] + c1[1]);
+        tn_kinematics(m, s);
+    }
+    if (m->opt.floor_enabled) {
+        s->q[2] += m->opt.floor_height - lowest_corner(m, s);
+        tn_kinematics(m, s);
+    }
+    return TN_OK;
+}
