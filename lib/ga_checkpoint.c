@@ -503,14 +503,16 @@ tn_status tn_ga_load(tn_ga *ga, const char *path, tn_error *err)
     if ((st = slurp(path, &r.s, &len, err)) != TN_OK)
         return st;
     r.p = r.s;
-    r.line = 1;
+    r.line = 0; /* whole-file checks name no line */
     L.best = malloc(n * sizeof *L.best);
     L.genes = malloc(pop * n * sizeof *L.genes);
     L.fit = malloc(pop * sizeof *L.fit);
     if (!L.best || !L.genes || !L.fit)
         st = tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "GA checkpoint: out of memory");
-    else if ((st = check_sum(&r, len)) == TN_OK)
+    else if ((st = check_sum(&r, len)) == TN_OK) {
+        r.line = 1;
         st = parse(&r, ga, &L);
+    }
     if (st == TN_OK) {
         /* everything checked: commit */
         ga->generation = (int)L.generation;
