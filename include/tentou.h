@@ -12,5 +12,7 @@
 #include "tentou/model.h"
 #include "tentou/dynamics.h"
 #include "tentou/trajectory.h"
+#include "tentou/rng.h"
+#include "tentou/ga.h"
 
 #endif
