@@ -1,0 +1,32 @@
+/* tentou: loading a model from YAML -- a body file and an optional range table.
+ *
+ * A body file describes links, joints and DOFs, scaled from stature, body mass and sex by
+ * segment fractions (de Leva 1996 in models/humanoid.yaml); a range table gives every DOF its
+ * movable range and start angle for one age group (models/ranges/). Both schemas are in
+ * docs/model-format.md. Angles are degrees in the files and radians in the model. Errors carry
+ * the file, 1-based line and column, and one sentence; print them with tn_error_format. */
+#ifndef TENTOU_LOADER_H
+#define TENTOU_LOADER_H
+
+#include "model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Loads the body file body_path into m, applies the range table ranges_path (NULL: the
+ * body's own ranges and start angles) and finishes the model (tn_model_finish). m is
+ * caller-owned; on failure it is left empty (tn_model_init with name "", no links) and err
+ * (may be NULL) says why: TN_ERR_IO, TN_ERR_PARSE, TN_ERR_SCHEMA or TN_ERR_MODEL. */
+tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
+                        tn_error *err);
+
+/* Applies the range table ranges_path to the finished model m: every DOF's [min, max] and
+ * start angle (degrees in the file). The table must name exactly the DOFs of m, each start
+ * inside its range. On failure m is unchanged and err (may be NULL) says why. */
+tn_status tn_model_apply_ranges(tn_model *m, const char *ranges_path, tn_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
