@@ -1,0 +1,95 @@
+# Movable ranges of the elderly (65-85 y): the paper's Table 1 (Zhao, Zhou, Cai), as given in
+# domain.md 2.4/2.5, "Elderly" column. Degrees, in the model's anatomical signs (models/humanoid.yaml
+# gives each DOF's meaning of +q). The right side is as printed; the left side is mirrored, which in
+# anatomical signs means the same numbers. Schema: docs/model-format.md.
+#
+# Four ranges exclude 0 on the flexed side (elbow, knee, hip Y, waist Y), so the start stance is
+# stooped: knees flexed 35 (never straighter than 32), hips flexed, trunk bent forward.
+name: elderly-65-85
+description: paper Table 1, elderly 65-85 y (NITE-style measurements)
+
+dofs:
+  waist_y:   # + = extension, - = flexion
+    min: -13   # Table 1 via domain.md 2.5, Elderly column: 13 of flexion
+    max: -1   # Table 1 via domain.md 2.5, Elderly column: never straighter than 1 of flexion
+    start: -12   # stoop: trunk flexed 12 (inside -13..-1)
+  waist_z:   # + = rotation to the left
+    min: -6   # Table 1 via domain.md 2.5, Elderly column
+    max: 7   # Table 1 via domain.md 2.5, Elderly column
+    start: 0   # no twist
+  neck_x:   # + = lateral flexion to the left
+    min: -13   # Table 1 via domain.md 2.5, Elderly column
+    max: 15   # Table 1 via domain.md 2.5, Elderly column (side unresolved, domain.md 2.4 item 7)
+    start: 0   # head level sideways
+  neck_y:   # + = flexion
+    min: -21   # Table 1 via domain.md 2.5, Elderly column: extension 21
+    max: 30   # Table 1 via domain.md 2.5, Elderly column: flexion 30 (sign unresolved, domain.md 2.4 item 7)
+    start: -15   # head raised against the stoop to look ahead
+  neck_z:   # + = rotation to the left
+    min: -30   # Table 1 via domain.md 2.5, Elderly column
+    max: 35   # Table 1 via domain.md 2.5, Elderly column
+    start: 0   # looking straight
+  r_shoulder_z:   # + = plane of elevation moves laterally
+    min: -1   # Table 1 via domain.md 2.5, Elderly column
+    max: 109   # Table 1 via domain.md 2.5, Elderly column: plane of elevation (domain.md 2.4 item 5)
+    start: 0   # elevation plane forward
+  r_shoulder_y:   # + = extension, - = flexion/elevation
+    min: -109   # Table 1 via domain.md 2.5, Elderly column: 109 of elevation
+    max: 4   # Table 1 via domain.md 2.5, Elderly column: 4 of extension
+    start: -30   # arms held forward, which also brings the CoM forward
+  r_elbow_y:   # + = flexion
+    min: 28   # Table 1 via domain.md 2.5, Elderly column: never straighter than 28
+    max: 110   # Table 1 via domain.md 2.5, Elderly column
+    start: 30   # just inside the flexed inner limit
+  r_wrist_x:   # + = palmar flexion
+    min: -48   # Table 1 via domain.md 2.5, Elderly column
+    max: 40   # Table 1 via domain.md 2.5, Elderly column
+    start: 0   # neutral
+  l_shoulder_z:   # + = plane of elevation moves laterally (left: mirrored, the same anatomical numbers)
+    min: -1   # Table 1 via domain.md 2.5, Elderly column
+    max: 109   # Table 1 via domain.md 2.5, Elderly column: plane of elevation (domain.md 2.4 item 5)
+    start: 0   # elevation plane forward
+  l_shoulder_y:   # + = extension, - = flexion/elevation (left: mirrored, the same anatomical numbers)
+    min: -109   # Table 1 via domain.md 2.5, Elderly column: 109 of elevation
+    max: 4   # Table 1 via domain.md 2.5, Elderly column: 4 of extension
+    start: -30   # arms held forward, which also brings the CoM forward
+  l_elbow_y:   # + = flexion (left: mirrored, the same anatomical numbers)
+    min: 28   # Table 1 via domain.md 2.5, Elderly column: never straighter than 28
+    max: 110   # Table 1 via domain.md 2.5, Elderly column
+    start: 30   # just inside the flexed inner limit
+  l_wrist_x:   # + = palmar flexion (left: mirrored, the same anatomical numbers)
+    min: -48   # Table 1 via domain.md 2.5, Elderly column
+    max: 40   # Table 1 via domain.md 2.5, Elderly column
+    start: 0   # neutral
+  r_hip_x:   # + = abduction
+    min: -5   # Table 1 via domain.md 2.5, Elderly column
+    max: 19   # Table 1 via domain.md 2.5, Elderly column: + = abduction (domain.md 2.4 item 4)
+    start: 0   # neutral
+  r_hip_y:   # + = flexion
+    min: 4   # Table 1 via domain.md 2.5, Elderly column: never straighter than 4 of flexion
+    max: 70   # Table 1 via domain.md 2.5, Elderly column
+    start: 68   # stoop: with flexed knees over flat feet the trunk must lean forward to keep the CoM over the feet
+  r_knee_y:   # + = extension, - = flexion
+    min: -127   # Table 1 via domain.md 2.5, Elderly column: flexion 127
+    max: -32   # Table 1 via domain.md 2.5, Elderly column: never straighter than 32 of flexion
+    start: -35   # crouch: 35 of flexion (>= 32, domain.md 2.4 item 8)
+  r_ankle_y:   # + = plantarflexion
+    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of dorsiflexion
+    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of plantarflexion (+ = plantarflexion, domain.md 2.4 item 7)
+    start: 0   # foot flat under a vertical shank
+  l_hip_x:   # + = abduction (left: mirrored, the same anatomical numbers)
+    min: -5   # Table 1 via domain.md 2.5, Elderly column
+    max: 19   # Table 1 via domain.md 2.5, Elderly column: + = abduction (domain.md 2.4 item 4)
+    start: 0   # neutral
+  l_hip_y:   # + = flexion (left: mirrored, the same anatomical numbers)
+    min: 4   # Table 1 via domain.md 2.5, Elderly column: never straighter than 4 of flexion
+    max: 70   # Table 1 via domain.md 2.5, Elderly column
+    start: 68   # stoop: with flexed knees over flat feet the trunk must lean forward to keep the CoM over the feet
+  l_knee_y:   # + = extension, - = flexion (left: mirrored, the same anatomical numbers)
+    min: -127   # Table 1 via domain.md 2.5, Elderly column: flexion 127
+    max: -32   # Table 1 via domain.md 2.5, Elderly column: never straighter than 32 of flexion
+    start: -35   # crouch: 35 of flexion (>= 32, domain.md 2.4 item 8)
+  l_ankle_y:   # + = plantarflexion (left: mirrored, the same anatomical numbers)
+    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of dorsiflexion
+    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of plantarflexion (+ = plantarflexion, domain.md 2.4 item 7)
+    start: 0   # foot flat under a vertical shank
