@@ -226,8 +226,8 @@ static tn_status check_stability(const tn_scenario *sc, tn_error *err)
         if (sc->control.kv[j] > cmax) cmax = sc->control.kv[j];
         kmax += m->dof_limit_stiffness[j];
         cmax += m->dof_limit_damping[j] + m->dof_damping[j];
-        /* RK4 is stable for h * omega < 2.8 and h * c / I < 2.7; keep a margin */
-        if (h * sqrt(kmax / I) > 2.0 || h * cmax / I > 2.0) {
+        /* RK4 is stable for h * omega < 2.83 and h * c / I < 2.78; keep a small margin */
+        if (h * sqrt(kmax / I) > 2.6 || h * cmax / I > 2.6) {
             tn_state_free(s);
             return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
                                 "%s of DOF '%s' are too stiff for a %g s step (stiffness %g N m/rad, "

@@ -5,6 +5,7 @@
 #include <string.h>
 
 static const tnt_command commands[] = {
+    {"fall", tnt_cmd_fall, "simulate one fall: trajectory and damage report"},
     {"version", tnt_cmd_version, "print the version"},
 };
 

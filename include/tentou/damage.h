@@ -8,6 +8,8 @@
 #ifndef TENTOU_DAMAGE_H
 #define TENTOU_DAMAGE_H
 
+#include <stdio.h>
+
 #include "dynamics.h"
 
 #ifdef __cplusplus
@@ -44,6 +46,9 @@ typedef struct tn_damage {
 void tn_damage_init(tn_damage *d, const tn_model *m, int head_link);
 /* Records one completed step (call after each tn_step; needs the step's contact forces). */
 void tn_damage_record(tn_damage *d, const tn_model *m, const tn_state *s);
+
+/* Writes the report as YAML to f, every force number beside the floor it was measured on. */
+void tn_damage_print_yaml(const tn_damage *d, const tn_model *m, FILE *f);
 
 #ifdef __cplusplus
 }
