@@ -153,11 +153,12 @@ static tn_status read_reaction(const tni_yfile *f, const tni_ynode *n, tn_scenar
 static tn_status read_stance(const tni_yfile *f, const tni_ynode *n, tn_scenario *sc,
                              tn_error *err)
 {
-    static const char *const keys[] = {"feet", "balance", NULL};
+    static const char *const keys[] = {"feet", "balance", "com_ahead", NULL};
     const tni_ynode *v, *c;
     tn_status st;
     int i;
-    if ((st = tni_yaml_map(f, n, keys, err)))
+    if ((st = tni_yaml_map(f, n, keys, err)) ||
+        (st = tni_yaml_key_number(f, n, "com_ahead", 0, &sc->com_ahead, err)))
         return st;
     if ((v = tni_yaml_get(n, "feet"))) {
         if ((st = tni_yaml_seq(f, v, err)))
@@ -255,6 +256,7 @@ tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges
     memset(sc, 0, sizeof *sc);
     sc->head_link = sc->feet[0] = sc->feet[1] = sc->balance_dofs[0] = sc->balance_dofs[1] = -1;
     sc->record_rate = 100.0;
+    sc->com_ahead = 0.03;
     sc->reflex_kp_range[0] = 10.0;
     sc->reflex_kp_range[1] = 1000.0;
     snprintf(sc->path, sizeof sc->path, "%s", path);
@@ -317,7 +319,9 @@ tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges
         for (j = 0; j < sc->model.ndof; j++)
             sc->control.target[j] = sc->model.dof_start[j];
     }
-    st = check_stability(sc, err);
+    if ((st = check_stability(sc, err)))
+        goto done;
+    st = tn_scenario_settle(sc, err);
 done:
     tni_yaml_free(&f);
     return st;

@@ -4,7 +4,7 @@
 
 #include <stdio.h>
 
-/* feet level and centre of mass over the feet: residuals of the stance for pitch p, balance a */
+/* feet level and the centre of mass com_ahead in front of the ankles: residuals of the stance for pitch p, balance a */
 static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double a, double r[2])
 {
     const tn_model *m = &sc->model;
@@ -20,11 +20,11 @@ static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double
     for (i = 0; i < 2; i++) {
         double c[3];
         int f = sc->feet[i];
-        tn_point_world(m, s, f, m->link_box_center[f], c);
-        mid += 0.5 * c[0];
+        (void)c;
+        mid += 0.5 * s->link_pos[f][0]; /* the ankle: the foot link's origin */
         r[0] += 0.5 * s->link_rot[f][6]; /* z of the foot's x axis: zero when level */
     }
-    r[1] = com[0] - mid;
+    r[1] = com[0] - (mid + sc->com_ahead);
 }
 
 static tn_status balance(tn_scenario *sc, tn_state *s, tn_error *err)
@@ -102,13 +102,13 @@ static double lowest_corner(const tn_model *m, const tn_state *s)
     return low;
 }
 
-tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err)
+/* the stance placed on the floor, before settling */
+static void place(const tn_scenario *sc, tn_state *s)
 {
     const tn_model *m = &sc->model;
-    (void)err;
     tn_state_reset(m, s);
     if (!m->floating)
-        return TN_OK;
+        return;
     s->q[3] = cos(0.5 * sc->start_pitch);
     s->q[5] = sin(0.5 * sc->start_pitch);
     tn_kinematics(m, s);
@@ -125,5 +125,62 @@ tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err)
         s->q[2] += m->opt.floor_height - lowest_corner(m, s);
         tn_kinematics(m, s);
     }
+}
+
+tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err)
+{
+    const tn_model *m = &sc->model;
+    tn_control hold = sc->control;
+    tn_input in;
+    tn_state *s;
+    int i, k;
+    sc->settled = 0;
+    if (!m->floating || !m->opt.floor_enabled)
+        return TN_OK;
+    s = tn_state_new(m);
+    if (!s)
+        return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
+    place(sc, s);
+    hold.onset = 1e300; /* standing gains only */
+    tn_input_clear(&in);
+    in.control = &hold;
+    /* dynamic relaxation: step, then bleed a little of every velocity, until still */
+    for (i = 0; i < 5000; i++) {
+        double top = 0;
+        if (tn_step(m, &in, s) != TN_OK) {
+            tn_state_free(s);
+            return tn_error_set(err, TN_ERR_NONFINITE, sc->path, 0, 0,
+                                "the stance does not settle on the floor (non-finite state)");
+        }
+        for (k = 0; k < m->nv; k++) {
+            s->v[k] *= 0.995; /* about critical for the slow sway about the ankles */
+            if (fabs(s->v[k]) > top)
+                top = fabs(s->v[k]);
+        }
+        if (top < 1e-7 && i > 100)
+            break;
+    }
+    memcpy(sc->start_q, s->q, sizeof sc->start_q);
+    memcpy(sc->start_anchor, s->contact_anchor, sizeof sc->start_anchor);
+    memcpy(sc->start_stuck, s->contact_stuck, sizeof sc->start_stuck);
+    sc->settled = 1;
+    tn_state_free(s);
+    return TN_OK;
+}
+
+tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err)
+{
+    const tn_model *m = &sc->model;
+    (void)err;
+    if (!sc->settled) {
+        place(sc, s);
+        return TN_OK;
+    }
+    tn_state_reset(m, s);
+    memcpy(s->q, sc->start_q, sizeof s->q);
+    memcpy(s->contact_anchor, sc->start_anchor, sizeof s->contact_anchor);
+    memcpy(s->contact_stuck, sc->start_stuck, sizeof s->contact_stuck);
+    tn_kinematics(m, s);
+    tn_contact_forces(m, s);
     return TN_OK;
 }

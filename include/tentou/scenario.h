@@ -28,7 +28,14 @@ typedef struct tn_scenario {
     int head_link;             /* link for HIC, -1 none */
     int feet[2];               /* links the body stands on (-1: none, just dropped to the floor) */
     int balance_dofs[2];       /* DOFs adjusted so the centre of mass is over the feet, -1 none */
+    double com_ahead;          /* balanced stance: CoM this far in front of the ankles (m) */
     double start_pitch;        /* root pitch of the balanced stance (rad), set by tn_scenario_balance */
+    /* the settled start: the stance at rest on the floor under its standing gains (set by
+     * tn_scenario_settle), so that an episode starts in static equilibrium */
+    int settled;
+    double start_q[TN_MAX_NQ];
+    double start_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2];
+    unsigned char start_stuck[TN_MAX_LINKS][TN_BOX_CORNERS];
     double reflex_kp_range[2]; /* evolution bounds of the reflex stiffness (N m/rad) */
     double reflex_kv;          /* reflex damping for every DOF (N m s/rad) */
 } tn_scenario;
@@ -55,6 +62,10 @@ tn_status tn_keyframe_write(const tn_control *c, const tn_model *m, const char *
 /* Balances the stance: sets the balance DOFs' start angles and start_pitch so that the feet are
  * level and the centre of mass is over their middle (tn_scenario_load calls it). */
 tn_status tn_scenario_balance(tn_scenario *sc, tn_error *err);
+
+/* Settles the placed stance under the standing gains by dynamic relaxation (velocities bled
+ * off every step) and stores it as the start; tn_scenario_load calls it when the floor is on. */
+tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err);
 
 /* Puts s at the scenario's start: the stance of the range table, balanced over the feet when
  * the scenario names them, resting on the floor, at rest, time 0. */

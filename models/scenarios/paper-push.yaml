@@ -29,14 +29,15 @@ reaction:
              l_shoulder_z: 3, l_shoulder_y: 3, r_elbow_y: 1, l_elbow_y: 1,
              r_wrist_x: 0.2, l_wrist_x: 0.2, r_ankle_y: 5, l_ankle_y: 5}
   # reflex gains toward the keyframe (a keyframe file or the evolution sets kp and targets);
-  # kv is the paper's constant damping
-  kp: {default: 300, neck_x: 30, neck_y: 30, neck_z: 30, r_shoulder_z: 30, r_shoulder_y: 30,
-       l_shoulder_z: 30, l_shoulder_y: 30, r_elbow_y: 15, l_elbow_y: 15,
-       r_wrist_x: 3, l_wrist_x: 3}
-  kv: {default: 10, neck_x: 1, neck_y: 1, neck_z: 1, r_shoulder_z: 1, r_shoulder_y: 1,
-       l_shoulder_z: 1, l_shoulder_y: 1, r_elbow_y: 0.5, l_elbow_y: 0.5,
-       r_wrist_x: 0.1, l_wrist_x: 0.1, r_ankle_y: 3, l_ankle_y: 3}
-  kp_range: [1, 600]       # N m/rad, bounds of the evolved reflex stiffness (log scale)
+  # kv is the paper's constant damping. The defaults equal the standing gains, so that without a
+  # push and without a keyframe the body keeps standing.
+  kp: {default: 600, neck_x: 60, neck_y: 60, neck_z: 60, r_shoulder_z: 60, r_shoulder_y: 60,
+       l_shoulder_z: 60, l_shoulder_y: 60, r_elbow_y: 30, l_elbow_y: 30,
+       r_wrist_x: 5, l_wrist_x: 5}
+  kv: {default: 30, neck_x: 3, neck_y: 3, neck_z: 3, r_shoulder_z: 3, r_shoulder_y: 3,
+       l_shoulder_z: 3, l_shoulder_y: 3, r_elbow_y: 1, l_elbow_y: 1,
+       r_wrist_x: 0.2, l_wrist_x: 0.2, r_ankle_y: 5, l_ankle_y: 5}
+  kp_range: [1, 1000]      # N m/rad, bounds of the evolved reflex stiffness (log scale)
 stance:
   feet: [r_foot, l_foot]           # the body stands on these
   balance: [r_ankle_y, l_ankle_y]  # adjusted so the centre of mass is over the feet
