@@ -50,7 +50,7 @@ static tn_status read_table(const tn_model *m, const tni_yfile *f, double (*rang
     }
     for (j = 0; j < m->ndof; j++)
         if (!seen[j])
-            return tni_yaml_error(f, dofs, err, "DOF '%s' of the body is missing from the table",
+            return tni_yaml_key_error(f, dofs, err, "DOF '%s' of the body is missing from the table",
                                   m->dof_name[j]);
     return TN_OK;
 }

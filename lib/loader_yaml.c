@@ -60,6 +60,8 @@ typedef struct yparse {
     int have_ev;       /* 1 while ev must be deleted */
     tni_yfile *f;
     tn_error *err;
+    const char *text;  /* the input, to place reader errors */
+    size_t len;
 } yparse;
 
 static tn_status parse_fail(yparse *y, tn_status code, yaml_mark_t mark, const char *fmt,
@@ -82,10 +84,18 @@ static tn_status next_event(yparse *y)
         const char *problem = y->parser.problem ? y->parser.problem : "unknown problem";
         if (y->parser.error == YAML_MEMORY_ERROR)
             return tn_error_set(y->err, TN_ERR_NOMEM, y->f->path, 0, 0, "out of memory");
-        if (y->parser.error == YAML_READER_ERROR)
-            return tn_error_set(y->err, TN_ERR_PARSE, y->f->path, 0, 0,
-                                "invalid YAML: %s at byte %lu", problem,
-                                (unsigned long)y->parser.problem_offset);
+        if (y->parser.error == YAML_READER_ERROR) {
+            /* the reader reports a byte offset: count lines up to it */
+            size_t i, off = y->parser.problem_offset;
+            int line = 1, col = 1;
+            for (i = 0; i < off && i < y->len; i++, col++)
+                if (y->text[i] == '\n') {
+                    line++;
+                    col = 0;
+                }
+            return tn_error_set(y->err, TN_ERR_PARSE, y->f->path, line, col, "invalid YAML: %s",
+                                problem);
+        }
         return parse_fail(y, TN_ERR_PARSE, y->parser.problem_mark, "invalid YAML: %s", problem);
     }
     y->have_ev = 1;
@@ -267,6 +277,8 @@ tn_status tni_yaml_parse(tni_yfile *f, const char *name, const char *text, size_
     memset(&y, 0, sizeof y);
     y.f = f;
     y.err = err;
+    y.text = text;
+    y.len = len;
     if (!yaml_parser_initialize(&y.parser))
         return tn_error_set(err, TN_ERR_NOMEM, f->path, 0, 0, "out of memory");
     yaml_parser_set_input_string(&y.parser, (const unsigned char *)text, len);
@@ -372,6 +384,8 @@ static const char *what(const tni_ynode *n, char *buf, size_t size)
         snprintf(buf, size, " for '%.60s'", n->key);
     else if (n->parent && n->parent->kind == TNI_YSEQ && n->parent->key)
         snprintf(buf, size, " in '%.60s'", n->parent->key);
+    else if (!n->parent)
+        snprintf(buf, size, " at the top of the file");
     else
         buf[0] = '\0';
     return buf;

@@ -1,0 +1,6 @@
+name: mini
+stature: 1.0
+mass: 10
+sex: male
+links:
+  base: {}

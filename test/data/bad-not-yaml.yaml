@@ -1,0 +1,3 @@
+name: mini
+links: [base, {name: arm
+	stature: 1

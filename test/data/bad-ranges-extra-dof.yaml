@@ -1,0 +1,6 @@
+# a range table for mini.yaml
+name: mini-ranges
+dofs:
+  arm_y: {min: -5, max: 80, start: 10}
+  arm_z: {min: 0, max: 1, start: 0}
+  arm_x: {min: -20, max: 30, start: 0}

@@ -1,0 +1,4 @@
+# a range table for mini.yaml
+name: mini-ranges
+dofs:
+  arm_y: {min: -5, max: 80, start: 10}

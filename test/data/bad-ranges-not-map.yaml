@@ -1,0 +1,4 @@
+name: mini-ranges
+dofs:
+  - arm_y
+  - arm_x

@@ -1,0 +1,2 @@
+- name: mini
+- stature: 1.0

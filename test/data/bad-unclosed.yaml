@@ -1,0 +1,3 @@
+name: mini
+links: [1, 2
+sex: male

@@ -1,0 +1,2 @@
+name: mini
+sex: ÿþ
