@@ -1,0 +1,286 @@
+/* URDF writer: a model as links, revolute joints and massless links between the DOFs of a joint. */
+#include "tentou/urdf.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Where the text goes: a caller buffer (counting what it would need) or a stream. */
+typedef struct sink {
+    char *buf;     /* NULL when writing to f */
+    size_t size;   /* bytes of buf */
+    size_t len;    /* bytes produced so far (buffer mode: needed, even past size) */
+    FILE *f;       /* NULL when writing to buf */
+    int failed;    /* a write to f failed */
+} sink;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void out(sink *s, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+    va_start(ap, fmt);
+    if (s->f) {
+        n = vfprintf(s->f, fmt, ap);
+        if (n < 0)
+            s->failed = 1;
+    } else {
+        char *dst = s->len < s->size ? s->buf + s->len : NULL;
+        size_t room = s->len < s->size ? s->size - s->len : 0;
+        n = vsnprintf(dst, room, fmt, ap);
+    }
+    va_end(ap);
+    if (n > 0)
+        s->len += (size_t)n;
+}
+
+/* A name as XML attribute text: the five special characters escaped. */
+static void out_name(sink *s, const char *name)
+{
+    for (; *name; name++) {
+        switch (*name) {
+        case '&': out(s, "&amp;"); break;
+        case '<': out(s, "&lt;"); break;
+        case '>': out(s, "&gt;"); break;
+        case '"': out(s, "&quot;"); break;
+        case '\'': out(s, "&apos;"); break;
+        default: out(s, "%c", *name);
+        }
+    }
+}
+
+/* The name of the link that DOF j of link l ends at: the link itself for its last DOF. */
+static void out_dof_child(sink *s, const tn_model *m, int l, int j)
+{
+    out_name(s, m->link_name[l]);
+    if (j < m->link_dof_adr[l] + m->link_dof_num[l] - 1) {
+        out(s, "__");
+        out_name(s, m->dof_name[j]);
+    }
+}
+
+static void out_vec(sink *s, const double v[3])
+{
+    out(s, "%.17g %.17g %.17g", v[0], v[1], v[2]);
+}
+
+static void out_link(sink *s, const tn_model *m, int l)
+{
+    const double *I = m->link_inertia[l], *size = m->link_box_size[l];
+    int g;
+    out(s, "  <link name=\"");
+    out_name(s, m->link_name[l]);
+    out(s, "\">\n    <inertial>\n      <origin xyz=\"");
+    out_vec(s, m->link_com[l]);
+    out(s, "\" rpy=\"0 0 0\"/>\n      <mass value=\"%.17g\"/>\n", m->link_mass[l]);
+    out(s, "      <inertia ixx=\"%.17g\" ixy=\"%.17g\" ixz=\"%.17g\" iyy=\"%.17g\" iyz=\"%.17g\" "
+           "izz=\"%.17g\"/>\n    </inertial>\n",
+        I[0], I[3], I[4], I[1], I[5], I[2]);
+    /* a box with any zero edge is "no box" (tn_model: link_box_size) */
+    if (size[0] > 0 && size[1] > 0 && size[2] > 0)
+        for (g = 0; g < 2; g++) {
+            out(s, "    <%s>\n      <origin xyz=\"", g == 0 ? "visual" : "collision");
+            out_vec(s, m->link_box_center[l]);
+            out(s, "\" rpy=\"0 0 0\"/>\n      <geometry><box size=\"");
+            out_vec(s, size);
+            out(s, "\"/></geometry>\n    </%s>\n", g == 0 ? "visual" : "collision");
+        }
+    out(s, "  </link>\n");
+}
+
+/* A massless link between two DOFs of one joint: an explicit zero inertial, which Pinocchio
+ * reads as exactly zero and MuJoCo raises to its bounds (see out_model). */
+static void out_intermediate(sink *s, const tn_model *m, int l, int j)
+{
+    out(s, "  <link name=\"");
+    out_dof_child(s, m, l, j);
+    out(s, "\">\n    <inertial>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
+           "      <mass value=\"0\"/>\n"
+           "      <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>\n"
+           "    </inertial>\n  </link>\n");
+}
+
+static void out_joint(sink *s, const tn_model *m, int l, int j)
+{
+    static const double zero[3] = {0, 0, 0};
+    int first = j == m->link_dof_adr[l];
+    double axis[3] = {0, 0, 0};
+    double effort = m->dof_torque_limit[j] > 0 ? m->dof_torque_limit[j] : TN_URDF_EFFORT_UNBOUNDED;
+    axis[m->dof_axis[j]] = m->dof_sign[j];
+    out(s, "  <joint name=\"");
+    out_name(s, m->dof_name[j]);
+    out(s, "\" type=\"revolute\">\n    <parent link=\"");
+    if (first)
+        out_name(s, m->link_name[m->link_parent[l]]);
+    else
+        out_dof_child(s, m, l, j - 1);
+    out(s, "\"/>\n    <child link=\"");
+    out_dof_child(s, m, l, j);
+    out(s, "\"/>\n    <origin xyz=\"");
+    out_vec(s, first ? m->link_offset[l] : zero);
+    out(s, "\" rpy=\"0 0 0\"/>\n    <axis xyz=\"");
+    out_vec(s, axis);
+    out(s, "\"/>\n    <limit lower=\"%.17g\" upper=\"%.17g\" effort=\"%.17g\" velocity=\"%.17g\"/>\n"
+           "  </joint>\n",
+        m->dof_range[j][0], m->dof_range[j][1], effort, TN_URDF_VELOCITY_LIMIT);
+}
+
+static void out_model(sink *s, const tn_model *m)
+{
+    int l, j;
+    out(s, "<?xml version=\"1.0\"?>\n");
+    out(s, "<!-- tentou model '");
+    /* "--" may not appear inside an XML comment: the name is escaped as an attribute would be,
+     * and dashes are kept single */
+    {
+        const char *c;
+        for (c = m->name; *c; c++)
+            out(s, "%c", (*c == '-' && c[1] == '-') || *c == '<' || *c == '>' || *c == '&' ? '_' : *c);
+    }
+    out(s, "': %d links, %d DOFs, %s root (the root joint is not written), total mass %.17g kg."
+           " Joints are named after the DOFs. -->\n",
+        m->nlink, m->ndof, m->floating ? "floating" : "fixed", m->total_mass);
+    out(s, "<robot name=\"");
+    out_name(s, m->name[0] ? m->name : "tentou");
+    out(s, "\">\n");
+    /* MuJoCo's URDF extension (other readers skip unknown elements): keep every link a body,
+     * keep the boxes, and lift the massless intermediate links to a negligible mass, since
+     * MuJoCo refuses moving bodies without mass (real links are many orders above the bound) */
+    out(s, "  <mujoco>\n    <compiler fusestatic=\"false\" discardvisual=\"false\" "
+           "boundmass=\"%g\" boundinertia=\"%g\"/>\n  </mujoco>\n",
+        TN_URDF_MUJOCO_BOUNDMASS, TN_URDF_MUJOCO_BOUNDINERTIA);
+    out_link(s, m, 0);
+    for (l = 1; l < m->nlink; l++) {
+        int adr = m->link_dof_adr[l], n = m->link_dof_num[l];
+        for (j = adr; j < adr + n - 1; j++)
+            out_intermediate(s, m, l, j);
+        for (j = adr; j < adr + n; j++)
+            out_joint(s, m, l, j);
+        out_link(s, m, l);
+    }
+    out(s, "</robot>\n");
+}
+
+/* The name out_dof_child would print, into buf; 0 when it does not fit. */
+static int dof_child_name(const tn_model *m, int l, int j, char *buf, size_t size)
+{
+    int n = snprintf(buf, size, "%s__%s", m->link_name[l], m->dof_name[j]);
+    return n >= 0 && (size_t)n < size;
+}
+
+tn_status tn_urdf_validate(const tn_model *m, tn_error *err)
+{
+    int l, j, k;
+    char name[2 * TN_NAME_MAX + 2];
+    if (!m || m->nlink < 1 || m->nbody != 1 + m->ndof)
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
+                            "the model is empty or not finished (tn_model_finish)");
+    for (l = 1; l < m->nlink; l++) {
+        if (m->link_dof_num[l] < 1 || m->link_dof_num[l] > 3)
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "link '%s' has %d DOFs",
+                                m->link_name[l], m->link_dof_num[l]);
+        /* an intermediate link may not take the name of a real link */
+        for (j = m->link_dof_adr[l]; j < m->link_dof_adr[l] + m->link_dof_num[l] - 1; j++) {
+            if (!dof_child_name(m, l, j, name, sizeof name))
+                return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' name too long",
+                                    m->dof_name[j]);
+            for (k = 0; k < m->nlink; k++)
+                if (strcmp(name, m->link_name[k]) == 0)
+                    return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                                        "link name '%s' clashes with the URDF intermediate link "
+                                        "between DOFs of joint '%s'",
+                                        name, m->joint_name[l]);
+        }
+    }
+    tn_error_clear(err);
+    return TN_OK;
+}
+
+size_t tn_urdf_string(const tn_model *m, char *buf, size_t size)
+{
+    sink s;
+    if (tn_urdf_validate(m, NULL) != TN_OK) {
+        if (buf && size > 0)
+            buf[0] = '\0';
+        return 0;
+    }
+    memset(&s, 0, sizeof s);
+    s.buf = buf;
+    s.size = buf ? size : 0;
+    if (buf && size > 0)
+        buf[0] = '\0';
+    out_model(&s, m);
+    return s.len;
+}
+
+tn_status tn_urdf_fwrite(const tn_model *m, FILE *f, tn_error *err)
+{
+    sink s;
+    tn_status st = tn_urdf_validate(m, err);
+    if (st != TN_OK)
+        return st;
+    if (!f)
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "no output stream");
+    memset(&s, 0, sizeof s);
+    s.f = f;
+    out_model(&s, m);
+    if (s.failed || ferror(f))
+        return tn_error_set(err, TN_ERR_IO, NULL, 0, 0, "writing the URDF failed");
+    return TN_OK;
+}
+
+tn_status tn_urdf_write(const tn_model *m, const char *path, tn_error *err)
+{
+    char *tmp;
+    size_t n;
+    int fd;
+    FILE *f;
+    tn_status st = tn_urdf_validate(m, err);
+    if (st != TN_OK)
+        return st;
+    if (!path || !path[0])
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "no output path");
+    n = strlen(path);
+    tmp = malloc(n + 16);
+    if (!tmp)
+        return tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "out of memory");
+    /* the temporary file sits beside the target so that rename stays on one file system */
+    memcpy(tmp, path, n);
+    memcpy(tmp + n, ".tmp.XXXXXX", 12);
+    fd = mkstemp(tmp);
+    if (fd < 0) {
+        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot create a temporary file: %s",
+                          strerror(errno));
+        free(tmp);
+        return st;
+    }
+    fchmod(fd, 0644); /* mkstemp makes 0600; a URDF is meant to be read by other programs */
+    f = fdopen(fd, "w");
+    if (!f) {
+        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open a temporary file: %s",
+                          strerror(errno));
+        close(fd);
+        unlink(tmp);
+        free(tmp);
+        return st;
+    }
+    st = tn_urdf_fwrite(m, f, err);
+    if (fclose(f) != 0 && st == TN_OK)
+        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "writing failed: %s", strerror(errno));
+    if (st == TN_OK && rename(tmp, path) != 0)
+        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot rename the temporary file: %s",
+                          strerror(errno));
+    if (st != TN_OK) {
+        unlink(tmp);
+        if (err && !err->file[0])
+            snprintf(err->file, sizeof err->file, "%s", path);
+    }
+    free(tmp);
+    return st;
+}
