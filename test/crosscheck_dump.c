@@ -6,7 +6,6 @@
  * The first line describes the model (sizes, gravity, DOF names in tentou's order); each
  * further line is one state: q, v (random, unit root quaternion), tau (random) with
  * qacc = ABA(q, v, tau), a (random) with rnea = RNEA(q, v, a), and M = CRBA(q) row-major. */
-#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,22 +13,6 @@
 #include "tentou.h"
 #include "tentou/urdf.h"
 #include "crosscheck_model.h"
-
-/* splitmix64: a small, portable generator so the states do not depend on the C library */
-static double uniform(uint64_t *st)
-{
-    uint64_t z = (*st += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (double)(z >> 11) * (1.0 / 9007199254740992.0);
-}
-
-static double gauss(uint64_t *st)
-{
-    double u = uniform(st), w = uniform(st);
-    return sqrt(-2.0 * log(u + 1e-300)) * cos(6.283185307179586 * w);
-}
 
 static void print_array(const char *key, const double *x, int n, int last)
 {
@@ -76,24 +59,10 @@ int main(int argc, char **argv)
     printf("]}\n");
 
     for (k = 0; k < n; k++) {
-        int base = m->floating ? 7 : 0;
-        if (m->floating) {
-            double nrm = 0;
-            for (i = 0; i < 3; i++)
-                s->q[i] = 2 * uniform(&rng) - 1;
-            for (i = 3; i < 7; i++) {
-                s->q[i] = gauss(&rng);
-                nrm += s->q[i] * s->q[i];
-            }
-            for (i = 3; i < 7; i++)
-                s->q[i] /= sqrt(nrm);
-        }
-        for (j = 0; j < m->ndof; j++)
-            s->q[base + j] = 3.0 * (2 * uniform(&rng) - 1); /* beyond the ranges on purpose */
+        xc_random_state(m, s, &rng);
         for (i = 0; i < m->nv; i++) {
-            s->v[i] = 2.0 * gauss(&rng);
-            tau[i] = 20.0 * gauss(&rng);
-            a[i] = 5.0 * gauss(&rng);
+            tau[i] = 20.0 * xc_gauss(&rng);
+            a[i] = 5.0 * xc_gauss(&rng);
         }
         tn_aba(m, s, tau, NULL, qacc);
         tn_rnea(m, s, a, NULL, out);

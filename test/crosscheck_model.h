@@ -1,11 +1,13 @@
 /* A test body built with the C builder: 13 links, 22 DOFs, joints of 1, 2 and 3 DOFs in
  * several axis orders and signs, offsets on every axis, centres of mass off the joint axes and
  * full (rotated) inertia tensors, so that an exported URDF exercises every part of the mapping.
- * Included by the URDF test, the cross-check dumper and the dynamics benchmark. */
+ * Included by the URDF test, the cross-check dumper and the dynamics benchmark, with the random
+ * states they share. */
 #ifndef TENTOU_TEST_CROSSCHECK_MODEL_H
 #define TENTOU_TEST_CROSSCHECK_MODEL_H
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "tentou.h"
@@ -110,6 +112,44 @@ static tn_status xc_build_model(tn_model *m, tn_error *err)
         }
     }
     return tn_model_finish(m, err);
+}
+
+/* splitmix64: a small, portable generator, so the states do not depend on the C library */
+static inline double xc_uniform(uint64_t *st)
+{
+    uint64_t z = (*st += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (double)(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static inline double xc_gauss(uint64_t *st) /* Box-Muller, standard normal */
+{
+    double u = xc_uniform(st), w = xc_uniform(st);
+    return sqrt(-2.0 * log(u + 1e-300)) * cos(6.283185307179586 * w);
+}
+
+/* A random state: root in the unit cube with a uniformly random unit quaternion, joint angles
+ * uniform in [-3, 3] rad (beyond the movable ranges on purpose), velocities N(0, 2^2). */
+static inline void xc_random_state(const tn_model *m, tn_state *s, uint64_t *rng)
+{
+    int i, base = m->floating ? 7 : 0;
+    if (m->floating) {
+        double nrm = 0;
+        for (i = 0; i < 3; i++)
+            s->q[i] = 2 * xc_uniform(rng) - 1;
+        for (i = 3; i < 7; i++) {
+            s->q[i] = xc_gauss(rng);
+            nrm += s->q[i] * s->q[i];
+        }
+        for (i = 3; i < 7; i++)
+            s->q[i] /= sqrt(nrm);
+    }
+    for (i = 0; i < m->ndof; i++)
+        s->q[base + i] = 3.0 * (2 * xc_uniform(rng) - 1);
+    for (i = 0; i < m->nv; i++)
+        s->v[i] = 2.0 * xc_gauss(rng);
 }
 
 #endif

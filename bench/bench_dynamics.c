@@ -1,0 +1,140 @@
+/* Dynamics benchmark: median nanoseconds per ABA, CRBA, RNEA, RK4 step and semi-implicit step.
+ *
+ *   bench_dynamics [--quick]
+ *
+ * Each quantity is timed over REPS repetitions of CALLS calls that cycle through NSTATE random
+ * states (test/crosscheck_model.h), and the median over the repetitions is printed. When the
+ * environment names TN_BENCH_DIR, the model's URDF and the medians (key value lines) are written
+ * there for bench/pinocchio_aba.py, which times Pinocchio on the same body. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "tentou.h"
+#include "tentou/urdf.h"
+#include "../test/crosscheck_model.h"
+
+#define NSTATE 64
+#define REPS 21
+
+static double now_ns(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+enum what { ABA, CRBA, RNEA, RK4, SEMI, NWHAT };
+static const char *const what_name[NWHAT] = {"ABA", "CRBA", "RNEA", "RK4 step",
+                                             "semi-implicit step"};
+static const char *const what_key[NWHAT] = {"aba_ns", "crba_ns", "rnea_ns", "rk4_step_ns",
+                                            "semi_implicit_step_ns"};
+
+typedef struct bench {
+    tn_model m, m_semi;               /* the same body, RK4 and semi-implicit */
+    double q[NSTATE][TN_MAX_NQ], v[NSTATE][TN_MAX_NV];
+    tn_input in[NSTATE];              /* random generalized forces */
+    double out[TN_MAX_NV * TN_MAX_NV];
+    tn_state *s;
+} bench;
+
+/* One repetition of calls evaluations of w; returns ns per call. */
+static double run(bench *b, enum what w, int calls)
+{
+    tn_state *s = b->s;
+    double t0, t1, sink = 0;
+    int i;
+    t0 = now_ns();
+    for (i = 0; i < calls; i++) {
+        int k = i % NSTATE;
+        memcpy(s->q, b->q[k], sizeof(double) * (size_t)b->m.nq);
+        memcpy(s->v, b->v[k], sizeof(double) * (size_t)b->m.nv);
+        switch (w) {
+        case ABA: tn_aba(&b->m, s, b->in[k].tau, NULL, b->out); break;
+        case CRBA: tn_crba(&b->m, s, b->out); break;
+        case RNEA: tn_rnea(&b->m, s, b->in[k].tau, NULL, b->out); break;
+        case RK4: tn_step(&b->m, &b->in[k], s); break;
+        case SEMI: tn_step(&b->m_semi, &b->in[k], s); break;
+        default: break;
+        }
+        sink += b->out[0] + s->q[0];
+    }
+    t1 = now_ns();
+    if (sink != sink) /* keeps the results observable */
+        fprintf(stderr, "non-finite result\n");
+    return (t1 - t0) / calls;
+}
+
+int main(int argc, char **argv)
+{
+    static bench b;
+    double median[NWHAT], t[REPS];
+    const char *dir = getenv("TN_BENCH_DIR");
+    int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+    int calls = quick ? 200 : 4000, reps = quick ? 3 : REPS, w, k, i;
+    uint64_t rng = 12345;
+    tn_error err;
+
+    if (xc_build_model(&b.m, &err) != TN_OK) {
+        fprintf(stderr, "bench_dynamics: %s\n", err.message);
+        return 1;
+    }
+    b.m_semi = b.m;
+    b.m.opt.integrator = TN_RK4;
+    b.m_semi.opt.integrator = TN_SEMI_IMPLICIT;
+    b.s = tn_state_new(&b.m);
+    if (!b.s)
+        return 1;
+    for (k = 0; k < NSTATE; k++) {
+        xc_random_state(&b.m, b.s, &rng);
+        memcpy(b.q[k], b.s->q, sizeof b.q[k]);
+        memcpy(b.v[k], b.s->v, sizeof b.v[k]);
+        tn_input_clear(&b.in[k]);
+        for (i = 0; i < b.m.nv; i++)
+            b.in[k].tau[i] = 20.0 * xc_gauss(&rng);
+    }
+
+    printf("tentou dynamics: model '%s' (%d links, %d DOFs, nv %d), median of %d x %d calls "
+           "over %d random states\n",
+           b.m.name, b.m.nlink, b.m.ndof, b.m.nv, reps, calls, NSTATE);
+    for (w = 0; w < NWHAT; w++) {
+        run(&b, (enum what)w, calls / 4); /* warm-up */
+        for (k = 0; k < reps; k++)
+            t[k] = run(&b, (enum what)w, calls);
+        qsort(t, (size_t)reps, sizeof t[0], cmp_double);
+        median[w] = t[reps / 2];
+        printf("  %-24s %9.1f ns   (min %.1f, max %.1f)\n", what_name[w], median[w], t[0],
+               t[reps - 1]);
+    }
+    printf("  %-24s %9.2f      (target <= 4.2)\n", "RK4 step / ABA", median[RK4] / median[ABA]);
+    printf("  %-24s %9.2f\n", "semi-implicit / ABA", median[SEMI] / median[ABA]);
+
+    if (dir && dir[0]) {
+        char path[1024];
+        FILE *f;
+        snprintf(path, sizeof path, "%s/dynamics.urdf", dir);
+        if (tn_urdf_write(&b.m, path, &err) != TN_OK) {
+            fprintf(stderr, "bench_dynamics: %s: %s\n", path, err.message);
+            return 1;
+        }
+        snprintf(path, sizeof path, "%s/dynamics.txt", dir);
+        f = fopen(path, "w");
+        if (!f) {
+            fprintf(stderr, "bench_dynamics: cannot write %s\n", path);
+            return 1;
+        }
+        fprintf(f, "model %s\n", b.m.name);
+        for (w = 0; w < NWHAT; w++)
+            fprintf(f, "%s %.1f\n", what_key[w], median[w]);
+        fclose(f);
+    }
+    tn_state_free(b.s);
+    return 0;
+}
