@@ -3,9 +3,11 @@
  *   bench_dynamics [--quick]
  *
  * Each quantity is timed over REPS repetitions of CALLS calls that cycle through NSTATE random
- * states (test/crosscheck_model.h), and the median over the repetitions is printed. When the
- * environment names TN_BENCH_DIR, the model's URDF and the medians (key value lines) are written
- * there for bench/pinocchio_aba.py, which times Pinocchio on the same body. */
+ * states (test/crosscheck_model.h); the median over the repetitions is printed. Steps are timed
+ * with the model's own options and again with the floor on (z = 0; the random states put the
+ * root 0 to 2 m high, so some boxes touch it). When the environment names TN_BENCH_DIR, the
+ * model's URDF and the medians (key value lines) are written there for bench/pinocchio_aba.py,
+ * which times Pinocchio on the same body. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,14 +33,17 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-enum what { ABA, CRBA, RNEA, RK4, SEMI, NWHAT };
+enum what { ABA, CRBA, RNEA, RK4, SEMI, RK4_FLOOR, SEMI_FLOOR, NWHAT };
 static const char *const what_name[NWHAT] = {"ABA", "CRBA", "RNEA", "RK4 step",
-                                             "semi-implicit step"};
+                                             "semi-implicit step", "RK4 step, floor",
+                                             "semi-implicit, floor"};
 static const char *const what_key[NWHAT] = {"aba_ns", "crba_ns", "rnea_ns", "rk4_step_ns",
-                                            "semi_implicit_step_ns"};
+                                            "semi_implicit_step_ns", "rk4_step_floor_ns",
+                                            "semi_implicit_step_floor_ns"};
 
 typedef struct bench {
     tn_model m, m_semi;               /* the same body, RK4 and semi-implicit */
+    tn_model m_floor, m_semi_floor;   /* the same with the floor on (box corners vs z = 0) */
     double q[NSTATE][TN_MAX_NQ], v[NSTATE][TN_MAX_NV];
     tn_input in[NSTATE];              /* random generalized forces */
     double out[TN_MAX_NV * TN_MAX_NV];
@@ -62,6 +67,8 @@ static double run(bench *b, enum what w, int calls)
         case RNEA: tn_rnea(&b->m, s, b->in[k].tau, NULL, b->out); break;
         case RK4: tn_step(&b->m, &b->in[k], s); break;
         case SEMI: tn_step(&b->m_semi, &b->in[k], s); break;
+        case RK4_FLOOR: tn_step(&b->m_floor, &b->in[k], s); break;
+        case SEMI_FLOOR: tn_step(&b->m_semi_floor, &b->in[k], s); break;
         default: break;
         }
         sink += b->out[0] + s->q[0];
@@ -86,14 +93,22 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_dynamics: %s\n", err.message);
         return 1;
     }
-    b.m_semi = b.m;
+    /* the model's own options (floor off unless the body file enables it), then floor on */
     b.m.opt.integrator = TN_RK4;
+    b.m_semi = b.m;
     b.m_semi.opt.integrator = TN_SEMI_IMPLICIT;
+    b.m_floor = b.m;
+    b.m_floor.opt.floor_enabled = 1;
+    b.m_floor.opt.floor_height = 0.0;
+    b.m_semi_floor = b.m_floor;
+    b.m_semi_floor.opt.integrator = TN_SEMI_IMPLICIT;
     b.s = tn_state_new(&b.m);
     if (!b.s)
         return 1;
     for (k = 0; k < NSTATE; k++) {
         xc_random_state(&b.m, b.s, &rng);
+        if (b.m.floating)
+            b.s->q[2] += 1.0; /* root height in [0, 2] m: some boxes touch the floor, some not */
         memcpy(b.q[k], b.s->q, sizeof b.q[k]);
         memcpy(b.v[k], b.s->v, sizeof b.v[k]);
         tn_input_clear(&b.in[k]);
@@ -114,6 +129,7 @@ int main(int argc, char **argv)
                t[reps - 1]);
     }
     printf("  %-24s %9.2f      (target <= 4.2)\n", "RK4 step / ABA", median[RK4] / median[ABA]);
+    printf("  %-24s %9.2f\n", "RK4 step, floor / ABA", median[RK4_FLOOR] / median[ABA]);
     printf("  %-24s %9.2f\n", "semi-implicit / ABA", median[SEMI] / median[ABA]);
 
     if (dir && dir[0]) {
