@@ -1,8 +1,10 @@
 /* Cross-check dumper: writes a model's URDF and prints tentou's dynamics at random states as
  * JSON lines, for test/crosscheck_pinocchio.py to compare with Pinocchio and MuJoCo.
  *
- *   crosscheck_dump URDF_OUT NSTATES SEED
+ *   crosscheck_dump URDF_OUT NSTATES SEED [BODY.yaml]
  *
+ * The model is BODY.yaml when given (tn_model_load), else the builder's test body
+ * (crosscheck_model.h).
  * The first line describes the model (sizes, gravity, DOF names in tentou's order); each
  * further line is one state: q, v (random, unit root quaternion), tau (random) with
  * qacc = ABA(q, v, tau), a (random) with rnea = RNEA(q, v, a), and M = CRBA(q) row-major. */
@@ -34,13 +36,14 @@ int main(int argc, char **argv)
     uint64_t rng;
     int n, k, i, j;
 
-    if (argc != 4) {
-        fprintf(stderr, "usage: crosscheck_dump URDF_OUT NSTATES SEED\n");
+    if (argc != 4 && argc != 5) {
+        fprintf(stderr, "usage: crosscheck_dump URDF_OUT NSTATES SEED [BODY.yaml]\n");
         return 2;
     }
     n = atoi(argv[2]);
     rng = (uint64_t)strtoull(argv[3], NULL, 10);
-    if (xc_build_model(m, &err) != TN_OK || tn_urdf_write(m, argv[1], &err) != TN_OK) {
+    if ((argc == 5 ? tn_model_load(m, argv[4], NULL, &err) : xc_build_model(m, &err)) != TN_OK ||
+        tn_urdf_write(m, argv[1], &err) != TN_OK) {
         char msg[600];
         tn_error_format(&err, msg, sizeof msg);
         fprintf(stderr, "crosscheck_dump: %s\n", msg);

@@ -6,6 +6,7 @@
 
 static const tnt_command commands[] = {
     {"version", tnt_cmd_version, "print the version"},
+    {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
 };
 
 static void usage(FILE *f)

@@ -11,5 +11,6 @@ typedef struct tnt_command {
 } tnt_command;
 
 int tnt_cmd_version(int argc, char **argv);
+int tnt_cmd_urdf(int argc, char **argv);
 
 #endif
