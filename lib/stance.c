@@ -3,6 +3,7 @@
 #include "spatial.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 
 /* feet level and the centre of mass com_ahead in front of the ankles: residuals of the stance for pitch p, balance a */
 static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double a, double r[2])
@@ -133,7 +134,7 @@ tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err)
     tn_control hold = sc->control;
     tn_input in;
     tn_state *s;
-    int i, k;
+    int i;
     sc->settled = 0;
     if (!m->floating || !m->opt.floor_enabled)
         return TN_OK;
@@ -144,21 +145,27 @@ tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err)
     hold.onset = 1e300; /* standing gains only */
     tn_input_clear(&in);
     in.control = &hold;
-    /* dynamic relaxation: step, then bleed a little of every velocity, until still */
-    for (i = 0; i < 5000; i++) {
-        double top = 0;
-        if (tn_step(m, &in, s) != TN_OK) {
-            tn_state_free(s);
-            return tn_error_set(err, TN_ERR_NONFINITE, sc->path, 0, 0,
-                                "the stance does not settle on the floor (non-finite state)");
+    /* kinetic damping (dynamic relaxation): step freely, and stop every motion each time the
+     * kinetic energy passes a peak, until there is no energy left to release */
+    {
+        double prev = 0.0, ke = 0.0;
+        for (i = 0; i < 20000; i++) {
+            if (tn_step(m, &in, s) != TN_OK) {
+                tn_state_free(s);
+                return tn_error_set(err, TN_ERR_NONFINITE, sc->path, 0, 0,
+                                    "the stance does not settle on the floor (non-finite state)");
+            }
+            tn_energy(m, s, &ke, NULL);
+            if (i > 100 && ke < 1e-12)
+                break;
+            if (ke < prev) {
+                memset(s->v, 0, sizeof(double) * (size_t)m->nv);
+                ke = 0.0;
+            }
+            prev = ke;
         }
-        for (k = 0; k < m->nv; k++) {
-            s->v[k] *= 0.995; /* about critical for the slow sway about the ankles */
-            if (fabs(s->v[k]) > top)
-                top = fabs(s->v[k]);
-        }
-        if (top < 1e-7 && i > 100)
-            break;
+        if (getenv("TN_DEBUG_SETTLE"))
+            fprintf(stderr, "settle: %d steps\n", i);
     }
     memcpy(sc->start_q, s->q, sizeof sc->start_q);
     memcpy(sc->start_anchor, s->contact_anchor, sizeof sc->start_anchor);

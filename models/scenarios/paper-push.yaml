@@ -2,7 +2,7 @@
 # with 1000 N for 0.1 s falls backward; PD control drives it toward one reflex keyframe.
 # Schema: docs/scenario-format.md. Paths are relative to this file.
 body: ../humanoid.yaml
-# ranges: ../ranges/elderly-65-85.yaml   # tentou fall --ranges replaces it (e.g. adult-30-50.yaml)
+ranges: ../ranges/elderly-65-85.yaml   # tentou fall --ranges replaces it (e.g. adult-30-50.yaml)
 duration: 3.0            # s; the episode also stops early once the body is at rest
 timestep: 0.001          # s, the paper's RK4 step
 integrator: rk4
@@ -40,7 +40,8 @@ reaction:
   kp_range: [1, 1000]      # N m/rad, bounds of the evolved reflex stiffness (log scale)
 stance:
   feet: [r_foot, l_foot]           # the body stands on these
-  balance: [r_ankle_y, l_ankle_y]  # adjusted so the centre of mass is over the feet
+  balance: [r_hip_y, l_hip_y]      # hip flexion adjusted so the CoM is over the feet (the trunk
+                                   # leans; the elderly ankle range has almost no dorsiflexion)
 damage:
   head: head
   # w_i = 1 / tolerance (kN), so D sums factors of risk (domain.md 3.2-3.3): head ~ 1 kN-scale
