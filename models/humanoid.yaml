@@ -347,9 +347,9 @@ links:
     dofs:
       - name: r_ankle_y
         axis: Y
-        sign: +1
-        motion: plantarflexion
-        range: [-20, 45]   # JOA dorsiflexion 20 / plantarflexion 45 (domain.md 2.5); + = plantarflexion
+        sign: -1
+        motion: dorsiflexion
+        range: [-45, 20]   # JOA plantarflexion 45 / dorsiflexion 20 (domain.md 2.5); + = dorsiflexion
         damping: 0.5   # foot: I ~ 0.01 kg m^2 about the ankle
         limit_stiffness: 200   # sqrt(k/I) ~ 140 rad/s, inside RK4 stability at 1 ms
         limit_damping: 1.5   # ~1/2 critical, 2 sqrt(200 * 0.01) = 2.8
@@ -430,9 +430,9 @@ links:
     dofs:
       - name: l_ankle_y
         axis: Y
-        sign: +1
-        motion: plantarflexion
-        range: [-20, 45]   # JOA dorsiflexion 20 / plantarflexion 45 (domain.md 2.5); + = plantarflexion
+        sign: -1
+        motion: dorsiflexion
+        range: [-45, 20]   # JOA plantarflexion 45 / dorsiflexion 20 (domain.md 2.5); + = dorsiflexion
         damping: 0.5   # foot: I ~ 0.01 kg m^2 about the ankle
         limit_stiffness: 200   # sqrt(k/I) ~ 140 rad/s, inside RK4 stability at 1 ms
         limit_damping: 1.5   # ~1/2 critical, 2 sqrt(200 * 0.01) = 2.8

@@ -180,8 +180,8 @@ static const dir_case dir_cases[] = {
     {"hip_x", 1, "abduction", "shank", {0, 0, 0}, {0, -1, 0}, NULL, 0},
     /* + = extension at the knee (the table's flexion is negative): the ankle moves forward */
     {"knee_y", 1, "extension", "foot", {0, 0, 0}, {1, 0, 0}, NULL, 0},
-    /* plantarflexion: the toes go down */
-    {"ankle_y", 1, "plantarflexion", "foot", {0.2, 0, 0}, {0, 0, -1}, NULL, 0},
+    /* dorsiflexion: the toes go up */
+    {"ankle_y", 1, "dorsiflexion", "foot", {0.2, 0, 0}, {0, 0, 1}, NULL, 0},
     /* shoulder + = extension: the elbow moves backward */
     {"shoulder_y", 1, "extension", "forearm", {0, 0, 0}, {-1, 0, 0}, NULL, 0},
     /* shoulder Z, the plane of elevation: with the arm raised forward, + swings it laterally */

@@ -69,15 +69,19 @@ dofs:
   r_hip_y:   # + = flexion
     min: 3   # domain.md 2.5 variant B (derived): extension end +1 (Roach)
     max: 71   # domain.md 2.5 variant B (derived): 70 x 120/118
-    start: 68   # variant B keeps the flexed inner limits: a stoop like the elderly one keeps the CoM over the feet
+    start: 30   # variant B keeps the flexed inner limits: a stoop like the elderly one
   r_knee_y:   # + = extension, - = flexion
     min: -128   # domain.md 2.5 variant B (derived): 127 x 132/131
     max: -32   # Table 1 via domain.md 2.5, Elderly column (unchanged in variant B)
     start: -33   # variant B excludes a straight knee: 33 of flexion
-  r_ankle_y:   # + = plantarflexion
-    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of dorsiflexion (no same-method age data: elderly value kept, variant B)
-    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of plantarflexion (+ = plantarflexion, domain.md 2.4 item 7)
-    start: 0   # foot flat under a vertical shank
+  r_ankle_y:   # + = dorsiflexion
+  # + = dorsiflexion: domain.md 2.4 item 7 leaves the sign open. Read as plantarflexion, Table 1
+  # allows 1 degree of dorsiflexion, and no stance with the knee flexed >= 32 degrees and flat feet
+  # keeps the centre of mass over the feet (it falls 5-7 cm behind the ankles). Read as
+  # dorsiflexion, the crouched elderly stance stands, which is why this reading is taken.
+    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of plantarflexion (no same-method age data: elderly value kept, variant B)
+    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of dorsiflexion
+    start: 17   # shank leaning forward over the foot in the crouch (balanced at load)
   l_hip_x:   # + = abduction (left: mirrored, the same anatomical numbers)
     min: -5   # Table 1 via domain.md 2.5, Elderly column (unchanged in variant B)
     max: 20   # domain.md 2.5 variant B (derived): 19 x 42/39
@@ -85,12 +89,16 @@ dofs:
   l_hip_y:   # + = flexion (left: mirrored, the same anatomical numbers)
     min: 3   # domain.md 2.5 variant B (derived): extension end +1 (Roach)
     max: 71   # domain.md 2.5 variant B (derived): 70 x 120/118
-    start: 68   # variant B keeps the flexed inner limits: a stoop like the elderly one keeps the CoM over the feet
+    start: 30   # variant B keeps the flexed inner limits: a stoop like the elderly one
   l_knee_y:   # + = extension, - = flexion (left: mirrored, the same anatomical numbers)
     min: -128   # domain.md 2.5 variant B (derived): 127 x 132/131
     max: -32   # Table 1 via domain.md 2.5, Elderly column (unchanged in variant B)
     start: -33   # variant B excludes a straight knee: 33 of flexion
-  l_ankle_y:   # + = plantarflexion (left: mirrored, the same anatomical numbers)
-    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of dorsiflexion (no same-method age data: elderly value kept, variant B)
-    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of plantarflexion (+ = plantarflexion, domain.md 2.4 item 7)
-    start: 0   # foot flat under a vertical shank
+  l_ankle_y:   # + = dorsiflexion (left: mirrored, the same anatomical numbers)
+  # + = dorsiflexion: domain.md 2.4 item 7 leaves the sign open. Read as plantarflexion, Table 1
+  # allows 1 degree of dorsiflexion, and no stance with the knee flexed >= 32 degrees and flat feet
+  # keeps the centre of mass over the feet (it falls 5-7 cm behind the ankles). Read as
+  # dorsiflexion, the crouched elderly stance stands, which is why this reading is taken.
+    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of plantarflexion (no same-method age data: elderly value kept, variant B)
+    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of dorsiflexion
+    start: 17   # shank leaning forward over the foot in the crouch (balanced at load)

@@ -73,10 +73,10 @@ dofs:
     min: -130   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 130
     max: 0   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 0
     start: -6   # slightly flexed knees, so that standing is plausible
-  r_ankle_y:   # + = plantarflexion
-    min: -20   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsiflexion 20
-    max: 45   # JOA/JARM 1995 via domain.md 2.5 variant A: plantarflexion 45
-    start: -3   # shank leans 3 forward, hips over the ankles
+  r_ankle_y:   # + = dorsiflexion
+    min: -45   # JOA/JARM 1995 via domain.md 2.5 variant A: plantarflexion 45
+    max: 20   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsiflexion 20
+    start: 3   # shank leans 3 forward, hips over the ankles
   l_hip_x:   # + = abduction (left: mirrored, the same anatomical numbers)
     min: -20   # JOA/JARM 1995 via domain.md 2.5 variant A: adduction 20
     max: 45   # JOA/JARM 1995 via domain.md 2.5 variant A: abduction 45
@@ -89,7 +89,7 @@ dofs:
     min: -130   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 130
     max: 0   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 0
     start: -6   # slightly flexed knees, so that standing is plausible
-  l_ankle_y:   # + = plantarflexion (left: mirrored, the same anatomical numbers)
-    min: -20   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsiflexion 20
-    max: 45   # JOA/JARM 1995 via domain.md 2.5 variant A: plantarflexion 45
-    start: -3   # shank leans 3 forward, hips over the ankles
+  l_ankle_y:   # + = dorsiflexion (left: mirrored, the same anatomical numbers)
+    min: -45   # JOA/JARM 1995 via domain.md 2.5 variant A: plantarflexion 45
+    max: 20   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsiflexion 20
+    start: 3   # shank leans 3 forward, hips over the ankles

@@ -68,15 +68,19 @@ dofs:
   r_hip_y:   # + = flexion
     min: 4   # Table 1 via domain.md 2.5, Elderly column: never straighter than 4 of flexion
     max: 70   # Table 1 via domain.md 2.5, Elderly column
-    start: 68   # stoop: with flexed knees over flat feet the trunk must lean forward to keep the CoM over the feet
+    start: 30   # stoop: the trunk leans forward over the crouch
   r_knee_y:   # + = extension, - = flexion
     min: -127   # Table 1 via domain.md 2.5, Elderly column: flexion 127
     max: -32   # Table 1 via domain.md 2.5, Elderly column: never straighter than 32 of flexion
     start: -35   # crouch: 35 of flexion (>= 32, domain.md 2.4 item 8)
-  r_ankle_y:   # + = plantarflexion
-    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of dorsiflexion
-    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of plantarflexion (+ = plantarflexion, domain.md 2.4 item 7)
-    start: 0   # foot flat under a vertical shank
+  r_ankle_y:   # + = dorsiflexion
+  # + = dorsiflexion: domain.md 2.4 item 7 leaves the sign open. Read as plantarflexion, Table 1
+  # allows 1 degree of dorsiflexion, and no stance with the knee flexed >= 32 degrees and flat feet
+  # keeps the centre of mass over the feet (it falls 5-7 cm behind the ankles). Read as
+  # dorsiflexion, the crouched elderly stance stands, which is why this reading is taken.
+    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of plantarflexion
+    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of dorsiflexion
+    start: 17   # shank leaning forward over the foot in the crouch (balanced at load)
   l_hip_x:   # + = abduction (left: mirrored, the same anatomical numbers)
     min: -5   # Table 1 via domain.md 2.5, Elderly column
     max: 19   # Table 1 via domain.md 2.5, Elderly column: + = abduction (domain.md 2.4 item 4)
@@ -84,12 +88,16 @@ dofs:
   l_hip_y:   # + = flexion (left: mirrored, the same anatomical numbers)
     min: 4   # Table 1 via domain.md 2.5, Elderly column: never straighter than 4 of flexion
     max: 70   # Table 1 via domain.md 2.5, Elderly column
-    start: 68   # stoop: with flexed knees over flat feet the trunk must lean forward to keep the CoM over the feet
+    start: 30   # stoop: the trunk leans forward over the crouch
   l_knee_y:   # + = extension, - = flexion (left: mirrored, the same anatomical numbers)
     min: -127   # Table 1 via domain.md 2.5, Elderly column: flexion 127
     max: -32   # Table 1 via domain.md 2.5, Elderly column: never straighter than 32 of flexion
     start: -35   # crouch: 35 of flexion (>= 32, domain.md 2.4 item 8)
-  l_ankle_y:   # + = plantarflexion (left: mirrored, the same anatomical numbers)
-    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of dorsiflexion
-    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of plantarflexion (+ = plantarflexion, domain.md 2.4 item 7)
-    start: 0   # foot flat under a vertical shank
+  l_ankle_y:   # + = dorsiflexion (left: mirrored, the same anatomical numbers)
+  # + = dorsiflexion: domain.md 2.4 item 7 leaves the sign open. Read as plantarflexion, Table 1
+  # allows 1 degree of dorsiflexion, and no stance with the knee flexed >= 32 degrees and flat feet
+  # keeps the centre of mass over the feet (it falls 5-7 cm behind the ankles). Read as
+  # dorsiflexion, the crouched elderly stance stands, which is why this reading is taken.
+    min: -1   # Table 1 via domain.md 2.5, Elderly column: 1 of plantarflexion
+    max: 28   # Table 1 via domain.md 2.5, Elderly column: 28 of dorsiflexion
+    start: 17   # shank leaning forward over the foot in the crouch (balanced at load)

@@ -40,8 +40,7 @@ reaction:
   kp_range: [1, 1000]      # N m/rad, bounds of the evolved reflex stiffness (log scale)
 stance:
   feet: [r_foot, l_foot]           # the body stands on these
-  balance: [r_hip_y, l_hip_y]      # hip flexion adjusted so the CoM is over the feet (the trunk
-                                   # leans; the elderly ankle range has almost no dorsiflexion)
+  balance: [r_ankle_y, l_ankle_y]  # ankle angles adjusted so the CoM is over the feet
 damage:
   head: head
   # w_i = 1 / tolerance (kN), so D sums factors of risk (domain.md 3.2-3.3): head ~ 1 kN-scale
