@@ -110,10 +110,10 @@ void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const d
         double Ia[21], pa[6], Ic[6], D, u, inv;
         int i, j;
         /* U = IA S, S = e_k on the angular side: column k of IA */
-        {
-            double e[6] = {0, 0, 0, 0, 0, 0};
-            e[k] = 1.0;
-            tni_inertia_mul(IA, e, U);
+        {   /* column k of [A B; B^T C]: A's column k over B's row k */
+            static const int col[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+            U[0] = TNI_A(IA)[col[k][0]]; U[1] = TNI_A(IA)[col[k][1]]; U[2] = TNI_A(IA)[col[k][2]];
+            U[3] = TNI_B(IA)[3 * k]; U[4] = TNI_B(IA)[3 * k + 1]; U[5] = TNI_B(IA)[3 * k + 2];
         }
         D = U[k];
         u = sg * (tau ? tau[rv + b - 1] : 0.0) - pA[k];
@@ -137,10 +137,11 @@ void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const d
         tni_inertia_mul(Ia, s->work.c[b], Ic);
         for (i = 0; i < 6; i++)
             pa[i] = pA[i] + Ic[i] + U[i] * u * inv;
-        tni_inertia_to_parent_add(s->work.E[b], s->work.r[b], Ia, s->work.IA[p]);
+        tni_inertia_to_parent_add_axis(k, s->work.cs[b][0], s->work.cs[b][1], s->work.r[b],
+                                       m->body_shifted[b], Ia, s->work.IA[p]);
         {
             double fp[6];
-            tni_force_to_parent(s->work.E[b], s->work.r[b], pa, fp);
+            tni_force_to_parent_axis(k, s->work.cs[b][0], s->work.cs[b][1], s->work.r[b], pa, fp);
             for (i = 0; i < 6; i++)
                 s->work.pA[p][i] += fp[i];
         }
@@ -169,7 +170,7 @@ void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const d
     for (b = 1; b < m->nbody; b++) {
         int k = m->body_axis[b], p = m->body_parent[b], i;
         double *a = s->work.acc[b], qdd;
-        tni_motion_to_child(s->work.E[b], s->work.r[b], s->work.acc[p], a);
+        tni_motion_to_child_axis(k, s->work.cs[b][0], s->work.cs[b][1], s->work.r[b], s->work.acc[p], a);
         for (i = 0; i < 6; i++)
             a[i] += s->work.c[b][i];
         qdd = (s->work.u[b] - (s->work.U[b][0] * a[0] + s->work.U[b][1] * a[1] +
@@ -210,7 +211,8 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
     for (b = 0; b < m->nbody; b++) {
         double I[21], Ia[6], Iv[6], vf[6], *a = s->work.acc[b];
         if (b > 0) {
-            tni_motion_to_child(s->work.E[b], s->work.r[b], s->work.acc[m->body_parent[b]], a);
+            tni_motion_to_child_axis(m->body_axis[b], s->work.cs[b][0], s->work.cs[b][1], s->work.r[b],
+                                     s->work.acc[m->body_parent[b]], a);
             for (i = 0; i < 6; i++)
                 a[i] += s->work.c[b][i];
             a[m->body_axis[b]] += m->body_sign[b] * qacc[rv + b - 1];
@@ -227,7 +229,8 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
         double fp[6];
         int p = m->body_parent[b];
         tau[rv + b - 1] = m->body_sign[b] * s->work.f[b][m->body_axis[b]];
-        tni_force_to_parent(s->work.E[b], s->work.r[b], s->work.f[b], fp);
+        tni_force_to_parent_axis(m->body_axis[b], s->work.cs[b][0], s->work.cs[b][1], s->work.r[b],
+                                 s->work.f[b], fp);
         for (i = 0; i < 6; i++)
             s->work.f[p][i] += fp[i];
     }
@@ -243,7 +246,9 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
     for (b = 0; b < m->nbody; b++)
         tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], Ic[b]);
     for (b = m->nbody - 1; b >= 1; b--)
-        tni_inertia_to_parent_add(s->work.E[b], s->work.r[b], Ic[b], Ic[m->body_parent[b]]);
+        tni_inertia_to_parent_add_axis(m->body_axis[b], s->work.cs[b][0], s->work.cs[b][1],
+                                       s->work.r[b], m->body_shifted[b], Ic[b],
+                                       Ic[m->body_parent[b]]);
     memset(M, 0, sizeof(double) * (size_t)nv * (size_t)nv);
 
     for (b = 1; b < m->nbody; b++) {
@@ -254,7 +259,8 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
         M[col * nv + col] = m->body_sign[b] * F[m->body_axis[b]];
         while (m->body_parent[k] >= 0) {
             double Fp[6];
-            tni_force_to_parent(s->work.E[k], s->work.r[k], F, Fp);
+            tni_force_to_parent_axis(m->body_axis[k], s->work.cs[k][0], s->work.cs[k][1], s->work.r[k],
+                                     F, Fp);
             memcpy(F, Fp, sizeof F);
             k = m->body_parent[k];
             if (k > 0) {

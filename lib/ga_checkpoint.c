@@ -293,7 +293,7 @@ static tn_status line_u64(reader *r, const char *k, uint64_t *x, int dec)
 /* a search parameter recorded in the file (on the line just read) must equal this run's */
 static tn_status same_long(reader *r, const char *k, long want)
 {
-    long have;
+    long have = 0;
     tn_status st = line_long(r, k, &have);
     if (st != TN_OK || have == want)
         return st;
@@ -303,7 +303,7 @@ static tn_status same_long(reader *r, const char *k, long want)
 
 static tn_status same_double(reader *r, const char *k, double want)
 {
-    double have;
+    double have = 0.0;
     tn_status st = line_double(r, k, &have);
     if (st != TN_OK || have == want)
         return st;

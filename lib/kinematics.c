@@ -25,31 +25,40 @@ void tn_kinematics(const tn_model *m, tn_state *s)
 
     /* each body rotates about one axis of its own frame (Featherstone 4.2, revolute) */
     for (b = 1; b < m->nbody; b++) {
-        int p = m->body_parent[b], k = m->body_axis[b];
+        int p = m->body_parent[b], k = m->body_axis[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
         double th = m->body_sign[b] * q[root_q + b - 1];
         double qd = m->body_sign[b] * v[root_v + b - 1];
-        double Rpc[9], *vel = s->work.vel[b], *c = s->work.c[b], rw[3];
-        tni_axis_rot(k, cos(th), sin(th), Rpc);
-        /* E = Rpc^T */
-        s->work.E[b][0] = Rpc[0]; s->work.E[b][1] = Rpc[3]; s->work.E[b][2] = Rpc[6];
-        s->work.E[b][3] = Rpc[1]; s->work.E[b][4] = Rpc[4]; s->work.E[b][5] = Rpc[7];
-        s->work.E[b][6] = Rpc[2]; s->work.E[b][7] = Rpc[5]; s->work.E[b][8] = Rpc[8];
+        double c = cos(th), sn = sin(th), *vel = s->work.vel[b], *cc = s->work.c[b];
+        const double *Rp = s->work.R[p];
+        double *R = s->work.R[b];
+        s->work.cs[b][0] = c;
+        s->work.cs[b][1] = sn;
         memcpy(s->work.r[b], m->body_offset[b], sizeof s->work.r[b]);
-        tni_mat_mul(s->work.R[p], Rpc, s->work.R[b]);
-        tni_mat_vec(s->work.R[p], s->work.r[b], rw);
-        s->work.p[b][0] = s->work.p[p][0] + rw[0];
-        s->work.p[b][1] = s->work.p[p][1] + rw[1];
-        s->work.p[b][2] = s->work.p[p][2] + rw[2];
-        tni_motion_to_child(s->work.E[b], s->work.r[b], s->work.vel[p], vel);
-        vel[k] += qd;
-        /* c = vel x S qd, S = e_k (angular) */
-        c[0] = c[1] = c[2] = c[3] = c[4] = c[5] = 0.0;
-        {
-            int i = (k + 1) % 3, j = (k + 2) % 3;
-            /* w x (qd e_k): component i = w_j qd, component j = -w_i qd */
-            c[i] = vel[j] * qd;  c[j] = -vel[i] * qd;
-            c[3 + i] = vel[3 + j] * qd; c[3 + j] = -vel[3 + i] * qd;
+        /* R = Rp Rk(th): columns i and j turn, column k stays */
+        for (a = 0; a < 3; a++) {
+            R[3 * a + k] = Rp[3 * a + k];
+            R[3 * a + i] = c * Rp[3 * a + i] + sn * Rp[3 * a + j];
+            R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
         }
+        if (m->body_shifted[b]) {
+            double rw[3];
+            tni_mat_vec(Rp, s->work.r[b], rw);
+            s->work.p[b][0] = s->work.p[p][0] + rw[0];
+            s->work.p[b][1] = s->work.p[p][1] + rw[1];
+            s->work.p[b][2] = s->work.p[p][2] + rw[2];
+            tni_motion_to_child_axis(k, c, sn, s->work.r[b], s->work.vel[p], vel);
+        } else {
+            memcpy(s->work.p[b], s->work.p[p], sizeof s->work.p[b]);
+            tni_rot_axis(k, c, -sn, s->work.vel[p], vel);
+            tni_rot_axis(k, c, -sn, s->work.vel[p] + 3, vel + 3);
+        }
+        vel[k] += qd;
+        /* c = vel x S qd, S = e_k (angular): w x (qd e_k) has w_j qd at i and -w_i qd at j */
+        cc[k] = cc[3 + k] = 0.0;
+        cc[i] = vel[j] * qd;
+        cc[j] = -vel[i] * qd;
+        cc[3 + i] = vel[3 + j] * qd;
+        cc[3 + j] = -vel[3 + i] * qd;
     }
 
     for (l = 0; l < m->nlink; l++) {

@@ -475,7 +475,7 @@ tn_status tni_yaml_number(const tni_yfile *f, const tni_ynode *n, double *out, t
 
 tn_status tni_yaml_positive(const tni_yfile *f, const tni_ynode *n, double *out, tn_error *err)
 {
-    double d;
+    double d = 0.0;
     tn_status st = tni_yaml_number(f, n, &d, err);
     if (st)
         return st;
@@ -488,7 +488,7 @@ tn_status tni_yaml_positive(const tni_yfile *f, const tni_ynode *n, double *out,
 tn_status tni_yaml_nonnegative(const tni_yfile *f, const tni_ynode *n, double *out,
                                tn_error *err)
 {
-    double d;
+    double d = 0.0;
     tn_status st = tni_yaml_number(f, n, &d, err);
     if (st)
         return st;

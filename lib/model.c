@@ -200,6 +200,8 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             m->body_sign[b] = m->dof_sign[j];
             if (k == 0)
                 memcpy(m->body_offset[b], m->link_offset[l], sizeof m->body_offset[b]);
+            m->body_shifted[b] = m->body_offset[b][0] != 0.0 || m->body_offset[b][1] != 0.0 ||
+                                 m->body_offset[b][2] != 0.0;
         }
         m->link_body[l] = first + n - 1;
     }

@@ -239,4 +239,111 @@ static inline void tni_force_cross(const double m[6], const double f[6], double 
     out[3] = c[0]; out[4] = c[1]; out[5] = c[2];
 }
 
+
+/* ---- transforms of a revolute body: E rotates by -angle about axis k (cosine c, sine s) ---- */
+
+/* rotation of v by +angle about axis k */
+static inline void tni_rot_axis(int k, double c, double s, const double v[3], double out[3])
+{
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    double vi = v[i], vj = v[j];
+    out[k] = v[k];
+    out[i] = c * vi - s * vj;
+    out[j] = s * vi + c * vj;
+}
+
+/* motion, parent -> child: [E w; E (v - r x w)], E = rotation by -angle */
+static inline void tni_motion_to_child_axis(int k, double c, double s, const double r[3],
+                                            const double m[6], double out[6])
+{
+    double t[3];
+    tni_cross(r, m, t);
+    t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
+    tni_rot_axis(k, c, -s, m, out);
+    tni_rot_axis(k, c, -s, t, out + 3);
+}
+
+/* force, child -> parent: [E^T n + r x E^T f; E^T f] */
+static inline void tni_force_to_parent_axis(int k, double c, double s, const double r[3],
+                                            const double f[6], double out[6])
+{
+    double n[3], g[3], t[3];
+    tni_rot_axis(k, c, s, f, n);
+    tni_rot_axis(k, c, s, f + 3, g);
+    tni_cross(r, g, t);
+    out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
+    out[3] = g[0]; out[4] = g[1]; out[5] = g[2];
+}
+
+/* M <- R M R^T for R the rotation by +angle about axis k (M full 3x3, in place) */
+static inline void tni_sandwich_axis(int k, double c, double s, double M[9])
+{
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    double ii = M[3 * i + i], ij = M[3 * i + j], ji = M[3 * j + i], jj = M[3 * j + j];
+    double ik = M[3 * i + k], jk = M[3 * j + k], ki = M[3 * k + i], kj = M[3 * k + j];
+    double cc = c * c, ss = s * s, cs = c * s;
+    M[3 * i + i] = cc * ii - cs * (ij + ji) + ss * jj;
+    M[3 * i + j] = cs * (ii - jj) + cc * ij - ss * ji;
+    M[3 * j + i] = cs * (ii - jj) + cc * ji - ss * ij;
+    M[3 * j + j] = ss * ii + cs * (ij + ji) + cc * jj;
+    M[3 * i + k] = c * ik - s * jk;
+    M[3 * j + k] = s * ik + c * jk;
+    M[3 * k + i] = c * ki - s * kj;
+    M[3 * k + j] = s * ki + c * kj;
+}
+
+/* the same for a packed symmetric matrix */
+static inline void tni_sandwich_axis_sym(int k, double c, double s, double S[6])
+{
+    double M[9];
+    tni_sym_unpack(S, M);
+    tni_sandwich_axis(k, c, s, M);
+    S[0] = M[0]; S[1] = M[4]; S[2] = M[8]; S[3] = M[1]; S[4] = M[2]; S[5] = M[5];
+}
+
+/* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
+ * the body sits at its parent's origin, as every DOF after a joint's first does) */
+static inline void tni_inertia_to_parent_add_axis(int k, double c, double s, const double r[3],
+                                                  int shifted, const double I[21], double out[21])
+{
+    double A[6], B[9], C[6];
+    int a, b;
+    memcpy(A, TNI_A(I), sizeof A);
+    memcpy(B, TNI_B(I), sizeof B);
+    memcpy(C, TNI_C(I), sizeof C);
+    tni_sandwich_axis_sym(k, c, s, A);
+    tni_sandwich_axis(k, c, s, B);
+    tni_sandwich_axis_sym(k, c, s, C);
+    if (shifted) {
+        /* A'' = A - B rx + rx B^T - rx C rx, B'' = B + rx C; row a of (B rx) is B_a x r */
+        double Cf[9], rxC[9], BrX[9], Af[9];
+        tni_sym_unpack(C, Cf);
+        for (b = 0; b < 3; b++) {            /* column b of rx C is r x C[:,b] */
+            double col[3] = {Cf[b], Cf[3 + b], Cf[6 + b]}, t[3];
+            tni_cross(r, col, t);
+            rxC[b] = t[0]; rxC[3 + b] = t[1]; rxC[6 + b] = t[2];
+        }
+        for (a = 0; a < 3; a++)
+            tni_cross(B + 3 * a, r, BrX + 3 * a);
+        /* rx C rx: row a of (rxC) rx is rxC_a x r */
+        tni_sym_unpack(A, Af);
+        for (a = 0; a < 3; a++) {
+            double t[3];
+            tni_cross(rxC + 3 * a, r, t);
+            for (b = 0; b < 3; b++)
+                Af[3 * a + b] += -BrX[3 * a + b] - BrX[3 * b + a] - t[b];
+        }
+        /* rx B^T = -(B rx)^T, so -B rx + rx B^T = -(B rx) - (B rx)^T */
+        A[0] = Af[0]; A[1] = Af[4]; A[2] = Af[8]; A[3] = Af[1]; A[4] = Af[2]; A[5] = Af[5];
+        for (a = 0; a < 9; a++)
+            B[a] += rxC[a];
+    }
+    for (a = 0; a < 6; a++) {
+        TNI_A(out)[a] += A[a];
+        TNI_C(out)[a] += C[a];
+    }
+    for (a = 0; a < 9; a++)
+        TNI_B(out)[a] += B[a];
+}
+
 #endif

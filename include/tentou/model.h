@@ -81,6 +81,7 @@ typedef struct tn_model {
     int body_axis[TN_MAX_BODIES];               /* tn_axis of its DOF (unused for the root) */
     double body_sign[TN_MAX_BODIES];            /* its dof_sign */
     double body_offset[TN_MAX_BODIES][3];       /* origin in the parent body frame at q = 0 (m) */
+    int body_shifted[TN_MAX_BODIES];            /* 1 when body_offset is not zero */
     double body_mass[TN_MAX_BODIES];            /* mass (kg); 0 for bodies inside a joint */
     double body_h[TN_MAX_BODIES][3];            /* first moment m * c (kg m) */
     double body_I[TN_MAX_BODIES][6];            /* rotational inertia about the body origin */
