@@ -1,24 +1,29 @@
 /* Dynamics benchmark: median nanoseconds per ABA, CRBA, RNEA, RK4 step and semi-implicit step.
  *
- *   bench_dynamics [--quick]
+ *   bench_dynamics [--quick | --serve-aba] [BODY.yaml]
  *
+ * The body is BODY.yaml, else models/humanoid.yaml when it is readable from the working
+ * directory, else the builder's test body (test/crosscheck_model.h).
  * Each quantity is timed over REPS repetitions of CALLS calls that cycle through NSTATE random
  * states (test/crosscheck_model.h); the median over the repetitions is printed. Steps are timed
  * with the model's own options and again with the floor on (z = 0; the random states put the
  * root 0 to 2 m high, so some boxes touch it). When the environment names TN_BENCH_DIR, the
  * model's URDF and the medians (key value lines) are written there for bench/pinocchio_aba.py,
- * which times Pinocchio on the same body. */
+ * which times Pinocchio on the same body. With --serve-aba it reads call counts N from stdin and
+ * answers each with the ns per call of N ABAs, so that a Python script can interleave tentou's
+ * and Pinocchio's timings (the machine's load then touches both alike). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "tentou.h"
 #include "tentou/urdf.h"
 #include "../test/crosscheck_model.h"
 
 #define NSTATE 64
-#define REPS 21
+#define REPS 41
 
 static double now_ns(void)
 {
@@ -82,15 +87,32 @@ static double run(bench *b, enum what w, int calls)
 int main(int argc, char **argv)
 {
     static bench b;
-    double median[NWHAT], t[REPS];
+    static double t[NWHAT][REPS];
+    double median[NWHAT];
     const char *dir = getenv("TN_BENCH_DIR");
-    int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
-    int calls = quick ? 200 : 4000, reps = quick ? 3 : REPS, w, k, i;
+    const char *body = NULL;
+    int quick = 0, serve = 0, calls, reps, w, k, i;
     uint64_t rng = 12345;
     tn_error err;
+    tn_status st;
 
-    if (xc_build_model(&b.m, &err) != TN_OK) {
-        fprintf(stderr, "bench_dynamics: %s\n", err.message);
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--quick") == 0)
+            quick = 1;
+        else if (strcmp(argv[i], "--serve-aba") == 0)
+            serve = 1;
+        else
+            body = argv[i];
+    }
+    calls = quick ? 100 : 1000;
+    reps = quick ? 3 : REPS;
+    if (!body && access("models/humanoid.yaml", R_OK) == 0)
+        body = "models/humanoid.yaml";
+    st = body ? tn_model_load(&b.m, body, NULL, &err) : xc_build_model(&b.m, &err);
+    if (st != TN_OK) {
+        char msg[600];
+        tn_error_format(&err, msg, sizeof msg);
+        fprintf(stderr, "bench_dynamics: %s\n", msg);
         return 1;
     }
     /* the model's own options (floor off unless the body file enables it), then floor on */
@@ -116,17 +138,29 @@ int main(int argc, char **argv)
             b.in[k].tau[i] = 20.0 * xc_gauss(&rng);
     }
 
-    printf("tentou dynamics: model '%s' (%d links, %d DOFs, nv %d), median of %d x %d calls "
-           "over %d random states\n",
-           b.m.name, b.m.nlink, b.m.ndof, b.m.nv, reps, calls, NSTATE);
-    for (w = 0; w < NWHAT; w++) {
+    if (serve) {
+        while (scanf("%d", &k) == 1 && k > 0) {
+            printf("%.1f\n", run(&b, ABA, k));
+            fflush(stdout);
+        }
+        tn_state_free(b.s);
+        return 0;
+    }
+    printf("tentou dynamics: model '%s' from %s (%d links, %d DOFs, nv %d), median of %d x %d "
+           "calls over %d random states\n",
+           b.m.name, body ? body : "the builder", b.m.nlink, b.m.ndof, b.m.nv, reps, calls,
+           NSTATE);
+    /* round robin: a load on the machine during the run touches every quantity alike */
+    for (w = 0; w < NWHAT; w++)
         run(&b, (enum what)w, calls / 4); /* warm-up */
-        for (k = 0; k < reps; k++)
-            t[k] = run(&b, (enum what)w, calls);
-        qsort(t, (size_t)reps, sizeof t[0], cmp_double);
-        median[w] = t[reps / 2];
-        printf("  %-24s %9.1f ns   (min %.1f, max %.1f)\n", what_name[w], median[w], t[0],
-               t[reps - 1]);
+    for (k = 0; k < reps; k++)
+        for (w = 0; w < NWHAT; w++)
+            t[w][k] = run(&b, (enum what)w, calls);
+    for (w = 0; w < NWHAT; w++) {
+        qsort(t[w], (size_t)reps, sizeof t[w][0], cmp_double);
+        median[w] = t[w][reps / 2];
+        printf("  %-24s %9.1f ns   (min %.1f, max %.1f)\n", what_name[w], median[w], t[w][0],
+               t[w][reps - 1]);
     }
     printf("  %-24s %9.2f      (target <= 4.2)\n", "RK4 step / ABA", median[RK4] / median[ABA]);
     printf("  %-24s %9.2f\n", "RK4 step, floor / ABA", median[RK4_FLOOR] / median[ABA]);
@@ -148,7 +182,7 @@ int main(int argc, char **argv)
         }
         fprintf(f, "model %s\n", b.m.name);
         for (w = 0; w < NWHAT; w++)
-            fprintf(f, "%s %.1f\n", what_key[w], median[w]);
+            fprintf(f, "%s %.1f\n%s_min %.1f\n", what_key[w], median[w], what_key[w], t[w][0]);
         fclose(f);
     }
     tn_state_free(b.s);
