@@ -3,8 +3,9 @@
     python crosscheck.py ENGINE URDF DUMP [--tol T]
 
 ENGINE is "pinocchio" or "mujoco"; DUMP is the output of crosscheck_dump (JSON lines: a model
-line, then one line per state with q, v, tau, qacc = ABA, a, rnea = RNEA(a), M = CRBA). For each
-state and each of ABA, CRBA and RNEA the relative error is max|tentou - engine| divided by
+line, then one line per state with q, v, tau, qacc = ABA, a, rnea = RNEA(a), M = CRBA, and
+qacc_x = ABA with random link forces xfrc). For each state and each of ABA, ABA with link forces
+(aba_xfrc), CRBA and RNEA the relative error is max|tentou - engine| divided by
 max|engine|; the script prints the largest over the states and exits 1 when one exceeds the
 tolerance (default 1e-8). With MuJoCo, ABA is checked as RNEA_mujoco(q, v, ABA_tentou(tau))
 against tau, a backward error (see Mujoco.checked). It exits 77 when the engine cannot be imported.
@@ -35,7 +36,7 @@ def load_dump(path):
 
 class Pinocchio:
     name = "pinocchio"
-    checked = ("aba", "crba", "rnea")
+    checked = ("aba", "aba_xfrc", "crba", "rnea")
     notes = {}
 
     def __init__(self, urdf, head):
@@ -60,6 +61,9 @@ class Pinocchio:
             assert jid < self.model.njoints, "joint %s missing in the URDF model" % name
             self.iq.append(self.model.joints[jid].idx_q)
             self.iv.append(self.model.joints[jid].idx_v)
+        # the joint each link hangs from: the free flyer (id 1) or fixed base (0) for the root
+        self.link_joint = [self.model.getJointId(head["dofs"][d]) if d >= 0
+                           else (1 if head["floating"] else 0) for d in head["link_dof"]]
 
     def run(self, st):
         np, pin = self.np, self.pin
@@ -73,7 +77,22 @@ class Pinocchio:
         M = np.triu(M) + np.triu(M, 1).T  # Pinocchio fills the upper triangle
         M = M[np.ix_(self.iv, self.iv)]
         Mt = np.array(st["M"]).reshape(len(self.iv), len(self.iv))
-        return {"aba": rel(st["qacc"], qacc), "crba": rel(Mt, M), "rnea": rel(st["rnea"], rnea)}
+        # link forces: Pinocchio takes them per joint, in the joint (= child link) frame
+        fext = pin.StdVec_Force()
+        for _ in range(self.model.njoints):
+            fext.append(pin.Force.Zero())
+        xf = np.array(st["xfrc"]).reshape(-1, 6)
+        rot = np.array(st["link_rot"]).reshape(-1, 3, 3)
+        for link, jid in enumerate(self.link_joint):
+            fext[jid] = pin.Force(rot[link].T @ xf[link, 0:3], rot[link].T @ xf[link, 3:6])
+        qacc_x = pin.aba(self.model, self.data, q, v, tau, fext)[self.iv]
+        return {"aba": rel(st["qacc"], qacc), "aba_xfrc": rel(st["qacc_x"], qacc_x),
+                "crba": rel(Mt, M), "rnea": rel(st["rnea"], rnea)}
+
+
+def spec_root_id(model):
+    # the root link is the world body's first child: body 1
+    return 1
 
 
 class Mujoco:
@@ -82,7 +101,7 @@ class Mujoco:
     # ill-conditioned M (a 3-DOF joint near gimbal lock) amplifies in the accelerations; so ABA
     # is checked backwards: MuJoCo's inverse dynamics of tentou's accelerations gives tau back,
     # the residual measured against max_i (|M| |a|)_i + max |tau|
-    checked = ("aba", "crba", "rnea")
+    checked = ("aba", "aba_xfrc", "crba", "rnea")
     notes = {"aba_fwd": "MuJoCo's own forward dynamics, conditioning-bound"}
 
     def __init__(self, urdf, head):
@@ -106,6 +125,11 @@ class Mujoco:
             j = self.model.joint(name)
             self.iq.append(int(self.model.jnt_qposadr[j.id]))
             self.iv.append(int(self.model.jnt_dofadr[j.id]))
+        self.link_body = []
+        for d in head["link_dof"]:
+            jid = self.model.joint(head["dofs"][d]).id if d >= 0 else None
+            self.link_body.append(int(self.model.jnt_bodyid[jid]) if jid is not None
+                                  else int(spec_root_id(self.model)))
 
     def run(self, st):
         np, mj, m, d = self.np, self.mj, self.model, self.data
@@ -148,10 +172,21 @@ class Mujoco:
         M_mj = M_mj[np.ix_(self.iv, self.iv)]
         M = T.T @ M_mj @ T
         Mt = np.array(st["M"]).reshape(nv, nv)
-        qt_acc = np.array(st["qacc"])
-        # backward error: the residual against the size of the terms it sums (|M| |a| + |tau|)
-        scale = float(np.max(np.abs(M) @ np.abs(qt_acc)) + np.max(np.abs(taut)))
-        return {"aba": float(np.max(np.abs(rne(qt_acc) - taut))) / scale,
+        def backward(acc, frc):
+            # the residual against the size of the terms it sums (|M| |a| + |tau|)
+            scale = float(np.max(np.abs(M) @ np.abs(acc)) + np.max(np.abs(frc)))
+            return float(np.max(np.abs(rne(acc) - frc))) / scale
+
+        # link forces as generalized forces: each at its link origin, by MuJoCo's Jacobians
+        xf = np.array(st["xfrc"]).reshape(-1, 6)
+        pos = np.array(st["link_pos"]).reshape(-1, 3)
+        qfrc = np.zeros(nv)
+        for link, body in enumerate(self.link_body):
+            mj.mj_applyFT(m, d, xf[link, 0:3].copy(), xf[link, 3:6].copy(), pos[link].copy(),
+                          body, qfrc)
+        tau_x = taut + T.T @ qfrc[self.iv]
+        return {"aba": backward(np.array(st["qacc"]), taut),
+                "aba_xfrc": backward(np.array(st["qacc_x"]), tau_x),
                 "aba_fwd": rel(st["qacc"], qacc),
                 "crba": rel(Mt, M), "rnea": rel(st["rnea"], rne(at))}
 

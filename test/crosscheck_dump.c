@@ -7,10 +7,13 @@
  * (crosscheck_model.h).
  * The first line describes the model (sizes, gravity, DOF names in tentou's order); each
  * further line is one state: q, v (random, unit root quaternion), tau (random) with
- * qacc = ABA(q, v, tau), a (random) with rnea = RNEA(q, v, a), and M = CRBA(q) row-major. */
+ * qacc = ABA(q, v, tau), a (random) with rnea = RNEA(q, v, a), M = CRBA(q) row-major, and
+ * xfrc (random link forces: world force, world torque about the link origin) with
+ * qacc_x = ABA(q, v, tau, xfrc) and the link poses link_rot (row-major) and link_pos. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "tentou.h"
 #include "tentou/urdf.h"
@@ -29,7 +32,8 @@ int main(int argc, char **argv)
 {
     static tn_model model;
     static double M[TN_MAX_NV * TN_MAX_NV];
-    double tau[TN_MAX_NV], a[TN_MAX_NV], qacc[TN_MAX_NV], out[TN_MAX_NV];
+    static double xfrc[TN_MAX_LINKS][6], rot[TN_MAX_LINKS * 9], pos[TN_MAX_LINKS * 3];
+    double tau[TN_MAX_NV], a[TN_MAX_NV], qacc[TN_MAX_NV], qacc_x[TN_MAX_NV], out[TN_MAX_NV];
     tn_model *m = &model;
     tn_state *s;
     tn_error err;
@@ -59,6 +63,10 @@ int main(int argc, char **argv)
     printf("\"dofs\": [");
     for (j = 0; j < m->ndof; j++)
         printf("%s\"%s\"", j ? ", " : "", m->dof_name[j]);
+    /* the DOF whose URDF joint a link hangs from (its last one), -1 for the root */
+    printf("], \"link_dof\": [");
+    for (j = 0; j < m->nlink; j++)
+        printf("%s%d", j ? ", " : "", j ? m->link_dof_adr[j] + m->link_dof_num[j] - 1 : -1);
     printf("]}\n");
 
     for (k = 0; k < n; k++) {
@@ -66,6 +74,14 @@ int main(int argc, char **argv)
         for (i = 0; i < m->nv; i++) {
             tau[i] = 20.0 * xc_gauss(&rng);
             a[i] = 5.0 * xc_gauss(&rng);
+        }
+        for (j = 0; j < m->nlink; j++)
+            for (i = 0; i < 6; i++)
+                xfrc[j][i] = 30.0 * xc_gauss(&rng);
+        tn_aba(m, s, tau, (const double(*)[6])xfrc, qacc_x);
+        for (j = 0; j < m->nlink; j++) {
+            memcpy(rot + 9 * j, s->link_rot[j], sizeof s->link_rot[j]);
+            memcpy(pos + 3 * j, s->link_pos[j], sizeof s->link_pos[j]);
         }
         tn_aba(m, s, tau, NULL, qacc);
         tn_rnea(m, s, a, NULL, out);
@@ -77,7 +93,11 @@ int main(int argc, char **argv)
         print_array("qacc", qacc, m->nv, 0);
         print_array("a", a, m->nv, 0);
         print_array("rnea", out, m->nv, 0);
-        print_array("M", M, m->nv * m->nv, 1);
+        print_array("M", M, m->nv * m->nv, 0);
+        print_array("xfrc", xfrc[0], 6 * m->nlink, 0);
+        print_array("qacc_x", qacc_x, m->nv, 0);
+        print_array("link_rot", rot, 9 * m->nlink, 0);
+        print_array("link_pos", pos, 3 * m->nlink, 1);
         printf("}\n");
     }
     tn_state_free(s);
