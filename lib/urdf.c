@@ -126,8 +126,8 @@ static void out_joint(sink *s, const tn_model *m, int l, int j)
     out_vec(s, first ? m->link_offset[l] : zero);
     out(s, "\" rpy=\"0 0 0\"/>\n    <axis xyz=\"");
     out_vec(s, axis);
-    out(s, "\"/>\n    <limit lower=\"%.17g\" upper=\"%.17g\" effort=\"%.17g\" velocity=\"%.17g\"/>\n"
-           "  </joint>\n",
+    out(s, "\"/>\n    <limit lower=\"%.17g\" upper=\"%.17g\" effort=\"%.17g\" "
+           "velocity=\"%.17g\"/>\n  </joint>\n",
         m->dof_range[j][0], m->dof_range[j][1], effort, TN_URDF_VELOCITY_LIMIT);
 }
 
@@ -136,12 +136,14 @@ static void out_model(sink *s, const tn_model *m)
     int l, j;
     out(s, "<?xml version=\"1.0\"?>\n");
     out(s, "<!-- tentou model '");
-    /* "--" may not appear inside an XML comment: the name is escaped as an attribute would be,
-     * and dashes are kept single */
+    /* "--" may not appear inside an XML comment: markup characters and a dash before a dash
+     * become '_' */
     {
         const char *c;
-        for (c = m->name; *c; c++)
-            out(s, "%c", (*c == '-' && c[1] == '-') || *c == '<' || *c == '>' || *c == '&' ? '_' : *c);
+        for (c = m->name; *c; c++) {
+            int bad = (*c == '-' && c[1] == '-') || *c == '<' || *c == '>' || *c == '&';
+            out(s, "%c", bad ? '_' : *c);
+        }
     }
     out(s, "': %d links, %d DOFs, %s root (the root joint is not written), total mass %.17g kg."
            " Joints are named after the DOFs. -->\n",

@@ -2,10 +2,10 @@
 # Cross-check of tentou's ABA, CRBA and RNEA against MuJoCo on the exported URDF, at 200
 # random states of the builder's test body (test/crosscheck_model.h: 1-, 2- and 3-DOF joints,
 # offsets, full inertias) and of models/humanoid.yaml. test/crosscheck_dump.c prints tentou's
-# side, test/crosscheck.py compares. Needs .venv/bin/python with numpy and mujoco (scripts/setup.sh);
-# TN_PYTHON overrides the path. MuJoCo sees the massless links between the DOFs of a joint at
-# the URDF's bound mass (tentou/urdf.h), so ABA is checked through MuJoCo's inverse dynamics
-# (test/crosscheck.py). Exit 0 pass, 77 skipped, 1 fail.
+# side, test/crosscheck.py compares. Needs .venv/bin/python with numpy and mujoco
+# (scripts/setup.sh); TN_PYTHON overrides the path. MuJoCo sees the massless links between the
+# DOFs of a joint at the URDF's bound mass (tentou/urdf.h), so ABA is checked through MuJoCo's
+# inverse dynamics (test/crosscheck.py). Exit 0 pass, 77 skipped, 1 fail.
 set -u
 B=${B:-build}
 PY=${TN_PYTHON:-.venv/bin/python}
@@ -29,8 +29,8 @@ for body in builtin models/humanoid.yaml; do
     [ "$body" = builtin ] && arg=""
     [ -z "$arg" ] || [ -f "$arg" ] || { echo "skipped $body: missing"; continue; }
     # shellcheck disable=SC2086
-    "$dir/crosscheck_dump" "$dir/$ENGINE-$name.urdf" 200 20240611 $arg > "$dir/$ENGINE-$name.jsonl" \
-        || { status=1; continue; }
+    "$dir/crosscheck_dump" "$dir/$ENGINE-$name.urdf" 200 20240611 $arg \
+        > "$dir/$ENGINE-$name.jsonl" || { status=1; continue; }
     "$PY" test/crosscheck.py $ENGINE "$dir/$ENGINE-$name.urdf" "$dir/$ENGINE-$name.jsonl" \
         --tol 1e-8 || status=1
 done

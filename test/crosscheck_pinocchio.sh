@@ -27,8 +27,8 @@ for body in builtin models/humanoid.yaml; do
     [ "$body" = builtin ] && arg=""
     [ -z "$arg" ] || [ -f "$arg" ] || { echo "skipped $body: missing"; continue; }
     # shellcheck disable=SC2086
-    "$dir/crosscheck_dump" "$dir/$ENGINE-$name.urdf" 200 20240611 $arg > "$dir/$ENGINE-$name.jsonl" \
-        || { status=1; continue; }
+    "$dir/crosscheck_dump" "$dir/$ENGINE-$name.urdf" 200 20240611 $arg \
+        > "$dir/$ENGINE-$name.jsonl" || { status=1; continue; }
     "$PY" test/crosscheck.py $ENGINE "$dir/$ENGINE-$name.urdf" "$dir/$ENGINE-$name.jsonl" \
         --tol 1e-8 || status=1
 done

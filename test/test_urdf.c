@@ -82,12 +82,13 @@ static void test_structure(void **state)
     assert_true(strstr(u, "<link ") == strstr(u, "<link name=\"pelvis\">"));
     assert_null(strstr(u, "<child link=\"pelvis\""));
     /* a 3-DOF joint: neck_x -> head__neck_x -> neck_y -> head__neck_y -> neck_z -> head */
-    assert_non_null(strstr(u, "<joint name=\"neck_x\" type=\"revolute\">\n    <parent link=\"torso\"/>\n"
-                              "    <child link=\"head__neck_x\"/>"));
-    assert_non_null(strstr(u, "<joint name=\"neck_y\" type=\"revolute\">\n    <parent link=\"head__neck_x\"/>\n"
+    assert_non_null(strstr(u, "<joint name=\"neck_x\" type=\"revolute\">\n"
+                              "    <parent link=\"torso\"/>\n    <child link=\"head__neck_x\"/>"));
+    assert_non_null(strstr(u, "<joint name=\"neck_y\" type=\"revolute\">\n"
+                              "    <parent link=\"head__neck_x\"/>\n"
                               "    <child link=\"head__neck_y\"/>"));
-    assert_non_null(strstr(u, "<joint name=\"neck_z\" type=\"revolute\">\n    <parent link=\"head__neck_y\"/>\n"
-                              "    <child link=\"head\"/>"));
+    assert_non_null(strstr(u, "<joint name=\"neck_z\" type=\"revolute\">\n"
+                              "    <parent link=\"head__neck_y\"/>\n    <child link=\"head\"/>"));
     assert_non_null(strstr(u, "</robot>\n"));
     free(u);
 }

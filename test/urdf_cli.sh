@@ -15,19 +15,21 @@ cmp -s "$dir/stdout.urdf" "$dir/file.urdf" || fail "stdout and -o differ"
 stdout.urdf" ] || fail "a temporary file was left: $(ls "$dir")"
 n=$(grep -c 'type="revolute"' "$dir/file.urdf")
 [ "$n" -eq 21 ] || fail "21 revolute joints expected, got $n"
-grep -q '<joint name="r_knee_y" type="revolute">' "$dir/file.urdf" || fail "joint names are DOF names"
+grep -q '<joint name="r_knee_y" type="revolute">' "$dir/file.urdf" \
+    || fail "joint names are DOF names"
 [ "$(grep -c '<link ' "$dir/file.urdf")" -gt 15 ] || fail "intermediate links missing"
 tail -n 1 "$dir/file.urdf" | grep -qx '</robot>' || fail "document not closed"
 
 # the elderly table: waist_y from -13 to -1 degrees
-"$T" urdf models/humanoid.yaml --ranges models/ranges/elderly-65-85.yaml -o "$dir/old.urdf" \
+table=models/ranges/elderly-65-85.yaml
+"$T" urdf models/humanoid.yaml --ranges $table -o "$dir/old.urdf" \
     || fail "urdf --ranges"
 awk '/<joint name="waist_y"/ { on = 1 } on && /<limit/ { print; exit }' "$dir/old.urdf" \
     > "$dir/limit.txt"
 lo=$(sed 's/.*lower="\([^"]*\)".*/\1/' "$dir/limit.txt")
 hi=$(sed 's/.*upper="\([^"]*\)".*/\1/' "$dir/limit.txt")
-want_lo=$(grep -A3 '^  waist_y:' models/ranges/elderly-65-85.yaml | sed -n 's/^ *min: *\([-0-9.]*\).*/\1/p')
-want_hi=$(grep -A3 '^  waist_y:' models/ranges/elderly-65-85.yaml | sed -n 's/^ *max: *\([-0-9.]*\).*/\1/p')
+want_lo=$(grep -A3 '^  waist_y:' $table | sed -n 's/^ *min: *\([-0-9.]*\).*/\1/p')
+want_hi=$(grep -A3 '^  waist_y:' $table | sed -n 's/^ *max: *\([-0-9.]*\).*/\1/p')
 awk -v a="$lo" -v b="$hi" -v x="$want_lo" -v y="$want_hi" 'BEGIN {
     d = 3.14159265358979323846 / 180
     if (x == "" || y == "" || (a - x * d) ^ 2 > 1e-24 || (b - y * d) ^ 2 > 1e-24) exit 1 }' \

@@ -10,7 +10,8 @@
  * written: a URDF has none, the reader adds it (e.g. Pinocchio's JointModelFreeFlyer).
  *
  * A <mujoco> element carries MuJoCo's compiler options (see TN_URDF_MUJOCO_BOUNDMASS); other
- * readers ignore it. Numbers are printed with %.17g so they read back to the same doubles (under the C locale). */
+ * readers ignore it. Numbers are printed with %.17g so they read back to the same doubles
+ * (under the C locale). */
 #ifndef TENTOU_URDF_H
 #define TENTOU_URDF_H
 
