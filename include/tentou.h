@@ -15,6 +15,7 @@
 #include "tentou/damage.h"
 #include "tentou/scenario.h"
 #include "tentou/trajectory.h"
+#include "tentou/urdf.h"
 #include "tentou/rng.h"
 #include "tentou/ga.h"
 
