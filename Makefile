@@ -2,7 +2,7 @@
 # builds everything with AddressSanitizer + UndefinedBehaviorSanitizer into build-san/.
 
 CC      ?= cc
-CFLAGS  ?= -O2 -g
+CFLAGS  ?= -O3 -g
 PREFIX  ?= /usr/local
 LIBDIR  ?= $(PREFIX)/lib
 INCDIR  ?= $(PREFIX)/include

@@ -292,13 +292,19 @@ static inline void tni_sandwich_axis(int k, double c, double s, double M[9])
     M[3 * k + j] = s * ki + c * kj;
 }
 
-/* the same for a packed symmetric matrix */
+/* the same for a packed symmetric matrix, directly on its six entries */
 static inline void tni_sandwich_axis_sym(int k, double c, double s, double S[6])
 {
-    double M[9];
-    tni_sym_unpack(S, M);
-    tni_sandwich_axis(k, c, s, M);
-    S[0] = M[0]; S[1] = M[4]; S[2] = M[8]; S[3] = M[1]; S[4] = M[2]; S[5] = M[5];
+    static const int pair[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed index of (a, b) */
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    int ii = pair[i][i], jj = pair[j][j], ij = pair[i][j], ik = pair[i][k], jk = pair[j][k];
+    double Sii = S[ii], Sjj = S[jj], Sij = S[ij], Sik = S[ik], Sjk = S[jk];
+    double cc = c * c, ss = s * s, cs2 = 2.0 * c * s;
+    S[ii] = cc * Sii - cs2 * Sij + ss * Sjj;
+    S[jj] = ss * Sii + cs2 * Sij + cc * Sjj;
+    S[ij] = 0.5 * cs2 * (Sii - Sjj) + (cc - ss) * Sij;
+    S[ik] = c * Sik - s * Sjk;
+    S[jk] = s * Sik + c * Sjk;
 }
 
 /* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
