@@ -10,7 +10,12 @@
 
 #include "tentou/base.h"
 #include "tentou/model.h"
+#include "tentou/loader.h"
 #include "tentou/dynamics.h"
+#include "tentou/damage.h"
+#include "tentou/scenario.h"
 #include "tentou/trajectory.h"
+#include "tentou/rng.h"
+#include "tentou/ga.h"
 
 #endif
