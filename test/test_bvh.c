@@ -637,6 +637,35 @@ static void resampled_rates(void **ctx)
     tn_trajectory_free(&t);
 }
 
+/* The body of models/humanoid.yaml, tumbling: every joint and End Site at every frame. */
+static void humanoid_yaml_matches(void **ctx)
+{
+    static tn_model m;
+    static recording r;
+    tn_trajectory t;
+    tn_error err;
+    rd_bvh b;
+    char traj[512], out[512];
+    double worst;
+    (void)ctx;
+    if (tn_model_load(&m, "models/humanoid.yaml", NULL, &err) != TN_OK)
+        fail_msg("models/humanoid.yaml: %s", err.message);
+    tmp_path(traj, sizeof traj, "yaml-trajectory.csv");
+    tmp_path(out, sizeof out, "yaml.bvh");
+    record_motion(&m, &r, traj);
+    assert_int_equal(tn_trajectory_load(&t, traj, &m, NULL), TN_OK);
+    assert_int_equal(tn_bvh_write(out, &m, &t, 100, NULL), TN_OK);
+    rd_load(&b, out);
+    assert_int_equal(b.nframe, REC_FRAMES);
+    assert_int_equal(b.nnode, m.nlink + 5);
+    worst = compare_positions(&m, &b, &r, 1, REC_FRAMES);
+    print_message("models/humanoid.yaml, %d frames: max joint position error %.3g m\n",
+                  REC_FRAMES, worst);
+    assert_true(worst < 1e-6);
+    rd_free(&b);
+    tn_trajectory_free(&t);
+}
+
 /* Interpolation: joint angles and root position linearly, the quaternion by slerp. */
 static void sample_interpolates(void **ctx)
 {
@@ -1008,6 +1037,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(hierarchy_shape),
         cmocka_unit_test(positions_match_at_recording_rate),
         cmocka_unit_test(resampled_rates),
+        cmocka_unit_test(humanoid_yaml_matches),
         cmocka_unit_test(sample_interpolates),
         cmocka_unit_test(channels_follow_dof_angles),
         cmocka_unit_test(root_angles_continuous),

@@ -8,6 +8,7 @@ static const tnt_command commands[] = {
     {"fall", tnt_cmd_fall, "simulate one fall: trajectory and damage report"},
     {"version", tnt_cmd_version, "print the version"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
+    {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
 };
 
 static void usage(FILE *f)
