@@ -13,9 +13,11 @@
  *
  * Rotations. A node's channels are the Euler angles of the link's rotation relative to its
  * parent, R = Rz(a) Rx(b) Ry(c) in BVH axes (rotate about Z, then the new X, then the new Y),
- * so a node's world transform is M = M_parent T(OFFSET) Rz Rx Ry. Where two Euler solutions
- * exist, the one nearest the previous frame is written and angles are unwrapped across +-180,
- * so curves stay continuous. */
+ * so a node's world transform is M = M_parent T(OFFSET) Rz Rx Ry. Of the two Euler solutions,
+ * a joint whose DOF axes come in Z, X, Y order in BVH axes (tentou X, Y, Z; every joint of
+ * models/humanoid.yaml but the shoulders) gets its own DOF angles, past 90 and 180 degrees;
+ * any other joint and the root get the solution nearest the previous frame, unwrapped across
+ * +-180, so curves stay continuous (at the singularity, X = +-90, Y keeps its last value). */
 #ifndef TENTOU_BVH_H
 #define TENTOU_BVH_H
 
