@@ -16,6 +16,7 @@
 #include "tentou/scenario.h"
 #include "tentou/trajectory.h"
 #include "tentou/urdf.h"
+#include "tentou/bvh.h"
 #include "tentou/rng.h"
 #include "tentou/ga.h"
 
