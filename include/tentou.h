@@ -11,5 +11,6 @@
 #include "tentou/base.h"
 #include "tentou/model.h"
 #include "tentou/dynamics.h"
+#include "tentou/scene.h"
 
 #endif
