@@ -1,0 +1,227 @@
+/* A movie: a trajectory with its model, turned frame by frame into scenes. */
+#include "viewer.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static int load_model(tn_model *m, const char *path, const char *traj)
+{
+    struct stat st;
+    if (!strcmp(path, TNV_DEMO_MODEL))
+        return tnv_demo_model(m);
+    if (stat(path, &st) != 0)
+        return tnv_fail("%s: body file not found (named by %s)", path, traj);
+    return tnv_fail("%s: this build reads no body files yet; use --model %s", path,
+                    TNV_DEMO_MODEL);
+}
+
+static int finish(tnv_movie *mv)
+{
+    mv->state = tn_state_new(&mv->model);
+    mv->peak = calloc(TN_MAX_LINKS, sizeof(double));
+    if (!mv->state || !mv->peak)
+        return tnv_fail("out of memory");
+    tnv_contacts_peaks(mv);
+    return 0;
+}
+
+int tnv_movie_load(tnv_movie *mv, const char *path, const char *model_path)
+{
+    memset(mv, 0, sizeof *mv);
+    snprintf(mv->path, sizeof mv->path, "%s", path);
+    if (tnv_traj_info(path, mv->body, mv->ranges, mv->scenario, sizeof mv->body))
+        return -1;
+    if (model_path)
+        snprintf(mv->body, sizeof mv->body, "%s", model_path);
+    if (!mv->body[0])
+        return tnv_fail("%s: the header names no body ('# body: PATH'); give --model BODY.yaml",
+                        path);
+    if (load_model(&mv->model, mv->body, path))
+        return -1;
+    if (tnv_traj_load(path, &mv->model, &mv->nframe, &mv->time, &mv->q))
+        return -1;
+    return finish(mv);
+}
+
+int tnv_movie_from_poses(tnv_movie *mv, const tn_model *m, const double *time, const double *q,
+                         int nframe)
+{
+    memset(mv, 0, sizeof *mv);
+    mv->model = *m;
+    mv->nframe = nframe;
+    mv->time = malloc(sizeof(double) * (size_t)nframe);
+    mv->q = malloc(sizeof(double) * (size_t)nframe * (size_t)m->nq);
+    if (!mv->time || !mv->q)
+        return tnv_fail("out of memory");
+    memcpy(mv->time, time, sizeof(double) * (size_t)nframe);
+    memcpy(mv->q, q, sizeof(double) * (size_t)nframe * (size_t)m->nq);
+    return finish(mv);
+}
+
+void tnv_movie_free(tnv_movie *mv)
+{
+    free(mv->time);
+    free(mv->q);
+    free(mv->peak);
+    tn_state_free(mv->state);
+    memset(mv, 0, sizeof *mv);
+}
+
+int tnv_movie_frame_at(const tnv_movie *mv, double t)
+{
+    int lo = 0, hi = mv->nframe - 1;
+    if (t <= mv->time[0])
+        return 0;
+    /* binary search for the last frame with time <= t (a small slack absorbs rounding) */
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (mv->time[mid] <= t + 1e-9)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+/* poses frame f into the movie's scratch state */
+static void pose(tnv_movie *mv, int f)
+{
+    const tn_model *m = &mv->model;
+    memcpy(mv->state->q, mv->q + (size_t)f * (size_t)m->nq, sizeof(double) * (size_t)m->nq);
+    memset(mv->state->v, 0, sizeof mv->state->v);
+    mv->state->time = mv->time[f];
+    tn_kinematics(m, mv->state);
+}
+
+int tnv_movie_scene(tnv_movie *mv, int f, tn_scene *sc)
+{
+    tn_error err;
+    if (f < 0 || f >= mv->nframe)
+        return tnv_fail("frame %d out of range (0..%d)", f, mv->nframe - 1);
+    pose(mv, f);
+    if (tn_scene_build(&mv->model, mv->state, sc, &err) != TN_OK)
+        return tnv_fail("scene: %s", err.message);
+    tnv_contacts_estimate(mv, f, sc);
+    return 0;
+}
+
+int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevation,
+                     tn_camera *cam)
+{
+    tn_bounds b;
+    tn_error err;
+    double floor_pt[3];
+    tn_bounds_reset(&b);
+    if (tn_bounds_add_trajectory(&b, &mv->model, mv->state, mv->q, mv->nframe, &err) != TN_OK)
+        return tnv_fail("camera: %s", err.message);
+    /* keep the floor under the lowest box in the frame, so contact reads as contact */
+    floor_pt[0] = b.lo[0];
+    floor_pt[1] = b.lo[1];
+    floor_pt[2] = mv->model.opt.floor_height;
+    if (b.lo[0] <= b.hi[0])
+        tn_bounds_add_point(&b, floor_pt);
+    if (tn_camera_frame(&b, 0.7, aspect, azimuth, elevation, 0.08, cam, &err) != TN_OK)
+        return tnv_fail("camera: %s (does the body have boxes?)", err.message);
+    return 0;
+}
+
+/* ---- floor forces reconstructed from the poses ---- */
+
+/* every box corner of frame f, world coordinates */
+static void corners(tnv_movie *mv, int f, double c[TN_MAX_LINKS][8][3])
+{
+    const tn_model *m = &mv->model;
+    int l, k, a;
+    pose(mv, f);
+    for (l = 0; l < m->nlink; l++)
+        for (k = 0; k < 8; k++) {
+            double local[3];
+            for (a = 0; a < 3; a++)
+                local[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+            tn_point_world(m, mv->state, l, local, c[l][k]);
+        }
+}
+
+/* calls out(link, corner point, normal force) for every corner in contact in frame f */
+static void floor_forces(tnv_movie *mv, int f, void (*out)(void *, int, const double *, double),
+                         void *ctx)
+{
+    const tn_model *m = &mv->model;
+    double (*c)[8][3] = malloc(sizeof(double) * 3 * 8 * TN_MAX_LINKS * 3);
+    double (*cp)[8][3], (*cn)[8][3], dt;
+    int fp = f > 0 ? f - 1 : f, fn = f + 1 < mv->nframe ? f + 1 : f, l, k;
+    if (!c)
+        return;
+    cp = c + TN_MAX_LINKS;
+    cn = c + 2 * TN_MAX_LINKS;
+    corners(mv, fp, cp);
+    corners(mv, fn, cn);
+    corners(mv, f, c);
+    dt = mv->time[fn] - mv->time[fp];
+    for (l = 0; l < m->nlink; l++) {
+        const double *sz = m->link_box_size[l];
+        if (!(sz[0] > 0 && sz[1] > 0 && sz[2] > 0))
+            continue;
+        for (k = 0; k < 8; k++) {
+            double depth = m->opt.floor_height - c[l][k][2], vz = 0, fz;
+            if (depth <= 0)
+                continue;
+            if (dt > 0)
+                vz = (cn[l][k][2] - cp[l][k][2]) / dt;
+            /* the floor of the paper's (3.6): a one-sided spring and damper per corner */
+            fz = m->opt.floor_stiffness * depth - m->opt.floor_damping * vz;
+            if (fz > 0)
+                out(ctx, l, c[l][k], fz);
+        }
+    }
+    free(c);
+}
+
+static void add_contact(void *ctx, int link, const double *p, double fz)
+{
+    tn_scene *sc = ctx;
+    double at[3], force[3] = {0, 0, 0};
+    at[0] = p[0];
+    at[1] = p[1];
+    at[2] = sc->floor_height;
+    force[2] = fz;
+    tn_scene_add_contact(sc, link, at, force, NULL);
+}
+
+void tnv_contacts_estimate(tnv_movie *mv, int f, tn_scene *sc)
+{
+    floor_forces(mv, f, add_contact, sc);
+    pose(mv, f); /* leave the scratch state at frame f */
+}
+
+typedef struct peak_ctx {
+    double sum[TN_MAX_LINKS];
+} peak_ctx;
+
+static void add_peak(void *ctx, int link, const double *p, double fz)
+{
+    peak_ctx *pc = ctx;
+    (void)p;
+    pc->sum[link] += fz;
+}
+
+void tnv_contacts_peaks(tnv_movie *mv)
+{
+    int f, l;
+    memset(mv->peak, 0, sizeof(double) * TN_MAX_LINKS);
+    mv->peak_max = 0;
+    for (f = 0; f < mv->nframe; f++) {
+        peak_ctx pc;
+        memset(&pc, 0, sizeof pc);
+        floor_forces(mv, f, add_peak, &pc);
+        for (l = 0; l < mv->model.nlink; l++) {
+            if (pc.sum[l] > mv->peak[l])
+                mv->peak[l] = pc.sum[l];
+            if (pc.sum[l] > mv->peak_max)
+                mv->peak_max = pc.sum[l];
+        }
+    }
+}

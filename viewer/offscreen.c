@@ -1,0 +1,438 @@
+/* The offscreen modes: PNG frames, a filmstrip, a video through ffmpeg, a snapshot, a golden
+ * image check and the DOF contact sheet. */
+#include "viewer.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define PI 3.14159265358979323846
+
+static int open_context(tnv_context *c, const char *backend, int w, int h)
+{
+    const tnv_backend *b = &tnv_backend_osmesa;
+    memset(c, 0, sizeof *c);
+    if (backend && !strcmp(backend, "glfw"))
+        b = &tnv_backend_glfw;
+    else if (backend && strcmp(backend, "osmesa"))
+        return tnv_fail("unknown back end '%s' (osmesa or glfw)", backend);
+    return b->create(c, w, h, "tentou-view");
+}
+
+static int setup(const tnv_options *o, tnv_movie *mv, tnv_view *v, int w, int h)
+{
+    if (tnv_movie_load(mv, o->trajectory, o->model))
+        return -1;
+    tnv_view_init(v, w, h);
+    v->forces = o->forces;
+    if (tnv_movie_camera(mv, (double)w / h, o->azimuth, o->elevation, &v->cam)) {
+        tnv_movie_free(mv);
+        return -1;
+    }
+    return 0;
+}
+
+static int dir_writable(const char *dir)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0) {
+        if (mkdir(dir, 0777) != 0)
+            return tnv_fail("%s: cannot create the output directory: %s", dir, strerror(errno));
+    } else if (!S_ISDIR(st.st_mode)) {
+        return tnv_fail("%s: not a directory", dir);
+    }
+    if (access(dir, W_OK) != 0)
+        return tnv_fail("%s: not writable", dir);
+    return 0;
+}
+
+/* frame times at fps from the first recorded time to the last */
+static int frame_count(const tnv_movie *mv, double fps)
+{
+    double span = mv->time[mv->nframe - 1] - mv->time[0];
+    return (int)floor(span * fps + 1e-6) + 1;
+}
+
+static int run_frames(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *img)
+{
+    int n = frame_count(mv, o->fps), k;
+    char path[4096];
+    if (dir_writable(o->outdir))
+        return -1;
+    for (k = 0; k < n; k++) {
+        int f = tnv_movie_frame_at(mv, mv->time[0] + k / o->fps);
+        tnv_caption_frame(mv, f, v);
+        if (tnv_render(mv, f, v, o->peaks, img))
+            return -1;
+        snprintf(path, sizeof path, "%s/frame_%05d.png", o->outdir, k);
+        if (tnv_png_write(path, img))
+            return -1;
+    }
+    printf("wrote %d frames (%dx%d, %.4g fps) to %s\n", n, v->width, v->height, o->fps, o->outdir);
+    return 0;
+}
+
+static int run_filmstrip(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *tile)
+{
+    double t0 = mv->time[0], t1 = mv->time[mv->nframe - 1], step = o->every_ms / 1000.0;
+    int n = (int)floor((t1 - t0) / step + 1e-6) + 1, k, y, rc;
+    tnv_image strip;
+    if (n > TNV_MAX_SIZE / v->width)
+        return tnv_fail("--every %g ms gives %d tiles: too wide an image; take a larger step",
+                        o->every_ms, n);
+    if (tnv_image_alloc(&strip, n * v->width, v->height))
+        return -1;
+    for (k = 0; k < n; k++) {
+        int f = tnv_movie_frame_at(mv, t0 + k * step);
+        v->ncaption = 0;
+        tnv_view_caption(v, "t = %.2f s", mv->time[f]);
+        if (k == 0) {
+            tnv_movie *m = mv;
+            char sc[TNV_CAPTION_LEN];
+            const char *b = strrchr(m->scenario, '/');
+            snprintf(sc, sizeof sc, "%.100s", b ? b + 1 : m->scenario[0] ? m->scenario : "-");
+            tnv_view_caption(v, "%s", sc);
+        }
+        if (tnv_render(mv, f, v, o->peaks, tile)) {
+            tnv_image_free(&strip);
+            return -1;
+        }
+        for (y = 0; y < v->height; y++)
+            memcpy(strip.rgb + ((size_t)y * strip.width + (size_t)k * v->width) * 3,
+                   tile->rgb + (size_t)y * v->width * 3, (size_t)v->width * 3);
+        if (k > 0) /* a thin separator between poses */
+            for (y = 0; y < v->height; y++)
+                memset(strip.rgb + ((size_t)y * strip.width + (size_t)k * v->width) * 3, 255, 3);
+    }
+    memcpy(strip.renderer, tile->renderer, sizeof strip.renderer);
+    memcpy(strip.version, tile->version, sizeof strip.version);
+    rc = tnv_png_write(o->filmstrip, &strip);
+    if (!rc)
+        printf("wrote %s: %d poses every %g ms (%dx%d)\n", o->filmstrip, n, o->every_ms,
+               strip.width, strip.height);
+    tnv_image_free(&strip);
+    return rc;
+}
+
+/* ffmpeg on PATH, or 0 */
+static int have_program(const char *name)
+{
+    const char *path = getenv("PATH");
+    char buf[4096];
+    while (path && *path) {
+        const char *e = strchr(path, ':');
+        size_t n = e ? (size_t)(e - path) : strlen(path);
+        snprintf(buf, sizeof buf, "%.*s/%s", (int)n, path, name);
+        if (n > 0 && access(buf, X_OK) == 0)
+            return 1;
+        path += n + (e ? 1 : 0);
+    }
+    return 0;
+}
+
+/* s quoted for /bin/sh: inside single quotes, each ' becomes '\'' */
+static int shell_quote(const char *s, char *out, size_t n)
+{
+    size_t k = 0;
+    if (n < 3)
+        return -1;
+    out[k++] = '\'';
+    for (; *s; s++) {
+        if (k + 5 >= n)
+            return -1;
+        if (*s == '\'') {
+            memcpy(out + k, "'\\''", 4);
+            k += 4;
+        } else {
+            out[k++] = *s;
+        }
+    }
+    out[k++] = '\'';
+    out[k] = 0;
+    return 0;
+}
+
+static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *img)
+{
+    const char *ext = strrchr(o->video, '.');
+    char tmp[4096], qtmp[8300], cmd[9000];
+    int gif, n = frame_count(mv, o->fps), k, ok = 1;
+    FILE *p;
+    if (!ext || (strcmp(ext, ".mp4") && strcmp(ext, ".gif")))
+        return tnv_fail("%s: --video writes .mp4 or .gif files", o->video);
+    gif = !strcmp(ext, ".gif");
+    if (!have_program("ffmpeg"))
+        return tnv_fail("--video needs ffmpeg, which is not installed (on Debian: apt-get "
+                        "install ffmpeg); '--offscreen -o DIR' writes the PNG frames instead");
+    /* ffmpeg picks the container from the extension: keep it last in the temp name */
+    snprintf(tmp, sizeof tmp, "%.*s.tmp%ld%s", (int)(ext - o->video), o->video, (long)getpid(),
+             ext);
+    if (shell_quote(tmp, qtmp, sizeof qtmp))
+        return tnv_fail("%s: path too long", o->video);
+    snprintf(cmd, sizeof cmd,
+             "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - %s %s",
+             v->width, v->height, o->fps,
+             gif ? "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'"
+                 : "-pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'",
+             qtmp);
+    p = popen(cmd, "w");
+    if (!p)
+        return tnv_fail("cannot start ffmpeg: %s", strerror(errno));
+    for (k = 0; k < n && ok; k++) {
+        int f = tnv_movie_frame_at(mv, mv->time[0] + k / o->fps);
+        tnv_caption_frame(mv, f, v);
+        if (tnv_render(mv, f, v, o->peaks, img) ||
+            fwrite(img->rgb, 3, (size_t)v->width * v->height, p) != (size_t)v->width * v->height)
+            ok = 0;
+    }
+    if (pclose(p) != 0 || !ok) {
+        remove(tmp);
+        return tnv_fail("%s: ffmpeg failed to write the video", o->video);
+    }
+    if (rename(tmp, o->video) != 0) {
+        int e = errno;
+        remove(tmp);
+        return tnv_fail("%s: cannot write: %s", o->video, strerror(e));
+    }
+    printf("wrote %s: %d frames at %.4g fps\n", o->video, n, o->fps);
+    return 0;
+}
+
+/* path with its ".png" replaced by suffix */
+static void sibling(const char *path, const char *suffix, char *out, size_t n)
+{
+    size_t len = strlen(path);
+    if (len > 4 && !strcmp(path + len - 4, ".png"))
+        len -= 4;
+    snprintf(out, n, "%.*s%s", (int)len, path, suffix);
+}
+
+static int run_check(const tnv_options *o, tnv_image *actual)
+{
+    tnv_image golden, diff;
+    char apath[4096], dpath[4096];
+    long ndiff = 0, npix, allowed;
+    int same_gl, i, rc = 0;
+    if (tnv_png_read(o->check, &golden))
+        return -1;
+    if (golden.width != actual->width || golden.height != actual->height) {
+        tnv_fail("%s is %dx%d, the rendering %dx%d: give --size %dx%d", o->check, golden.width,
+                 golden.height, actual->width, actual->height, golden.width, golden.height);
+        tnv_image_free(&golden);
+        return -1;
+    }
+    npix = (long)golden.width * golden.height;
+    same_gl = !strcmp(golden.renderer, actual->renderer) && !strcmp(golden.version, actual->version);
+    /* the same rasterizer gives the same pixels; another one may round a few edges apart */
+    allowed = same_gl ? 0 : o->tolerance >= 0 ? o->tolerance : npix / 100;
+    if (tnv_image_alloc(&diff, golden.width, golden.height)) {
+        tnv_image_free(&golden);
+        return -1;
+    }
+    for (i = 0; i < npix; i++) {
+        const unsigned char *g = golden.rgb + 3 * i, *a = actual->rgb + 3 * i;
+        unsigned char *d = diff.rgb + 3 * i;
+        if (g[0] != a[0] || g[1] != a[1] || g[2] != a[2]) {
+            ndiff++;
+            d[0] = 255;
+            d[1] = 0;
+            d[2] = 255;
+        } else {
+            /* matching pixels as a faded grey, so the differences stand out in context */
+            unsigned char y = (unsigned char)((a[0] * 77 + a[1] * 150 + a[2] * 29) >> 8);
+            d[0] = d[1] = d[2] = (unsigned char)(128 + y / 2);
+        }
+    }
+    if (ndiff > allowed) {
+        sibling(o->check, ".actual.png", apath, sizeof apath);
+        sibling(o->check, ".diff.png", dpath, sizeof dpath);
+        fprintf(stderr,
+                "tentou-view: %s: %ld of %ld pixels differ (%ld allowed%s)\n"
+                "  golden drawn by: %s / %s\n  this run:        %s / %s\n"
+                "  wrote %s and %s\n",
+                o->check, ndiff, npix, allowed, same_gl ? ", same renderer: exact" : "",
+                golden.renderer[0] ? golden.renderer : "(unrecorded)",
+                golden.version[0] ? golden.version : "(unrecorded)", actual->renderer,
+                actual->version, apath, dpath);
+        if (tnv_png_write(apath, actual) || tnv_png_write(dpath, &diff))
+            fprintf(stderr, "tentou-view: could not write the actual and diff images\n");
+        rc = 1;
+    } else {
+        printf("%s: match (%ld of %ld pixels differ, %ld allowed; %s)\n", o->check, ndiff, npix,
+               allowed, same_gl ? "same renderer" : "other renderer");
+    }
+    tnv_image_free(&golden);
+    tnv_image_free(&diff);
+    return rc;
+}
+
+/* ---- the DOF sheet: every DOF at +20 degrees, one captioned tile each ---- */
+static int run_dof_sheet(const tnv_options *o)
+{
+    tn_model m;
+    tnv_movie mv;
+    tnv_view v;
+    tnv_context ctx;
+    tnv_image tile, sheet;
+    tn_scene *sc = malloc(sizeof *sc);
+    double *q = NULL, t = 0;
+    int w = o->width, h = o->height, cols, rows, j, y, rc = -1;
+    const char *body = o->model ? o->model : TNV_DEMO_MODEL;
+    memset(&sheet, 0, sizeof sheet);
+    memset(&tile, 0, sizeof tile);
+    if (!sc)
+        return tnv_fail("out of memory");
+    if (strcmp(body, TNV_DEMO_MODEL)) {
+        free(sc);
+        return tnv_fail("%s: this build reads no body files yet; use --model %s", body,
+                        TNV_DEMO_MODEL);
+    }
+    if (tnv_demo_model(&m)) {
+        free(sc);
+        return -1;
+    }
+    cols = (int)ceil(sqrt((double)m.ndof * 1.3));
+    rows = (m.ndof + cols - 1) / cols;
+    if (cols * w > TNV_MAX_SIZE || rows * h > TNV_MAX_SIZE) {
+        free(sc);
+        return tnv_fail("a %dx%d sheet of %dx%d tiles is too large", cols, rows, w, h);
+    }
+    /* frame 0: the start pose, frame 1 + j: DOF j at +20 degrees */
+    q = malloc(sizeof(double) * (size_t)m.nq * (size_t)(m.ndof + 1));
+    if (!q) {
+        free(sc);
+        return tnv_fail("out of memory");
+    }
+    for (j = 0; j <= m.ndof; j++) {
+        tn_model_start_q(&m, q + (size_t)j * m.nq);
+        if (j > 0)
+            q[(size_t)j * m.nq + 7 * m.floating + (j - 1)] += 20.0 * PI / 180.0;
+    }
+    {
+        double *times = calloc((size_t)m.ndof + 1, sizeof(double));
+        if (!times || tnv_movie_from_poses(&mv, &m, times, q, m.ndof + 1)) {
+            free(times);
+            free(q);
+            free(sc);
+            return -1;
+        }
+        free(times);
+    }
+    if (open_context(&ctx, "osmesa", w, h))
+        goto out_movie;
+    if (tnv_image_alloc(&tile, w, h) || tnv_image_alloc(&sheet, cols * w, rows * h))
+        goto out;
+    memset(sheet.rgb, 255, (size_t)sheet.width * sheet.height * 3);
+    tnv_view_init(&v, w, h);
+    v.forces = 0;
+    v.text_scale = w >= 400 ? 2 : 1;
+    /* front-right view: sagittal and frontal motions both show */
+    if (tnv_movie_camera(&mv, (double)w / h, -0.9, 0.25, &v.cam))
+        goto out;
+    for (j = 0; j < m.ndof; j++) {
+        int l = m.dof_link[j], b, col = j % cols, row = j / cols;
+        if (tnv_movie_scene(&mv, j + 1, sc))
+            goto out;
+        /* the moved link in yellow, so the eye finds it */
+        for (b = 0; b < sc->nbox; b++)
+            if (sc->box[b].link == l) {
+                sc->box[b].color[0] = 1.0f;
+                sc->box[b].color[1] = 0.85f;
+                sc->box[b].color[2] = 0.1f;
+            }
+        v.ncaption = 0;
+        tnv_view_caption(&v, "%s +20 deg", m.dof_name[j]);
+        tnv_view_caption(&v, "%s", m.dof_motion[j][0] ? m.dof_motion[j] : "(no motion name)");
+        tnv_view_caption(&v, "axis %c sign %+d", "XYZ"[m.dof_axis[j]], (int)m.dof_sign[j]);
+        tnv_draw(sc, &v);
+        tnv_read_rgb(w, h, tile.rgb);
+        for (y = 0; y < h; y++)
+            memcpy(sheet.rgb + (((size_t)row * h + y) * sheet.width + (size_t)col * w) * 3,
+                   tile.rgb + (size_t)y * w * 3, (size_t)w * 3);
+    }
+    (void)t;
+    tnv_gl_identity(sheet.renderer, sizeof sheet.renderer, sheet.version, sizeof sheet.version);
+    if (tnv_png_write(o->dof_sheet, &sheet))
+        goto out;
+    printf("wrote %s: %d DOFs of body '%s' at +20 deg, %dx%d tiles\n", o->dof_sheet, m.ndof,
+           m.name, cols, rows);
+    rc = 0;
+out:
+    tnv_image_free(&tile);
+    tnv_image_free(&sheet);
+    ctx.ops->destroy(&ctx);
+out_movie:
+    tnv_movie_free(&mv);
+    free(q);
+    free(sc);
+    return rc;
+}
+
+int tnv_run_offscreen(const tnv_options *o)
+{
+    tnv_movie mv;
+    tnv_view v;
+    tnv_context ctx;
+    tnv_image img;
+    int w = o->width, h = o->height, rc = -1, f;
+    if (o->dof_sheet)
+        return run_dof_sheet(o) ? 1 : 0;
+    if (!o->trajectory)
+        return tnv_fail("no trajectory file given"), 2;
+    if (o->check || o->snapshot) {
+        tnv_image probe;
+        /* with --check, the golden's size is the size */
+        if (o->check && tnv_png_read(o->check, &probe) == 0) {
+            w = probe.width;
+            h = probe.height;
+            tnv_image_free(&probe);
+        } else if (o->check) {
+            return 1;
+        }
+    }
+    if (setup(o, &mv, &v, w, h))
+        return 1;
+    if (open_context(&ctx, (o->check || o->snapshot) ? o->backend : "osmesa", w, h)) {
+        tnv_movie_free(&mv);
+        return 1;
+    }
+    /* a window manager may have resized the window: the check needs the exact size */
+    if (ctx.width != w || ctx.height != h) {
+        tnv_fail("the %s context is %dx%d, not the %dx%d asked for", ctx.ops->name, ctx.width,
+                 ctx.height, w, h);
+        goto out_ctx;
+    }
+    if (tnv_image_alloc(&img, w, h))
+        goto out_ctx;
+    if (o->check || o->snapshot) {
+        f = tnv_movie_frame_at(&mv, o->time);
+        tnv_caption_frame(&mv, f, &v);
+        if (tnv_render(&mv, f, &v, o->peaks, &img) == 0) {
+            if (o->snapshot) {
+                rc = tnv_png_write(o->snapshot, &img);
+                if (!rc)
+                    printf("wrote %s (t = %.3f s, %s)\n", o->snapshot, mv.time[f], img.renderer);
+            } else {
+                rc = run_check(o, &img);
+            }
+        }
+        ctx.ops->present(&ctx);
+    } else if (o->filmstrip) {
+        rc = run_filmstrip(o, &mv, &v, &img);
+    } else if (o->video) {
+        rc = run_video(o, &mv, &v, &img);
+    } else if (o->outdir) {
+        rc = run_frames(o, &mv, &v, &img);
+    } else {
+        rc = tnv_fail("--offscreen needs -o DIR, --filmstrip, --video, --snapshot or --check");
+    }
+    tnv_image_free(&img);
+out_ctx:
+    ctx.ops->destroy(&ctx);
+    tnv_movie_free(&mv);
+    return rc == 0 ? 0 : 1;
+}

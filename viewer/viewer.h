@@ -1,0 +1,173 @@
+/* tentou-view: shared declarations of the viewer program (tnv_ prefix).
+ *
+ * The library's scene description (tentou/scene.h) says what to draw; draw.c draws it with
+ * fixed-function OpenGL 1.x into whatever context is current; a back end (OSMesa offscreen or a
+ * GLFW window) owns that context. Functions returning int give 0 on success and -1 after
+ * printing one "tentou-view: ..." line to stderr. */
+#ifndef TENTOU_VIEWER_H
+#define TENTOU_VIEWER_H
+
+#include <stddef.h>
+
+#include "tentou.h"
+
+#define TNV_GLYPH_ADVANCE 6  /* font cell width in font pixels (5 columns + 1 gap) */
+#define TNV_GLYPH_HEIGHT 7   /* font cell height in font pixels */
+#define TNV_MAX_CAPTION 8    /* caption lines */
+#define TNV_CAPTION_LEN 112  /* bytes of one caption line */
+#define TNV_MAX_SIZE 8192    /* largest image edge (pixels) */
+
+/* ---- errors ---- */
+/* Prints "tentou-view: " and the message to stderr; returns -1. */
+int tnv_fail(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* ---- a trajectory with its model ---- */
+typedef struct tnv_movie {
+    tn_model model;                  /* the body the trajectory was recorded with */
+    int nframe;                      /* frames, >= 1 */
+    double *time;                    /* frame times (s), nframe, non-decreasing */
+    double *q;                       /* poses, nframe x model.nq */
+    double *peak;                    /* per-link peak floor force over the movie (N), nlink */
+    double peak_max;                 /* largest entry of peak (N) */
+    char path[512];                  /* the trajectory file */
+    char body[512];                  /* header paths, "" when absent */
+    char ranges[512];
+    char scenario[512];
+    tn_state *state;                 /* scratch for kinematics */
+} tnv_movie;
+
+/* Loads a trajectory file; model_path overrides the header's "# body:" (may be NULL). */
+int tnv_movie_load(tnv_movie *mv, const char *path, const char *model_path);
+/* Builds a movie of nframe poses in memory (q copied), for the demo and the DOF sheet. */
+int tnv_movie_from_poses(tnv_movie *mv, const tn_model *m, const double *time, const double *q,
+                         int nframe);
+void tnv_movie_free(tnv_movie *mv);
+/* The last frame whose time is <= t (0 before the first). */
+int tnv_movie_frame_at(const tnv_movie *mv, double t);
+/* Fills sc with frame f: boxes, floor, centre of mass and the estimated floor forces. */
+int tnv_movie_scene(tnv_movie *mv, int f, tn_scene *sc);
+/* A camera framing every frame of the movie from (azimuth, elevation) in radians. */
+int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevation,
+                     tn_camera *cam);
+
+/* Reads the header paths of a trajectory file (each "" when absent; n bytes each). */
+int tnv_traj_info(const char *path, char *body, char *ranges, char *scenario, size_t n);
+/* Reads every frame of a trajectory file for model m: *time (nframe) and *q (nframe x nq) are
+ * malloc'ed for the caller. */
+int tnv_traj_load(const char *path, const tn_model *m, int *nframe, double **time, double **q);
+
+/* ---- floor forces reconstructed from poses ---- */
+/* Adds to sc the normal floor force at each box corner below the floor in frame f, from the
+ * model's floor stiffness and damping and the corner's speed between neighbouring frames. */
+void tnv_contacts_estimate(tnv_movie *mv, int f, tn_scene *sc);
+/* Fills mv->peak and mv->peak_max with each link's peak summed normal floor force. */
+void tnv_contacts_peaks(tnv_movie *mv);
+
+/* ---- the built-in demo body and fall (used until a body file is given) ---- */
+#define TNV_DEMO_MODEL "builtin:demo"
+/* Builds a 15-link humanoid with the C builder (1.70 m, 65 kg, boxes on every link). */
+int tnv_demo_model(tn_model *m);
+/* Writes a kinematic forward fall of the demo body (1.2 s at 100 Hz) as a trajectory file. */
+int tnv_demo_write(const char *path);
+
+/* ---- drawing ---- */
+typedef struct tnv_view {
+    int width, height;                          /* viewport (pixels) */
+    tn_camera cam;                              /* the camera */
+    int forces;                                 /* 1: draw contact-force arrows */
+    double force_scale;                         /* arrow length per force (m/N) */
+    int shadow;                                 /* 1: draw the planar shadow */
+    int text_scale;                             /* font pixel size (1, 2, ...) */
+    int ncaption;                               /* caption lines, top left */
+    char caption[TNV_MAX_CAPTION][TNV_CAPTION_LEN];
+    int nhelp;                                  /* help lines, bottom left (0 = none) */
+    const char *const *help;
+    double timeline;                            /* played fraction 0..1, < 0: no timeline */
+} tnv_view;
+
+/* A view of w x h pixels with the defaults: shadow and arrows on, text scale from the size. */
+void tnv_view_init(tnv_view *v, int w, int h);
+/* Appends a caption line (printf-style); silently drops lines past TNV_MAX_CAPTION. */
+void tnv_view_caption(tnv_view *v, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* Draws sc into the current GL context with fixed-function OpenGL 1.x. */
+void tnv_draw(const tn_scene *sc, const tnv_view *v);
+/* Width in pixels of s in the built-in font at scale. */
+int tnv_text_width(const char *s, int scale);
+/* Draws s with its lower-left corner at pixel (x, y), in the current 2-D pixel projection. */
+void tnv_draw_text(const char *s, int x, int y, int scale);
+
+/* ---- GL contexts ---- */
+typedef struct tnv_context tnv_context;
+typedef struct tnv_backend {
+    const char *name;
+    /* creates a context of w x h pixels (a window titled title, for a window back end) */
+    int (*create)(tnv_context *c, int w, int h, const char *title);
+    int (*make_current)(tnv_context *c);
+    void (*present)(tnv_context *c);            /* swap buffers, or finish offscreen */
+    void (*destroy)(tnv_context *c);
+} tnv_backend;
+struct tnv_context {
+    const tnv_backend *ops;
+    int width, height;
+    void *impl;                                 /* the back end's own data */
+};
+extern const tnv_backend tnv_backend_osmesa;
+extern const tnv_backend tnv_backend_glfw;
+/* Reads the current framebuffer into rgb (w x h x 3, top row first); call before present. */
+void tnv_read_rgb(int w, int h, unsigned char *rgb);
+/* GL_RENDERER and GL_VERSION of the current context, "?" when unknown. */
+void tnv_gl_identity(char *renderer, size_t rn, char *version, size_t vn);
+/* Pins Mesa's llvmpipe rasterizer unless GALLIUM_DRIVER is already set. */
+void tnv_pin_llvmpipe(void);
+
+/* ---- images ---- */
+typedef struct tnv_image {
+    int width, height;
+    unsigned char *rgb;                         /* width x height x 3, top row first */
+    char renderer[128];                         /* GL_RENDERER it was drawn with, "" if unknown */
+    char version[128];                          /* GL_VERSION it was drawn with */
+} tnv_image;
+int tnv_image_alloc(tnv_image *img, int w, int h);
+void tnv_image_free(tnv_image *img);
+/* Writes img as an 8-bit RGB PNG with the renderer in text chunks, atomically (temp + rename). */
+int tnv_png_write(const char *path, const tnv_image *img);
+/* Reads a PNG (any 8/16-bit gray/RGB/palette, alpha dropped) and its renderer text chunks. */
+int tnv_png_read(const char *path, tnv_image *img);
+
+/* ---- modes (each returns the program's exit status) ---- */
+typedef struct tnv_options {
+    const char *trajectory;                     /* trajectory file, or NULL */
+    const char *model;                          /* --model, or NULL */
+    const char *outdir;                         /* -o DIR */
+    const char *filmstrip;                      /* --filmstrip OUT.png */
+    const char *video;                          /* --video OUT.mp4|.gif */
+    const char *check;                          /* --check GOLDEN.png */
+    const char *snapshot;                       /* --snapshot OUT.png */
+    const char *dof_sheet;                      /* --dof-sheet OUT.png */
+    const char *backend;                        /* "osmesa" or "glfw" for --snapshot */
+    int width, height;                          /* --size */
+    double fps;                                 /* --fps */
+    double every_ms;                            /* --every */
+    double time;                                /* --time */
+    int tolerance;                              /* --tolerance (pixels), -1 = automatic */
+    int forces;                                 /* arrows on */
+    int peaks;                                  /* colour by peak force */
+    double azimuth, elevation;                  /* camera direction (rad) */
+} tnv_options;
+
+int tnv_run_offscreen(const tnv_options *o);
+int tnv_run_window(const tnv_options *o);
+/* Renders movie frame f with view v into img using the current context. */
+int tnv_render(tnv_movie *mv, int f, tnv_view *v, int peaks, tnv_image *img);
+/* Fills the caption lines of v for frame f (body, scenario, ranges, time). */
+void tnv_caption_frame(const tnv_movie *mv, int f, tnv_view *v);
+
+#endif
