@@ -110,23 +110,25 @@ static void set_dof(const tn_model *m, double *q, const char *name, double deg)
 static void demo_pose(const tn_model *m, tn_state *s, double t)
 {
     double *q = s->q, fall = smooth(t, 0.15, 0.95), react = smooth(t, 0.35, 0.8);
-    double pitch = (78.0 * PI / 180) * fall * fall, a0[3], a1[3], lo = HUGE_VAL, lift;
+    double brace = smooth(t, 0.8, 1.0);
+    double pitch = (84.0 * PI / 180) * fall * fall, a0[3], a1[3], lo = HUGE_VAL, lift;
     const double sole[3] = {0, 0, 0};
     int l, k, foot = tn_model_link_index(m, "r_foot");
     tn_model_start_q(m, q);
-    set_dof(m, q, "r_shoulder_y", 95 * react);
-    set_dof(m, q, "l_shoulder_y", 85 * react);
-    set_dof(m, q, "r_elbow_y", 15 * react);
-    set_dof(m, q, "l_elbow_y", 25 * react);
-    set_dof(m, q, "r_hip_y", 25 * react);
-    set_dof(m, q, "l_hip_y", 15 * react);
-    set_dof(m, q, "r_knee_y", 30 * react);
-    set_dof(m, q, "l_knee_y", 20 * react);
-    set_dof(m, q, "waist_y", 10 * react);
-    set_dof(m, q, "neck_y", -25 * react);
+    /* arms reach forward, then give at the elbows as the hands land */
+    set_dof(m, q, "r_shoulder_y", 80 * react + 70 * brace);
+    set_dof(m, q, "l_shoulder_y", 70 * react + 75 * brace);
+    set_dof(m, q, "r_elbow_y", 10 * react + 15 * brace);
+    set_dof(m, q, "l_elbow_y", 15 * react + 20 * brace);
+    set_dof(m, q, "r_hip_y", 8 * react);
+    set_dof(m, q, "l_hip_y", 4 * react);
+    set_dof(m, q, "r_knee_y", 12 * react);
+    set_dof(m, q, "l_knee_y", 6 * react);
+    set_dof(m, q, "waist_y", 6 * react);
+    set_dof(m, q, "neck_y", -30 * react);
     /* feet stay flat until the body is well over: ankles take up the pitch */
-    set_dof(m, q, "r_ankle_y", (pitch * 180 / PI) * (1 - fall) + 20 * react);
-    set_dof(m, q, "l_ankle_y", (pitch * 180 / PI) * (1 - fall) + 15 * react);
+    set_dof(m, q, "r_ankle_y", (pitch * 180 / PI) * (1 - fall) - 20 * brace);
+    set_dof(m, q, "l_ankle_y", (pitch * 180 / PI) * (1 - fall) - 25 * brace);
     /* rotate the root about +y (head forward) and keep the right ankle where it stood */
     q[3] = cos(0.5 * pitch);
     q[4] = 0;

@@ -22,7 +22,7 @@ void tnv_view_init(tnv_view *v, int w, int h)
     v->width = w;
     v->height = h;
     v->forces = 1;
-    v->force_scale = 0.4 / 1000.0;
+    v->force_scale = 1.0 / 1000.0;
     v->shadow = 1;
     v->text_scale = w >= 1000 ? 3 : w >= 480 ? 2 : 1;
     v->timeline = -1;
@@ -39,6 +39,12 @@ void tnv_view_caption(tnv_view *v, const char *fmt, ...)
     vsnprintf(v->caption[v->ncaption], TNV_CAPTION_LEN, fmt, ap);
     va_end(ap);
     v->ncaption++;
+}
+
+double tnv_caption_reserve(const tnv_view *v, int n)
+{
+    int s = v->text_scale;
+    return (double)(n * (TNV_GLYPH_HEIGHT + 3) * s + 4 * s) / v->height;
 }
 
 /* column-major matrices for glLoadMatrixd */

@@ -28,7 +28,10 @@ static void usage(FILE *f)
             "                     another renderer (default 1%% of the image; same renderer: 0)\n"
             "  --no-forces        no contact-force arrows     --peaks  colour links by peak force\n"
             "  --azimuth DEG      camera direction about z (default -60)\n"
-            "  --elevation DEG    camera height angle (default 18)\n",
+            "  --elevation DEG    camera height angle (default 18)\n"
+            "  --frames N         close the window after N frames (for scripts)\n"
+            "window keys: space play/pause, left/right step, up/down speed, drag the bar to\n"
+            "  scrub, mouse orbit/pan/zoom, f follow, c arrows, p peak colours, h help, q quit\n",
             TNV_DEMO_MODEL);
 }
 
@@ -106,6 +109,11 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--every")) bad = number(a, val, 1, 1e6, &o.every_ms);
         else if (!strcmp(a, "--time")) bad = number(a, val, -1e9, 1e9, &o.time);
         else if (!strcmp(a, "--tolerance")) bad = number(a, val, 0, 1e8, &tol);
+        else if (!strcmp(a, "--frames")) {
+            double n;
+            bad = number(a, val, 1, 1e9, &n);
+            o.frames = (int)n;
+        }
         else if (!strcmp(a, "--azimuth")) bad = number(a, val, -720, 720, &az);
         else if (!strcmp(a, "--elevation")) bad = number(a, val, -10, 89, &el);
         else {

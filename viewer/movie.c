@@ -109,11 +109,13 @@ int tnv_movie_scene(tnv_movie *mv, int f, tn_scene *sc)
 }
 
 int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevation,
-                     tn_camera *cam)
+                     double reserve, tn_camera *cam)
 {
+    const double fovy = 0.7;
     tn_bounds b;
     tn_error err;
-    double floor_pt[3];
+    double floor_pt[3], shift, u[3];
+    int a;
     tn_bounds_reset(&b);
     if (tn_bounds_add_trajectory(&b, &mv->model, mv->state, mv->q, mv->nframe, &err) != TN_OK)
         return tnv_fail("camera: %s", err.message);
@@ -123,8 +125,20 @@ int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevat
     floor_pt[2] = mv->model.opt.floor_height;
     if (b.lo[0] <= b.hi[0])
         tn_bounds_add_point(&b, floor_pt);
-    if (tn_camera_frame(&b, 0.7, aspect, azimuth, elevation, 0.08, cam, &err) != TN_OK)
+    if (reserve < 0 || reserve > 0.5)
+        reserve = 0;
+    /* frame into the image minus a band at the top (the caption's), then tilt the view up so
+     * the band falls above the body */
+    if (tn_camera_frame(&b, 2 * atan(tan(0.5 * fovy) * (1 - reserve)), aspect, azimuth,
+                        elevation, 0.06, cam, &err) != TN_OK)
         return tnv_fail("camera: %s (does the body have boxes?)", err.message);
+    cam->fovy = fovy;
+    shift = reserve * cam->distance * tan(0.5 * fovy);
+    u[0] = -sin(cam->elevation) * cos(azimuth);
+    u[1] = -sin(cam->elevation) * sin(azimuth);
+    u[2] = cos(cam->elevation);
+    for (a = 0; a < 3; a++)
+        cam->target[a] += shift * u[a];
     return 0;
 }
 

@@ -29,7 +29,10 @@ static int setup(const tnv_options *o, tnv_movie *mv, tnv_view *v, int w, int h)
         return -1;
     tnv_view_init(v, w, h);
     v->forces = o->forces;
-    if (tnv_movie_camera(mv, (double)w / h, o->azimuth, o->elevation, &v->cam)) {
+    if (o->filmstrip)
+        v->text_scale = w >= 300 ? 2 : 1;
+    if (tnv_movie_camera(mv, (double)w / h, o->azimuth, o->elevation,
+                         tnv_caption_reserve(v, 4), &v->cam)) {
         tnv_movie_free(mv);
         return -1;
     }
@@ -91,11 +94,10 @@ static int run_filmstrip(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_i
         v->ncaption = 0;
         tnv_view_caption(v, "t = %.2f s", mv->time[f]);
         if (k == 0) {
-            tnv_movie *m = mv;
-            char sc[TNV_CAPTION_LEN];
-            const char *b = strrchr(m->scenario, '/');
-            snprintf(sc, sizeof sc, "%.100s", b ? b + 1 : m->scenario[0] ? m->scenario : "-");
-            tnv_view_caption(v, "%s", sc);
+            /* the first tile names the scenario, as a figure caption would */
+            tnv_caption_frame(mv, f, v);
+            memmove(v->caption[0], v->caption[1], sizeof v->caption[0] * 3);
+            snprintf(v->caption[3], TNV_CAPTION_LEN, "t = %.2f s", mv->time[f]);
         }
         if (tnv_render(mv, f, v, o->peaks, tile)) {
             tnv_image_free(&strip);
@@ -271,6 +273,28 @@ static int run_check(const tnv_options *o, tnv_image *actual)
 }
 
 /* ---- the DOF sheet: every DOF at +20 degrees, one captioned tile each ---- */
+
+/* the root height that puts the lowest box corner of the start pose on the floor */
+static int stand_height(const tn_model *m, double *z)
+{
+    tn_state *s = tn_state_new(m);
+    double lo = HUGE_VAL;
+    int l, k, a;
+    if (!s)
+        return tnv_fail("out of memory");
+    for (l = 0; l < m->nlink; l++)
+        for (k = 0; k < 8 && m->link_box_size[l][0] > 0; k++) {
+            double c[3], w[3];
+            for (a = 0; a < 3; a++)
+                c[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+            tn_point_world(m, s, l, c, w);
+            if (w[2] < lo)
+                lo = w[2];
+        }
+    tn_state_free(s);
+    *z = lo < HUGE_VAL ? m->opt.floor_height - lo : 0;
+    return 0;
+}
 static int run_dof_sheet(const tnv_options *o)
 {
     tn_model m;
@@ -307,8 +331,12 @@ static int run_dof_sheet(const tnv_options *o)
         free(sc);
         return tnv_fail("out of memory");
     }
+    if (stand_height(&m, &t))
+        goto out_q;
     for (j = 0; j <= m.ndof; j++) {
         tn_model_start_q(&m, q + (size_t)j * m.nq);
+        if (m.floating)
+            q[(size_t)j * m.nq + 2] = t; /* the soles of the start pose on the floor */
         if (j > 0)
             q[(size_t)j * m.nq + 7 * m.floating + (j - 1)] += 20.0 * PI / 180.0;
     }
@@ -316,9 +344,7 @@ static int run_dof_sheet(const tnv_options *o)
         double *times = calloc((size_t)m.ndof + 1, sizeof(double));
         if (!times || tnv_movie_from_poses(&mv, &m, times, q, m.ndof + 1)) {
             free(times);
-            free(q);
-            free(sc);
-            return -1;
+            goto out_q;
         }
         free(times);
     }
@@ -331,7 +357,7 @@ static int run_dof_sheet(const tnv_options *o)
     v.forces = 0;
     v.text_scale = w >= 400 ? 2 : 1;
     /* front-right view: sagittal and frontal motions both show */
-    if (tnv_movie_camera(&mv, (double)w / h, -0.9, 0.25, &v.cam))
+    if (tnv_movie_camera(&mv, (double)w / h, -0.9, 0.25, tnv_caption_reserve(&v, 3), &v.cam))
         goto out;
     for (j = 0; j < m.ndof; j++) {
         int l = m.dof_link[j], b, col = j % cols, row = j / cols;
@@ -354,7 +380,6 @@ static int run_dof_sheet(const tnv_options *o)
             memcpy(sheet.rgb + (((size_t)row * h + y) * sheet.width + (size_t)col * w) * 3,
                    tile.rgb + (size_t)y * w * 3, (size_t)w * 3);
     }
-    (void)t;
     tnv_gl_identity(sheet.renderer, sizeof sheet.renderer, sheet.version, sizeof sheet.version);
     if (tnv_png_write(o->dof_sheet, &sheet))
         goto out;
@@ -367,6 +392,7 @@ out:
     ctx.ops->destroy(&ctx);
 out_movie:
     tnv_movie_free(&mv);
+out_q:
     free(q);
     free(sc);
     return rc;

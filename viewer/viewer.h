@@ -25,6 +25,8 @@ int tnv_fail(const char *fmt, ...)
 #endif
     ;
 
+typedef struct tnv_view tnv_view;
+
 /* ---- a trajectory with its model ---- */
 typedef struct tnv_movie {
     tn_model model;                  /* the body the trajectory was recorded with */
@@ -50,9 +52,10 @@ void tnv_movie_free(tnv_movie *mv);
 int tnv_movie_frame_at(const tnv_movie *mv, double t);
 /* Fills sc with frame f: boxes, floor, centre of mass and the estimated floor forces. */
 int tnv_movie_scene(tnv_movie *mv, int f, tn_scene *sc);
-/* A camera framing every frame of the movie from (azimuth, elevation) in radians. */
+/* A camera framing every frame of the movie from (azimuth, elevation) in radians, leaving the
+ * top fraction reserve (0..0.5) of the image free for the caption. */
 int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevation,
-                     tn_camera *cam);
+                     double reserve, tn_camera *cam);
 
 /* Reads the header paths of a trajectory file (each "" when absent; n bytes each). */
 int tnv_traj_info(const char *path, char *body, char *ranges, char *scenario, size_t n);
@@ -75,7 +78,7 @@ int tnv_demo_model(tn_model *m);
 int tnv_demo_write(const char *path);
 
 /* ---- drawing ---- */
-typedef struct tnv_view {
+struct tnv_view {
     int width, height;                          /* viewport (pixels) */
     tn_camera cam;                              /* the camera */
     int forces;                                 /* 1: draw contact-force arrows */
@@ -87,7 +90,7 @@ typedef struct tnv_view {
     int nhelp;                                  /* help lines, bottom left (0 = none) */
     const char *const *help;
     double timeline;                            /* played fraction 0..1, < 0: no timeline */
-} tnv_view;
+};
 
 /* A view of w x h pixels with the defaults: shadow and arrows on, text scale from the size. */
 void tnv_view_init(tnv_view *v, int w, int h);
@@ -97,6 +100,8 @@ void tnv_view_caption(tnv_view *v, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* The image fraction a caption of n lines takes at the top of view v. */
+double tnv_caption_reserve(const tnv_view *v, int n);
 /* Draws sc into the current GL context with fixed-function OpenGL 1.x. */
 void tnv_draw(const tn_scene *sc, const tnv_view *v);
 /* Width in pixels of s in the built-in font at scale. */
@@ -161,6 +166,7 @@ typedef struct tnv_options {
     int forces;                                 /* arrows on */
     int peaks;                                  /* colour by peak force */
     double azimuth, elevation;                  /* camera direction (rad) */
+    int frames;                                 /* window: close after this many, 0 = never */
 } tnv_options;
 
 int tnv_run_offscreen(const tnv_options *o);

@@ -155,7 +155,7 @@ int tnv_run_window(const tnv_options *o)
     app *a = calloc(1, sizeof *a);
     tnv_context ctx;
     double last;
-    int ww, wh;
+    int ww, wh, drawn = 0;
     if (!a)
         return tnv_fail("out of memory"), 1;
     if (tnv_movie_load(&a->mv, o->trajectory, o->model)) {
@@ -171,7 +171,7 @@ int tnv_run_window(const tnv_options *o)
     tnv_view_init(&a->v, ctx.width, ctx.height);
     a->v.forces = o->forces;
     if (tnv_movie_camera(&a->mv, (double)ctx.width / ctx.height, o->azimuth, o->elevation,
-                         &a->v.cam)) {
+                         tnv_caption_reserve(&a->v, 5), &a->v.cam)) {
         ctx.ops->destroy(&ctx);
         tnv_movie_free(&a->mv);
         free(a);
@@ -223,6 +223,8 @@ int tnv_run_window(const tnv_options *o)
         if (tnv_render(&a->mv, f, &a->v, a->peaks, NULL))
             break;
         ctx.ops->present(&ctx);
+        if (o->frames > 0 && ++drawn >= o->frames)
+            break;
     }
     ctx.ops->destroy(&ctx);
     tnv_movie_free(&a->mv);

@@ -1,0 +1,63 @@
+#!/bin/sh
+# Bad input to tentou-view: each case must exit non-zero with a clear message, never crash.
+B=${B:-build}
+V=$B/bin/tentou-view
+[ -x "$V" ] || { echo "viewer_errors: $V was not built"; exit 77; }
+T=$(mktemp -d) || exit 1
+trap 'chmod -R u+w "$T" 2>/dev/null; rm -rf "$T"' EXIT
+export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
+"$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
+fail=0
+
+# expect NAME PATTERN COMMAND...: non-zero exit (not a signal) and PATTERN on stderr
+expect() {
+    name=$1; pat=$2; shift 2
+    "$@" >"$T/out" 2>"$T/err"; rc=$?
+    if [ $rc -eq 0 ] || [ $rc -gt 125 ]; then
+        echo "FAIL $name: exit $rc"; cat "$T/err"; fail=1
+    elif ! grep -q -e "$pat" "$T/err"; then
+        echo "FAIL $name: no '$pat' in:"; cat "$T/err"; fail=1
+    else
+        echo "ok   $name: $(head -n 1 "$T/err")"
+    fi
+}
+
+expect "missing file" "cannot open" "$V" --offscreen "$T/nope.csv" -o "$T/frames"
+printf 'time,a,b\n0,1,2\n' >"$T/plain.csv"
+expect "not a trajectory" "not a tentou trajectory" "$V" --offscreen "$T/plain.csv" -o "$T/f"
+sed '4s/r_knee_y/r_knee_q/' "$T/demo.csv" >"$T/renamed.csv"
+expect "unknown column" "does not match" "$V" --offscreen "$T/renamed.csv" -o "$T/f"
+# a body without the column: drop r_knee_y everywhere
+awk -F, '/^#/{print;next} !k{for(i=1;i<=NF;i++)if($i=="r_knee_y")k=i}
+    {s="";for(i=1;i<=NF;i++)if(i!=k)s=s (s==""?"":",") $i;print s}' "$T/demo.csv" >"$T/dropped.csv"
+expect "missing DOF column" "no column 'r_knee_y'" "$V" --offscreen "$T/dropped.csv" -o "$T/f"
+# link positions recorded from another body: the pelvis 10 cm off in frame 1
+awk -F, 'BEGIN{OFS=","} /^#/{print;next} !k{for(i=1;i<=NF;i++)if($i=="pelvis_x")k=i}
+    n++==1{$k=$k+0.1} {print}' "$T/demo.csv" >"$T/moved.csv"
+expect "other body's links" "does not match the model" "$V" --offscreen "$T/moved.csv" -o "$T/f"
+sed '10s/,[^,]*$//' "$T/demo.csv" >"$T/short.csv"
+expect "short row" "fields, the header has" "$V" --offscreen "$T/short.csv" -o "$T/f"
+sed '10s/^\([^,]*\),/\1x,/' "$T/demo.csv" >"$T/nan.csv"
+expect "bad number" "not a finite number" "$V" --offscreen "$T/nan.csv" -o "$T/f"
+sed 's|^# body: .*|# body: /nonexistent/body.yaml|' "$T/demo.csv" >"$T/nobody.csv"
+expect "missing body file" "body file not found" "$V" --offscreen "$T/nobody.csv" -o "$T/f"
+: >"$T/afile"
+expect "output is a file" "not a directory" "$V" --offscreen "$T/demo.csv" -o "$T/afile"
+mkdir "$T/ro" && chmod a-w "$T/ro"
+if [ "$(id -u)" -ne 0 ]; then
+    expect "unwritable dir" "not writable" "$V" --offscreen "$T/demo.csv" -o "$T/ro"
+fi
+expect "unwritable png" "cannot write" "$V" "$T/demo.csv" --snapshot /nonexistent/dir/x.png
+expect "filmstrip without step" "needs --every" "$V" --offscreen "$T/demo.csv" --filmstrip "$T/s.png"
+expect "bad size" "--size" "$V" --offscreen "$T/demo.csv" -o "$T/f" --size 10xfoo
+expect "missing golden" "cannot open" "$V" "$T/demo.csv" --check "$T/none.png"
+printf 'not a png' >"$T/bad.png"
+expect "not a png" "not a PNG" "$V" "$T/demo.csv" --check "$T/bad.png"
+expect "no display" "no display" env -u DISPLAY -u WAYLAND_DISPLAY "$V" "$T/demo.csv"
+if ! command -v ffmpeg >/dev/null 2>&1; then
+    expect "no ffmpeg" "needs ffmpeg" "$V" --offscreen "$T/demo.csv" --video "$T/v.mp4"
+fi
+expect "bad video type" "mp4 or .gif" "$V" --offscreen "$T/demo.csv" --video "$T/v.avi"
+ls "$T" | grep -q '\.tmp' && { echo "FAIL a temp file was left behind"; ls "$T"; fail=1; }
+[ -e /nonexistent/dir/x.png ] && fail=1
+exit $fail

@@ -1,0 +1,36 @@
+#!/bin/sh
+# The GLFW window back end under a virtual X server renders the same pixels as OSMesa: both run
+# Mesa's llvmpipe with the same buffers, so the OSMesa golden must match exactly. Then the
+# interactive window runs a few frames and closes cleanly.
+B=${B:-build}
+V=$B/bin/tentou-view
+G=test/golden
+[ -x "$V" ] || { echo "viewer_glfw: $V was not built"; exit 77; }
+command -v xvfb-run >/dev/null 2>&1 || { echo "viewer_glfw: xvfb-run is not installed"; exit 77; }
+T=$(mktemp -d) || exit 1
+trap 'rm -rf "$T"' EXIT
+export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
+"$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
+if ! xvfb-run -a -s "-screen 0 1024x768x24" "$V" "$T/demo.csv" --snapshot "$T/probe.png" \
+        --size 32x32 --backend glfw >"$T/probe.log" 2>&1; then
+    if grep -q "no display\|GLFW error" "$T/probe.log"; then
+        echo "viewer_glfw: no usable X server with GLX under xvfb-run:"; cat "$T/probe.log"; exit 77
+    fi
+    cat "$T/probe.log"; exit 1
+fi
+fail=0
+for t in 0.00 0.70 1.20; do
+    # one server per run: xvfb-run -a picks a free display each time
+    xvfb-run -a -s "-screen 0 1024x768x24" "$V" "$T/demo.csv" --backend glfw \
+        --check "$G/demo_fall_t$t.png" --time $t || { echo "GLFW differs from OSMesa at t=$t"; fail=1; }
+done
+cp "$G/demo_fall_t0.70.png" "$T/g.png"
+# the window back end's pixels through the same check code: a snapshot from each must be equal
+xvfb-run -a -s "-screen 0 1024x768x24" "$V" "$T/demo.csv" --backend glfw --snapshot "$T/w.png" \
+    --time 0.5 --size 200x150 >/dev/null || fail=1
+"$V" "$T/demo.csv" --snapshot "$T/o.png" --time 0.5 --size 200x150 >/dev/null || fail=1
+cmp -s "$T/w.png" "$T/o.png" || { echo "GLFW and OSMesa snapshots differ at 200x150"; fail=1; }
+# the interactive window: 20 frames, then it closes itself
+xvfb-run -a -s "-screen 0 1024x768x24" "$V" "$T/demo.csv" --frames 20 --size 320x240 ||
+    { echo "the window mode failed"; fail=1; }
+exit $fail

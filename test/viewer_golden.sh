@@ -1,0 +1,47 @@
+#!/bin/sh
+# tentou-view --check against the golden images in test/golden/ (160x120, OSMesa, llvmpipe):
+# three moments of the built-in demo fall, exact when the renderer matches the one recorded in
+# each golden. Then the check itself must fail on a wrong frame and write actual + diff images.
+# Regenerate the goldens with:  sh test/viewer_golden.sh --update
+B=${B:-build}
+V=$B/bin/tentou-view
+G=test/golden
+[ -x "$V" ] || { echo "viewer_golden: $V was not built (OSMesa/GLFW/libpng missing?)"; exit 77; }
+T=$(mktemp -d) || exit 1
+trap 'rm -rf "$T"' EXIT
+# Mesa's own allocations stay alive until exit: not ours to report
+export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
+
+if ! "$V" --demo-trajectory "$T/demo.csv" >/dev/null; then echo "cannot write the demo"; exit 1; fi
+if ! "$V" "$T/demo.csv" --snapshot "$T/probe.png" --size 32x32 >"$T/probe.log" 2>&1; then
+    if grep -q "OSMesa could not create" "$T/probe.log"; then
+        echo "viewer_golden: OSMesa is unavailable here:"; cat "$T/probe.log"; exit 77
+    fi
+    echo "viewer_golden: offscreen rendering failed:"; cat "$T/probe.log"; exit 1
+fi
+
+fail=0
+for t in 0.00 0.70 1.20; do
+    g=$G/demo_fall_t$t.png
+    if [ "$1" = --update ]; then
+        "$V" "$T/demo.csv" --snapshot "$g" --time $t --size 160x120 || fail=1
+        continue
+    fi
+    if [ ! -f "$g" ]; then echo "missing golden $g"; fail=1; continue; fi
+    "$V" "$T/demo.csv" --check "$g" --time $t || { echo "golden mismatch: $g"; fail=1; }
+done
+[ "$1" = --update ] && exit $fail
+
+# a check that cannot fail proves nothing: the t=0.70 golden against the t=1.20 frame
+cp "$G/demo_fall_t0.70.png" "$T/wrong.png"
+if "$V" "$T/demo.csv" --check "$T/wrong.png" --time 1.2 >"$T/wrong.log" 2>&1; then
+    echo "the check passed a wrong frame"; cat "$T/wrong.log"; fail=1
+fi
+grep -q "pixels differ" "$T/wrong.log" || { echo "no difference report:"; cat "$T/wrong.log"; fail=1; }
+for f in "$T/wrong.actual.png" "$T/wrong.diff.png"; do
+    [ -s "$f" ] || { echo "the failed check did not write $f"; fail=1; }
+done
+# the actual image it wrote is the t=1.20 frame, so it passes against the t=1.20 golden
+"$V" "$T/demo.csv" --check "$T/wrong.actual.png" --time 1.2 >/dev/null ||
+    { echo "the written actual image is not the rendered frame"; fail=1; }
+exit $fail
