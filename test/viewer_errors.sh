@@ -30,7 +30,7 @@ expect "unknown column" "does not match" "$V" --offscreen "$T/renamed.csv" -o "$
 # a body without the column: drop r_knee_y everywhere
 awk -F, '/^#/{print;next} !k{for(i=1;i<=NF;i++)if($i=="r_knee_y")k=i}
     {s="";for(i=1;i<=NF;i++)if(i!=k)s=s (s==""?"":",") $i;print s}' "$T/demo.csv" >"$T/dropped.csv"
-expect "missing DOF column" "no column 'r_knee_y'" "$V" --offscreen "$T/dropped.csv" -o "$T/f"
+expect "missing DOF column" "expects 'r_knee_y'" "$V" --offscreen "$T/dropped.csv" -o "$T/f"
 # link positions recorded from another body: the pelvis 10 cm off in frame 1
 awk -F, 'BEGIN{OFS=","} /^#/{print;next} !k{for(i=1;i<=NF;i++)if($i=="pelvis_x")k=i}
     n++==1{$k=$k+0.1} {print}' "$T/demo.csv" >"$T/moved.csv"
@@ -38,7 +38,7 @@ expect "other body's links" "does not match the model" "$V" --offscreen "$T/move
 sed '10s/,[^,]*$//' "$T/demo.csv" >"$T/short.csv"
 expect "short row" "fields, the header has" "$V" --offscreen "$T/short.csv" -o "$T/f"
 sed '10s/^\([^,]*\),/\1x,/' "$T/demo.csv" >"$T/nan.csv"
-expect "bad number" "not a finite number" "$V" --offscreen "$T/nan.csv" -o "$T/f"
+expect "bad number" "expected a number" "$V" --offscreen "$T/nan.csv" -o "$T/f"
 sed 's|^# body: .*|# body: /nonexistent/body.yaml|' "$T/demo.csv" >"$T/nobody.csv"
 expect "missing body file" "body file not found" "$V" --offscreen "$T/nobody.csv" -o "$T/f"
 : >"$T/afile"

@@ -19,7 +19,7 @@ static void usage(FILE *f)
             "  tentou-view --offscreen TRAJECTORY.csv --video OUT.mp4|OUT.gif [--fps 30]\n"
             "  tentou-view TRAJECTORY.csv --snapshot OUT.png [--time T] [--backend osmesa|glfw]\n"
             "  tentou-view TRAJECTORY.csv --check GOLDEN.png [--time T] [--tolerance N]\n"
-            "  tentou-view --dof-sheet OUT.png [--model BODY.yaml] [--size 240x240]\n"
+            "  tentou-view --dof-sheet OUT.png [--model BODY.yaml] [--ranges R.yaml] [--size 240x240]\n"
             "  tentou-view --demo-trajectory OUT.csv\n"
             "options:\n"
             "  --model BODY       body file instead of the header's '# body:' (%s: built-in)\n"
@@ -27,7 +27,7 @@ static void usage(FILE *f)
             "  --tolerance N      pixels --check lets differ when the golden was drawn by\n"
             "                     another renderer (default 1%% of the image; same renderer: 0)\n"
             "  --no-forces        no contact-force arrows     --peaks  colour links by peak force\n"
-            "  --azimuth DEG      camera direction about z (default -60)\n"
+            "  --azimuth DEG      camera direction about z (default: across the fall)\n"
             "  --elevation DEG    camera height angle (default 18)\n"
             "  --frames N         close the window after N frames (for scripts)\n"
             "window keys: space play/pause, left/right step, up/down speed, drag the bar to\n"
@@ -65,7 +65,7 @@ int main(int argc, char **argv)
     tnv_options o;
     int i, offscreen = 0, size_given = 0;
     const char *demo = NULL;
-    double az = -60, el = 18, tol = -1;
+    double az = NAN, el = 18, tol = -1;
     memset(&o, 0, sizeof o);
     o.width = 640;
     o.height = 480;
@@ -126,7 +126,7 @@ int main(int argc, char **argv)
         i += takes;
     }
     o.tolerance = tol < 0 ? -1 : (int)tol;
-    o.azimuth = az * PI / 180;
+    o.azimuth = isnan(az) ? az : az * PI / 180;
     o.elevation = el * PI / 180;
     if (demo)
         return tnv_demo_write(demo) ? 1 : (printf("wrote %s\n", demo), 0);

@@ -7,15 +7,38 @@
 #include <string.h>
 #include <sys/stat.h>
 
-static int load_model(tn_model *m, const char *path, const char *traj)
+/* path as written, else relative to the trajectory's directory (where a recorder may have
+ * written it from); out gets the first that exists */
+static int resolve(const char *path, const char *traj, char *out, size_t n)
 {
     struct stat st;
-    if (!strcmp(path, TNV_DEMO_MODEL))
+    const char *slash = strrchr(traj, '/');
+    snprintf(out, n, "%s", path);
+    if (stat(out, &st) == 0 || path[0] == '/' || !slash)
+        return stat(out, &st) == 0 ? 0 : -1;
+    snprintf(out, n, "%.*s/%s", (int)(slash - traj), traj, path);
+    if (stat(out, &st) == 0)
+        return 0;
+    snprintf(out, n, "%s", path);
+    return -1;
+}
+
+int tnv_model_load(tn_model *m, const char *body, const char *ranges, const char *named_by)
+{
+    char bpath[1024], rpath[1024], msg[600];
+    tn_error err;
+    const char *by = named_by ? named_by : "the command line";
+    if (!strcmp(body, TNV_DEMO_MODEL))
         return tnv_demo_model(m);
-    if (stat(path, &st) != 0)
-        return tnv_fail("%s: body file not found (named by %s)", path, traj);
-    return tnv_fail("%s: this build reads no body files yet; use --model %s", path,
-                    TNV_DEMO_MODEL);
+    if (resolve(body, named_by ? named_by : "", bpath, sizeof bpath))
+        return tnv_fail("%s: body file not found (named by %s)", body, by);
+    if (ranges && ranges[0] && resolve(ranges, named_by ? named_by : "", rpath, sizeof rpath))
+        return tnv_fail("%s: range table not found (named by %s)", ranges, by);
+    if (tn_model_load(m, bpath, ranges && ranges[0] ? rpath : NULL, &err) != TN_OK) {
+        tn_error_format(&err, msg, sizeof msg);
+        return tnv_fail("%s", msg);
+    }
+    return 0;
 }
 
 static int finish(tnv_movie *mv)
@@ -30,19 +53,37 @@ static int finish(tnv_movie *mv)
 
 int tnv_movie_load(tnv_movie *mv, const char *path, const char *model_path)
 {
+    tn_trajectory_info info;
+    tn_trajectory t;
+    tn_error err;
+    char msg[600];
     memset(mv, 0, sizeof *mv);
     snprintf(mv->path, sizeof mv->path, "%s", path);
-    if (tnv_traj_info(path, mv->body, mv->ranges, mv->scenario, sizeof mv->body))
-        return -1;
-    if (model_path)
-        snprintf(mv->body, sizeof mv->body, "%s", model_path);
+    if (tn_trajectory_read_info(path, &info, &err) != TN_OK) {
+        tn_error_format(&err, msg, sizeof msg);
+        return tnv_fail("%s", msg);
+    }
+    snprintf(mv->body, sizeof mv->body, "%s", model_path ? model_path : info.body);
+    snprintf(mv->ranges, sizeof mv->ranges, "%s", info.ranges);
+    snprintf(mv->scenario, sizeof mv->scenario, "%s", info.scenario);
     if (!mv->body[0])
         return tnv_fail("%s: the header names no body ('# body: PATH'); give --model BODY.yaml",
                         path);
-    if (load_model(&mv->model, mv->body, path))
+    if (tnv_model_load(&mv->model, mv->body, mv->ranges, path))
         return -1;
-    if (tnv_traj_load(path, &mv->model, &mv->nframe, &mv->time, &mv->q))
+    if (tn_trajectory_load(&t, path, &mv->model, &err) != TN_OK) {
+        tn_error_format(&err, msg, sizeof msg);
+        if (err.code == TN_ERR_SCHEMA)
+            return tnv_fail("%s: the trajectory does not match body '%s'", msg, mv->model.name);
+        return tnv_fail("%s", msg);
+    }
+    if (tnv_traj_verify(path, &mv->model, &t)) {
+        tn_trajectory_free(&t);
         return -1;
+    }
+    mv->nframe = t.nframe;
+    mv->time = t.time;
+    mv->q = t.q;
     return finish(mv);
 }
 
@@ -116,6 +157,12 @@ int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevat
     tn_error err;
     double floor_pt[3], shift, u[3];
     int a;
+    if (isnan(azimuth)) {
+        /* look across the fall: the eye 60 degrees round from the way the pelvis went */
+        const double *q0 = mv->q, *q1 = mv->q + (size_t)(mv->nframe - 1) * mv->model.nq;
+        double dx = q1[0] - q0[0], dy = q1[1] - q0[1];
+        azimuth = (dx * dx + dy * dy > 1e-4 ? atan2(dy, dx) : 0) - 60.0 * 3.14159265358979 / 180;
+    }
     tn_bounds_reset(&b);
     if (tn_bounds_add_trajectory(&b, &mv->model, mv->state, mv->q, mv->nframe, &err) != TN_OK)
         return tnv_fail("camera: %s", err.message);

@@ -301,21 +301,17 @@ static int run_dof_sheet(const tnv_options *o)
     tnv_movie mv;
     tnv_view v;
     tnv_context ctx;
-    tnv_image tile, sheet;
+    tnv_image tile, sheet, ref;
     tn_scene *sc = malloc(sizeof *sc);
     double *q = NULL, t = 0;
     int w = o->width, h = o->height, cols, rows, j, y, rc = -1;
     const char *body = o->model ? o->model : TNV_DEMO_MODEL;
     memset(&sheet, 0, sizeof sheet);
     memset(&tile, 0, sizeof tile);
+    memset(&ref, 0, sizeof ref);
     if (!sc)
         return tnv_fail("out of memory");
-    if (strcmp(body, TNV_DEMO_MODEL)) {
-        free(sc);
-        return tnv_fail("%s: this build reads no body files yet; use --model %s", body,
-                        TNV_DEMO_MODEL);
-    }
-    if (tnv_demo_model(&m)) {
+    if (tnv_model_load(&m, body, o->ranges, NULL)) {
         free(sc);
         return -1;
     }
@@ -334,7 +330,11 @@ static int run_dof_sheet(const tnv_options *o)
     if (stand_height(&m, &t))
         goto out_q;
     for (j = 0; j <= m.ndof; j++) {
+        int k;
+        /* from the zero pose, where every frame is parallel: the sign shows plainly */
         tn_model_start_q(&m, q + (size_t)j * m.nq);
+        for (k = 0; k < m.ndof; k++)
+            q[(size_t)j * m.nq + 7 * m.floating + k] = 0;
         if (m.floating)
             q[(size_t)j * m.nq + 2] = t; /* the soles of the start pose on the floor */
         if (j > 0)
@@ -359,18 +359,35 @@ static int run_dof_sheet(const tnv_options *o)
     /* front-right view: sagittal and frontal motions both show */
     if (tnv_movie_camera(&mv, (double)w / h, -0.9, 0.25, tnv_caption_reserve(&v, 3), &v.cam))
         goto out;
+    /* the zero pose, to prove each DOF moves something visible */
+    if (tnv_movie_scene(&mv, 0, sc) || tnv_image_alloc(&ref, w, h))
+        goto out;
+    v.ncaption = 0;
+    tnv_draw(sc, &v);
+    tnv_read_rgb(w, h, ref.rgb);
     for (j = 0; j < m.ndof; j++) {
         int l = m.dof_link[j], b, col = j % cols, row = j / cols;
+        long moved = 0, p;
         if (tnv_movie_scene(&mv, j + 1, sc))
             goto out;
-        /* the moved link in yellow, so the eye finds it */
+        /* drawn plain first: only the motion may differ from the zero pose */
+        v.ncaption = 0;
+        tnv_draw(sc, &v);
+        tnv_read_rgb(w, h, tile.rgb);
+        for (p = 0; p < (long)w * h * 3; p++)
+            moved += tile.rgb[p] != ref.rgb[p];
+        if (moved < 30) {
+            tnv_fail("DOF '%s' at +20 deg changes %ld pixel values: it moves nothing visible",
+                     m.dof_name[j], moved);
+            goto out;
+        }
+        /* then the moved link in yellow, so the eye finds it, and the caption */
         for (b = 0; b < sc->nbox; b++)
             if (sc->box[b].link == l) {
                 sc->box[b].color[0] = 1.0f;
                 sc->box[b].color[1] = 0.85f;
                 sc->box[b].color[2] = 0.1f;
             }
-        v.ncaption = 0;
         tnv_view_caption(&v, "%s +20 deg", m.dof_name[j]);
         tnv_view_caption(&v, "%s", m.dof_motion[j][0] ? m.dof_motion[j] : "(no motion name)");
         tnv_view_caption(&v, "axis %c sign %+d", "XYZ"[m.dof_axis[j]], (int)m.dof_sign[j]);
@@ -389,6 +406,7 @@ static int run_dof_sheet(const tnv_options *o)
 out:
     tnv_image_free(&tile);
     tnv_image_free(&sheet);
+    tnv_image_free(&ref);
     ctx.ops->destroy(&ctx);
 out_movie:
     tnv_movie_free(&mv);

@@ -52,16 +52,18 @@ void tnv_movie_free(tnv_movie *mv);
 int tnv_movie_frame_at(const tnv_movie *mv, double t);
 /* Fills sc with frame f: boxes, floor, centre of mass and the estimated floor forces. */
 int tnv_movie_scene(tnv_movie *mv, int f, tn_scene *sc);
-/* A camera framing every frame of the movie from (azimuth, elevation) in radians, leaving the
+/* Loads a body (a YAML path, or TNV_DEMO_MODEL) with an optional range table; relative paths
+ * are also tried beside the file named_by (may be NULL). */
+int tnv_model_load(tn_model *m, const char *body, const char *ranges, const char *named_by);
+/* A camera framing every frame of the movie from (azimuth, elevation) in radians (azimuth NaN:
+ * chosen to look across the direction of the fall), leaving the
  * top fraction reserve (0..0.5) of the image free for the caption. */
 int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevation,
                      double reserve, tn_camera *cam);
 
-/* Reads the header paths of a trajectory file (each "" when absent; n bytes each). */
-int tnv_traj_info(const char *path, char *body, char *ranges, char *scenario, size_t n);
-/* Reads every frame of a trajectory file for model m: *time (nframe) and *q (nframe x nq) are
- * malloc'ed for the caller. */
-int tnv_traj_load(const char *path, const tn_model *m, int *nframe, double **time, double **q);
+/* Checks a trajectory t loaded from path for m: finite values, time in order, unit root
+ * quaternions (normalized in place) and recorded link positions agreeing with m. */
+int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t);
 
 /* ---- floor forces reconstructed from poses ---- */
 /* Adds to sc the normal floor force at each box corner below the floor in frame f, from the
@@ -151,6 +153,7 @@ int tnv_png_read(const char *path, tnv_image *img);
 typedef struct tnv_options {
     const char *trajectory;                     /* trajectory file, or NULL */
     const char *model;                          /* --model, or NULL */
+    const char *ranges;                         /* --ranges (for --dof-sheet), or NULL */
     const char *outdir;                         /* -o DIR */
     const char *filmstrip;                      /* --filmstrip OUT.png */
     const char *video;                          /* --video OUT.mp4|.gif */
