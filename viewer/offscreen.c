@@ -304,7 +304,8 @@ static int run_dof_sheet(const tnv_options *o)
     tnv_image tile, sheet, ref;
     tn_scene *sc = malloc(sizeof *sc);
     double *q = NULL, t = 0;
-    int w = o->width, h = o->height, cols, rows, j, y, rc = -1;
+    int w = o->width, h = o->height, cols, rows, j, y, b, rc = -1;
+    tn_camera cam[2];
     const char *body = o->model ? o->model : TNV_DEMO_MODEL;
     memset(&sheet, 0, sizeof sheet);
     memset(&tile, 0, sizeof tile);
@@ -359,24 +360,37 @@ static int run_dof_sheet(const tnv_options *o)
     /* front-right view: sagittal and frontal motions both show */
     if (tnv_movie_camera(&mv, (double)w / h, -0.9, 0.25, tnv_caption_reserve(&v, 3), &v.cam))
         goto out;
-    /* the zero pose, to prove each DOF moves something visible */
-    if (tnv_movie_scene(&mv, 0, sc) || tnv_image_alloc(&ref, w, h))
+    /* the zero pose from the tile's camera and its mirror image (a DOF hidden behind the body
+     * on one side shows on the other), to prove each DOF moves something visible */
+    cam[0] = v.cam;
+    if (tnv_movie_camera(&mv, (double)w / h, 0.9, 0.25, tnv_caption_reserve(&v, 3), &cam[1]) ||
+        tnv_movie_scene(&mv, 0, sc) || tnv_image_alloc(&ref, w, h * 2))
         goto out;
     v.ncaption = 0;
-    tnv_draw(sc, &v);
-    tnv_read_rgb(w, h, ref.rgb);
+    for (b = 0; b < 2; b++) {
+        v.cam = cam[b];
+        tnv_draw(sc, &v);
+        tnv_read_rgb(w, h, ref.rgb + (size_t)b * w * h * 3);
+    }
+    v.cam = cam[0];
     for (j = 0; j < m.ndof; j++) {
-        int l = m.dof_link[j], b, col = j % cols, row = j / cols;
+        int l = m.dof_link[j], col = j % cols, row = j / cols;
         long moved = 0, p;
         if (tnv_movie_scene(&mv, j + 1, sc))
             goto out;
         /* drawn plain first: only the motion may differ from the zero pose */
         v.ncaption = 0;
-        tnv_draw(sc, &v);
-        tnv_read_rgb(w, h, tile.rgb);
-        for (p = 0; p < (long)w * h * 3; p++)
-            moved += tile.rgb[p] != ref.rgb[p];
-        if (moved < 30) {
+        for (b = 1; b >= 0; b--) {
+            long n = 0;
+            v.cam = cam[b];
+            tnv_draw(sc, &v);
+            tnv_read_rgb(w, h, tile.rgb);
+            for (p = 0; p < (long)w * h * 3; p++)
+                n += tile.rgb[p] != ref.rgb[(size_t)b * w * h * 3 + (size_t)p];
+            if (n > moved)
+                moved = n;
+        }
+        if (moved < 6 + (long)w * h / 2000) {
             tnv_fail("DOF '%s' at +20 deg changes %ld pixel values: it moves nothing visible",
                      m.dof_name[j], moved);
             goto out;
