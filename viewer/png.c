@@ -51,6 +51,8 @@ static int encode(FILE *f, const tnv_image *img)
         return -1;
     }
     png_init_io(png, f);
+    /* frames are mostly flat colour: light compression is nearly as small and much faster */
+    png_set_compression_level(png, 3);
     png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
