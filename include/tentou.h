@@ -19,5 +19,6 @@
 #include "tentou/bvh.h"
 #include "tentou/rng.h"
 #include "tentou/ga.h"
+#include "tentou/scene.h"
 
 #endif
