@@ -91,54 +91,56 @@ void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const d
 
     external_forces(m, s, xfrc);
 
-    /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext */
+    /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext (massless bodies inside a
+     * joint start empty) */
     for (b = 0; b < m->nbody; b++) {
-        double Iv[6], vf[6];
         double *IA = s->work.IA[b], *pA = s->work.pA[b];
-        tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], IA);
-        tni_inertia_mul(IA, s->work.vel[b], Iv);
-        tni_force_cross(s->work.vel[b], Iv, vf);
-        for (int i = 0; i < 6; i++)
-            pA[i] = vf[i] - s->work.fext[b][i];
+        int i;
+        if (m->body_mass[b] > 0.0) {
+            double Iv[6], vf[6];
+            memcpy(IA, m->body_inertia[b], sizeof(double) * 21);
+            tni_inertia_mul(IA, s->work.vel[b], Iv);
+            tni_force_cross(s->work.vel[b], Iv, vf);
+            for (i = 0; i < 6; i++)
+                pA[i] = vf[i] - s->work.fext[b][i];
+        } else {
+            memset(IA, 0, sizeof(double) * 21);
+            for (i = 0; i < 6; i++)
+                pA[i] = -s->work.fext[b][i];
+        }
     }
 
     /* pass 2: articulated inertias, leaves to root */
     for (b = m->nbody - 1; b >= 1; b--) {
-        int k = m->body_axis[b], p = m->body_parent[b];
-        double sg = m->body_sign[b];
+        static const int col[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed (a, b) */
+        int k = m->body_axis[b], p = m->body_parent[b], i;
         double *IA = s->work.IA[b], *pA = s->work.pA[b], *U = s->work.U[b];
-        double Ia[21], pa[6], Ic[6], D, u, inv;
-        int i, j;
-        /* U = IA S, S = e_k on the angular side: column k of IA */
-        {   /* column k of [A B; B^T C]: A's column k over B's row k */
-            static const int col[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
-            U[0] = TNI_A(IA)[col[k][0]]; U[1] = TNI_A(IA)[col[k][1]]; U[2] = TNI_A(IA)[col[k][2]];
-            U[3] = TNI_B(IA)[3 * k]; U[4] = TNI_B(IA)[3 * k + 1]; U[5] = TNI_B(IA)[3 * k + 2];
-        }
+        double *A = TNI_A(IA), *B = TNI_B(IA), *C = TNI_C(IA);
+        double pa[6], Ic[6], w[6], D, u, inv;
+        /* U = IA S with S = e_k on the angular side: A's column k over B's row k */
+        U[0] = A[col[k][0]]; U[1] = A[col[k][1]]; U[2] = A[col[k][2]];
+        U[3] = B[3 * k]; U[4] = B[3 * k + 1]; U[5] = B[3 * k + 2];
         D = U[k];
-        u = sg * (tau ? tau[rv + b - 1] : 0.0) - pA[k];
+        u = m->body_sign[b] * (tau ? tau[rv + b - 1] : 0.0) - pA[k];
         s->work.D[b] = D;
         s->work.u[b] = u;
         inv = 1.0 / D;
-        /* Ia = IA - U U^T / D */
-        memcpy(Ia, IA, sizeof Ia);
-        for (i = 0; i < 3; i++) {
-            for (j = 0; j < 3; j++)
-                TNI_B(Ia)[3 * i + j] -= U[i] * U[3 + j] * inv;
-        }
-        {
-            static const int pi[6] = {0, 1, 2, 0, 0, 1}, pj[6] = {0, 1, 2, 1, 2, 2};
-            for (i = 0; i < 6; i++) {
-                TNI_A(Ia)[i] -= U[pi[i]] * U[pj[i]] * inv;
-                TNI_C(Ia)[i] -= U[3 + pi[i]] * U[3 + pj[i]] * inv;
-            }
-        }
-        /* pa = pA + Ia c + U u / D */
-        tni_inertia_mul(Ia, s->work.c[b], Ic);
         for (i = 0; i < 6; i++)
-            pa[i] = pA[i] + Ic[i] + U[i] * u * inv;
+            w[i] = U[i] * inv;
+        /* Ia = IA - U U^T / D, in place: IA is not needed again */
+        A[0] -= U[0] * w[0]; A[1] -= U[1] * w[1]; A[2] -= U[2] * w[2];
+        A[3] -= U[0] * w[1]; A[4] -= U[0] * w[2]; A[5] -= U[1] * w[2];
+        C[0] -= U[3] * w[3]; C[1] -= U[4] * w[4]; C[2] -= U[5] * w[5];
+        C[3] -= U[3] * w[4]; C[4] -= U[3] * w[5]; C[5] -= U[4] * w[5];
+        B[0] -= U[0] * w[3]; B[1] -= U[0] * w[4]; B[2] -= U[0] * w[5];
+        B[3] -= U[1] * w[3]; B[4] -= U[1] * w[4]; B[5] -= U[1] * w[5];
+        B[6] -= U[2] * w[3]; B[7] -= U[2] * w[4]; B[8] -= U[2] * w[5];
+        /* pa = pA + Ia c + U u / D */
+        tni_inertia_mul(IA, s->work.c[b], Ic);
+        for (i = 0; i < 6; i++)
+            pa[i] = pA[i] + Ic[i] + w[i] * u;
         tni_inertia_to_parent_add_axis(k, s->work.cs[b][0], s->work.cs[b][1], s->work.r[b],
-                                       m->body_shifted[b], Ia, s->work.IA[p]);
+                                       m->body_shifted[b], IA, s->work.IA[p]);
         {
             double fp[6];
             tni_force_to_parent_axis(k, s->work.cs[b][0], s->work.cs[b][1], s->work.r[b], pa, fp);

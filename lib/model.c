@@ -215,6 +215,8 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             m->body_h[b][k] = m->link_mass[l] * m->link_com[l][k];
         inertia_about_origin(m->link_mass[l], m->link_com[l], m->link_inertia[l], m->body_I[b]);
     }
+    for (k = 0; k < m->nbody; k++)
+        tni_inertia_rigid(m->body_mass[k], m->body_h[k], m->body_I[k], m->body_inertia[k]);
     tn_error_clear(err);
     return TN_OK;
 }

@@ -253,7 +253,7 @@ static inline void tni_rot_axis(int k, double c, double s, const double v[3], do
 }
 
 /* motion, parent -> child: [E w; E (v - r x w)], E = rotation by -angle */
-static inline void tni_motion_to_child_axis(int k, double c, double s, const double r[3],
+static inline void tni_motion_to_child_axis_k(int k, double c, double s, const double r[3],
                                             const double m[6], double out[6])
 {
     double t[3];
@@ -264,7 +264,7 @@ static inline void tni_motion_to_child_axis(int k, double c, double s, const dou
 }
 
 /* force, child -> parent: [E^T n + r x E^T f; E^T f] */
-static inline void tni_force_to_parent_axis(int k, double c, double s, const double r[3],
+static inline void tni_force_to_parent_axis_k(int k, double c, double s, const double r[3],
                                             const double f[6], double out[6])
 {
     double n[3], g[3], t[3];
@@ -309,7 +309,7 @@ static inline void tni_sandwich_axis_sym(int k, double c, double s, double S[6])
 
 /* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
  * the body sits at its parent's origin, as every DOF after a joint's first does) */
-static inline void tni_inertia_to_parent_add_axis(int k, double c, double s, const double r[3],
+static inline void tni_inertia_to_parent_add_axis_k(int k, double c, double s, const double r[3],
                                                   int shifted, const double I[21], double out[21])
 {
     double A[6], B[9], C[6];
@@ -350,6 +350,33 @@ static inline void tni_inertia_to_parent_add_axis(int k, double c, double s, con
     }
     for (a = 0; a < 9; a++)
         TNI_B(out)[a] += B[a];
+}
+
+/* The same three transforms with the axis made a compile-time constant in each branch, so the
+ * index arithmetic folds away (the hot loops of ABA and CRBA call these). */
+#define TNI_AXIS_DISPATCH(k, f, ...)                                                            \
+    do {                                                                                        \
+        if ((k) == 0) f(0, __VA_ARGS__);                                                        \
+        else if ((k) == 1) f(1, __VA_ARGS__);                                                   \
+        else f(2, __VA_ARGS__);                                                                 \
+    } while (0)
+
+static inline void tni_inertia_to_parent_add_axis(int k, double c, double s, const double r[3],
+                                                  int shifted, const double I[21], double out[21])
+{
+    TNI_AXIS_DISPATCH(k, tni_inertia_to_parent_add_axis_k, c, s, r, shifted, I, out);
+}
+
+static inline void tni_motion_to_child_axis(int k, double c, double s, const double r[3],
+                                            const double m[6], double out[6])
+{
+    TNI_AXIS_DISPATCH(k, tni_motion_to_child_axis_k, c, s, r, m, out);
+}
+
+static inline void tni_force_to_parent_axis(int k, double c, double s, const double r[3],
+                                            const double f[6], double out[6])
+{
+    TNI_AXIS_DISPATCH(k, tni_force_to_parent_axis_k, c, s, r, f, out);
 }
 
 #endif
