@@ -1,0 +1,182 @@
+/* The HTTP/1.1 upgrade request of RFC 6455 section 4, checked strictly but leniently where real
+ * clients differ (roslibpy writes "Upgrade: WebSocket"; Firefox "Connection: keep-alive, Upgrade").
+ * Extensions and subprotocols offered by clients are never selected. */
+#include "internal.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <string.h>
+
+size_t tni_http_head_length(const char *buf, size_t n)
+{
+    size_t i;
+    for (i = 3; i < n; i++)
+        if (buf[i] == '\n' && buf[i - 1] == '\r' && buf[i - 2] == '\n' && buf[i - 3] == '\r')
+            return i + 1;
+    return 0;
+}
+
+static int ieq(const char *a, size_t an, const char *b)
+{
+    size_t i, bn = strlen(b);
+    if (an != bn)
+        return 0;
+    for (i = 0; i < an; i++)
+        if (tolower((unsigned char)a[i]) != tolower((unsigned char)b[i]))
+            return 0;
+    return 1;
+}
+
+/* 1 if the comma-separated list value[0..n) holds token (case-insensitive) */
+static int has_token(const char *v, size_t n, const char *token)
+{
+    size_t i = 0;
+    while (i < n) {
+        size_t b, e;
+        while (i < n && (v[i] == ' ' || v[i] == '\t' || v[i] == ','))
+            i++;
+        b = i;
+        while (i < n && v[i] != ',')
+            i++;
+        e = i;
+        while (e > b && (v[e - 1] == ' ' || v[e - 1] == '\t'))
+            e--;
+        if (e > b && ieq(v + b, e - b, token))
+            return 1;
+    }
+    return 0;
+}
+
+int tni_origin_allowed(const char *o, size_t n, const char *const *origins, int norigins)
+{
+    static const char *const local[] = {"http://localhost", "http://127.0.0.1", "http://[::1]"};
+    size_t i, k;
+    int j;
+    for (i = 0; i < sizeof local / sizeof local[0]; i++) {
+        size_t ln = strlen(local[i]);
+        if (n < ln || !ieq(o, ln, local[i]))
+            continue;
+        if (n == ln)
+            return 1;
+        if (o[ln] != ':' || n == ln + 1 || n > ln + 6)
+            continue; /* "http://localhost.evil.example" must not pass */
+        for (k = ln + 1; k < n && isdigit((unsigned char)o[k]); k++)
+            ;
+        if (k == n)
+            return 1;
+    }
+    for (j = 0; j < norigins; j++)
+        if (origins[j] && strlen(origins[j]) == n && !memcmp(origins[j], o, n))
+            return 1;
+    return 0;
+}
+
+size_t tni_http_refusal(int status, char *resp, size_t cap)
+{
+    const char *reason, *extra = "";
+    int n;
+    switch (status) {
+    case 403: reason = "Forbidden"; break;
+    case 405: reason = "Method Not Allowed"; extra = "Allow: GET\r\n"; break;
+    case 426: reason = "Upgrade Required"; extra = "Sec-WebSocket-Version: 13\r\nUpgrade: websocket\r\n"; break;
+    case 503: reason = "Service Unavailable"; extra = "Retry-After: 1\r\n"; break;
+    default: status = 400; reason = "Bad Request"; break;
+    }
+    n = snprintf(resp, cap,
+                 "HTTP/1.1 %d %s\r\n%sContent-Type: text/plain\r\nContent-Length: %lu\r\n"
+                 "Connection: close\r\n\r\n%d %s\n",
+                 status, reason, extra, (unsigned long)(strlen(reason) + 5), status, reason);
+    return n < 0 ? 0 : (size_t)n >= cap ? cap - 1 : (size_t)n;
+}
+
+static int refuse(int status, char *resp, size_t cap, char *why, size_t wcap, const char *msg)
+{
+    snprintf(why, wcap, "%s", msg);
+    tni_http_refusal(status, resp, cap);
+    return status;
+}
+
+int tni_http_handshake(const char *req, size_t n, const char *const *origins, int norigins,
+                       char *resp, size_t cap, char *why, size_t wcap)
+{
+    const char *p = req, *end = req + n, *eol;
+    const char *key = NULL, *origin = NULL;
+    size_t key_n = 0, origin_n = 0;
+    int upgrade = 0, connection = 0, version = 0, version_seen = 0, host = 0;
+    unsigned char raw[32];
+    char accept[29];
+
+    /* request line: GET <target> HTTP/1.1 */
+    eol = memchr(p, '\r', n);
+    if (!eol || eol + 1 >= end || eol[1] != '\n')
+        return refuse(400, resp, cap, why, wcap, "malformed request line");
+    if ((size_t)(eol - p) < 14 || memcmp(p, "GET ", 4))
+        return refuse(memchr(p, ' ', (size_t)(eol - p)) ? 405 : 400, resp, cap, why, wcap,
+                      "not a GET request");
+    if (memcmp(eol - 9, " HTTP/1.1", 9))
+        return refuse(400, resp, cap, why, wcap, "not HTTP/1.1");
+    p = eol + 2;
+
+    /* header fields; names compare case-insensitively; values are trimmed */
+    while (p < end) {
+        const char *colon, *v, *ve;
+        eol = p;
+        while (eol + 1 < end && !(eol[0] == '\r' && eol[1] == '\n'))
+            eol++;
+        if (eol + 1 >= end)
+            return refuse(400, resp, cap, why, wcap, "header line without CRLF");
+        if (eol == p)
+            break; /* the empty line ending the head */
+        colon = memchr(p, ':', (size_t)(eol - p));
+        if (!colon || colon == p || *p == ' ' || *p == '\t')
+            return refuse(400, resp, cap, why, wcap, "malformed header line");
+        v = colon + 1;
+        while (v < eol && (*v == ' ' || *v == '\t'))
+            v++;
+        ve = eol;
+        while (ve > v && (ve[-1] == ' ' || ve[-1] == '\t'))
+            ve--;
+#define NAME(s) ieq(p, (size_t)(colon - p), s)
+        if (NAME("Upgrade"))
+            upgrade |= has_token(v, (size_t)(ve - v), "websocket");
+        else if (NAME("Connection"))
+            connection |= has_token(v, (size_t)(ve - v), "upgrade");
+        else if (NAME("Host"))
+            host = 1;
+        else if (NAME("Sec-WebSocket-Version")) {
+            version_seen = 1;
+            version = (ve - v == 2 && v[0] == '1' && v[1] == '3');
+        } else if (NAME("Sec-WebSocket-Key")) {
+            if (key)
+                return refuse(400, resp, cap, why, wcap, "repeated Sec-WebSocket-Key");
+            key = v;
+            key_n = (size_t)(ve - v);
+        } else if (NAME("Origin")) {
+            origin = v;
+            origin_n = (size_t)(ve - v);
+        }
+#undef NAME
+        p = eol + 2;
+    }
+    if (!upgrade || !connection)
+        return refuse(426, resp, cap, why, wcap, "not a WebSocket upgrade request");
+    if (!version_seen || !version)
+        return refuse(426, resp, cap, why, wcap, "Sec-WebSocket-Version is not 13");
+    if (!host)
+        return refuse(400, resp, cap, why, wcap, "no Host header");
+    if (!key || key_n != 24 || tni_base64_decode(key, key_n, raw, sizeof raw) != 16)
+        return refuse(400, resp, cap, why, wcap, "Sec-WebSocket-Key is not base64 of 16 bytes");
+    if (origin && !tni_origin_allowed(origin, origin_n, origins, norigins)) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "Origin '%.*s' is not allowed (see --allow-origin)",
+                 (int)(origin_n > 120 ? 120 : origin_n), origin);
+        return refuse(403, resp, cap, why, wcap, msg);
+    }
+    tni_ws_accept_key(key, key_n, accept);
+    snprintf(resp, cap,
+             "HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+             "Sec-WebSocket-Accept: %s\r\n\r\n",
+             accept);
+    snprintf(why, wcap, "ok");
+    return 101;
+}
