@@ -217,6 +217,11 @@ int tn_bridge_subscribers(const tn_bridge *b, const char *topic); /* current sub
  * -1 on a fatal error of the listening socket. */
 int tn_bridge_poll(tn_bridge *b, int timeout_ms);
 void tn_bridge_stats_get(const tn_bridge *b, tn_bridge_stats *out);
+/* Sets the simulation time (s) that rosapi/get_time reports. */
+void tn_bridge_set_time(tn_bridge *b, double sim_time);
+/* Sends a status frame (level "error", "warning" or "info") to every client whose set_level
+ * admits it, and to nobody else (unsolicited status breaks roslibpy). */
+void tn_bridge_status(tn_bridge *b, const char *level, const char *msg);
 /* The built-in full definition text (ROS 1 gendeps layout) of a type, NULL if unknown. */
 const char *tn_bridge_typedef(const char *type);
 
