@@ -5,6 +5,7 @@
 #include <string.h>
 
 static const tnt_command commands[] = {
+    {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},
     {"fall", tnt_cmd_fall, "simulate one fall: trajectory and damage report"},
     {"version", tnt_cmd_version, "print the version"},
 };

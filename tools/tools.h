@@ -14,6 +14,7 @@ typedef struct tnt_command {
 
 int tnt_cmd_version(int argc, char **argv);
 int tnt_cmd_fall(int argc, char **argv);
+int tnt_cmd_bridge(int argc, char **argv);
 
 /* prints "tentou: file:line:col: error: message" to stderr; returns 1 */
 int tnt_fail(const tn_error *err);
