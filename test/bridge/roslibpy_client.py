@@ -1,0 +1,176 @@
+"""The bridge seen by roslibpy: rate of /joint_states, commands that change the motion, lockstep
+stamps equal to the reported simulation time, and every /sim and rosapi service.
+Usage: roslibpy_client.py PORT BODY_YAML. Exits non-zero on the first failed check."""
+import math
+import sys
+import threading
+import time
+
+import roslibpy
+
+PORT = int(sys.argv[1])
+BODY = open(sys.argv[2]).read()
+checks = 0
+
+
+def check(cond, what):
+    global checks
+    if not cond:
+        print("FAIL:", what)
+        sys.exit(1)
+    checks += 1
+    print("ok:", what)
+
+
+ros = roslibpy.Ros("127.0.0.1", PORT)
+ros.run(timeout=10)
+check(ros.is_connected, "connected")
+
+
+def call(name, args=None, timeout=5):
+    return roslibpy.Service(ros, name, "any").call(roslibpy.ServiceRequest(args or {}), timeout=timeout)
+
+
+# rosapi, as roslibpy's helpers call it (3 s timeouts)
+topics = ros.get_topics()
+check("/joint_states" in topics and "/rosout" in topics and "/tf" in topics, "rosapi/topics lists the state topics")
+check(ros.get_topic_type("/joint_states") == "sensor_msgs/JointState", "rosapi/topic_type")
+check("/sim/step" in ros.get_services() and "/rosapi/get_param" in ros.get_services(), "rosapi/services")
+raw = call("/rosapi/topics_and_raw_types")
+i = raw["topics"].index("/joint_states")
+check(raw["types"][i] == "sensor_msgs/JointState" and "float64[] position" in raw["typedefs_full_text"][i]
+      and "MSG: std_msgs/Header" in raw["typedefs_full_text"][i], "rosapi/topics_and_raw_types with full definitions")
+check(call("/rosapi/nodes")["nodes"] == ["/tentou_sim"], "rosapi/nodes")
+det = call("/rosapi/node_details", {"node": "/tentou_sim"})
+check("/joint_command" in det["subscribing"] and "/joint_states" in det["publishing"] and "/sim/reset" in det["services"],
+      "rosapi/node_details")
+urdf = roslibpy.Param(ros, "robot_description").get(timeout=3)
+check(isinstance(urdf, str) and urdf.startswith("<?xml") and "<robot" in urdf, "get_param robot_description is the URDF")
+desc = []
+roslibpy.Topic(ros, "/robot_description", "std_msgs/String").subscribe(lambda m: desc.append(m["data"]))
+t0 = ros.get_time()
+check(set(t0.keys()) >= {"secs", "nsecs"}, "rosapi/get_time has secs and nsecs")
+
+# free-running at 100 Hz: about 100 JointState messages in one second, in order
+msgs = []
+lock = threading.Lock()
+
+
+def on_js(m):
+    with lock:
+        msgs.append(m)
+
+
+js = roslibpy.Topic(ros, "/joint_states", "sensor_msgs/JointState")
+js.subscribe(on_js)
+time.sleep(0.3)
+with lock:
+    msgs.clear()
+time.sleep(1.0)
+with lock:
+    n = len(msgs)
+    seqs = [m["header"]["seq"] for m in msgs]
+    last = msgs[-1] if msgs else None
+print("joint_states in 1 s:", n)
+check(80 <= n <= 120, "about 100 /joint_states per second free-running (got %d)" % n)
+check(all(b > a for a, b in zip(seqs, seqs[1:])), "seq increases")
+check(len(last["name"]) == 21 and len(last["position"]) == 21 and len(last["effort"]) == 21, "21 names, positions, efforts")
+check(len(desc) == 1 and desc[0] == urdf, "latched /robot_description arrives once on subscribe")
+
+# lockstep: the last stamp received equals values.sim_time after every step
+r = call("/sim/set_mode", {"mode": "lockstep"})
+check(r["success"], "set_mode lockstep")
+r = call("/sim/reset")
+check(r["success"], "reset")
+time.sleep(0.2)
+for k in range(5):
+    r = call("/sim/step", {"steps": 10})
+    with lock:
+        st = msgs[-1]["header"]["stamp"]
+    check(st == r["sim_time"], "step %d: last stamp %s == sim_time %s" % (k, st, r["sim_time"]))
+check(r["step"] == 50 and r["sim_time"] == {"secs": 0, "nsecs": 50000000}, "50 steps = 0.05 s")
+
+
+def elbow_after(command, steps=400):
+    call("/sim/reset")
+    if command:
+        pub = roslibpy.Topic(ros, "/joint_command", "humanoid_sim/JointCommand")
+        pub.publish(roslibpy.Message({"name": ["r_elbow_y"], "position": [1.2], "velocity": [0.0],
+                                      "effort": [0.0], "kp": [60.0], "kd": [2.0]}))
+    for _ in range(steps // 100):
+        r = call("/sim/step", {"steps": 100})
+    with lock:
+        m = msgs[-1]
+    return m["position"][m["name"].index("r_elbow_y")], r
+
+
+base, _ = elbow_after(False)
+moved, _ = elbow_after(True)
+print("r_elbow_y after 0.4 s: no command %.3f, command 1.2: %.3f" % (base, moved))
+check(abs(moved - 1.2) < 0.3 and abs(base - 1.2) > 0.6, "a joint command drives the elbow toward its target")
+
+# a bad command is refused as a whole and changes nothing
+roslibpy.Topic(ros, "/joint_command", "humanoid_sim/JointCommand").publish(
+    roslibpy.Message({"name": ["no_such_joint"], "position": [1.0]}))
+st = call("/sim/get_state")
+check(st["bad_messages"] >= 1 and st["mode"] == "lockstep", "get_state counts the bad command")
+
+
+def pelvis_x(push):
+    call("/sim/reset")
+    if push:
+        r = call("/sim/apply_push", {"link": "torso", "force": [-400.0, 0.0, 0.0], "duration": 0.1})
+        check(r["success"], "apply_push accepted")
+    tf = []
+    sub = roslibpy.Topic(ros, "/tf", "tf2_msgs/TFMessage")
+    sub.subscribe(lambda m: tf.append(m))
+    time.sleep(0.2)
+    call("/sim/step", {"steps": 300})
+    sub.unsubscribe()
+    check(tf and tf[-1]["transforms"][0]["header"]["frame_id"] == "world", "tf starts at world")
+    return tf[-1]["transforms"][0]["transform"]["translation"]["x"]
+
+
+x0, x1 = pelvis_x(False), pelvis_x(True)
+print("pelvis x after 0.3 s: no push %.4f, pushed %.4f" % (x0, x1))
+check(x1 < x0 - 0.01, "a backward push moves the pelvis backward")
+
+try:
+    call("/sim/apply_push", {"link": "nope", "force": [1, 0, 0], "duration": 0.1})
+    check(False, "apply_push to an unknown link fails")
+except roslibpy.core.ServiceException as e:
+    check("unknown link" in str(e), "apply_push to an unknown link fails with a reason")
+
+# load_model: YAML text works and republishes the description; junk fails
+r = call("/sim/load_model", {"yaml": BODY}, timeout=10)
+check(r["success"] and r["dofs"] == 21, "load_model with the body YAML text")
+time.sleep(0.3)
+check(len(desc) == 2, "load_model republishes /robot_description")
+try:
+    call("/sim/load_model", {"yaml": "links: [unterminated"})
+    check(False, "load_model with bad YAML fails")
+except roslibpy.core.ServiceException as e:
+    check("load_model" in str(e), "load_model with bad YAML fails with a reason")
+try:
+    call("/sim/step", {"steps": -3})
+    check(False, "a negative step count fails")
+except roslibpy.core.ServiceException:
+    check(True, "a negative step count fails")
+
+# back to free-running at 2x: simulated time runs ahead of the wall clock
+check(call("/sim/set_mode", {"mode": "free", "real_time_factor": 2.0})["success"], "set_mode free x2")
+a = call("/sim/get_state")["sim_time"]
+time.sleep(0.5)
+b = call("/sim/get_state")["sim_time"]
+dt = (b["secs"] - a["secs"]) + (b["nsecs"] - a["nsecs"]) * 1e-9
+print("simulated %.3f s in 0.5 s of wall time at rtf 2" % dt)
+check(0.7 < dt < 1.3, "real_time_factor 2 runs about twice as fast")
+try:
+    call("/sim/step", {"steps": 1})
+    check(False, "step outside lockstep fails")
+except roslibpy.core.ServiceException as e:
+    check("lockstep" in str(e), "step outside lockstep fails with a reason")
+
+js.unsubscribe()
+ros.terminate()
+print("roslibpy: %d checks passed" % checks)
