@@ -19,7 +19,7 @@ bridge_start() {
     BRIDGE_PID=$!
     i=0
     while [ $i -lt 100 ]; do
-        BRIDGE_PORT=$(sed -n 's/.*listening on ws:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$BRIDGE_TMP/out")
+        BRIDGE_PORT=$(sed -n 's/.*listening on ws:\/\/127\.0\.0\.1:\([0-9]*\).*/\1/p' "$BRIDGE_TMP/out" 2>/dev/null)
         [ -n "$BRIDGE_PORT" ] && return 0
         kill -0 "$BRIDGE_PID" 2>/dev/null || break
         sleep 0.1
