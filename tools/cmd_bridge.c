@@ -7,6 +7,7 @@
 #include "tools.h"
 
 #include "tentou/bridge.h"
+#include "tentou/urdf.h"
 
 #include <math.h>
 #include <signal.h>
@@ -76,53 +77,15 @@ static int joint0(const tn_model *m) { return m->nv - m->ndof; }
 
 /* ---- the robot description ---- */
 
-/* A URDF of the model: one link per model link with its inertia and contact box, and one
- * floating joint per model joint, so that every link pose comes from /tf (frame ids = link
- * names) whatever the number of DOFs of its joint. */
+/* The URDF of the model (tentou/urdf.h): one revolute joint per DOF, multi-DOF joints through
+ * intermediate links "LINK__DOF"; /tf publishes exactly that tree. */
 static char *make_urdf(const tn_model *m)
 {
-    tn_bytes b = {0};
-    char line[1024];
-    int i;
-    snprintf(line, sizeof line, "<?xml version=\"1.0\"?>\n<robot name=\"%s\">\n",
-             m->name[0] ? m->name : "tentou");
-    tn_bytes_put(&b, line, strlen(line));
-    for (i = 0; i < m->nlink; i++) {
-        const double *I = m->link_inertia[i], *c = m->link_com[i], *bc = m->link_box_center[i];
-        const double *bs = m->link_box_size[i];
-        snprintf(line, sizeof line,
-                 "  <link name=\"%s\">\n    <inertial><origin xyz=\"%.6g %.6g %.6g\"/>"
-                 "<mass value=\"%.6g\"/><inertia ixx=\"%.6g\" iyy=\"%.6g\" izz=\"%.6g\" "
-                 "ixy=\"%.6g\" ixz=\"%.6g\" iyz=\"%.6g\"/></inertial>\n",
-                 m->link_name[i], c[0], c[1], c[2], m->link_mass[i] > 0 ? m->link_mass[i] : 1e-6,
-                 I[0], I[1], I[2], I[3], I[4], I[5]);
-        tn_bytes_put(&b, line, strlen(line));
-        if (bs[0] > 0 && bs[1] > 0 && bs[2] > 0) {
-            snprintf(line, sizeof line,
-                     "    <visual><origin xyz=\"%.6g %.6g %.6g\"/><geometry><box size=\"%.6g "
-                     "%.6g %.6g\"/></geometry></visual>\n    <collision><origin xyz=\"%.6g %.6g "
-                     "%.6g\"/><geometry><box size=\"%.6g %.6g %.6g\"/></geometry></collision>\n",
-                     bc[0], bc[1], bc[2], bs[0], bs[1], bs[2], bc[0], bc[1], bc[2], bs[0], bs[1],
-                     bs[2]);
-            tn_bytes_put(&b, line, strlen(line));
-        }
-        tn_bytes_put(&b, "  </link>\n", 10);
-    }
-    for (i = 1; i < m->nlink; i++) {
-        const double *o = m->link_offset[i];
-        snprintf(line, sizeof line,
-                 "  <joint name=\"%s\" type=\"floating\"><parent link=\"%s\"/><child link=\"%s\"/>"
-                 "<origin xyz=\"%.6g %.6g %.6g\"/></joint>\n",
-                 m->joint_name[i][0] ? m->joint_name[i] : m->link_name[i],
-                 m->link_name[m->link_parent[i]], m->link_name[i], o[0], o[1], o[2]);
-        tn_bytes_put(&b, line, strlen(line));
-    }
-    tn_bytes_put(&b, "</robot>\n", 10);
-    if (b.failed) {
-        tn_bytes_free(&b);
-        return NULL;
-    }
-    return (char *)b.data;
+    size_t n = tn_urdf_string(m, NULL, 0);
+    char *u = n ? malloc(n + 1) : NULL;
+    if (u)
+        tn_urdf_string(m, u, n + 1);
+    return u;
 }
 
 static int publish_description(sim *x)
@@ -201,6 +164,32 @@ static void transform(tn_msg *m, unsigned seq, double t, const char *parent, con
     tn_msg_struct_end(m);
 }
 
+/* one revolute joint: a rotation by angle about a unit axis, after a translation */
+static void axis_transform(tn_msg *m, unsigned seq, double t, const char *parent,
+                           const char *child, const double p[3], int axis, double angle)
+{
+    double q[4] = {0, 0, 0, 0};
+    tn_msg_struct_begin(m, NULL);
+    tn_msg_header(m, "header", seq, t, parent);
+    tn_msg_string(m, "child_frame_id", child);
+    tn_msg_struct_begin(m, "transform");
+    tn_msg_struct_begin(m, "translation");
+    tn_msg_f64(m, "x", p[0]);
+    tn_msg_f64(m, "y", p[1]);
+    tn_msg_f64(m, "z", p[2]);
+    tn_msg_struct_end(m);
+    q[axis] = sin(0.5 * angle);
+    q[3] = cos(0.5 * angle);
+    tn_msg_struct_begin(m, "rotation");
+    tn_msg_f64(m, "x", q[0]);
+    tn_msg_f64(m, "y", q[1]);
+    tn_msg_f64(m, "z", q[2]);
+    tn_msg_f64(m, "w", q[3]);
+    tn_msg_struct_end(m);
+    tn_msg_struct_end(m);
+    tn_msg_struct_end(m);
+}
+
 static void publish_state(sim *x)
 {
     const tn_model *m = &x->model;
@@ -240,20 +229,27 @@ static void publish_state(sim *x)
         tn_msg_array_begin(g, "transforms");
         transform(g, x->seq, t, "world", m->link_name[0], s->link_pos[0], s->link_rot[0]);
         for (i = 1; i < m->nlink; i++) {
-            /* the child in its parent's frame: R_p^T (p_c - p_p), R_p^T R_c */
-            int p = m->link_parent[i];
-            const double *Rp = s->link_rot[p], *Rc = s->link_rot[i];
-            double d[3], pos[3], R[9];
-            int r, c;
-            for (k = 0; k < 3; k++)
-                d[k] = s->link_pos[i][k] - s->link_pos[p][k];
-            for (r = 0; r < 3; r++) {
-                pos[r] = Rp[0 + r] * d[0] + Rp[3 + r] * d[1] + Rp[6 + r] * d[2];
-                for (c = 0; c < 3; c++)
-                    R[3 * r + c] = Rp[0 + r] * Rc[0 + c] + Rp[3 + r] * Rc[3 + c] +
-                                   Rp[6 + r] * Rc[6 + c];
+            /* the URDF's chain: the first DOF carries the joint offset, each DOF rotates by
+             * dof_sign * q about its axis, and the last one ends at the link itself */
+            static const double zero[3] = {0, 0, 0};
+            char parent[2 * TN_NAME_MAX + 2], child[2 * TN_NAME_MAX + 2];
+            int nd = m->link_dof_num[i], d0 = m->link_dof_adr[i];
+            snprintf(parent, sizeof parent, "%s", m->link_name[m->link_parent[i]]);
+            if (nd == 0) {
+                static const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+                transform(g, x->seq, t, parent, m->link_name[i], m->link_offset[i], I);
+                continue;
             }
-            transform(g, x->seq, t, m->link_name[p], m->link_name[i], pos, R);
+            for (k = 0; k < nd; k++) {
+                int d = d0 + k;
+                if (k < nd - 1)
+                    snprintf(child, sizeof child, "%s__%s", m->link_name[i], m->dof_name[d]);
+                else
+                    snprintf(child, sizeof child, "%s", m->link_name[i]);
+                axis_transform(g, x->seq, t, parent, child, k ? zero : m->link_offset[i],
+                               m->dof_axis[d], m->dof_sign[d] * s->q[q0 + d]);
+                memcpy(parent, child, sizeof parent);
+            }
         }
         tn_msg_array_end(g);
         tn_msg_struct_end(g);

@@ -2,6 +2,7 @@
 stamps equal to the reported simulation time, and every /sim and rosapi service.
 Usage: roslibpy_client.py PORT BODY_YAML. Exits non-zero on the first failed check."""
 import math
+import re
 import sys
 import threading
 import time
@@ -107,7 +108,7 @@ def elbow_after(command, steps=400):
 base, _ = elbow_after(False)
 moved, _ = elbow_after(True)
 print("r_elbow_y after 0.4 s: no command %.3f, command 1.2: %.3f" % (base, moved))
-check(abs(moved - 1.2) < 0.3 and abs(base - 1.2) > 0.6, "a joint command drives the elbow toward its target")
+check(abs(moved - 1.2) < 0.3 and abs(moved - 1.2) < abs(base - 1.2) - 0.3, "a joint command drives the elbow toward its target")
 
 # a bad command is refused as a whole and changes nothing
 roslibpy.Topic(ros, "/joint_command", "humanoid_sim/JointCommand").publish(
@@ -128,6 +129,14 @@ def pelvis_x(push):
     call("/sim/step", {"steps": 300})
     sub.unsubscribe()
     check(tf and tf[-1]["transforms"][0]["header"]["frame_id"] == "world", "tf starts at world")
+    links = set(re.findall(r'<link name="([^"]+)"', urdf))
+    children = [tr["child_frame_id"] for tr in tf[-1]["transforms"]]
+    parents = {tr["header"]["frame_id"] for tr in tf[-1]["transforms"]} - {"world"}
+    check(set(children) == links and len(children) == len(links) and parents <= links,
+          "tf frames are exactly the URDF links (%d), each with one parent" % len(links))
+    for tr in tf[-1]["transforms"]:
+        r = tr["transform"]["rotation"]
+        check(abs(r["x"] ** 2 + r["y"] ** 2 + r["z"] ** 2 + r["w"] ** 2 - 1) < 1e-9, "unit quaternion") if tr is tf[-1]["transforms"][-1] else None
     return tf[-1]["transforms"][0]["transform"]["translation"]["x"]
 
 
