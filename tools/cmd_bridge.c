@@ -736,7 +736,7 @@ int tnt_cmd_bridge(int argc, char **argv)
     const char *file = NULL, *ranges = NULL, *origins[MAX_ORIGINS];
     tn_bridge_config cfg = tn_bridge_config_default();
     tn_error err;
-    double num, next_pub;
+    double num;
     int i, norigin = 0, rc = 1;
     long pub_every;
 
@@ -845,7 +845,6 @@ int tnt_cmd_bridge(int argc, char **argv)
     pub_every = (long)floor(1.0 / (x.rate * x.model.opt.timestep) + 0.5);
     if (pub_every < 1)
         pub_every = 1;
-    next_pub = 0;
     while (!stop_requested) {
         int wait_ms = 1;
         if (!x.lockstep && !x.diverged) {
@@ -857,16 +856,14 @@ int tnt_cmd_bridge(int argc, char **argv)
                 if (sim_step(&x))
                     break;
                 n++;
+                /* every state due is published, so a rate of 1 kHz means 1000 distinct states
+                 * per simulated second even when a round runs several steps */
                 if (x.step % pub_every == 0)
-                    next_pub = 1;
+                    publish_state(&x);
             }
             if (n == 100) {
                 x.wall_ref = now_s();
                 x.sim_ref = x.s->time;
-            }
-            if (next_pub) {
-                publish_state(&x);
-                next_pub = 0;
             }
             wait_ms = 1; /* poll's millisecond: steps run in small batches at 1 kHz on average */
         } else {
