@@ -13,8 +13,15 @@
 
 #define TNI_PI 3.14159265358979323846
 
+/* hot helpers are inlined where the compiler allows it, so axis constants fold */
+#if defined(__GNUC__)
+#define TNI_HOT static inline __attribute__((always_inline))
+#else
+#define TNI_HOT static inline
+#endif
+
 /* ---- 3-vectors and 3x3 matrices ---- */
-static inline void tni_cross(const double a[3], const double b[3], double out[3])
+TNI_HOT void tni_cross(const double a[3], const double b[3], double out[3])
 {
     double x = a[1] * b[2] - a[2] * b[1];
     double y = a[2] * b[0] - a[0] * b[2];
@@ -27,7 +34,7 @@ static inline double tni_dot(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static inline void tni_mat_vec(const double M[9], const double v[3], double out[3])
+TNI_HOT void tni_mat_vec(const double M[9], const double v[3], double out[3])
 {
     double x = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
     double y = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
@@ -35,7 +42,7 @@ static inline void tni_mat_vec(const double M[9], const double v[3], double out[
     out[0] = x; out[1] = y; out[2] = z;
 }
 
-static inline void tni_mat_t_vec(const double M[9], const double v[3], double out[3])
+TNI_HOT void tni_mat_t_vec(const double M[9], const double v[3], double out[3])
 {
     double x = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
     double y = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
@@ -86,7 +93,7 @@ static inline void tni_axis_rot(int k, double c, double s, double R[9])
 }
 
 /* ---- packed symmetric 3x3 ---- */
-static inline void tni_sym_vec(const double S[6], const double v[3], double out[3])
+TNI_HOT void tni_sym_vec(const double S[6], const double v[3], double out[3])
 {
     double x = S[0] * v[0] + S[3] * v[1] + S[4] * v[2];
     double y = S[3] * v[0] + S[1] * v[1] + S[5] * v[2];
@@ -113,7 +120,7 @@ static inline void tni_sym_pack(const double M[9], double S[6])
 #define TNI_C(I) ((I) + 15)
 
 /* out = I * [w; v] */
-static inline void tni_inertia_mul(const double I[21], const double m[6], double out[6])
+TNI_HOT void tni_inertia_mul(const double I[21], const double m[6], double out[6])
 {
     const double *A = TNI_A(I), *B = TNI_B(I), *C = TNI_C(I);
     double a[3], b[3], c[3], d[3];
@@ -229,7 +236,7 @@ static inline void tni_motion_cross(const double m[6], const double s[6], double
 }
 
 /* force cross product: out = m x* f */
-static inline void tni_force_cross(const double m[6], const double f[6], double out[6])
+TNI_HOT void tni_force_cross(const double m[6], const double f[6], double out[6])
 {
     double a[3], b[3], c[3];
     tni_cross(m, f, a);
@@ -243,7 +250,7 @@ static inline void tni_force_cross(const double m[6], const double f[6], double 
 /* ---- transforms of a revolute body: E rotates by -angle about axis k (cosine c, sine s) ---- */
 
 /* rotation of v by +angle about axis k */
-static inline void tni_rot_axis(int k, double c, double s, const double v[3], double out[3])
+TNI_HOT void tni_rot_axis(int k, double c, double s, const double v[3], double out[3])
 {
     int i = (k + 1) % 3, j = (k + 2) % 3;
     double vi = v[i], vj = v[j];
@@ -253,7 +260,7 @@ static inline void tni_rot_axis(int k, double c, double s, const double v[3], do
 }
 
 /* motion, parent -> child: [E w; E (v - r x w)], E = rotation by -angle */
-static inline void tni_motion_to_child_axis_k(int k, double c, double s, const double r[3],
+TNI_HOT void tni_motion_to_child_axis_k(int k, double c, double s, const double r[3],
                                             const double m[6], double out[6])
 {
     double t[3];
@@ -264,7 +271,7 @@ static inline void tni_motion_to_child_axis_k(int k, double c, double s, const d
 }
 
 /* force, child -> parent: [E^T n + r x E^T f; E^T f] */
-static inline void tni_force_to_parent_axis_k(int k, double c, double s, const double r[3],
+TNI_HOT void tni_force_to_parent_axis_k(int k, double c, double s, const double r[3],
                                             const double f[6], double out[6])
 {
     double n[3], g[3], t[3];
@@ -276,7 +283,7 @@ static inline void tni_force_to_parent_axis_k(int k, double c, double s, const d
 }
 
 /* M <- R M R^T for R the rotation by +angle about axis k (M full 3x3, in place) */
-static inline void tni_sandwich_axis(int k, double c, double s, double M[9])
+TNI_HOT void tni_sandwich_axis(int k, double c, double s, double M[9])
 {
     int i = (k + 1) % 3, j = (k + 2) % 3;
     double ii = M[3 * i + i], ij = M[3 * i + j], ji = M[3 * j + i], jj = M[3 * j + j];
@@ -293,7 +300,7 @@ static inline void tni_sandwich_axis(int k, double c, double s, double M[9])
 }
 
 /* the same for a packed symmetric matrix, directly on its six entries */
-static inline void tni_sandwich_axis_sym(int k, double c, double s, double S[6])
+TNI_HOT void tni_sandwich_axis_sym(int k, double c, double s, double S[6])
 {
     static const int pair[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed index of (a, b) */
     int i = (k + 1) % 3, j = (k + 2) % 3;
@@ -309,7 +316,7 @@ static inline void tni_sandwich_axis_sym(int k, double c, double s, double S[6])
 
 /* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
  * the body sits at its parent's origin, as every DOF after a joint's first does) */
-static inline void tni_inertia_to_parent_add_axis_k(int k, double c, double s, const double r[3],
+TNI_HOT void tni_inertia_to_parent_add_axis_k(int k, double c, double s, const double r[3],
                                                   int shifted, const double I[21], double out[21])
 {
     double A[6], B[9], C[6];
