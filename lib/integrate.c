@@ -59,10 +59,22 @@ void tn_integrate_q(const tn_model *m, const double *q, const double *v, double 
         q_out[rq + j] = q[rq + j] + v[rv + j] * dt;
 }
 
-/* One evaluation of the dynamics at s->q, s->v: forces, then ABA into s->qacc. */
-static void evaluate(const tn_model *m, const tn_input *in, tn_state *s)
+/* kinematics, unless the previous step already ended on exactly this q and v */
+static void kinematics_cached(const tn_model *m, tn_state *s)
 {
+    if (s->work.kin_valid && !memcmp(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq) &&
+        !memcmp(s->work.kin_v, s->v, sizeof(double) * (size_t)m->nv))
+        return;
     tn_kinematics(m, s);
+}
+
+/* One evaluation of the dynamics at s->q, s->v: forces, then ABA into s->qacc. */
+static void evaluate(const tn_model *m, const tn_input *in, tn_state *s, int first)
+{
+    if (first)
+        kinematics_cached(m, s);
+    else
+        tn_kinematics(m, s);
     tni_forces(m, in, s);
     tni_aba_prepared(m, s, s->qfrc, (const double(*)[6])s->xfrc, s->qacc);
 }
@@ -92,7 +104,7 @@ static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
                 s->v[i] = v0[i] + a * s->work.k[st - 1][1][i];
         }
         s->time = t0 + a; /* forces that depend on time see the stage's time */
-        evaluate(m, in, s);
+        evaluate(m, in, s, st == 0);
         tn_q_rate(m, s->q, s->v, qdot);
         for (i = 0; i < nq; i++)
             s->work.k[st][0][i] = qdot[i];
@@ -113,7 +125,7 @@ static void step_semi_implicit(const tn_model *m, const tn_input *in, tn_state *
 {
     double h = m->opt.timestep;
     int i;
-    evaluate(m, in, s);
+    evaluate(m, in, s, 1);
     for (i = 0; i < m->nv; i++)
         s->v[i] += h * s->qacc[i];
     tn_integrate_q(m, s->q, s->v, h, s->q);
@@ -138,6 +150,9 @@ tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
     }
     s->time = t0 + m->opt.timestep;
     tn_kinematics(m, s);
+    memcpy(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq);
+    memcpy(s->work.kin_v, s->v, sizeof(double) * (size_t)m->nv);
+    s->work.kin_valid = 1;
     /* record the floor forces of the end state and move the friction anchors */
     if (m->opt.floor_enabled) {
         tn_contact_forces(m, s);

@@ -107,6 +107,8 @@ typedef struct tn_state {
         double k[4][2][TN_MAX_NV];      /* RK4 stage derivatives: velocity, acceleration */
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];
         double step_start;              /* time at the start of the step being taken */
+        double kin_q[TN_MAX_NQ], kin_v[TN_MAX_NV]; /* q, v of the kinematics a step ended on */
+        int kin_valid;                  /* 1 while kin_q, kin_v describe the kinematics */
     } work;
 } tn_state;
 

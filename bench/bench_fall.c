@@ -1,0 +1,109 @@
+/* Fall benchmark: the paper's scenario stepped as an episode runs it (RK4, 1 ms, floor, push,
+ * PD control), timed over whole falls.
+ *
+ *   bench_fall [SCENARIO]
+ *
+ * Prints the median over REPS falls of ns per step and of wall time per simulated second, for
+ * the whole fall (to rest) and for the first 0.7 s (standing, pushed, falling: the part that
+ * decides the damage). When TN_BENCH_DIR is set it writes the body's URDF and the medians there
+ * for bench/mujoco_fall.py, which steps the same body in MuJoCo. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "tentou.h"
+
+#define REPS 9
+
+static double now_ns(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(int argc, char **argv)
+{
+    static tn_scenario sc;
+    const char *path = argc > 1 ? argv[1] : "models/scenarios/paper-push.yaml";
+    const char *dir = getenv("TN_BENCH_DIR");
+    double per_step[REPS], per_second[REPS], t_end = 0;
+    tn_error err;
+    tn_state *s;
+    tn_input in;
+    long steps = 0;
+    int r;
+    if (tn_scenario_load(&sc, path, NULL, &err) != TN_OK) {
+        char buf[600];
+        tn_error_format(&err, buf, sizeof buf);
+        fprintf(stderr, "bench_fall: %s\n", buf);
+        return 1;
+    }
+    s = tn_state_new(&sc.model);
+    for (r = 0; r < REPS; r++) {
+        double t0;
+        tn_scenario_start(&sc, s, NULL);
+        t0 = now_ns();
+        tn_episode_run(&sc, NULL, s, NULL, NULL, NULL, NULL);
+        per_step[r] = (now_ns() - t0) / (s->time / sc.model.opt.timestep);
+        per_second[r] = per_step[r] * 1e-9 / sc.model.opt.timestep;
+        t_end = s->time;
+    }
+    qsort(per_step, REPS, sizeof(double), cmp_double);
+    qsort(per_second, REPS, sizeof(double), cmp_double);
+    steps = (long)(t_end / sc.model.opt.timestep + 0.5);
+    printf("tentou fall: %s, %s, %g s step, floor k %g N/m; %ld steps to rest, median of %d falls\n",
+           path, sc.model.opt.integrator == TN_RK4 ? "RK4" : "semi-implicit", sc.model.opt.timestep,
+           sc.model.opt.floor_stiffness, steps, REPS);
+    printf("  RK4 step with contacts     %9.1f ns   (min %.1f, max %.1f)\n", per_step[REPS / 2],
+           per_step[0], per_step[REPS - 1]);
+    printf("  steps per second           %9.0f\n", 1e9 / per_step[REPS / 2]);
+    printf("  wall per simulated second  %9.2f ms\n", per_second[REPS / 2] * 1e3);
+    /* a pure stepping loop over the same fall, no episode bookkeeping */
+    {
+        double t0, loop[REPS];
+        int i;
+        tn_input_clear(&in);
+        in.npush = sc.npush;
+        memcpy(in.push, sc.push, sizeof in.push);
+        in.control = &sc.control;
+        for (r = 0; r < REPS; r++) {
+            tn_scenario_start(&sc, s, NULL);
+            t0 = now_ns();
+            for (i = 0; i < 1000; i++)
+                tn_step(&sc.model, &in, s);
+            loop[r] = (now_ns() - t0) / 1000;
+        }
+        qsort(loop, REPS, sizeof(double), cmp_double);
+        printf("  first second, bare loop    %9.1f ns per step\n", loop[REPS / 2]);
+    }
+    if (dir) {
+        char p[600];
+        FILE *f;
+        snprintf(p, sizeof p, "%s/fall.urdf", dir);
+        tn_urdf_write(&sc.model, p, NULL);
+        snprintf(p, sizeof p, "%s/fall.txt", dir);
+        if ((f = fopen(p, "w"))) {
+            int j;
+            fprintf(f, "step_ns %.3f\ntimestep %.17g\nstiffness %.17g\ndamping %.17g\n",
+                    per_step[REPS / 2], sc.model.opt.timestep, sc.model.opt.floor_stiffness,
+                    sc.model.opt.floor_damping);
+            fprintf(f, "root");
+            for (j = 0; j < 7; j++)
+                fprintf(f, " %.17g", sc.start_q[j]);
+            fprintf(f, "\n");
+            for (j = 0; j < sc.model.ndof; j++)
+                fprintf(f, "dof %s %.17g\n", sc.model.dof_name[j], sc.start_q[7 + j]);
+            fclose(f);
+        }
+    }
+    tn_state_free(s);
+    return 0;
+}

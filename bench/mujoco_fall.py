@@ -1,0 +1,91 @@
+"""MuJoCo stepping the same body as bench_fall: the humanoid's URDF (box collision geometry),
+a free root, a floor plane, RK4 at the same timestep, from tentou's settled stance, with the
+paper's push applied for 0.1 s. Prints MuJoCo's median microseconds per step (mj_step in a
+Python loop, minus the measured cost of the loop on an empty model) and tentou's ratio.
+
+Reads $TN_BENCH_DIR/fall.urdf and fall.txt, written by bench_fall. Prints "skipped" rows when
+mujoco or numpy is missing."""
+import os
+import statistics
+import sys
+import time
+
+REPS = 7
+STEPS = 1000
+
+
+def main():
+    bench_dir = os.environ.get("TN_BENCH_DIR", "build/bench")
+    urdf = os.path.join(bench_dir, "fall.urdf")
+    info = os.path.join(bench_dir, "fall.txt")
+    print("mujoco stepping the paper's fall on %s" % urdf)
+    try:
+        import mujoco
+        import numpy as np
+    except ImportError as e:
+        print("  skipped: %s" % e)
+        return 0
+    if not os.path.exists(urdf) or not os.path.exists(info):
+        print("  skipped: run bench_fall first (no %s)" % info)
+        return 0
+    values, dofs, root = {}, {}, None
+    for line in open(info):
+        parts = line.split()
+        if parts[0] == "dof":
+            dofs[parts[1]] = float(parts[2])
+        elif parts[0] == "root":
+            root = [float(x) for x in parts[1:]]
+        else:
+            values[parts[0]] = float(parts[1])
+
+    spec = mujoco.MjSpec.from_file(urdf)
+    spec.option.timestep = values["timestep"]
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    body = spec.worldbody.first_body()
+    body.add_freejoint()
+    floor = spec.worldbody.add_geom()
+    floor.type = mujoco.mjtGeom.mjGEOM_PLANE
+    floor.size = [10, 10, 0.1]
+    model = spec.compile()
+    data = mujoco.MjData(model)
+
+    def reset():
+        mujoco.mj_resetData(model, data)
+        data.qpos[0:3] = root[0:3]
+        data.qpos[3:7] = root[3:7]  # both w x y z
+        for name, q in dofs.items():
+            j = model.joint(name)
+            data.qpos[model.jnt_qposadr[j.id]] = q
+        mujoco.mj_forward(model, data)
+
+    torso = model.body("torso").id
+    times = []
+    for _ in range(REPS):
+        reset()
+        t0 = time.perf_counter_ns()
+        for i in range(STEPS):
+            data.xfrc_applied[torso, 0] = -1000.0 if i < 100 else 0.0
+            mujoco.mj_step(model, data)
+        times.append((time.perf_counter_ns() - t0) / STEPS)
+    # the cost of the Python loop itself, on an empty model
+    empty = mujoco.MjModel.from_xml_string("<mujoco/>")
+    edata = mujoco.MjData(empty)
+    overhead = []
+    for _ in range(REPS):
+        t0 = time.perf_counter_ns()
+        for i in range(STEPS):
+            edata.xfrc_applied[0, 0] = -1000.0 if i < 100 else 0.0
+            mujoco.mj_step(empty, edata)
+        overhead.append((time.perf_counter_ns() - t0) / STEPS)
+    mj = statistics.median(times) - statistics.median(overhead)
+    print("  mujoco %s, nq %d nv %d, %d contacts at the end" % (mujoco.__version__, model.nq, model.nv, data.ncon))
+    print("  MuJoCo RK4 step            %9.1f ns   (%.1f per call minus %.1f loop cost)"
+          % (mj, statistics.median(times), statistics.median(overhead)))
+    tn = values["step_ns"]
+    print("  tentou RK4 step, contacts  %9.1f ns   (bench_fall)" % tn)
+    print("  tentou / MuJoCo               %6.2f      (target <= 0.1)" % (tn / mj))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
