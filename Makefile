@@ -53,7 +53,7 @@ PROGRAM := $(B)/bin/tentou
 VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 
-.PHONY: all test check bench install uninstall clean paper layering
+.PHONY: all test check bench install uninstall clean demo layering
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
 # the library never includes GL, windowing, image or socket headers, nor the tools
@@ -101,10 +101,15 @@ $(B)/bin/tentou-view: $(VIEW_OBJ) $(STATIC)
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(VIEW_OBJ) $(STATIC) $$(pkg-config --libs $(VIEW_PKGS)) -lGL $(LIBS)
 
+# the .pc file names the prefix it is installed under, so install writes it anew
+define write_pc
+printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
+  '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)'
+endef
+
 $(PCFILE): include/tentou.h Makefile
 	@mkdir -p $(dir $@)
-	$(Q)printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
-	  '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)' > $@
+	$(Q)$(write_pc) > $@
 
 # tests: each test/test_*.c is one cmocka program; test/run.sh runs them and the script tests
 $(B)/test/%: test/%.c $(STATIC) $(BRIDGE)
@@ -122,6 +127,12 @@ check:
 	$(Q)sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory test
 
+# the README's main command (until the evolution lands: one fall per age group)
+demo:
+	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory all
+	$(Q)sh scripts/demo.sh
+
 $(B)/bench/%: bench/%.c $(STATIC)
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) $(REQ_CFLAGS) -O3 -march=native $(CFLAGS) $(LDSAN) -o $@ $< $(STATIC) $(LIBS)
@@ -133,16 +144,17 @@ install: all
 	install -d $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)
 	install -m 644 include/tentou.h $(DESTDIR)$(INCDIR)/
 	install -m 644 include/tentou/*.h $(DESTDIR)$(INCDIR)/tentou/
-	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
+	install -m 644 $(STATIC) $(BRIDGE) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
 	ln -sf libtentou.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libtentou.so.$(SOMAJOR)
 	ln -sf libtentou.so.$(SOMAJOR) $(DESTDIR)$(LIBDIR)/libtentou.so
 	install -m 755 $(PROGRAM) $(VIEWER) $(DESTDIR)$(BINDIR)/
-	install -m 644 $(PCFILE) $(DESTDIR)$(PKGDIR)/
+	$(write_pc) > $(DESTDIR)$(PKGDIR)/tentou.pc
 
 uninstall:
 	rm -rf $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(INCDIR)/tentou.h $(DESTDIR)$(PKGDIR)/tentou.pc
-	rm -f $(DESTDIR)$(LIBDIR)/libtentou.* $(DESTDIR)$(BINDIR)/tentou $(DESTDIR)$(BINDIR)/tentou-view
+	rm -f $(DESTDIR)$(LIBDIR)/libtentou.* $(DESTDIR)$(LIBDIR)/libtentou-bridge.a
+	rm -f $(DESTDIR)$(BINDIR)/tentou $(DESTDIR)$(BINDIR)/tentou-view
 
 clean:
 	rm -rf build build-san

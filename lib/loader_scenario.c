@@ -5,6 +5,7 @@
 #include "spatial.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define DEG (TNI_PI / 180.0)
@@ -209,13 +210,16 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
  * every DOF's springs and dampers against its diagonal mass-matrix entry at the stance. */
 static tn_status check_stability(const tn_scenario *sc, tn_error *err)
 {
-    static double M[TN_MAX_NV * TN_MAX_NV];
     const tn_model *m = &sc->model;
     double h = m->opt.timestep;
     tn_state *s = tn_state_new(m);
+    double *M = malloc(sizeof(double) * TN_MAX_NV * TN_MAX_NV);
     int j;
-    if (!s)
+    if (!s || !M) {
+        tn_state_free(s);
+        free(M);
         return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
+    }
     tn_crba(m, s, M);
     for (j = 0; j < m->ndof; j++) {
         int k = 6 * m->floating + j;
@@ -230,6 +234,7 @@ static tn_status check_stability(const tn_scenario *sc, tn_error *err)
         /* RK4 is stable for h * omega < 2.83 and h * c / I < 2.78; keep a small margin */
         if (h * sqrt(kmax / I) > 2.6 || h * cmax / I > 2.6) {
             tn_state_free(s);
+            free(M);
             return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
                                 "%s of DOF '%s' are too stiff for a %g s step (stiffness %g N m/rad, "
                                 "damping %g N m s/rad on an inertia of %.3g kg m^2): lower them "
@@ -237,6 +242,7 @@ static tn_status check_stability(const tn_scenario *sc, tn_error *err)
         }
     }
     tn_state_free(s);
+    free(M);
     return TN_OK;
 }
 

@@ -1,0 +1,2 @@
+keyframe:
+  r_hip_y: {kp: -1, target: 20}
