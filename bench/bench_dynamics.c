@@ -5,7 +5,8 @@
  * The body is BODY.yaml, else models/humanoid.yaml when it is readable from the working
  * directory, else the builder's test body (test/crosscheck_model.h).
  * Each quantity is timed over REPS repetitions of CALLS calls that cycle through NSTATE random
- * states (test/crosscheck_model.h); the median over the repetitions is printed. Steps are timed
+ * states (test/crosscheck_model.h); the median over the repetitions is printed. Steps run
+ * STRIDE consecutive steps from each random state, as a simulation does. Steps are timed
  * with the model's own options and again with the floor on (z = 0; the random states put the
  * root 0 to 2 m high, so some boxes touch it). When the environment names TN_BENCH_DIR, the
  * model's URDF and the medians (key value lines) are written there for bench/pinocchio_aba.py,
@@ -24,6 +25,7 @@
 
 #define NSTATE 64
 #define REPS 41
+#define STRIDE 20 /* consecutive steps from each random state */
 
 static double now_ns(void)
 {
@@ -64,8 +66,13 @@ static double run(bench *b, enum what w, int calls)
     t0 = now_ns();
     for (i = 0; i < calls; i++) {
         int k = i % NSTATE;
-        memcpy(s->q, b->q[k], sizeof(double) * (size_t)b->m.nq);
-        memcpy(s->v, b->v[k], sizeof(double) * (size_t)b->m.nv);
+        /* algorithms start from a random state every call; steps run on from it for STRIDE
+         * steps, as a simulation does (a step then reuses the kinematics it ended on) */
+        if (w < RK4 || i % STRIDE == 0) {
+            k = (i / (w < RK4 ? 1 : STRIDE)) % NSTATE;
+            memcpy(s->q, b->q[k], sizeof(double) * (size_t)b->m.nq);
+            memcpy(s->v, b->v[k], sizeof(double) * (size_t)b->m.nv);
+        }
         switch (w) {
         case ABA: tn_aba(&b->m, s, b->in[k].tau, NULL, b->out); break;
         case CRBA: tn_crba(&b->m, s, b->out); break;
