@@ -1,6 +1,7 @@
 #!/bin/sh
 # Runs every benchmark program given as an argument, then every bench/*.py with the project's
-# Python (.venv/bin/python, or TN_PYTHON). Programs share results through TN_BENCH_DIR ($B/bench).
+# Python (.venv/bin/python, or TN_PYTHON), then every bench/*.sh script (exit 77: skipped).
+# Programs share results through TN_BENCH_DIR ($B/bench).
 # A missing Python or Python package makes its rows print "skipped", never a failure.
 B=${B:-build}
 TN_BENCH_DIR=${TN_BENCH_DIR:-$B/bench}
@@ -18,5 +19,11 @@ for s in bench/*.py; do
     else
         echo "$s: skipped: no Python at $PY (run scripts/setup.sh)"
     fi
+done
+for s in bench/*.sh; do
+    [ "$s" = bench/run.sh ] && continue
+    [ -f "$s" ] || continue
+    sh "$s"; rc=$?
+    [ $rc -eq 0 ] || [ $rc -eq 77 ] || { echo "bench: $s failed"; status=1; }
 done
 exit $status
