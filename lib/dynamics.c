@@ -33,9 +33,12 @@ static void external_forces(const tn_model *m, tn_state *s, const double (*xfrc)
     if (!xfrc)
         return;
     for (l = 0; l < m->nlink; l++) {
+        const double *f = xfrc[l];
         int b = m->link_body[l];
-        tni_mat_t_vec(s->work.R[b], xfrc[l] + 3, s->work.fext[b]);
-        tni_mat_t_vec(s->work.R[b], xfrc[l], s->work.fext[b] + 3);
+        if (f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0 && f[3] == 0.0 && f[4] == 0.0 && f[5] == 0.0)
+            continue; /* most links carry nothing most of the time */
+        tni_mat_t_vec(s->work.R[b], f + 3, s->work.fext[b]);
+        tni_mat_t_vec(s->work.R[b], f, s->work.fext[b] + 3);
     }
 }
 
