@@ -47,17 +47,7 @@ static void solve_root(const double I[21], const double b[6], double x[6])
 {
     double M[36], L[36], y[6];
     int i, j, k;
-    const double *A = TNI_A(I), *B = TNI_B(I), *C = TNI_C(I);
-    double Au[9], Cu[9];
-    tni_sym_unpack(A, Au);
-    tni_sym_unpack(C, Cu);
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++) {
-            M[6 * i + j] = Au[3 * i + j];
-            M[6 * i + 3 + j] = B[3 * i + j];
-            M[6 * (3 + i) + j] = B[3 * j + i];
-            M[6 * (3 + i) + 3 + j] = Cu[3 * i + j];
-        }
+    tni_inertia_full(I, M);
     for (i = 0; i < 6; i++)
         for (j = 0; j <= i; j++) {
             double sum = M[6 * i + j];
@@ -281,18 +271,9 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
     }
     if (m->floating) {
         /* the root block is the whole body's composite inertia, reordered to [linear; angular] */
-        double full[36], Au[9], Cu[9];
-        const double *B = TNI_B(Ic[0]);
+        double full[36];
         static const int perm[6] = {3, 4, 5, 0, 1, 2};
-        tni_sym_unpack(TNI_A(Ic[0]), Au);
-        tni_sym_unpack(TNI_C(Ic[0]), Cu);
-        for (i = 0; i < 3; i++)
-            for (j = 0; j < 3; j++) {
-                full[6 * i + j] = Au[3 * i + j];
-                full[6 * i + 3 + j] = B[3 * i + j];
-                full[6 * (3 + i) + j] = B[3 * j + i];
-                full[6 * (3 + i) + 3 + j] = Cu[3 * i + j];
-            }
+        tni_inertia_full(Ic[0], full);
         for (i = 0; i < 6; i++)
             for (j = 0; j < 6; j++)
                 M[i * nv + j] = full[6 * perm[i] + perm[j]];

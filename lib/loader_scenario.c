@@ -20,29 +20,17 @@ static void resolve(const char *base, const char *rel, char *out, size_t size)
         snprintf(out, size, "%.*s/%s", (int)(slash - base), base, rel);
 }
 
-static tn_status link_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int *out,
-                              tn_error *err)
+/* A link or DOF named by a scalar: its index, or an error at the node. */
+static tn_status index_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int dof,
+                               int *out, tn_error *err)
 {
     const char *name;
     tn_status st = tni_yaml_string(f, n, &name, err);
     if (st)
         return st;
-    *out = tn_model_link_index(m, name);
+    *out = dof ? tn_model_dof_index(m, name) : tn_model_link_index(m, name);
     if (*out < 0)
-        return tni_yaml_error(f, n, err, "the body has no link '%s'", name);
-    return TN_OK;
-}
-
-static tn_status dof_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int *out,
-                             tn_error *err)
-{
-    const char *name;
-    tn_status st = tni_yaml_string(f, n, &name, err);
-    if (st)
-        return st;
-    *out = tn_model_dof_index(m, name);
-    if (*out < 0)
-        return tni_yaml_error(f, n, err, "the body has no DOF '%s'", name);
+        return tni_yaml_error(f, n, err, "the body has no %s '%s'", dof ? "DOF" : "link", name);
     return TN_OK;
 }
 
@@ -115,7 +103,7 @@ static tn_status read_pushes(const tni_yfile *f, const tni_ynode *n, tn_scenario
         if (sc->npush == TN_MAX_PUSHES)
             return tni_yaml_error(f, c, err, "at most %d pushes", TN_MAX_PUSHES);
         if ((st = tni_yaml_map(f, c, keys, err)) || (st = tni_yaml_need(f, c, "link", &ln, err)) ||
-            (st = link_by_name(f, ln, &sc->model, &p->link, err)) ||
+            (st = index_by_name(f, ln, &sc->model, 0, &p->link, err)) ||
             (st = tni_yaml_key_vec3(f, c, "point", 1, p->point, err)) ||
             (st = tni_yaml_key_vec3(f, c, "force", 1, p->force, err)) ||
             (st = tni_yaml_key_nonnegative(f, c, "start", 1, &p->start, err)) ||
@@ -167,7 +155,7 @@ static tn_status read_stance(const tni_yfile *f, const tni_ynode *n, tn_scenario
         if (v->n != 2)
             return tni_yaml_error(f, v, err, "feet must name two links");
         for (i = 0, c = v->child; c; c = c->next, i++)
-            if ((st = link_by_name(f, c, &sc->model, &sc->feet[i], err)))
+            if ((st = index_by_name(f, c, &sc->model, 0, &sc->feet[i], err)))
                 return st;
     }
     if ((v = tni_yaml_get(n, "balance"))) {
@@ -176,7 +164,7 @@ static tn_status read_stance(const tni_yfile *f, const tni_ynode *n, tn_scenario
         if (v->n != 2)
             return tni_yaml_error(f, v, err, "balance must name two DOFs");
         for (i = 0, c = v->child; c; c = c->next, i++)
-            if ((st = dof_by_name(f, c, &sc->model, &sc->balance_dofs[i], err)))
+            if ((st = index_by_name(f, c, &sc->model, 1, &sc->balance_dofs[i], err)))
                 return st;
     }
     return TN_OK;
@@ -190,7 +178,7 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
     tn_status st;
     if ((st = tni_yaml_map(f, n, keys, err)))
         return st;
-    if ((v = tni_yaml_get(n, "head")) && (st = link_by_name(f, v, &sc->model, &sc->head_link, err)))
+    if ((v = tni_yaml_get(n, "head")) && (st = index_by_name(f, v, &sc->model, 0, &sc->head_link, err)))
         return st;
     if ((v = tni_yaml_get(n, "weights"))) {
         if ((st = tni_yaml_map(f, v, NULL, err)))

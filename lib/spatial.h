@@ -119,6 +119,23 @@ static inline void tni_sym_pack(const double M[9], double S[6])
 #define TNI_B(I) ((I) + 6)
 #define TNI_C(I) ((I) + 15)
 
+/* The full 6x6 matrix (row-major) of inertia blocks. */
+static inline void tni_inertia_full(const double I[21], double M[36])
+{
+    double Au[9], Cu[9];
+    const double *B = TNI_B(I);
+    int i, j;
+    tni_sym_unpack(TNI_A(I), Au);
+    tni_sym_unpack(TNI_C(I), Cu);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            M[6 * i + j] = Au[3 * i + j];
+            M[6 * i + 3 + j] = B[3 * i + j];
+            M[6 * (3 + i) + j] = B[3 * j + i];
+            M[6 * (3 + i) + 3 + j] = Cu[3 * i + j];
+        }
+}
+
 /* out = I * [w; v] */
 TNI_HOT void tni_inertia_mul(const double I[21], const double m[6], double out[6])
 {
