@@ -178,7 +178,8 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
     tn_status st;
     if ((st = tni_yaml_map(f, n, keys, err)))
         return st;
-    if ((v = tni_yaml_get(n, "head")) && (st = index_by_name(f, v, &sc->model, 0, &sc->head_link, err)))
+    if ((v = tni_yaml_get(n, "head")) &&
+        (st = index_by_name(f, v, &sc->model, 0, &sc->head_link, err)))
         return st;
     if ((v = tni_yaml_get(n, "weights"))) {
         if ((st = tni_yaml_map(f, v, NULL, err)))
