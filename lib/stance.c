@@ -2,10 +2,8 @@
 #include "tentou/scenario.h"
 #include "spatial.h"
 
-#include <stdio.h>
-#include <stdlib.h>
-
-/* feet level and the centre of mass com_ahead in front of the ankles: residuals of the stance for pitch p, balance a */
+/* Residuals of the stance for root pitch p and balance angle a: the feet level, and the centre
+ * of mass com_ahead in front of the ankles. */
 static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double a, double r[2])
 {
     const tn_model *m = &sc->model;
@@ -19,9 +17,7 @@ static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double
     tn_com(m, s, com);
     r[0] = 0.0;
     for (i = 0; i < 2; i++) {
-        double c[3];
         int f = sc->feet[i];
-        (void)c;
         mid += 0.5 * s->link_pos[f][0]; /* the ankle: the foot link's origin */
         r[0] += 0.5 * s->link_rot[f][6]; /* z of the foot's x axis: zero when level */
     }
@@ -164,8 +160,6 @@ tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err)
             }
             prev = ke;
         }
-        if (getenv("TN_DEBUG_SETTLE"))
-            fprintf(stderr, "settle: %d steps\n", i);
     }
     memcpy(sc->start_q, s->q, sizeof sc->start_q);
     memcpy(sc->start_anchor, s->contact_anchor, sizeof sc->start_anchor);
