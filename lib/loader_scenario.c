@@ -230,6 +230,28 @@ static tn_status check_stability(const tn_scenario *sc, tn_error *err)
                                 "or the step", what, m->dof_name[j], h, kmax, cmax, I);
         }
     }
+    /* the floor: four corners on the lightest boxed link's own mass (a necessary condition; a
+     * box turning about its joint can be stiffer still, which the step reports as non-finite) */
+    if (m->opt.floor_enabled) {
+        int light = -1;
+        for (j = 0; j < m->nlink; j++)
+            if (m->link_box_size[j][0] > 0 && m->link_mass[j] > 0 &&
+                (light < 0 || m->link_mass[j] < m->link_mass[light]))
+                light = j;
+        if (light >= 0) {
+            double mass = m->link_mass[light];
+            if (h * sqrt(4 * m->opt.floor_stiffness / mass) > 2.6 ||
+                h * 4 * m->opt.floor_damping / mass > 2.6) {
+                tn_state_free(s);
+                free(M);
+                return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
+                                    "the floor (stiffness %g N/m, damping %g N s/m per corner) is "
+                                    "too stiff for link '%s' (%.3g kg) at a %g s step: soften it "
+                                    "or shorten the step", m->opt.floor_stiffness,
+                                    m->opt.floor_damping, m->link_name[light], mass, h);
+            }
+        }
+    }
     tn_state_free(s);
     free(M);
     return TN_OK;

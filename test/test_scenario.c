@@ -21,6 +21,7 @@ typedef struct broken {
 } broken;
 
 static const broken cases[] = {
+    {"floor-too-stiff", TN_ERR_SCHEMA, "test/data/scenario/floor-too-stiff.yaml: error: the floor (stiffness 5e+06 N/m, damping 150 N s/m per corner) is too stiff for link 'r_hand' (0.397 kg) at a 0.001 s step: soften it or shorten the step"},
     {"bad-integrator", TN_ERR_SCHEMA, "test/data/scenario/bad-integrator.yaml:11:13: error: expected one of rk4, semi-implicit for 'integrator'"},
     {"duplicate-floor", TN_ERR_PARSE, "test/data/scenario/duplicate-floor.yaml:11:1: error: duplicate key 'floor' (first at line 4)"},
     {"keyframe-negative-kp", TN_ERR_SCHEMA, "test/data/scenario/keyframe-negative-kp.yaml:2:17: error: expected a non-negative number for 'kp'"},
