@@ -17,21 +17,21 @@ static void add_point_force(const tn_model *m, tn_state *s, int link, const doub
     s->xfrc[link][3] += t[0]; s->xfrc[link][4] += t[1]; s->xfrc[link][5] += t[2];
 }
 
-void tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
+int tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
 {
-    int i, nv = m->nv;
+    int i, nv = m->nv, linked = 0;
     memset(s->qfrc, 0, sizeof(double) * (size_t)nv);
     memset(s->xfrc, 0, sizeof(s->xfrc[0]) * (size_t)m->nlink);
 
     tn_passive_torques(m, s, s->qfrc_passive);
     for (i = 0; i < nv; i++)
         s->qfrc[i] = s->qfrc_passive[i];
-    tn_contact_forces(m, s);
+    linked = tn_contact_forces(m, s) > 0;
     if (!in)
-        return;
+        return linked;
     for (i = 0; i < nv; i++)
         s->qfrc[i] += in->tau[i];
-    for (i = 0; i < in->nforce && i < TN_MAX_LINK_FORCES; i++)
+    for (i = 0; i < in->nforce && i < TN_MAX_LINK_FORCES; i++, linked = 1)
         add_point_force(m, s, in->force[i].link, in->force[i].point, in->force[i].force);
     for (i = 0; i < in->npush && i < TN_MAX_PUSHES; i++) {
         const tn_push *p = &in->push[i];
@@ -42,10 +42,12 @@ void tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
             continue;
         tn_point_world(m, s, p->link, p->point, w);
         add_point_force(m, s, p->link, w, p->force);
+        linked = 1;
     }
     if (in->control) {
         tn_control_torques(m, s, in->control, s->time, s->qfrc_control);
         for (i = 0; i < nv; i++)
             s->qfrc[i] += s->qfrc_control[i];
     }
+    return linked;
 }

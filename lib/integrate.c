@@ -2,13 +2,13 @@
 #include "internal.h"
 #include "spatial.h"
 
-void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot)
+/* q's rate for velocity v, the root's rotation R (root to world) given */
+static void q_rate(const tn_model *m, const double *q, const double *v, const double R[9],
+                   double *qdot)
 {
     int j, rq = 0, rv = 0;
     if (m->floating) {
         const double *u = q + 3, *w = v + 3;
-        double R[9];
-        tni_quat_to_mat(u, R);
         tni_mat_vec(R, v, qdot);
         /* quat' = 1/2 quat (x) (0, w), w in the body frame */
         qdot[3] = 0.5 * (-u[1] * w[0] - u[2] * w[1] - u[3] * w[2]);
@@ -20,6 +20,14 @@ void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot
     }
     for (j = 0; j < m->ndof; j++)
         qdot[rq + j] = v[rv + j];
+}
+
+void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot)
+{
+    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    if (m->floating)
+        tni_quat_to_mat(q + 3, R);
+    q_rate(m, q, v, R, qdot);
 }
 
 static void normalize_quat(const tn_model *m, double *q)
@@ -75,8 +83,10 @@ static void evaluate(const tn_model *m, const tn_input *in, tn_state *s, int fir
         kinematics_cached(m, s);
     else
         tn_kinematics(m, s);
-    tni_forces(m, in, s);
-    tni_aba_prepared(m, s, s->qfrc, (const double(*)[6])s->xfrc, s->qacc);
+    if (tni_forces(m, in, s))
+        tni_aba_prepared(m, s, s->qfrc, (const double(*)[6])s->xfrc, s->qacc);
+    else
+        tni_aba_prepared(m, s, s->qfrc, NULL, s->qacc);
 }
 
 static int all_finite(const double *x, int n)
@@ -105,7 +115,7 @@ static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
         }
         s->time = t0 + a; /* forces that depend on time see the stage's time */
         evaluate(m, in, s, st == 0);
-        tn_q_rate(m, s->q, s->v, qdot);
+        q_rate(m, s->q, s->v, s->work.R[0], qdot); /* the stage's kinematics has R */
         for (i = 0; i < nq; i++)
             s->work.k[st][0][i] = qdot[i];
         for (i = 0; i < nv; i++)
