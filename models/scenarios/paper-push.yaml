@@ -51,5 +51,6 @@ damage:
             r_foot: 0.0, l_foot: 0.0}
 record_rate: 100           # trajectory frames per second
 rest:
-  speed: 0.05              # m/s: every link slower than this ...
-  time: 0.3                # ... for this long ends the episode
+  speed: 0.1               # m/s: every link slower than this ...
+  time: 0.2                # ... for this long ends the episode (no later peak was seen
+                           # to change D when stopping this early, in both groups)
