@@ -67,10 +67,10 @@ void tn_integrate_q(const tn_model *m, const double *q, const double *v, double 
         q_out[rq + j] = q[rq + j] + v[rv + j] * dt;
 }
 
-/* kinematics, unless the previous step already ended on exactly this q and v */
+/* kinematics, unless the previous step already ended on exactly this model, q and v */
 static void kinematics_cached(const tn_model *m, tn_state *s)
 {
-    if (s->work.kin_valid && !memcmp(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq) &&
+    if (s->work.kin_model == m && !memcmp(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq) &&
         !memcmp(s->work.kin_v, s->v, sizeof(double) * (size_t)m->nv))
         return;
     tn_kinematics(m, s);
@@ -155,6 +155,7 @@ tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
         memcpy(s->q, s->work.q0, sizeof(double) * (size_t)m->nq);
         memcpy(s->v, s->work.v0, sizeof(double) * (size_t)m->nv);
         s->time = t0;
+        s->work.kin_model = NULL;
         tn_kinematics(m, s);
         return TN_ERR_NONFINITE;
     }
@@ -162,7 +163,7 @@ tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
     tn_kinematics(m, s);
     memcpy(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq);
     memcpy(s->work.kin_v, s->v, sizeof(double) * (size_t)m->nv);
-    s->work.kin_valid = 1;
+    s->work.kin_model = m;
     /* record the floor forces of the end state and move the friction anchors */
     if (m->opt.floor_enabled) {
         tn_contact_forces(m, s);

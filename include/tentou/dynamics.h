@@ -108,7 +108,7 @@ typedef struct tn_state {
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];
         double step_start;              /* time at the start of the step being taken */
         double kin_q[TN_MAX_NQ], kin_v[TN_MAX_NV]; /* q, v of the kinematics a step ended on */
-        int kin_valid;                  /* 1 while kin_q, kin_v describe the kinematics */
+        const struct tn_model *kin_model; /* ... and its model; NULL: none */
     } work;
 } tn_state;
 
