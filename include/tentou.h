@@ -19,6 +19,7 @@
 #include "tentou/bvh.h"
 #include "tentou/rng.h"
 #include "tentou/ga.h"
+#include "tentou/fitness.h"
 #include "tentou/scene.h"
 
 #endif

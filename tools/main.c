@@ -9,6 +9,7 @@ static const tnt_command commands[] = {
     {"version", tnt_cmd_version, "print the version"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
     {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
+    {"evolve", tnt_cmd_evolve, "evolve the reflex that minimises the damage of a fall (GA)"},
 };
 
 static void usage(FILE *f)

@@ -16,6 +16,7 @@ int tnt_cmd_version(int argc, char **argv);
 int tnt_cmd_fall(int argc, char **argv);
 int tnt_cmd_urdf(int argc, char **argv);
 int tnt_cmd_bvh(int argc, char **argv);
+int tnt_cmd_evolve(int argc, char **argv);
 
 /* prints "tentou: file:line:col: error: message" to stderr; returns 1 */
 int tnt_fail(const tn_error *err);

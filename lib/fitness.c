@@ -1,0 +1,265 @@
+/* The falling fitness (tentou/fitness.h): genome <-> reflex control, per-worker episodes, and
+ * the fingerprint that ties a GA checkpoint to its scenario. */
+#include "tentou/fitness.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct tn_fitness {
+    const tn_scenario *sc;  /* borrowed, read only */
+    int workers;
+    int ngene;
+    tn_state **state;       /* (workers) */
+    tn_damage *damage;      /* (workers) */
+    tn_control *control;    /* (workers): the scenario's control, kp/target rewritten per call */
+    double lo[2 * TN_MAX_DOFS], hi[2 * TN_MAX_DOFS];
+    unsigned char logs[2 * TN_MAX_DOFS];
+};
+
+int tn_fitness_ngene(const tn_scenario *sc)
+{
+    return 2 * sc->model.ndof;
+}
+
+tn_status tn_fitness_bounds(const tn_scenario *sc, double *lo, double *hi,
+                            unsigned char *log_scale, tn_error *err)
+{
+    const tn_model *m = &sc->model;
+    double kmin = sc->reflex_kp_range[0], kmax = sc->reflex_kp_range[1];
+    int j;
+    if (!(kmin > 0.0) || !(kmax >= kmin) || !isfinite(kmax))
+        return tn_error_set(err, TN_ERR_ARG, sc->path, 0, 0,
+                            "the reflex kp range [%g, %g] is not 0 < min <= max (the GA searches "
+                            "kp on a log scale)", kmin, kmax);
+    for (j = 0; j < m->ndof; j++) {
+        if (!(m->dof_range[j][0] <= m->dof_range[j][1]))
+            return tn_error_set(err, TN_ERR_ARG, sc->path, 0, 0,
+                                "DOF '%s' has a reversed range", m->dof_name[j]);
+        lo[j] = kmin;
+        hi[j] = kmax;
+        log_scale[j] = 1;
+        lo[m->ndof + j] = m->dof_range[j][0];
+        hi[m->ndof + j] = m->dof_range[j][1];
+        log_scale[m->ndof + j] = 0;
+    }
+    return TN_OK;
+}
+
+void tn_fitness_control(const tn_scenario *sc, const double *genes, tn_control *c)
+{
+    int j, n = sc->model.ndof;
+    *c = sc->control;
+    for (j = 0; j < n; j++) {
+        c->kp[j] = genes[j];
+        c->target[j] = genes[n + j];
+        c->target_vel[j] = 0.0;
+    }
+}
+
+void tn_fitness_genes(const tn_scenario *sc, const tn_control *c, double *genes)
+{
+    int j, n = sc->model.ndof;
+    for (j = 0; j < n; j++) {
+        genes[j] = c->kp[j];
+        genes[n + j] = c->target[j];
+    }
+}
+
+void tn_fitness_free(tn_fitness *f)
+{
+    int w;
+    if (!f)
+        return;
+    if (f->state)
+        for (w = 0; w < f->workers; w++)
+            tn_state_free(f->state[w]);
+    free(f->state);
+    free(f->damage);
+    free(f->control);
+    free(f);
+}
+
+tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers, tn_error *err)
+{
+    tn_fitness *f;
+    tn_status st;
+    int w;
+    if (!out || !sc)
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "fitness: no scenario");
+    *out = NULL;
+    if (workers < 1)
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "fitness: %d workers (needs >= 1)",
+                            workers);
+    if (!(f = calloc(1, sizeof *f)))
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+    f->sc = sc;
+    f->workers = workers;
+    f->ngene = tn_fitness_ngene(sc);
+    if ((st = tn_fitness_bounds(sc, f->lo, f->hi, f->logs, err)) != TN_OK) {
+        tn_fitness_free(f);
+        return st;
+    }
+    f->state = calloc((size_t)workers, sizeof *f->state);
+    f->damage = malloc((size_t)workers * sizeof *f->damage);
+    f->control = malloc((size_t)workers * sizeof *f->control);
+    if (!f->state || !f->damage || !f->control) {
+        tn_fitness_free(f);
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+    }
+    for (w = 0; w < workers; w++) {
+        if (!(f->state[w] = tn_state_new(&sc->model))) {
+            tn_fitness_free(f);
+            return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+        }
+        f->control[w] = sc->control;
+    }
+    *out = f;
+    return TN_OK;
+}
+
+/* the episode of one genome on the given scratch; c starts as the scenario's control */
+static tn_status run_genome(const tn_scenario *sc, const double *genes, tn_control *c,
+                            tn_state *s, tn_damage *d, tn_frame_fn frame, void *user,
+                            tn_episode_end *end)
+{
+    int j, n = sc->model.ndof;
+    tn_status st;
+    for (j = 0; j < n; j++) { /* only the genome's part of the control changes */
+        c->kp[j] = genes[j];
+        c->target[j] = genes[n + j];
+        c->target_vel[j] = 0.0;
+    }
+    if ((st = tn_scenario_start(sc, s, NULL)) != TN_OK)
+        return st;
+    tn_damage_init(d, &sc->model, sc->head_link);
+    return tn_episode_run(sc, c, s, d, frame, user, end);
+}
+
+double tn_fitness_eval(const double *genes, int ngene, void *user, int worker)
+{
+    tn_fitness *f = user;
+    tn_damage *d;
+    if (!f || worker < 0 || worker >= f->workers || ngene != f->ngene)
+        return INFINITY;
+    d = &f->damage[worker];
+    if (run_genome(f->sc, genes, &f->control[worker], f->state[worker], d, NULL, NULL, NULL) !=
+        TN_OK)
+        return INFINITY;
+    return d->damage;
+}
+
+tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
+                             tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end)
+{
+    tn_control c = sc->control;
+    return run_genome(sc, genes, &c, s, d, frame, user, end);
+}
+
+void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb)
+{
+    memset(pb, 0, sizeof *pb);
+    pb->ngene = f->ngene;
+    pb->lo = f->lo;
+    pb->hi = f->hi;
+    pb->log_scale = f->logs;
+    pb->fitness = tn_fitness_eval;
+    pb->user = (void *)f;
+    pb->fingerprint = tn_fitness_fingerprint(f->sc, p);
+}
+
+/* ---- fingerprint: field by field, so that struct padding never enters the hash ---- */
+
+#define H(x) (h = tn_ga_hash(h, &(x), sizeof(x)))
+#define HN(p, n) (h = tn_ga_hash(h, (p), (size_t)(n) * sizeof *(p)))
+
+static uint64_t hash_string(uint64_t h, const char *s)
+{
+    return tn_ga_hash(h, s, strlen(s) + 1);
+}
+
+static uint64_t hash_model(uint64_t h, const tn_model *m)
+{
+    int l;
+    H(m->floating);
+    H(m->nlink);
+    H(m->ndof);
+    H(m->opt.timestep);
+    H(m->opt.integrator);
+    HN(m->opt.gravity, 3);
+    H(m->opt.floor_enabled);
+    H(m->opt.floor_height);
+    H(m->opt.floor_stiffness);
+    H(m->opt.floor_damping);
+    H(m->opt.floor_friction);
+    H(m->opt.floor_slip);
+    for (l = 0; l < m->nlink; l++) {
+        h = hash_string(h, m->link_name[l]);
+        H(m->link_parent[l]);
+        HN(m->link_offset[l], 3);
+        H(m->link_mass[l]);
+        HN(m->link_com[l], 3);
+        HN(m->link_inertia[l], 6);
+        HN(m->link_box_center[l], 3);
+        HN(m->link_box_size[l], 3);
+        H(m->link_damage_weight[l]);
+    }
+    for (l = 0; l < m->ndof; l++) {
+        h = hash_string(h, m->dof_name[l]);
+        H(m->dof_link[l]);
+        H(m->dof_axis[l]);
+        H(m->dof_sign[l]);
+        HN(m->dof_range[l], 2);
+        H(m->dof_start[l]);
+        H(m->dof_damping[l]);
+        H(m->dof_limit_stiffness[l]);
+        H(m->dof_limit_damping[l]);
+        H(m->dof_torque_limit[l]);
+    }
+    return h;
+}
+
+uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p)
+{
+    uint64_t h = hash_string(TN_GA_HASH_INIT, "tentou falling fitness 1");
+    const tn_control *c = &sc->control;
+    int i, nd = sc->model.ndof;
+    h = hash_model(h, &sc->model);
+    H(sc->duration);
+    H(sc->npush);
+    for (i = 0; i < sc->npush; i++) {
+        H(sc->push[i].link);
+        HN(sc->push[i].point, 3);
+        HN(sc->push[i].force, 3);
+        H(sc->push[i].start);
+        H(sc->push[i].duration);
+    }
+    H(c->onset);
+    HN(c->stand_kp, nd);
+    HN(c->stand_kv, nd);
+    HN(c->kv, nd);
+    H(sc->rest_speed);
+    H(sc->rest_time);
+    H(sc->head_link);
+    HN(sc->feet, 2);
+    H(sc->settled);
+    HN(sc->start_q, sc->model.nq);
+    for (i = 0; i < sc->model.nlink; i++) {
+        HN(sc->start_anchor[i][0], 2 * TN_BOX_CORNERS);
+        HN(sc->start_stuck[i], TN_BOX_CORNERS);
+    }
+    HN(sc->reflex_kp_range, 2);
+    if (p) { /* the search, less what a resumed run may change */
+        H(p->population);
+        H(p->tournament);
+        H(p->crossover);
+        H(p->sbx_eta);
+        H(p->blx_alpha);
+        H(p->crossover_prob);
+        H(p->mutation_eta);
+        H(p->mutation_prob);
+        H(p->elites);
+        H(p->seed);
+    }
+    return h;
+}
