@@ -350,7 +350,7 @@ int tnt_cmd_evolve(int argc, char **argv)
         free(args_buf);
         return tnt_fail(&err);
     }
-    tn_fitness_problem(fit, &params, &problem);
+    tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters itself */
     if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK) {
         rc = tnt_fail(&err);
         goto out;
@@ -362,6 +362,9 @@ int tnt_cmd_evolve(int argc, char **argv)
     if (o.resume && exists(r.paths.checkpoint)) {
         if (tn_ga_load(r.ga, r.paths.checkpoint, &err) != TN_OK) {
             tnt_fail(&err);
+            if (strstr(err.message, "another problem"))
+                fprintf(stderr, "tentou evolve: the run in %s was made with another scenario or "
+                                "range table (its options are in run.args)\n", o.dir);
             fprintf(stderr, "tentou evolve: nothing in %s was changed\n", o.dir);
             goto out;
         }

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #define GENOME_MAGIC "# tentou genome 1"
+#define DEG (180.0 / 3.14159265358979323846) /* degrees per radian */
 
 void tnt_evolve_paths_init(tnt_evolve_paths *p, const char *dir)
 {
@@ -236,7 +237,7 @@ static void put_fall(FILE *f, const char *name, const tn_scenario *sc, const tn_
 {
     const tn_model *m = &sc->model;
     int l, j;
-    fprintf(f, "%s:\n  generation: %d         # the best up to this generation\n", name, generation);
+    fprintf(f, "%s:\n  generation: %d   # the best up to this generation\n", name, generation);
     fprintf(f, "  damage: %.17g\n  fitness: %.17g        # as evaluated by the GA\n", d->damage,
             fitness);
     fprintf(f, "  hic15: %.9g\n  head_peak_acceleration: %.9g   # m/s^2\n", d->hic15,
@@ -249,8 +250,8 @@ static void put_fall(FILE *f, const char *name, const tn_scenario *sc, const tn_
             s->q[1], s->q[2]);
     fprintf(f, "  final_pose:   # DOF angles at the end (degrees)\n");
     for (j = 0; j < m->ndof; j++)
-        fprintf(f, "    %s: %.4f\n", m->dof_name[j], s->q[7 * m->floating + j] * 180.0 / 3.14159265358979323846);
-    fprintf(f, "  links:   # weight, peak vertical floor force (N), first impact (s), speed (m/s)\n");
+        fprintf(f, "    %s: %.4f\n", m->dof_name[j], s->q[7 * m->floating + j] * DEG);
+    fprintf(f, "  links:   # weight, peak vertical force (N), first impact (s), speed (m/s)\n");
     for (l = 0; l < m->nlink; l++) {
         fprintf(f, "    %s: {weight: %.9g, peak_force: %.9g, first_impact: ", m->link_name[l],
                 m->link_damage_weight[l], d->link_peak_force[l]);

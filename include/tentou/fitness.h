@@ -50,14 +50,15 @@ double tn_fitness_eval(const double *genes, int ngene, void *user, int worker);
 tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
                              tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end);
 /* Fills a GA problem for f: ngene, bounds (owned by f), the fitness and its user, and the
- * fingerprint of tn_fitness_fingerprint for p. */
+ * fingerprint of tn_fitness_fingerprint for p. With p NULL the fingerprint covers the scenario
+ * only and tn_ga_load's own parameter checks (which name the parameter) cover the search. */
 void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb);
 
 /* A hash of everything that defines the fitness landscape -- the body's numbers (masses,
  * geometry, ranges, joint properties), the floor and step, the pushes, the control, the
  * settled start, the damage weights, the episode's length and rest rule -- and of the search
- * parameters of p that a resumed run must share (all but generations and threads). Paths are
- * left out, so a run may be resumed from another working folder. */
+ * parameters of p (may be NULL) that a resumed run must share (all but generations and
+ * threads). Paths are left out, so a run may be resumed from another working folder. */
 uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p);
 
 /* Reads GA parameters from a YAML file over *p (keys absent keep their value): population,
