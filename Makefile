@@ -129,6 +129,10 @@ $(B)/bench/%: bench/%.c $(STATIC)
 bench: all $(BENCHES)
 	$(Q)B=$(B) sh bench/run.sh $(BENCHES)
 
+# the paper's experiment (scripts/paper.sh): `make paper`, or `make paper ARGS=--full`
+paper: all
+	$(Q)B=$(B) sh scripts/paper.sh $(ARGS)
+
 install: all
 	install -d $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)
 	install -m 644 include/tentou.h $(DESTDIR)$(INCDIR)/

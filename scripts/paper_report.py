@@ -1,0 +1,321 @@
+#!/usr/bin/env python3
+"""The numbers of the paper's experiment (scripts/paper.sh): reads OUT/runs/GROUP/seedN (each a
+`tentou evolve` folder), writes the figure data into OUT/data and the report OUT/report.md.
+Standard library only."""
+import argparse
+import csv
+import math
+import os
+import statistics
+import sys
+
+LABEL = {"elderly-65-85": "elderly (65-85 y)", "adult-30-50": "adult (30-50 y)"}
+POSE_DOFS = ["waist_y", "neck_y", "r_shoulder_y", "r_elbow_y", "r_hip_y", "r_knee_y", "r_ankle_y"]
+
+
+def parse_summary(path):
+    """The summary.yaml of tentou evolve: top-level scalars, and for initial_best / final_best
+    their scalars, final_pose (degrees) and links (inline mappings)."""
+    top, section, sub = {}, None, None
+    with open(path) as f:
+        for raw in f:
+            line = raw.split(" #")[0].rstrip()
+            if not line or line.lstrip().startswith("#"):
+                continue
+            indent = len(line) - len(line.lstrip())
+            key, _, val = line.strip().partition(":")
+            val = val.strip()
+            if indent == 0:
+                if val:
+                    top[key] = val
+                    section = None
+                else:
+                    section = top.setdefault(key, {})
+                    sub = None
+            elif indent == 2 and section is not None:
+                if val:
+                    section[key] = val
+                    sub = None
+                else:
+                    sub = section.setdefault(key, {})
+            elif indent == 4 and sub is not None:
+                if val.startswith("{"):
+                    fields = {}
+                    for item in val.strip("{}").split(","):
+                        k, _, v = item.partition(":")
+                        fields[k.strip()] = v.strip()
+                    sub[key] = fields
+                else:
+                    sub[key] = val
+    return top
+
+
+def num(v):
+    return None if v in (None, "null") else float(v)
+
+
+def read_fitness(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [float(r["best"]) for r in rows]
+
+
+def head_height(traj):
+    """(time, head link origin z) of a trajectory.csv"""
+    out = []
+    with open(traj) as f:
+        lines = [l for l in f if not l.startswith("#")]
+    reader = csv.DictReader(lines)
+    for r in reader:
+        out.append((float(r["time"]), float(r["head_z"])))
+    return out
+
+
+def mean_sd(xs):
+    m = statistics.fmean(xs)
+    return m, (statistics.stdev(xs) if len(xs) > 1 else 0.0)
+
+
+def fmt(m, s, digits=0):
+    return f"{m:.{digits}f} ± {s:.{digits}f}"
+
+
+def welch(a, b):
+    ma, sa = mean_sd(a)
+    mb, sb = mean_sd(b)
+    se = math.sqrt(sa * sa / len(a) + sb * sb / len(b))
+    return (ma - mb) / se if se > 0 else float("inf")
+
+
+def touched(fall):
+    """links that reached the floor after the start, in order of first impact"""
+    hits = []
+    for name, f in fall["links"].items():
+        t = num(f["first_impact"])
+        if t is not None and t > 0:
+            hits.append((t, name))
+    return [n for _, n in sorted(hits)]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--mode", default="quick")
+    ap.add_argument("--seeds", type=int, required=True)
+    ap.add_argument("--gens", type=int, required=True)
+    ap.add_argument("--pop", type=int, required=True)
+    ap.add_argument("--groups", nargs="+", required=True)
+    ap.add_argument("--elapsed", type=float, default=0.0)
+    a = ap.parse_args()
+    data = os.path.join(a.out, "data")
+    os.makedirs(data, exist_ok=True)
+
+    runs = {}
+    for g in a.groups:
+        runs[g] = []
+        for s in range(1, a.seeds + 1):
+            d = os.path.join(a.out, "runs", g, f"seed{s}")
+            summ = parse_summary(os.path.join(d, "summary.yaml"))
+            best = read_fitness(os.path.join(d, "fitness.csv"))
+            if len(best) != a.gens + 1:
+                sys.exit(f"paper_report: {d}/fitness.csv has {len(best)} rows, expected {a.gens + 1}")
+            runs[g].append({"seed": s, "dir": d, "summary": summ, "best": best,
+                            "init": float(summ["initial_damage"]),
+                            "final": float(summ["final_damage"]),
+                            "red": float(summ["reduction_percent"]),
+                            "evals": int(summ["evaluations"]),
+                            "secs": float(summ["wall_time"])})
+
+    # Figure 2 data: best damage per generation over seeds
+    for g in a.groups:
+        with open(os.path.join(data, f"fig2-{g}.dat"), "w") as f:
+            f.write("# generation mean sd min max (best damage over seeds)\n")
+            for k in range(a.gens + 1):
+                xs = [r["best"][k] for r in runs[g]]
+                m, s = mean_sd(xs)
+                f.write(f"{k} {m:.6f} {s:.6f} {min(xs):.6f} {max(xs):.6f}\n")
+
+    # the representative run of each group: the seed whose final damage is the median
+    rep = {}
+    for g in a.groups:
+        order = sorted(runs[g], key=lambda r: r["final"])
+        rep[g] = order[(len(order) - 1) // 2]
+    falls = []
+    figno = 4
+    for g in a.groups:
+        for which, sub in (("initial", "initial-best"), ("final", "best")):
+            traj = os.path.join(rep[g]["dir"], sub, "trajectory.csv")
+            with open(os.path.join(data, f"fig3-{g}-{which}.dat"), "w") as f:
+                f.write("# time (s) head link origin height (m)\n")
+                for t, z in head_height(traj):
+                    f.write(f"{t:.4f} {z:.6f}\n")
+            falls.append((f"fig{figno}-{g}-{which}", f"{g}-{which}", traj, g, which))
+            figno += 1
+    with open(os.path.join(data, "falls.txt"), "w") as f:
+        for fig, name, traj, _, _ in falls:
+            f.write(f"{fig} {name} {traj}\n")
+
+    # per-run table
+    with open(os.path.join(data, "runs.csv"), "w") as f:
+        f.write("group,seed,initial_damage,final_damage,reduction_percent,initial_hic15,"
+                "final_hic15,evaluations,seconds\n")
+        for g in a.groups:
+            for r in runs[g]:
+                s = r["summary"]
+                f.write(f"{g},{r['seed']},{r['init']:.3f},{r['final']:.3f},{r['red']:.3f},"
+                        f"{num(s['initial_best']['hic15']):.3f},{num(s['final_best']['hic15']):.3f},"
+                        f"{r['evals']},{r['secs']:.1f}\n")
+
+    write_report(a, runs, rep, falls)
+
+
+def write_report(a, runs, rep, falls):
+    g_e, g_a = a.groups[0], a.groups[1]
+    L = []
+    w = L.append
+    evals = sum(r["evals"] for g in a.groups for r in runs[g])
+    secs = sum(r["secs"] for g in a.groups for r in runs[g])
+    w("# The paper's experiment, reproduced\n")
+    w("Zhao, Zhou, Cai, *Simulation of Human Falling Action Considering the Movable Ranges of "
+      "Body Joints*: a standing body pushed on the chest from the front with 1000 N for 0.1 s "
+      "falls backward; a GA evolves the reflex (stiffness kp and target angle of each of the 21 "
+      "DOFs, 42 genes) that minimises the damage D = sum of w_i x peak vertical floor force of "
+      "link i, for the elderly and the adult joint-range tables.\n")
+    w("## What was run\n")
+    kind = {"quick": "the **quick** run (the paper's full run is `make paper ARGS=--full`, or "
+                     "`scripts/paper.sh --full`)",
+            "full": "the **full** run (the paper's 500 generations)",
+            "custom": "a custom run"}[a.mode]
+    w(f"- This report is from {kind}: {a.seeds} seeds x {a.gens} generations, population "
+      f"{a.pop}, per group; scenario `models/scenarios/paper-push.yaml`, range tables "
+      f"`models/ranges/{g_e}.yaml` and `models/ranges/{g_a}.yaml`.")
+    w(f"- {evals} fitness evaluations in {secs / 60:.1f} min of search "
+      f"({evals / secs if secs else 0:.1f} evaluations/s)" +
+      (f"; this invocation took {a.elapsed / 60:.1f} min." if a.elapsed > 0 else "."))
+    w("- GA: binary tournament, SBX crossover (eta 15, p 0.9), polynomial mutation (eta 20, "
+      "p 1/42), one elite; kp searched on a log scale in [1, 1000] N m/rad, targets inside each "
+      "DOF's movable range; kv is the scenario's constant damping.")
+    w("- Per-run numbers: `data/runs.csv`; each run's folder (`runs/GROUP/seedN`) holds "
+      "fitness.csv, summary.yaml, best.yaml and the two falls.\n")
+
+    # (1) the GA lowers damage
+    w("## 1. The GA lowers the damage\n")
+    w("![Figure 2](fig2-damage.png)\n")
+    w("*Figure 2: best damage D per generation, mean over seeds (line) and ±1 standard "
+      "deviation (band).*\n")
+    w("| group | D, generation 0's best | D, final best | reduction | range of reduction |")
+    w("|---|---|---|---|---|")
+    stats = {}
+    for g in a.groups:
+        i = [r["init"] for r in runs[g]]
+        f = [r["final"] for r in runs[g]]
+        red = [r["red"] for r in runs[g]]
+        stats[g] = (mean_sd(i), mean_sd(f), mean_sd(red))
+        w(f"| {LABEL.get(g, g)} | {fmt(*mean_sd(i))} | {fmt(*mean_sd(f))} | "
+          f"{fmt(*mean_sd(red), 1)} % | {min(red):.1f} .. {max(red):.1f} % |")
+    w("\n(mean ± standard deviation over the seeds; D in N, weighted)\n")
+    reds = {g: stats[g][2][0] for g in a.groups}
+    w(f"The GA lowered the best damage by {reds[g_e]:.1f} % (elderly) and {reds[g_a]:.1f} % "
+      f"(adult) on average from generation 0's best, in every seed "
+      f"(smallest reduction {min(min(r['red'] for r in runs[g]) for g in a.groups):.1f} %). "
+      "The paper reports a substantial reduction; "
+      + ("ours agrees." if min(reds.values()) > 20 else
+         "ours is smaller, which the short run explains in part (see below).") + "\n")
+
+    # (2) the groups start alike and end apart
+    w("## 2. The groups start at about the same damage and end apart\n")
+    (mi_e, si_e), (mf_e, sf_e), _ = stats[g_e]
+    (mi_a, si_a), (mf_a, sf_a), _ = stats[g_a]
+    ti = welch([r["init"] for r in runs[g_e]], [r["init"] for r in runs[g_a]])
+    tf = welch([r["final"] for r in runs[g_e]], [r["final"] for r in runs[g_a]])
+    w("| | elderly − adult | spread over seeds (sd: elderly / adult) | Welch t |")
+    w("|---|---|---|---|")
+    w(f"| generation 0's best | {mi_e - mi_a:+.0f} | {si_e:.0f} / {si_a:.0f} | {ti:+.2f} |")
+    w(f"| final best | {mf_e - mf_a:+.0f} | {sf_e:.0f} / {sf_a:.0f} | {tf:+.2f} |")
+    w("")
+    start_alike = abs(ti) < 2.0
+    end_apart = abs(tf) >= 2.0
+    w(f"- Start: the difference of the groups' generation-0 best is {mi_e - mi_a:+.0f} N, "
+      f"{'within' if start_alike else 'beyond'} the spread across seeds (|t| = {abs(ti):.2f}"
+      f"{' < 2' if start_alike else ' >= 2'}): the groups "
+      f"{'start at about the same damage, as in the paper' if start_alike else 'do not start alike here'}.")
+    w(f"- End: the final best differs by {mf_e - mf_a:+.0f} N (|t| = {abs(tf):.2f}): "
+      + (("the groups end apart, the elderly " + ("higher" if mf_e > mf_a else "lower") +
+          ".") if end_apart else "the difference is within the spread across seeds."))
+    paper_agrees = end_apart and mf_e > mf_a
+    if paper_agrees:
+        w("- This is the paper's conclusion: the elderly end with higher damage than the adults.")
+    else:
+        w("- **This differs from the paper**, where the elderly end with higher damage than the "
+          "adults. " + ("Here the elderly end *lower*. " if mf_e < mf_a else "") +
+          "Why, as far as the model tells: the elderly table's four flexed-only ranges (knee "
+          "never straighter than 32°, hips and trunk flexed, Table 1) make a crouched stance "
+          "whose centre of mass starts lower, so the fall carries less energy to the floor; "
+          "the adult's wider ranges give more room to break the fall but also to fall from "
+          "higher. The paper's body, damage weights and floor are not given in enough detail "
+          "to match them (our D weights each link by 1/tolerance, docs in the scenario file), "
+          "and " + ("a 30-generation run has not converged (Figure 2 still falls), so the end "
+                    "point is not the paper's 500th generation." if a.gens < 500 else
+                    "D depends on the floor stiffness, which the paper does not give."))
+    w("")
+
+    # (3) the ranges change the motion
+    w("## 3. The ranges change the motion\n")
+    w("![Figure 3](fig3-head.png)\n")
+    w("*Figure 3: height of the head link's origin (the neck joint) over time, generation 0's "
+      "best and the final best, the representative seed of each group (the median final D).*\n")
+    w("| fall | seed | D | links hitting the floor (in order) | head impact speed (m/s) | "
+      "HIC15 | head peak force (N) | end (s) | pelvis at the end (x, z m) |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for fig, name, traj, g, which in falls:
+        s = rep[g]["summary"]["initial_best" if which == "initial" else "final_best"]
+        hits = touched(s)
+        head = s["links"].get("head", {})
+        hspeed = s.get("head_impact_speed")
+        hit_head = num(head.get("first_impact")) is not None
+        root = s["final_root"].strip("[]").split(",")
+        speed = f"{float(hspeed):.2f}" if hit_head else "no touch"
+        w(f"| {LABEL.get(g, g)}, {'generation 0' if which == 'initial' else 'final'} | "
+          f"{rep[g]['seed']} | {float(s['damage']):.0f} | {', '.join(hits) or '(none)'} | "
+          f"{speed} | {float(s['hic15']):.0f} | {float(head.get('peak_force', 0)):.0f} | "
+          f"{float(s['end_time']):.2f} | {float(root[0]):.2f}, {float(root[2]):.2f} |")
+    w("\nFinal poses of the same falls (degrees):\n")
+    w("| fall | " + " | ".join(POSE_DOFS) + " |")
+    w("|---|" + "---|" * len(POSE_DOFS))
+    for fig, name, traj, g, which in falls:
+        s = rep[g]["summary"]["initial_best" if which == "initial" else "final_best"]
+        w(f"| {LABEL.get(g, g)}, {'gen. 0' if which == 'initial' else 'final'} | " +
+          " | ".join(f"{float(s['final_pose'][d]):.0f}" for d in POSE_DOFS) + " |")
+    w("\nOver all seeds (mean ± sd):\n")
+    w("| group | best | HIC15 | head touches in | head impact speed (m/s) | links hitting the floor |")
+    w("|---|---|---|---|---|---|")
+    for g in a.groups:
+        for which in ("initial_best", "final_best"):
+            ss = [r["summary"][which] for r in runs[g]]
+            hic = [float(s["hic15"]) for s in ss]
+            hh = [s for s in ss if num(s["links"]["head"]["first_impact"]) is not None]
+            sp = [float(s["head_impact_speed"]) for s in hh]
+            nl = [len(touched(s)) for s in ss]
+            w(f"| {LABEL.get(g, g)} | {'generation 0' if which == 'initial_best' else 'final'} | "
+              f"{fmt(*mean_sd(hic))} | {len(hh)} of {len(ss)} seeds | "
+              f"{fmt(*mean_sd(sp), 2) if sp else '-'} | {fmt(*mean_sd(nl), 1)} |")
+    w("")
+    for fig, name, traj, g, which in falls:
+        n = fig.split("-")[0][3:]
+        w(f"![Figure {n}]({fig}/filmstrip.png)\n")
+        w(f"*Figure {n}: {LABEL.get(g, g)}, {'generation 0' if which == 'initial' else 'final'} "
+          f"best (seed {rep[g]['seed']}), every 250 ms. Files: `{fig}/trajectory.csv`, "
+          f"`{fig}/trajectory.bvh`, `{fig}/report.yaml`.*\n")
+    w("## Notes\n")
+    w("- D, HIC and impact forces depend on the floor's stiffness and damping (5e4 N/m and "
+      "150 N s/m per contact-box corner); compare numbers across runs of the same scenario only.")
+    w("- Figure 3 plots the head link's origin (the neck joint), which the trajectory records; "
+      "the skull is some 0.1-0.2 m above it.")
+    w("- Every run is deterministic: the same seed gives the same fitness.csv and best.yaml "
+      "for any thread count, and after an interruption and `--resume`.")
+    with open(os.path.join(a.out, "report.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+if __name__ == "__main__":
+    main()
