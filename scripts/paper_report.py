@@ -215,12 +215,15 @@ def write_report(a, runs, rep, falls):
           f"{fmt(*mean_sd(red), 1)} % | {min(red):.1f} .. {max(red):.1f} % |")
     w("\n(mean ± standard deviation over the seeds; D in N, weighted)\n")
     reds = {g: stats[g][2][0] for g in a.groups}
+    lowest = min(min(r["red"] for r in runs[g]) for g in a.groups)
+    nlower = sum(1 for g in a.groups for r in runs[g] if r["red"] > 0)
+    nruns = sum(len(runs[g]) for g in a.groups)
     w(f"The GA lowered the best damage by {reds[g_e]:.1f} % (elderly) and {reds[g_a]:.1f} % "
-      f"(adult) on average from generation 0's best, in every seed "
-      f"(smallest reduction {min(min(r['red'] for r in runs[g]) for g in a.groups):.1f} %). "
-      "The paper reports a substantial reduction; "
+      f"(adult) on average from generation 0's best; it lowered it in {nlower} of {nruns} runs "
+      f"(smallest reduction {lowest:.1f} %). The paper reports a substantial reduction; "
       + ("ours agrees." if min(reds.values()) > 20 else
-         "ours is smaller, which the short run explains in part (see below).") + "\n")
+         "ours is smaller" + (", which the short run explains in part: Figure 2 is still "
+                              "falling at the last generation." if a.gens < 500 else ".")) + "\n")
 
     # (2) the groups start alike and end apart
     w("## 2. The groups start at about the same damage and end apart\n")
@@ -228,6 +231,9 @@ def write_report(a, runs, rep, falls):
     (mi_a, si_a), (mf_a, sf_a), _ = stats[g_a]
     ti = welch([r["init"] for r in runs[g_e]], [r["init"] for r in runs[g_a]])
     tf = welch([r["final"] for r in runs[g_e]], [r["final"] for r in runs[g_a]])
+    w("Welch's t of the two groups' seeds; |t| >= 2 is read as \"apart\" (a rough line: "
+      "with 5 seeds a group the 5 % two-sided level is about 2.3), |t| < 2 as \"within "
+      "the spread\".\n")
     w("| | elderly − adult | spread over seeds (sd: elderly / adult) | Welch t |")
     w("|---|---|---|---|")
     w(f"| generation 0's best | {mi_e - mi_a:+.0f} | {si_e:.0f} / {si_a:.0f} | {ti:+.2f} |")
@@ -242,13 +248,33 @@ def write_report(a, runs, rep, falls):
     w(f"- End: the final best differs by {mf_e - mf_a:+.0f} N (|t| = {abs(tf):.2f}): "
       + (("the groups end apart, the elderly " + ("higher" if mf_e > mf_a else "lower") +
           ".") if end_apart else "the difference is within the spread across seeds."))
+    if not start_alike:
+        def head_stats(g):
+            ss = [r["summary"]["initial_best"] for r in runs[g]]
+            hh = [float(x["head_impact_speed"]) for x in ss
+                  if num(x["links"]["head"]["first_impact"]) is not None]
+            hic = statistics.fmean(float(x["hic15"]) for x in ss)
+            return len(hh), len(ss), (statistics.fmean(hh) if hh else 0.0), hic
+        ne, te, ve, he = head_stats(g_e)
+        na, ta, va, ha = head_stats(g_a)
+        w(f"- **This differs from the paper**, where both groups start at about the same damage. "
+          f"Here generation 0's best falls differ mostly at the head, the link with the largest "
+          f"weight in D (3 per kN): the elderly head hits the floor in {ne} of {te} seeds at "
+          f"{ve:.1f} m/s on average (HIC15 {he:.0f}), the adult head in {na} of {ta} at "
+          f"{va:.1f} m/s (HIC15 {ha:.0f}). A likely reason (not tested here): within the "
+          "elderly table's narrow, flexed-only ranges a random reflex has fewer ways to keep "
+          "the head up; the paper does not describe its initial population or damage weights "
+          "in enough detail to tell whether its random falls were gentler.")
+    if end_apart and abs(tf) < 2.3:
+        w(f"- The end difference is marginal: |t| = {abs(tf):.2f} is below the 5 % level "
+          "(about 2.3); more seeds or the full run would settle it.")
     paper_agrees = end_apart and mf_e > mf_a
     if paper_agrees:
         w("- This is the paper's conclusion: the elderly end with higher damage than the adults.")
     else:
         w("- **This differs from the paper**, where the elderly end with higher damage than the "
           "adults. " + ("Here the elderly end *lower*. " if mf_e < mf_a else "") +
-          "Why, as far as the model tells: the elderly table's four flexed-only ranges (knee "
+          "Likely reasons (not tested one by one here): the elderly table's four flexed-only ranges (knee "
           "never straighter than 32°, hips and trunk flexed, Table 1) make a crouched stance "
           "whose centre of mass starts lower, so the fall carries less energy to the floor; "
           "the adult's wider ranges give more room to break the fall but also to fall from "

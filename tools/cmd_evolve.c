@@ -169,6 +169,11 @@ static int write_args(const char *dir, const options *o, tn_error *err)
     int i;
     vals[0] = o->ranges, vals[1] = o->ga_file, vals[2] = o->pop, vals[3] = o->gens;
     vals[4] = o->seed, vals[5] = o->threads;
+    for (i = 0; i < 6; i++)
+        if ((vals[i] && strchr(vals[i], '\n')) || strchr(o->scenario, '\n')) {
+            tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "an argument holds a newline");
+            return -1;
+        }
     tnt_join(path, sizeof path, dir, "run.args");
     if (!(f = tnt_atomic_open(path, temp, sizeof temp, err)))
         return -1;
