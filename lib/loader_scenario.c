@@ -5,6 +5,7 @@
 #include "spatial.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define DEG (TNI_PI / 180.0)
@@ -19,29 +20,17 @@ static void resolve(const char *base, const char *rel, char *out, size_t size)
         snprintf(out, size, "%.*s/%s", (int)(slash - base), base, rel);
 }
 
-static tn_status link_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int *out,
-                              tn_error *err)
+/* A link or DOF named by a scalar: its index, or an error at the node. */
+static tn_status index_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int dof,
+                               int *out, tn_error *err)
 {
     const char *name;
     tn_status st = tni_yaml_string(f, n, &name, err);
     if (st)
         return st;
-    *out = tn_model_link_index(m, name);
+    *out = dof ? tn_model_dof_index(m, name) : tn_model_link_index(m, name);
     if (*out < 0)
-        return tni_yaml_error(f, n, err, "the body has no link '%s'", name);
-    return TN_OK;
-}
-
-static tn_status dof_by_name(const tni_yfile *f, const tni_ynode *n, const tn_model *m, int *out,
-                             tn_error *err)
-{
-    const char *name;
-    tn_status st = tni_yaml_string(f, n, &name, err);
-    if (st)
-        return st;
-    *out = tn_model_dof_index(m, name);
-    if (*out < 0)
-        return tni_yaml_error(f, n, err, "the body has no DOF '%s'", name);
+        return tni_yaml_error(f, n, err, "the body has no %s '%s'", dof ? "DOF" : "link", name);
     return TN_OK;
 }
 
@@ -114,7 +103,7 @@ static tn_status read_pushes(const tni_yfile *f, const tni_ynode *n, tn_scenario
         if (sc->npush == TN_MAX_PUSHES)
             return tni_yaml_error(f, c, err, "at most %d pushes", TN_MAX_PUSHES);
         if ((st = tni_yaml_map(f, c, keys, err)) || (st = tni_yaml_need(f, c, "link", &ln, err)) ||
-            (st = link_by_name(f, ln, &sc->model, &p->link, err)) ||
+            (st = index_by_name(f, ln, &sc->model, 0, &p->link, err)) ||
             (st = tni_yaml_key_vec3(f, c, "point", 1, p->point, err)) ||
             (st = tni_yaml_key_vec3(f, c, "force", 1, p->force, err)) ||
             (st = tni_yaml_key_nonnegative(f, c, "start", 1, &p->start, err)) ||
@@ -166,7 +155,7 @@ static tn_status read_stance(const tni_yfile *f, const tni_ynode *n, tn_scenario
         if (v->n != 2)
             return tni_yaml_error(f, v, err, "feet must name two links");
         for (i = 0, c = v->child; c; c = c->next, i++)
-            if ((st = link_by_name(f, c, &sc->model, &sc->feet[i], err)))
+            if ((st = index_by_name(f, c, &sc->model, 0, &sc->feet[i], err)))
                 return st;
     }
     if ((v = tni_yaml_get(n, "balance"))) {
@@ -175,7 +164,7 @@ static tn_status read_stance(const tni_yfile *f, const tni_ynode *n, tn_scenario
         if (v->n != 2)
             return tni_yaml_error(f, v, err, "balance must name two DOFs");
         for (i = 0, c = v->child; c; c = c->next, i++)
-            if ((st = dof_by_name(f, c, &sc->model, &sc->balance_dofs[i], err)))
+            if ((st = index_by_name(f, c, &sc->model, 1, &sc->balance_dofs[i], err)))
                 return st;
     }
     return TN_OK;
@@ -189,7 +178,8 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
     tn_status st;
     if ((st = tni_yaml_map(f, n, keys, err)))
         return st;
-    if ((v = tni_yaml_get(n, "head")) && (st = link_by_name(f, v, &sc->model, &sc->head_link, err)))
+    if ((v = tni_yaml_get(n, "head")) &&
+        (st = index_by_name(f, v, &sc->model, 0, &sc->head_link, err)))
         return st;
     if ((v = tni_yaml_get(n, "weights"))) {
         if ((st = tni_yaml_map(f, v, NULL, err)))
@@ -209,13 +199,16 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
  * every DOF's springs and dampers against its diagonal mass-matrix entry at the stance. */
 static tn_status check_stability(const tn_scenario *sc, tn_error *err)
 {
-    static double M[TN_MAX_NV * TN_MAX_NV];
     const tn_model *m = &sc->model;
     double h = m->opt.timestep;
     tn_state *s = tn_state_new(m);
+    double *M = malloc(sizeof(double) * TN_MAX_NV * TN_MAX_NV);
     int j;
-    if (!s)
+    if (!s || !M) {
+        tn_state_free(s);
+        free(M);
         return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
+    }
     tn_crba(m, s, M);
     for (j = 0; j < m->ndof; j++) {
         int k = 6 * m->floating + j;
@@ -230,13 +223,37 @@ static tn_status check_stability(const tn_scenario *sc, tn_error *err)
         /* RK4 is stable for h * omega < 2.83 and h * c / I < 2.78; keep a small margin */
         if (h * sqrt(kmax / I) > 2.6 || h * cmax / I > 2.6) {
             tn_state_free(s);
+            free(M);
             return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
                                 "%s of DOF '%s' are too stiff for a %g s step (stiffness %g N m/rad, "
                                 "damping %g N m s/rad on an inertia of %.3g kg m^2): lower them "
                                 "or the step", what, m->dof_name[j], h, kmax, cmax, I);
         }
     }
+    /* the floor: four corners on the lightest boxed link's own mass (a necessary condition; a
+     * box turning about its joint can be stiffer still, which the step reports as non-finite) */
+    if (m->opt.floor_enabled) {
+        int light = -1;
+        for (j = 0; j < m->nlink; j++)
+            if (m->link_box_size[j][0] > 0 && m->link_mass[j] > 0 &&
+                (light < 0 || m->link_mass[j] < m->link_mass[light]))
+                light = j;
+        if (light >= 0) {
+            double mass = m->link_mass[light];
+            if (h * sqrt(4 * m->opt.floor_stiffness / mass) > 2.6 ||
+                h * 4 * m->opt.floor_damping / mass > 2.6) {
+                tn_state_free(s);
+                free(M);
+                return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
+                                    "the floor (stiffness %g N/m, damping %g N s/m per corner) is "
+                                    "too stiff for link '%s' (%.3g kg) at a %g s step: soften it "
+                                    "or shorten the step", m->opt.floor_stiffness,
+                                    m->opt.floor_damping, m->link_name[light], mass, h);
+            }
+        }
+    }
     tn_state_free(s);
+    free(M);
     return TN_OK;
 }
 
