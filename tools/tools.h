@@ -17,6 +17,7 @@ int tnt_cmd_fall(int argc, char **argv);
 int tnt_cmd_urdf(int argc, char **argv);
 int tnt_cmd_bvh(int argc, char **argv);
 int tnt_cmd_bridge(int argc, char **argv);
+int tnt_cmd_evolve(int argc, char **argv);
 
 /* prints "tentou: file:line:col: error: message" to stderr; returns 1 */
 int tnt_fail(const tn_error *err);
