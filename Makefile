@@ -53,7 +53,7 @@ PROGRAM := $(B)/bin/tentou
 VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 
-.PHONY: all test check bench install uninstall clean demo layering
+.PHONY: all test check bench install uninstall clean demo paper layering
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
 # the library never includes GL, windowing, image or socket headers, nor the tools
@@ -127,7 +127,7 @@ check:
 	$(Q)sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory test
 
-# the README's main command (until the evolution lands: one fall per age group)
+# one fall per age group, quick: trajectories, reports, BVH, filmstrips in out/demo
 demo:
 	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory all
@@ -141,7 +141,9 @@ bench: all $(BENCHES)
 	$(Q)B=$(B) sh bench/run.sh $(BENCHES)
 
 # the paper's experiment (scripts/paper.sh): `make paper`, or `make paper ARGS=--full`
-paper: all
+paper:
+	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory all
 	$(Q)B=$(B) sh scripts/paper.sh $(ARGS)
 
 install: all
