@@ -147,81 +147,18 @@ int tnt_evolve_rebuild_csv(const char *path, int generation, tn_error *err)
 
 /* ---- the falls of the initial and final best ---- */
 
-typedef struct recorder {
-    tn_trajectory_writer traj;
-    tn_error err;
-    int failed;
-} recorder;
-
-static int record_frame(const tn_model *m, const tn_state *s, void *user)
-{
-    recorder *r = user;
-    if (tn_trajectory_append(&r->traj, m, s, &r->err) != TN_OK) {
-        r->failed = 1;
-        return 1;
-    }
-    return 0;
-}
-
 /* runs a genome's fall into sub/ of the run folder: trajectory.csv, report.yaml,
  * trajectory.bvh; *d gets its damage */
 static int write_fall(const tnt_evolve_paths *p, const char *sub, const tn_scenario *sc,
                       const char *scenario, const double *genes, const char *keyframe,
                       tn_state *s, tn_damage *d)
 {
-    char dir[1000], traj_path[1100], report_path[1100], bvh_path[1100], temp[1200];
-    tn_trajectory_info info;
-    tn_trajectory t;
+    char dir[1000];
+    tn_control c;
     tn_episode_end end;
-    tn_error err;
-    recorder rec;
-    FILE *f;
-    tn_error_clear(&err);
     snprintf(dir, sizeof dir, "%s/%s", p->dir, sub);
-    if (tnt_make_dir(dir, &err) != 0)
-        return tnt_fail(&err);
-    tnt_join(traj_path, sizeof traj_path, dir, "trajectory.csv");
-    tnt_join(report_path, sizeof report_path, dir, "report.yaml");
-    tnt_join(bvh_path, sizeof bvh_path, dir, "trajectory.bvh");
-    memset(&info, 0, sizeof info);
-    snprintf(info.body, sizeof info.body, "%s", sc->body_path);
-    snprintf(info.ranges, sizeof info.ranges, "%s", sc->ranges_path);
-    snprintf(info.scenario, sizeof info.scenario, "%s", scenario);
-    memset(&rec, 0, sizeof rec);
-    if (tn_trajectory_open(&rec.traj, &sc->model, traj_path, &info, &err) != TN_OK)
-        return tnt_fail(&err);
-    if (tn_fitness_episode(sc, genes, s, d, record_frame, &rec, &end) != TN_OK) {
-        tn_trajectory_abort(&rec.traj);
-        fprintf(stderr, "tentou evolve: the %s fall became non-finite at t = %.3f s\n", sub,
-                s->time);
-        return 1;
-    }
-    if (rec.failed) {
-        tn_trajectory_abort(&rec.traj);
-        return tnt_fail(&rec.err);
-    }
-    if (!(f = tnt_atomic_open(report_path, temp, sizeof temp, &err))) {
-        tn_trajectory_abort(&rec.traj);
-        return tnt_fail(&err);
-    }
-    fprintf(f, "# tentou fall report\nscenario: %s\nbody: %s\nranges: %s\nkeyframe: %s\n",
-            scenario, sc->body_path, sc->ranges_path[0] ? sc->ranges_path : "null", keyframe);
-    fprintf(f, "end: %s\n", end == TN_END_REST ? "rest" : "duration");
-    tn_damage_print_yaml(d, &sc->model, f);
-    if (tnt_atomic_close(f, temp, report_path, &err) != 0 ||
-        tn_trajectory_commit(&rec.traj, &err) != TN_OK) {
-        tn_trajectory_abort(&rec.traj);
-        return tnt_fail(&err);
-    }
-    if (tn_trajectory_load(&t, traj_path, &sc->model, &err) != TN_OK)
-        return tnt_fail(&err);
-    if (tn_bvh_write(bvh_path, &sc->model, &t, sc->record_rate > 0 ? sc->record_rate : 30.0,
-                     &err) != TN_OK) {
-        tn_trajectory_free(&t);
-        return tnt_fail(&err);
-    }
-    tn_trajectory_free(&t);
-    return 0;
+    tn_fitness_control(sc, genes, &c);
+    return tnt_write_fall(sc, &c, scenario, keyframe, dir, 1, s, d, &end);
 }
 
 static void put_time(FILE *f, double t)

@@ -30,4 +30,13 @@ FILE *tnt_atomic_open(const char *path, char *temp, size_t size, tn_error *err);
 int tnt_atomic_close(FILE *f, const char *temp, const char *path, tn_error *err);
 void tnt_join(char *out, size_t size, const char *dir, const char *name);
 
+/* Runs the scenario's episode under control c (from the settled start) into dir:
+ * trajectory.csv, report.yaml (naming scenario and keyframe, which may be NULL) and, when bvh,
+ * trajectory.bvh. *d and *end get the damage and why it ended. Prints the error and returns
+ * nonzero on failure, leaving no partial file. */
+int tnt_write_fall(const tn_scenario *sc, const tn_control *c, const char *scenario,
+                   const char *keyframe, const char *dir, int bvh, tn_state *s, tn_damage *d,
+                   tn_episode_end *end);
+const char *tnt_end_name(tn_episode_end e); /* "rest", "stopped" or "duration" */
+
 #endif
