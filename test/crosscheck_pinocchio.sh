@@ -1,35 +1,3 @@
 #!/bin/sh
-# Cross-check of tentou's ABA, CRBA and RNEA against Pinocchio on the exported URDF, at 200
-# random states of the builder's test body (test/crosscheck_model.h: 1-, 2- and 3-DOF joints,
-# offsets, full inertias) and of models/humanoid.yaml. test/crosscheck_dump.c prints tentou's
-# side, test/crosscheck.py compares. Needs .venv/bin/python with numpy and pin (scripts/setup.sh);
-# TN_PYTHON overrides the path. Exit 0 pass, 77 skipped, 1 fail.
-set -u
-B=${B:-build}
-PY=${TN_PYTHON:-.venv/bin/python}
-ENGINE=pinocchio
-if [ ! -x "$PY" ] || ! "$PY" -c "import numpy, $ENGINE" 2>/dev/null; then
-    echo "skipped: $PY cannot import numpy and $ENGINE (run scripts/setup.sh)"
-    exit 77
-fi
-dir=$B/crosscheck
-mkdir -p "$dir" || exit 1
-san=""
-[ "${SAN:-0}" = 1 ] && san="-fsanitize=address,undefined -fno-omit-frame-pointer"
-# shellcheck disable=SC2086
-${CC:-cc} -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L -Iinclude -Itest \
-    -O2 $san -o "$dir/crosscheck_dump" test/crosscheck_dump.c "$B/lib/libtentou.a" \
-    $(pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml) -lpthread -lm || exit 1
-status=0
-for body in builtin models/humanoid.yaml; do
-    name=$(basename "$body" .yaml)
-    arg=$body
-    [ "$body" = builtin ] && arg=""
-    [ -z "$arg" ] || [ -f "$arg" ] || { echo "skipped $body: missing"; continue; }
-    # shellcheck disable=SC2086
-    "$dir/crosscheck_dump" "$dir/$ENGINE-$name.urdf" 200 20240611 $arg \
-        > "$dir/$ENGINE-$name.jsonl" || { status=1; continue; }
-    "$PY" test/crosscheck.py $ENGINE "$dir/$ENGINE-$name.urdf" "$dir/$ENGINE-$name.jsonl" \
-        --tol 1e-8 || status=1
-done
-exit $status
+# tentou against Pinocchio (test/crosscheck/run.sh)
+exec sh test/crosscheck/run.sh pinocchio
