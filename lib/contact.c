@@ -32,16 +32,17 @@ int tn_contact_forces(const tn_model *m, tn_state *s)
         double *total = s->link_floor_force[l];
         total[0] = total[1] = total[2] = 0.0;
         memset(s->contact_force[l], 0, sizeof s->contact_force[l]);
-        if (m->link_box_size[l][0] <= 0 || s->link_pos[l][2] - box_reach(m, l) > o->floor_height)
+        const double *origin = s->work.p[m->link_body[l]];
+        if (m->link_box_size[l][0] <= 0 || origin[2] - box_reach(m, l) > o->floor_height)
             continue; /* no box, or the whole box is above the floor */
         for (k = 0; k < TN_BOX_CORNERS; k++) {
             double local[3], *p = s->contact_pos[l][k], v[3], f[3], fn, depth;
             box_corner(m, l, k, local);
-            tn_point_world(m, s, l, local, p);
+            tni_link_point(m, s, l, local, p, NULL);
             depth = o->floor_height - p[2];
             if (depth <= 0.0)
                 continue;
-            tn_point_velocity(m, s, l, p, v);
+            tni_link_point(m, s, l, local, p, v);
             fn = o->floor_stiffness * depth - o->floor_damping * v[2];
             if (fn <= 0.0)
                 continue; /* the floor never pulls */
@@ -71,8 +72,7 @@ int tn_contact_forces(const tn_model *m, tn_state *s)
             total[1] += f[1];
             total[2] += f[2];
             {
-                double d[3] = {p[0] - s->link_pos[l][0], p[1] - s->link_pos[l][1],
-                               p[2] - s->link_pos[l][2]}, t[3];
+                double d[3] = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]}, t[3];
                 tni_cross(d, f, t);
                 s->xfrc[l][0] += f[0]; s->xfrc[l][1] += f[1]; s->xfrc[l][2] += f[2];
                 s->xfrc[l][3] += t[0]; s->xfrc[l][4] += t[1]; s->xfrc[l][5] += t[2];

@@ -7,11 +7,13 @@ static void add_point_force(const tn_model *m, tn_state *s, int link, const doub
                             const double f[3])
 {
     double d[3], t[3];
+    const double *origin;
     if (link < 0 || link >= m->nlink)
         return;
-    d[0] = p[0] - s->link_pos[link][0];
-    d[1] = p[1] - s->link_pos[link][1];
-    d[2] = p[2] - s->link_pos[link][2];
+    origin = s->work.p[m->link_body[link]];
+    d[0] = p[0] - origin[0];
+    d[1] = p[1] - origin[1];
+    d[2] = p[2] - origin[2];
     tni_cross(d, f, t);
     s->xfrc[link][0] += f[0]; s->xfrc[link][1] += f[1]; s->xfrc[link][2] += f[2];
     s->xfrc[link][3] += t[0]; s->xfrc[link][4] += t[1]; s->xfrc[link][5] += t[2];
@@ -40,7 +42,7 @@ int tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
         if (p->link < 0 || p->link >= m->nlink || t < p->start - 0.5 * m->opt.timestep ||
             t >= p->start + p->duration - 0.5 * m->opt.timestep)
             continue;
-        tn_point_world(m, s, p->link, p->point, w);
+        tni_link_point(m, s, p->link, p->point, w, NULL);
         add_point_force(m, s, p->link, w, p->force);
         linked = 1;
     }

@@ -82,7 +82,7 @@ static void evaluate(const tn_model *m, const tn_input *in, tn_state *s, int fir
     if (first)
         kinematics_cached(m, s);
     else
-        tn_kinematics(m, s);
+        tni_kinematics_bodies(m, s); /* stages need no per-link outputs */
     if (tni_forces(m, in, s))
         tni_aba_prepared(m, s, s->qfrc, (const double(*)[6])s->xfrc, s->qacc);
     else

@@ -4,6 +4,15 @@
 
 #include "tentou/dynamics.h"
 
+/* Kinematics of the internal bodies only (tn_kinematics without the per-link outputs): what
+ * the stages of a step need. A link's pose is then that of its body m->link_body[l]. */
+void tni_kinematics_bodies(const tn_model *m, tn_state *s);
+
+/* A point given in link l's frame, in world, and its world velocity (v may be NULL), from the
+ * body scratch of tni_kinematics_bodies. */
+void tni_link_point(const tn_model *m, const tn_state *s, int l, const double local[3],
+                    double world[3], double v[3]);
+
 /* ABA on kinematics already computed by tn_kinematics for the same q, v. */
 void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],
                       double *qacc);

@@ -1,13 +1,14 @@
 /* Forward kinematics: body transforms, world poses and spatial velocities. */
 #include "tentou/dynamics.h"
+#include "internal.h"
 #include "spatial.h"
 
-/* Fills the per-body scratch (E, r, R, p, vel, c) and the per-link outputs from q and v. */
-void tn_kinematics(const tn_model *m, tn_state *s)
+/* Fills the per-body scratch (cs, r, R, p, vel, c) from q and v. */
+void tni_kinematics_bodies(const tn_model *m, tn_state *s)
 {
     const double *q = s->q, *v = s->v;
     int root_q = m->floating ? 7 : 0, root_v = m->floating ? 6 : 0;
-    int b, l;
+    int b;
 
     /* the root: free (position + quaternion, body-frame velocity) or fixed at the origin */
     if (m->floating) {
@@ -60,7 +61,13 @@ void tn_kinematics(const tn_model *m, tn_state *s)
         cc[3 + i] = vel[3 + j] * qd;
         cc[3 + j] = -vel[3 + i] * qd;
     }
+}
 
+/* The bodies, then the per-link outputs. */
+void tn_kinematics(const tn_model *m, tn_state *s)
+{
+    int l;
+    tni_kinematics_bodies(m, s);
     for (l = 0; l < m->nlink; l++) {
         int bl = m->link_body[l];
         const double *R = s->work.R[bl], *vel = s->work.vel[bl];
@@ -68,6 +75,25 @@ void tn_kinematics(const tn_model *m, tn_state *s)
         memcpy(s->link_pos[l], s->work.p[bl], sizeof s->link_pos[l]);
         tni_mat_vec(R, vel + 3, s->link_vel[l]);
         tni_mat_vec(R, vel, s->link_vel[l] + 3);
+    }
+}
+
+void tni_link_point(const tn_model *m, const tn_state *s, int l, const double local[3],
+                    double world[3], double v[3])
+{
+    int b = m->link_body[l];
+    const double *R = s->work.R[b], *p = s->work.p[b], *vel = s->work.vel[b];
+    double t[3];
+    tni_mat_vec(R, local, t);
+    world[0] = p[0] + t[0];
+    world[1] = p[1] + t[1];
+    world[2] = p[2] + t[2];
+    if (v) {
+        /* body-frame velocity of the point: v_origin + w x local, then to world */
+        double vb[3];
+        tni_cross(vel, local, vb);
+        vb[0] += vel[3]; vb[1] += vel[4]; vb[2] += vel[5];
+        tni_mat_vec(R, vb, v);
     }
 }
 
