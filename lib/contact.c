@@ -30,19 +30,18 @@ int tn_contact_forces(const tn_model *m, tn_state *s)
         return 0;
     for (l = 0; l < m->nlink; l++) {
         double *total = s->link_floor_force[l];
+        const double *origin = s->work.p[m->link_body[l]];
         total[0] = total[1] = total[2] = 0.0;
         memset(s->contact_force[l], 0, sizeof s->contact_force[l]);
-        const double *origin = s->work.p[m->link_body[l]];
         if (m->link_box_size[l][0] <= 0 || origin[2] - box_reach(m, l) > o->floor_height)
             continue; /* no box, or the whole box is above the floor */
         for (k = 0; k < TN_BOX_CORNERS; k++) {
             double local[3], *p = s->contact_pos[l][k], v[3], f[3], fn, depth;
             box_corner(m, l, k, local);
-            tni_link_point(m, s, l, local, p, NULL);
+            tni_link_point(m, s, l, local, p, v);
             depth = o->floor_height - p[2];
             if (depth <= 0.0)
                 continue;
-            tni_link_point(m, s, l, local, p, v);
             fn = o->floor_stiffness * depth - o->floor_damping * v[2];
             if (fn <= 0.0)
                 continue; /* the floor never pulls */
