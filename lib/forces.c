@@ -1,5 +1,6 @@
-/* The forces of one evaluation, in order: the caller's input, pushes, joint passive torques,
- * PD control, floor contact. */
+/* The forces of one evaluation: joint passive torques, floor contact, the caller's torques and
+ * point forces, pushes (on or off for a whole step, by its start time) and PD control (at the
+ * stage's time). */
 #include "internal.h"
 #include "spatial.h"
 
@@ -22,7 +23,6 @@ static void add_point_force(const tn_model *m, tn_state *s, int link, const doub
 int tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
 {
     int i, nv = m->nv, linked = 0;
-    memset(s->qfrc, 0, sizeof(double) * (size_t)nv);
     memset(s->xfrc, 0, sizeof(s->xfrc[0]) * (size_t)m->nlink);
 
     tn_passive_torques(m, s, s->qfrc_passive);
