@@ -30,7 +30,7 @@ static const char usage[] =
     "  --pop N         population (default 30)\n"
     "  --gens N        generations after the initial one (default 500)\n"
     "  --seed S        random seed, a non-negative integer (default 1)\n"
-    "  --threads N     evaluation threads, 0 = all cores (default 1); results never depend on it\n"
+    "  --threads N     evaluation threads, 0 = all cores (default 0); results never depend on it\n"
     "  -o DIR          output folder (created if missing; refused if it holds another run)\n"
     "  --resume        continue the run in DIR from its checkpoint, with the options it was\n"
     "                  started with (options given now override them)\n";
@@ -114,6 +114,7 @@ static int resolve_params(const options *o, tn_ga_params *p)
     tn_error err;
     long v;
     tn_ga_params_default(p);
+    p->threads = 0; /* the command uses every core unless told otherwise */
     tn_error_clear(&err);
     if (o->ga_file && tn_ga_params_load(p, o->ga_file, &err) != TN_OK)
         return tnt_fail(&err);
