@@ -100,33 +100,32 @@ static int all_finite(const double *x, int n)
 
 static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
 {
-    static const double stage_dt[4] = {0.0, 0.5, 0.5, 1.0};
+    static const double stage_dt[4] = {0.0, 0.5, 0.5, 1.0}, weight[4] = {1, 2, 2, 1};
     double h = m->opt.timestep, *q0 = s->work.q0, *v0 = s->work.v0;
-    double qdot[TN_MAX_NQ], t0 = s->time;
+    double *kq = s->work.kq, *kv = s->work.kv, *sq = s->work.sq, *sv = s->work.sv;
+    double t0 = s->time;
     int nq = m->nq, nv = m->nv, st, i;
-    /* k[st][0] holds the position rate (nq), k[st][1] the acceleration (nv) */
     for (st = 0; st < 4; st++) {
-        double a = stage_dt[st] * h;
+        double a = stage_dt[st] * h, w = weight[st];
         if (st > 0) {
             for (i = 0; i < nq; i++)
-                s->q[i] = q0[i] + a * s->work.k[st - 1][0][i];
+                s->q[i] = q0[i] + a * kq[i];
             for (i = 0; i < nv; i++)
-                s->v[i] = v0[i] + a * s->work.k[st - 1][1][i];
+                s->v[i] = v0[i] + a * kv[i];
         }
         s->time = t0 + a; /* forces that depend on time see the stage's time */
         evaluate(m, in, s, st == 0);
-        q_rate(m, s->q, s->v, s->work.R[0], qdot); /* the stage's kinematics has R */
+        q_rate(m, s->q, s->v, s->work.R[0], kq); /* the stage's kinematics has R */
+        memcpy(kv, s->qacc, sizeof(double) * (size_t)nv);
         for (i = 0; i < nq; i++)
-            s->work.k[st][0][i] = qdot[i];
+            sq[i] = st ? sq[i] + w * kq[i] : kq[i];
         for (i = 0; i < nv; i++)
-            s->work.k[st][1][i] = s->qacc[i];
+            sv[i] = st ? sv[i] + w * kv[i] : kv[i];
     }
     for (i = 0; i < nq; i++)
-        s->q[i] = q0[i] + h / 6.0 * (s->work.k[0][0][i] + 2.0 * s->work.k[1][0][i] +
-                                     2.0 * s->work.k[2][0][i] + s->work.k[3][0][i]);
+        s->q[i] = q0[i] + h / 6.0 * sq[i];
     for (i = 0; i < nv; i++)
-        s->v[i] = v0[i] + h / 6.0 * (s->work.k[0][1][i] + 2.0 * s->work.k[1][1][i] +
-                                     2.0 * s->work.k[2][1][i] + s->work.k[3][1][i]);
+        s->v[i] = v0[i] + h / 6.0 * sv[i];
     normalize_quat(m, s->q);
     s->time = t0;
 }

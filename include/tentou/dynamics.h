@@ -104,7 +104,8 @@ typedef struct tn_state {
         double acc[TN_MAX_BODIES][6];   /* spatial acceleration */
         double f[TN_MAX_BODIES][6];     /* spatial force (RNEA) */
         double fext[TN_MAX_BODIES][6];  /* external spatial force, body coordinates */
-        double k[4][2][TN_MAX_NV];      /* RK4 stage derivatives: velocity, acceleration */
+        double kq[TN_MAX_NQ], kv[TN_MAX_NV]; /* RK4: the last stage's q and v rates */
+        double sq[TN_MAX_NQ], sv[TN_MAX_NV]; /* RK4: their weighted sums */
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];
         double step_start;              /* time at the start of the step being taken */
         double kin_q[TN_MAX_NQ], kin_v[TN_MAX_NV]; /* q, v of the kinematics a step ended on */
