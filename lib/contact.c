@@ -38,10 +38,11 @@ int tn_contact_forces(const tn_model *m, tn_state *s)
         for (k = 0; k < TN_BOX_CORNERS; k++) {
             double local[3], *p = s->contact_pos[l][k], v[3], f[3], fn, depth;
             box_corner(m, l, k, local);
-            tni_link_point(m, s, l, local, p, v);
+            tni_link_point(m, s, l, local, p, NULL);
             depth = o->floor_height - p[2];
             if (depth <= 0.0)
                 continue;
+            tni_link_point_velocity(m, s, l, local, v); /* only for corners that touch */
             fn = o->floor_stiffness * depth - o->floor_damping * v[2];
             if (fn <= 0.0)
                 continue; /* the floor never pulls */

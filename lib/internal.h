@@ -12,6 +12,9 @@ void tni_kinematics_bodies(const tn_model *m, tn_state *s);
  * body scratch of tni_kinematics_bodies. */
 void tni_link_point(const tn_model *m, const tn_state *s, int l, const double local[3],
                     double world[3], double v[3]);
+/* The world velocity alone of that point. */
+void tni_link_point_velocity(const tn_model *m, const tn_state *s, int l, const double local[3],
+                             double v[3]);
 
 /* ABA on kinematics already computed by tn_kinematics for the same q, v. */
 void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],

@@ -82,19 +82,26 @@ void tni_link_point(const tn_model *m, const tn_state *s, int l, const double lo
                     double world[3], double v[3])
 {
     int b = m->link_body[l];
-    const double *R = s->work.R[b], *p = s->work.p[b], *vel = s->work.vel[b];
+    const double *R = s->work.R[b], *p = s->work.p[b];
     double t[3];
     tni_mat_vec(R, local, t);
     world[0] = p[0] + t[0];
     world[1] = p[1] + t[1];
     world[2] = p[2] + t[2];
-    if (v) {
-        /* body-frame velocity of the point: v_origin + w x local, then to world */
-        double vb[3];
-        tni_cross(vel, local, vb);
-        vb[0] += vel[3]; vb[1] += vel[4]; vb[2] += vel[5];
-        tni_mat_vec(R, vb, v);
-    }
+    if (v)
+        tni_link_point_velocity(m, s, l, local, v);
+}
+
+void tni_link_point_velocity(const tn_model *m, const tn_state *s, int l, const double local[3],
+                             double v[3])
+{
+    int b = m->link_body[l];
+    const double *vel = s->work.vel[b];
+    double vb[3];
+    /* body-frame velocity of the point: v_origin + w x local, then to world */
+    tni_cross(vel, local, vb);
+    vb[0] += vel[3]; vb[1] += vel[4]; vb[2] += vel[5];
+    tni_mat_vec(s->work.R[b], vb, v);
 }
 
 void tn_point_world(const tn_model *m, const tn_state *s, int link, const double local[3],
