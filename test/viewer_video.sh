@@ -1,0 +1,24 @@
+#!/bin/sh
+# tentou-view --video through ffmpeg (optional): an MP4 and a GIF of the demo fall, checked
+# with ffprobe for size and frame count. Skipped where ffmpeg is not installed.
+B=${B:-build}
+V=$B/bin/tentou-view
+command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1 \
+    || { echo "skipped: ffmpeg is not installed (it is optional: apt-get install ffmpeg)"; exit 77; }
+[ -x "$V" ] || { echo "$V was not built"; exit 1; }
+T=$(mktemp -d) || exit 1
+trap 'rm -rf "$T"' EXIT
+export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
+"$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
+"$V" --offscreen "$T/demo.csv" --video "$T/fall.mp4" --size 320x240 --fps 25 >/dev/null || exit 1
+info=$(ffprobe -v error -count_frames -show_entries stream=codec_type,width,height,nb_read_frames \
+       -of csv=p=0 "$T/fall.mp4") || { echo "ffprobe cannot read the MP4"; exit 1; }
+echo "mp4: $info"
+echo "$info" | grep -q '^video,320,240,' || { echo "unexpected MP4 stream: $info"; exit 1; }
+frames=$(echo "$info" | cut -d, -f4)
+[ "$frames" -gt 10 ] || { echo "too few frames: $frames"; exit 1; }
+"$V" --offscreen "$T/demo.csv" --video "$T/fall.gif" --size 160x120 >/dev/null || exit 1
+ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$T/fall.gif" | grep -q gif \
+    || { echo "not a GIF"; exit 1; }
+ls "$T" | grep -q '\.tmp' && { echo "a temp file was left"; exit 1; }
+exit 0
