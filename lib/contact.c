@@ -15,33 +15,44 @@ static void box_corner(const tn_model *m, int l, int k, double out[3])
                  ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
 }
 
-/* half the box diagonal plus the centre's distance: a sphere around the box at the origin */
-static double box_reach(const tn_model *m, int l)
-{
-    const double *c = m->link_box_center[l], *z = m->link_box_size[l];
-    return sqrt(tni_dot(c, c)) + 0.5 * sqrt(tni_dot(z, z));
-}
-
 int tn_contact_forces(const tn_model *m, tn_state *s)
 {
     const tn_options *o = &m->opt;
-    int l, k, touching = 0;
+    int l, k, a, touching = 0;
     if (!o->floor_enabled)
         return 0;
     for (l = 0; l < m->nlink; l++) {
         double *total = s->link_floor_force[l];
-        const double *origin = s->work.p[m->link_body[l]];
+        const double *R = s->work.R[m->link_body[l]], *origin = s->work.p[m->link_body[l]];
+        double centre[3], axis[3][3], low;
         total[0] = total[1] = total[2] = 0.0;
         memset(s->contact_force[l], 0, sizeof s->contact_force[l]);
-        if (m->link_box_size[l][0] <= 0 || origin[2] - box_reach(m, l) > o->floor_height)
-            continue; /* no box, or the whole box is above the floor */
+        if (m->link_box_size[l][0] <= 0)
+            continue;
+        /* the box in world: its centre and half edges; its lowest corner decides first */
+        tni_mat_vec(R, m->link_box_center[l], centre);
+        for (a = 0; a < 3; a++) {
+            double h = 0.5 * m->link_box_size[l][a];
+            centre[a] += origin[a];
+            axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
+        }
+        low = centre[2] - fabs(axis[0][2]) - fabs(axis[1][2]) - fabs(axis[2][2]);
+        if (low >= o->floor_height)
+            continue;
         for (k = 0; k < TN_BOX_CORNERS; k++) {
-            double local[3], *p = s->contact_pos[l][k], v[3], f[3], fn, depth;
-            box_corner(m, l, k, local);
-            tni_link_point(m, s, l, local, p, NULL);
+            double *p = s->contact_pos[l][k], local[3], v[3], f[3], fn, depth;
+            /* corner k: bit a picks the -/+ half edge along the box's axis a */
+            p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
+            for (a = 0; a < 3; a++) {
+                double sg = (k >> a) & 1 ? 1.0 : -1.0;
+                p[0] += sg * axis[a][0];
+                p[1] += sg * axis[a][1];
+                p[2] += sg * axis[a][2];
+            }
             depth = o->floor_height - p[2];
             if (depth <= 0.0)
                 continue;
+            box_corner(m, l, k, local);
             tni_link_point_velocity(m, s, l, local, v); /* only for corners that touch */
             fn = o->floor_stiffness * depth - o->floor_damping * v[2];
             if (fn <= 0.0)

@@ -37,7 +37,7 @@ static void hic_sample(tn_damage *d, double t, double accel_g, double dt)
         if (span <= 0)
             continue;
         mean = (d->cum_accel - d->hic_cum[k]) / span;
-        hic = span * pow(mean, 2.5);
+        hic = span * mean * mean * sqrt(mean); /* mean^2.5, without pow's cost */
         if (hic > d->hic15) {
             d->hic15 = hic;
             d->hic_t1 = d->hic_time[k];

@@ -77,7 +77,8 @@ typedef struct tn_state {
      * completed step (evaluated at its end state) */
     double contact_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2]; /* stick point (x, y) on the floor */
     unsigned char contact_stuck[TN_MAX_LINKS][TN_BOX_CORNERS]; /* 1: the anchor holds */
-    double contact_pos[TN_MAX_LINKS][TN_BOX_CORNERS][3];   /* corner positions (world) */
+    double contact_pos[TN_MAX_LINKS][TN_BOX_CORNERS][3];   /* corner positions (world), valid
+                                                           * where contact_force is not zero */
     double contact_force[TN_MAX_LINKS][TN_BOX_CORNERS][3]; /* floor force per corner (N) */
     double link_floor_force[TN_MAX_LINKS][3];             /* total floor force per link (N) */
     double qfrc_passive[TN_MAX_NV];  /* joint friction and limit torques of the last evaluation */
