@@ -5,7 +5,7 @@ V=$B/bin/tentou-view
 [ -x "$V" ] || { echo "viewer_errors: $V was not built"; exit 77; }
 T=$(mktemp -d) || exit 1
 trap 'chmod -R u+w "$T" 2>/dev/null; rm -rf "$T"' EXIT
-export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/test/lsan.supp:print_suppressions=0}
 "$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
 fail=0
 

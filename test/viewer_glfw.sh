@@ -9,6 +9,8 @@ G=test/golden
 command -v xvfb-run >/dev/null 2>&1 || { echo "viewer_glfw: xvfb-run is not installed"; exit 77; }
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
+# the GL driver GLX loads is unloaded before exit, so LeakSanitizer cannot tell its blocks from
+# ours (they show as "unknown module"): leak checking is off here, on in the OSMesa tests
 export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
 "$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
 if ! xvfb-run -a -s "-screen 0 1024x768x24" "$V" "$T/demo.csv" --snapshot "$T/probe.png" \

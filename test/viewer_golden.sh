@@ -9,8 +9,8 @@ G=test/golden
 [ -x "$V" ] || { echo "viewer_golden: $V was not built (OSMesa/GLFW/libpng missing?)"; exit 77; }
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
-# Mesa's own allocations stay alive until exit: not ours to report
-export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
+# Mesa keeps some allocations until exit: suppressed by library, ours are still reported
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/test/lsan.supp:print_suppressions=0}
 
 if ! "$V" --demo-trajectory "$T/demo.csv" >/dev/null; then echo "cannot write the demo"; exit 1; fi
 if ! "$V" "$T/demo.csv" --snapshot "$T/probe.png" --size 32x32 >"$T/probe.log" 2>&1; then

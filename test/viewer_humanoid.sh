@@ -8,7 +8,7 @@ V=$B/bin/tentou-view
 [ -f models/humanoid.yaml ] || { echo "viewer_humanoid: no models/humanoid.yaml"; exit 77; }
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
-export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/test/lsan.supp:print_suppressions=0}
 fail=0
 "$V" --dof-sheet "$T/sheet.png" --model models/humanoid.yaml --size 120x120 || fail=1
 [ -s "$T/sheet.png" ] || { echo "no DOF sheet"; fail=1; }

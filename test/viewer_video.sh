@@ -9,6 +9,7 @@ command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1 \
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/test/lsan.supp:print_suppressions=0}
 "$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
 "$V" --offscreen "$T/demo.csv" --video "$T/fall.mp4" --size 320x240 --fps 25 >/dev/null || exit 1
 info=$(ffprobe -v error -count_frames -show_entries stream=codec_type,width,height,nb_read_frames \
