@@ -140,11 +140,10 @@ static void rot_to_quat(const double R[9], double q[4]) /* x y z w */
     }
 }
 
-static void transform(tn_msg *m, unsigned seq, double t, const char *parent, const char *child,
-                      const double p[3], const double R[9])
+/* one geometry_msgs/TransformStamped: translation p, rotation quaternion q (x y z w) */
+static void transform_q(tn_msg *m, unsigned seq, double t, const char *parent, const char *child,
+                        const double p[3], const double q[4])
 {
-    double q[4];
-    rot_to_quat(R, q);
     tn_msg_struct_begin(m, NULL);
     tn_msg_header(m, "header", seq, t, parent);
     tn_msg_string(m, "child_frame_id", child);
@@ -164,30 +163,22 @@ static void transform(tn_msg *m, unsigned seq, double t, const char *parent, con
     tn_msg_struct_end(m);
 }
 
+static void transform(tn_msg *m, unsigned seq, double t, const char *parent, const char *child,
+                      const double p[3], const double R[9])
+{
+    double q[4];
+    rot_to_quat(R, q);
+    transform_q(m, seq, t, parent, child, p, q);
+}
+
 /* one revolute joint: a rotation by angle about a unit axis, after a translation */
 static void axis_transform(tn_msg *m, unsigned seq, double t, const char *parent,
                            const char *child, const double p[3], int axis, double angle)
 {
     double q[4] = {0, 0, 0, 0};
-    tn_msg_struct_begin(m, NULL);
-    tn_msg_header(m, "header", seq, t, parent);
-    tn_msg_string(m, "child_frame_id", child);
-    tn_msg_struct_begin(m, "transform");
-    tn_msg_struct_begin(m, "translation");
-    tn_msg_f64(m, "x", p[0]);
-    tn_msg_f64(m, "y", p[1]);
-    tn_msg_f64(m, "z", p[2]);
-    tn_msg_struct_end(m);
     q[axis] = sin(0.5 * angle);
     q[3] = cos(0.5 * angle);
-    tn_msg_struct_begin(m, "rotation");
-    tn_msg_f64(m, "x", q[0]);
-    tn_msg_f64(m, "y", q[1]);
-    tn_msg_f64(m, "z", q[2]);
-    tn_msg_f64(m, "w", q[3]);
-    tn_msg_struct_end(m);
-    tn_msg_struct_end(m);
-    tn_msg_struct_end(m);
+    transform_q(m, seq, t, parent, child, p, q);
 }
 
 static void publish_state(sim *x)
