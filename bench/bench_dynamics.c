@@ -21,25 +21,13 @@
 #include <unistd.h>
 
 #include "tentou.h"
+#include "timing.h"
 #include "tentou/urdf.h"
 #include "../test/crosscheck_model.h"
 
 #define NSTATE 64
 #define REPS 41
 #define STRIDE 20 /* consecutive steps from each random state */
-
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 enum what { ABA, CRBA, RNEA, ABA_STEP, RK4, SEMI, RK4_FLOOR, SEMI_FLOOR, NWHAT };
 static const char *const what_name[NWHAT] = {"ABA", "CRBA", "RNEA", "ABA, step states", "RK4 step",

@@ -15,12 +15,11 @@
 #include <unistd.h>
 
 #include "tentou.h"
+#include "timing.h"
 
 static double now_s(void)
 {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+    return 1e-9 * now_ns();
 }
 
 /* evaluations per second of one short GA run on `threads` workers */
