@@ -11,18 +11,11 @@ import struct
 import sys
 import time
 
+import checks
+from checks import check
+
 PORT = int(sys.argv[1])
 MAXC = int(sys.argv[2])
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    if not cond:
-        print("FAIL:", what)
-        sys.exit(1)
-    checks += 1
-    print("ok:", what)
 
 
 def conn():
@@ -243,4 +236,4 @@ for c in held:
 s, h, _ = upgrade()
 check(call(s, "/rosapi/topics")["result"], "the server still answers")
 s.close()
-print("raw RFC 6455: %d checks passed" % checks)
+print("raw RFC 6455: %d checks passed" % checks.passed)

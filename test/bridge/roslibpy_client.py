@@ -9,18 +9,11 @@ import time
 
 import roslibpy
 
+import checks
+from checks import check
+
 PORT = int(sys.argv[1])
 BODY = open(sys.argv[2]).read()
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    if not cond:
-        print("FAIL:", what)
-        sys.exit(1)
-    checks += 1
-    print("ok:", what)
 
 
 ros = roslibpy.Ros("127.0.0.1", PORT)
@@ -182,4 +175,4 @@ except roslibpy.core.ServiceException as e:
 
 js.unsubscribe()
 ros.terminate()
-print("roslibpy: %d checks passed" % checks)
+print("roslibpy: %d checks passed" % checks.passed)
