@@ -15,6 +15,35 @@ static void box_corner(const tn_model *m, int l, int k, double out[3])
                  ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
 }
 
+/* Link l's box in world from the body scratch: its centre, its three half edges (axis[a] along
+ * the box's axis a); returns the height of its lowest corner. */
+static double box_in_world(const tn_model *m, const tn_state *s, int l, double centre[3],
+                           double axis[3][3])
+{
+    const double *R = s->work.R[m->link_body[l]], *origin = s->work.p[m->link_body[l]];
+    int a;
+    tni_mat_vec(R, m->link_box_center[l], centre);
+    for (a = 0; a < 3; a++) {
+        double h = 0.5 * m->link_box_size[l][a];
+        centre[a] += origin[a];
+        axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
+    }
+    return centre[2] - fabs(axis[0][2]) - fabs(axis[1][2]) - fabs(axis[2][2]);
+}
+
+double tni_lowest_corner(const tn_model *m, const tn_state *s)
+{
+    double low = HUGE_VAL, centre[3], axis[3][3];
+    int l;
+    for (l = 0; l < m->nlink; l++)
+        if (m->link_box_size[l][0] > 0) {
+            double z = box_in_world(m, s, l, centre, axis);
+            if (z < low)
+                low = z;
+        }
+    return low;
+}
+
 int tn_contact_forces(const tn_model *m, tn_state *s)
 {
     const tn_options *o = &m->opt;
@@ -23,20 +52,13 @@ int tn_contact_forces(const tn_model *m, tn_state *s)
         return 0;
     for (l = 0; l < m->nlink; l++) {
         double *total = s->link_floor_force[l];
-        const double *R = s->work.R[m->link_body[l]], *origin = s->work.p[m->link_body[l]];
+        const double *origin = s->work.p[m->link_body[l]];
         double centre[3], axis[3][3], low;
         total[0] = total[1] = total[2] = 0.0;
         memset(s->contact_force[l], 0, sizeof s->contact_force[l]);
         if (m->link_box_size[l][0] <= 0)
             continue;
-        /* the box in world: its centre and half edges; its lowest corner decides first */
-        tni_mat_vec(R, m->link_box_center[l], centre);
-        for (a = 0; a < 3; a++) {
-            double h = 0.5 * m->link_box_size[l][a];
-            centre[a] += origin[a];
-            axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
-        }
-        low = centre[2] - fabs(axis[0][2]) - fabs(axis[1][2]) - fabs(axis[2][2]);
+        low = box_in_world(m, s, l, centre, axis);
         if (low >= o->floor_height)
             continue;
         for (k = 0; k < TN_BOX_CORNERS; k++) {

@@ -23,6 +23,8 @@ void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const d
  * when no link force was applied (s->xfrc is then all zero). */
 int tni_forces(const tn_model *m, const tn_input *in, tn_state *s);
 
+/* The height of the lowest box corner of the whole body (from the body scratch). */
+double tni_lowest_corner(const tn_model *m, const tn_state *s);
 /* Moves the friction anchors after a completed step (needs tn_contact_forces at its end). */
 void tni_contact_commit(const tn_model *m, tn_state *s);
 

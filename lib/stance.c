@@ -1,5 +1,6 @@
 /* The start of an episode: the range table's stance, balanced over the feet, on the floor. */
 #include "tentou/scenario.h"
+#include "internal.h"
 #include "spatial.h"
 
 /* Residuals of the stance for root pitch p and balance angle a: the feet level, and the centre
@@ -79,26 +80,6 @@ tn_status tn_scenario_balance(tn_scenario *sc, tn_error *err)
     return st;
 }
 
-/* the lowest box corner of the body (m) */
-static double lowest_corner(const tn_model *m, const tn_state *s)
-{
-    double low = 1e300;
-    int l, k, a;
-    for (l = 0; l < m->nlink; l++) {
-        if (m->link_box_size[l][0] <= 0)
-            continue;
-        for (k = 0; k < TN_BOX_CORNERS; k++) {
-            double c[3], w[3];
-            for (a = 0; a < 3; a++)
-                c[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
-            tn_point_world(m, s, l, c, w);
-            if (w[2] < low)
-                low = w[2];
-        }
-    }
-    return low;
-}
-
 /* the stance placed on the floor, before settling */
 static void place(const tn_scenario *sc, tn_state *s)
 {
@@ -119,7 +100,7 @@ static void place(const tn_scenario *sc, tn_state *s)
         tn_kinematics(m, s);
     }
     if (m->opt.floor_enabled) {
-        s->q[2] += m->opt.floor_height - lowest_corner(m, s);
+        s->q[2] += m->opt.floor_height - tni_lowest_corner(m, s);
         tn_kinematics(m, s);
     }
 }
