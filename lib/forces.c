@@ -42,7 +42,7 @@ int tni_forces(const tn_model *m, const tn_input *in, tn_state *s)
         if (p->link < 0 || p->link >= m->nlink || t < p->start - 0.5 * m->opt.timestep ||
             t >= p->start + p->duration - 0.5 * m->opt.timestep)
             continue;
-        tni_link_point(m, s, p->link, p->point, w, NULL);
+        tni_link_point(m, s, p->link, p->point, w);
         add_point_force(m, s, p->link, w, p->force);
         linked = 1;
     }

@@ -8,11 +8,10 @@
  * the stages of a step need. A link's pose is then that of its body m->link_body[l]. */
 void tni_kinematics_bodies(const tn_model *m, tn_state *s);
 
-/* A point given in link l's frame, in world, and its world velocity (v may be NULL), from the
- * body scratch of tni_kinematics_bodies. */
+/* A point given in link l's frame, in world, from the body scratch of tni_kinematics_bodies. */
 void tni_link_point(const tn_model *m, const tn_state *s, int l, const double local[3],
-                    double world[3], double v[3]);
-/* The world velocity alone of that point. */
+                    double world[3]);
+/* The world velocity of that point. */
 void tni_link_point_velocity(const tn_model *m, const tn_state *s, int l, const double local[3],
                              double v[3]);
 

@@ -79,7 +79,7 @@ void tn_kinematics(const tn_model *m, tn_state *s)
 }
 
 void tni_link_point(const tn_model *m, const tn_state *s, int l, const double local[3],
-                    double world[3], double v[3])
+                    double world[3])
 {
     int b = m->link_body[l];
     const double *R = s->work.R[b], *p = s->work.p[b];
@@ -88,8 +88,6 @@ void tni_link_point(const tn_model *m, const tn_state *s, int l, const double lo
     world[0] = p[0] + t[0];
     world[1] = p[1] + t[1];
     world[2] = p[2] + t[2];
-    if (v)
-        tni_link_point_velocity(m, s, l, local, v);
 }
 
 void tni_link_point_velocity(const tn_model *m, const tn_state *s, int l, const double local[3],
