@@ -1,6 +1,7 @@
 /* The falling fitness (tentou/fitness.h): genome <-> reflex control, per-worker episodes, and
  * the fingerprint that ties a GA checkpoint to its scenario. */
 #include "tentou/fitness.h"
+#include "lanes.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@ struct tn_fitness {
     tn_state **state;       /* (workers) */
     tn_damage *damage;      /* (workers) */
     tn_control *control;    /* (workers): the scenario's control, kp/target rewritten per call */
+    tnl_state **lanes;      /* (workers) lane states when the lanes can run sc, else NULL */
     double lo[2 * TN_MAX_DOFS], hi[2 * TN_MAX_DOFS];
     unsigned char logs[2 * TN_MAX_DOFS];
 };
@@ -75,6 +77,10 @@ void tn_fitness_free(tn_fitness *f)
         for (w = 0; w < f->workers; w++)
             tn_state_free(f->state[w]);
     free(f->state);
+    if (f->lanes)
+        for (w = 0; w < f->workers; w++)
+            tni_lanes_free(f->lanes[w]);
+    free(f->lanes);
     free(f->damage);
     free(f->control);
     free(f);
@@ -114,6 +120,17 @@ tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers, t
         }
         f->control[w] = sc->control;
     }
+    if (tni_lanes_supported(sc)) {
+        if (!(f->lanes = calloc((size_t)workers, sizeof *f->lanes))) {
+            tn_fitness_free(f);
+            return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+        }
+        for (w = 0; w < workers; w++)
+            if (!(f->lanes[w] = tni_lanes_new())) {
+                tn_fitness_free(f);
+                return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+            }
+    }
     *out = f;
     return TN_OK;
 }
@@ -149,6 +166,76 @@ double tn_fitness_eval(const double *genes, int ngene, void *user, int worker)
     return d->damage;
 }
 
+int tni_lanes_supported(const tn_scenario *sc)
+{
+#if TNI_LANES
+    const tn_model *m = &sc->model;
+    return __builtin_cpu_supports("avx2") && sc->settled && m->floating &&
+           m->opt.integrator == TN_RK4;
+#else
+    (void)sc;
+    return 0;
+#endif
+}
+
+/* ---- many genomes at once: side by side in the lanes when they can run the scenario ---- */
+
+typedef struct genome_list {
+    const double *genes;
+    int n, ngene, next;
+    double *out;
+} genome_list;
+
+static int list_take(void *user, double *genes)
+{
+    genome_list *g = user;
+    if (g->next >= g->n)
+        return -1;
+    memcpy(genes, g->genes + (size_t)g->next * g->ngene, sizeof(double) * (size_t)g->ngene);
+    return g->next++;
+}
+
+static void list_put(void *user, int ticket, double damage)
+{
+    ((genome_list *)user)->out[ticket] = damage;
+}
+
+static int queue_take(void *user, double *genes)
+{
+    return tn_ga_queue_take(user, genes);
+}
+
+static void queue_put(void *user, int ticket, double damage)
+{
+    tn_ga_queue_put(user, ticket, damage);
+}
+
+void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out, int worker)
+{
+    int i;
+    if (f && f->lanes && worker >= 0 && worker < f->workers) {
+        genome_list list = {genes, n, f->ngene, 0, out};
+        tnl_source src = {list_take, list_put, &list};
+        tni_lanes_run(f->sc, f->lanes[worker], &src);
+        return;
+    }
+    for (i = 0; i < n; i++)
+        out[i] = tn_fitness_eval(genes + (size_t)i * (f ? f->ngene : 0), f ? f->ngene : 0, f,
+                                 worker);
+}
+
+int tn_fitness_lanes(const tn_fitness *f)
+{
+    return f && f->lanes ? TNI_LANES_WIDTH : 1;
+}
+
+static void fitness_many(tn_ga_queue *q, void *user, int worker)
+{
+    tn_fitness *f = user;
+    tnl_source src = {queue_take, queue_put, q};
+    tni_lanes_run(f->sc, f->lanes[worker], &src);
+}
+
 tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
                              tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end)
 {
@@ -164,6 +251,7 @@ void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_proble
     pb->hi = f->hi;
     pb->log_scale = f->logs;
     pb->fitness = tn_fitness_eval;
+    pb->fitness_many = f->lanes ? fitness_many : NULL;
     pb->user = (void *)f;
     pb->fingerprint = tn_fitness_fingerprint(f->sc, p);
 }

@@ -141,6 +141,7 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->threads = resolve_threads(p->threads, p->population);
     ga->par.threads = ga->threads;
     ga->fitness = pb->fitness;
+    ga->fitness_many = pb->fitness_many;
     ga->user = pb->user;
     ga->fingerprint = pb->fingerprint;
     ga->lo = malloc(n * sizeof *ga->lo);
@@ -157,7 +158,8 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->order = malloc(pop * sizeof *ga->order);
     ga->rank = malloc(pop * sizeof *ga->rank);
     ga->decoded = malloc((size_t)ga->threads * n * sizeof *ga->decoded);
-    if (!ga->lo || !ga->hi || !ga->lo_real || !ga->hi_real || !ga->logs || !ga->genes ||
+    ga->queue = tni_ga_queue_new(ga);
+    if (!ga->queue || !ga->lo || !ga->hi || !ga->lo_real || !ga->hi_real || !ga->logs || !ga->genes ||
         !ga->fit || !ga->best_genes || !ga->next_genes || !ga->next_fit || !ga->spare ||
         !ga->order || !ga->rank || !ga->decoded) {
         tn_ga_free(ga);
@@ -201,6 +203,7 @@ void tn_ga_free(tn_ga *ga)
     free(ga->order);
     free(ga->rank);
     free(ga->decoded);
+    tni_ga_queue_free(ga->queue);
     free(ga);
 }
 
@@ -218,13 +221,29 @@ static void evaluate_one(void *ctx, int i, int worker)
     ga->fit[i] = isfinite(f) ? f : INFINITY; /* a failed evaluation is the worst, not a crash */
 }
 
+/* one pool item per worker: its share of the queue, many at once */
+static void evaluate_many(void *ctx, int i, int worker)
+{
+    tn_ga *ga = ctx;
+    (void)i;
+    ga->fitness_many(ga->queue, ga->user, worker);
+}
+
 static long evaluate(tn_ga *ga, tni_pool *pool)
 {
     long todo = 0;
     int i;
     for (i = 0; i < ga->pop; i++)
         todo += isnan(ga->fit[i]) != 0;
-    tni_pool_run(pool, ga->pop, evaluate_one, ga);
+    if (ga->fitness_many) {
+        tni_ga_queue_rewind(ga->queue);
+        tni_pool_run(pool, ga->threads, evaluate_many, ga);
+        for (i = 0; i < ga->pop; i++)
+            if (isnan(ga->fit[i]))
+                ga->fit[i] = INFINITY; /* never put back: counts as failed, not as a crash */
+    } else {
+        tni_pool_run(pool, ga->pop, evaluate_one, ga);
+    }
     ga->evaluations += todo;
     return todo;
 }

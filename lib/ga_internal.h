@@ -14,6 +14,7 @@ struct tn_ga {
     double *lo_real, *hi_real; /* (ngene) bounds in real units, for clamping decoded values */
     unsigned char *logs;       /* (ngene) 1: log-scale gene */
     tn_ga_fitness fitness;
+    tn_ga_fitness_many fitness_many;
     void *user;
     uint64_t fingerprint;      /* the caller's problem hash */
     uint64_t bounds_hash;      /* our own hash of ngene, bounds and log flags */
@@ -35,6 +36,7 @@ struct tn_ga {
     int *order;                /* (pop) indices sorted by (fitness, index) */
     int *rank;                 /* (pop) position of each individual in order */
     double *decoded;           /* (threads x ngene) genes in real units, one row per worker */
+    tn_ga_queue *queue;        /* the generation's genomes for fitness_many */
 };
 
 /* Draws the initial population (generation 0) into ga->genes; fitness becomes NaN. */
@@ -44,5 +46,10 @@ void tni_ga_init_population(tn_ga *ga);
 void tni_ga_breed(tn_ga *ga);
 /* Genes of one genome from search coordinates to real units. */
 void tni_ga_decode(const tn_ga *ga, const double *search, double *real);
+
+/* The queue of fitness_many (ga_queue.c): created with the GA, rewound every generation. */
+tn_ga_queue *tni_ga_queue_new(tn_ga *ga);
+void tni_ga_queue_free(tn_ga_queue *q);
+void tni_ga_queue_rewind(tn_ga_queue *q);
 
 #endif

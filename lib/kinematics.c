@@ -2,6 +2,7 @@
 #include "tentou/dynamics.h"
 #include "internal.h"
 #include "spatial.h"
+#include "trig.h"
 
 /* Fills the per-body scratch (cs, r, R, p, vel, c) from q and v. */
 void tni_kinematics_bodies(const tn_model *m, tn_state *s)
@@ -29,9 +30,10 @@ void tni_kinematics_bodies(const tn_model *m, tn_state *s)
         int p = m->body_parent[b], k = m->body_axis[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
         double th = m->body_sign[b] * q[root_q + b - 1];
         double qd = m->body_sign[b] * v[root_v + b - 1];
-        double c = cos(th), sn = sin(th), *vel = s->work.vel[b], *cc = s->work.c[b];
+        double c, sn, *vel = s->work.vel[b], *cc = s->work.c[b];
         const double *Rp = s->work.R[p];
         double *R = s->work.R[b];
+        tni_sincos(th, &sn, &c);
         s->work.cs[b][0] = c;
         s->work.cs[b][1] = sn;
         memcpy(s->work.r[b], m->body_offset[b], sizeof s->work.r[b]);

@@ -7,8 +7,8 @@
  * scenario (standing gains, onset, reflex damping kv); target rates are 0. The fitness is the
  * damage D of one episode from the scenario's settled start (lower is better).
  *
- * An evaluator owns one state, one damage record and one control per worker, allocated once by
- * tn_fitness_new; the scenario is only read and must outlive the evaluator. tn_fitness_eval has
+ * An evaluator owns one state, one damage record and one control per worker (and a lane state
+ * for evaluating several genomes side by side), allocated once by tn_fitness_new; the scenario is only read and must outlive the evaluator. tn_fitness_eval has
  * the tn_ga_fitness signature, so the GA calls it directly from its workers.
  *
  * GA parameters can be read from a small YAML file (tn_ga_params_load; docs/evolve.md). */
@@ -45,12 +45,18 @@ void tn_fitness_free(tn_fitness *f); /* frees f; f may be NULL */
 /* The fitness of a genome (tn_ga_fitness): D of one episode run with worker's scratch; +inf
  * when the simulation blew up or worker/ngene are wrong. user is the tn_fitness. */
 double tn_fitness_eval(const double *genes, int ngene, void *user, int worker);
+/* The fitness of n genomes (genes: n x ngene, row by row) into out (n), on worker's scratch:
+ * side by side in SIMD lanes where the processor and the scenario allow it (see
+ * tn_fitness_lanes), else one by one. Each out[i] is bit-identical to tn_fitness_eval's. */
+void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out, int worker);
+/* How many episodes f runs side by side: the lane width, or 1 without lanes. */
+int tn_fitness_lanes(const tn_fitness *f);
 /* Runs the genome's episode once more on caller-owned s and d (either from the worker-free
  * path, for writing out a best fall), with frames through frame (may be NULL). */
 tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
                              tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end);
-/* Fills a GA problem for f: ngene, bounds (owned by f), the fitness and its user, and the
- * fingerprint of tn_fitness_fingerprint for p. With p NULL the fingerprint covers the scenario
+/* Fills a GA problem for f: ngene, bounds (owned by f), the fitness (and fitness_many when f
+ * has lanes) and its user, and the fingerprint of tn_fitness_fingerprint for p. With p NULL the fingerprint covers the scenario
  * only and tn_ga_load's own parameter checks (which name the parameter) cover the search. */
 void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb);
 

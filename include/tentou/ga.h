@@ -62,6 +62,19 @@ typedef struct tn_ga_params {
  * A NaN or infinite result counts as +inf (worst). */
 typedef double (*tn_ga_fitness)(const double *genes, int ngene, void *user, int worker);
 
+/* The genomes of one generation still without a fitness, shared by the workers. */
+typedef struct tn_ga_queue tn_ga_queue;
+/* Takes the next genome (ngene values in real units) into genes and returns its ticket, or
+ * returns -1 (genes untouched) when none is left. Safe from several workers at once. */
+int tn_ga_queue_take(tn_ga_queue *q, double *genes);
+/* Gives the fitness of the genome of `ticket`; NaN or infinite counts as +inf. */
+void tn_ga_queue_put(tn_ga_queue *q, int ticket, double fitness);
+/* Optional: many evaluations at once (several genomes side by side, say). Called once per
+ * worker and generation; takes genomes from q until it is empty and puts each one's fitness,
+ * which must be exactly what `fitness` returns for that genome -- so that results never depend
+ * on which path, worker or neighbour evaluated it. */
+typedef void (*tn_ga_fitness_many)(tn_ga_queue *q, void *user, int worker);
+
 /* The problem; the arrays are read by tn_ga_new and copied (the caller keeps ownership). */
 typedef struct tn_ga_problem {
     int ngene;                     /* genes per individual, 1 .. TN_GA_MAX_GENES */
@@ -69,7 +82,8 @@ typedef struct tn_ga_problem {
     const double *hi;              /* (ngene) upper bounds, finite, >= lo (equal: a fixed gene) */
     const unsigned char *log_scale;/* (ngene) 1: search in ln(value), needs lo > 0; NULL: none */
     tn_ga_fitness fitness;         /* required */
-    void *user;                    /* passed to fitness */
+    tn_ga_fitness_many fitness_many; /* optional; used instead of fitness when set */
+    void *user;                    /* passed to fitness and fitness_many */
     uint64_t fingerprint;          /* caller's hash of everything else that defines the
                                       problem (scenario, model...): a checkpoint with another
                                       fingerprint is refused; see tn_ga_hash */
