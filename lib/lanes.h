@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "tentou/scenario.h"
+#include "trig.h"
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define TNI_LANES 1
@@ -49,6 +50,9 @@ void tni_lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src);
 /* Everything below is for the lanes' own files (which define TNI_LANES_IMPL), compiled for
  * AVX2 from here on; nothing of it may run before tni_lanes_supported said yes. */
 #pragma GCC target("avx2")
+/* zeroing and copying loops stay loops of vector stores: as memset/memcpy calls they become
+ * `rep stos`/`rep movs`, slow at these sizes */
+#pragma GCC optimize("no-tree-loop-distribute-patterns")
 
 #define TNL_W TNI_LANES_WIDTH
 typedef double tnl_v __attribute__((vector_size(TNL_W * sizeof(double))));
@@ -85,7 +89,10 @@ struct tnl_state {
 
 TNL_INLINE tnl_v tnl_all(double x)
 {
-    tnl_v r = {x, x, x, x};
+    tnl_v r;
+    int i;
+    for (i = 0; i < TNL_W; i++)
+        r[i] = x;
     return r;
 }
 
@@ -96,8 +103,8 @@ TNL_INLINE tnl_v tnl_sel(tnl_m mask, tnl_v yes, tnl_v no)
 
 TNL_INLINE tnl_v tnl_fabs(tnl_v x)
 {
-    return (tnl_v)((tnl_m)x & (tnl_m){0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
-                                      0x7fffffffffffffffLL, 0x7fffffffffffffffLL});
+    tnl_m sign = (tnl_m)tnl_all(-0.0);
+    return (tnl_v)((tnl_m)x & ~sign);
 }
 
 TNL_INLINE tnl_v tnl_sqrt(tnl_v x)
@@ -105,9 +112,28 @@ TNL_INLINE tnl_v tnl_sqrt(tnl_v x)
     return __builtin_ia32_sqrtpd256(x); /* correctly rounded, as sqrt() */
 }
 
+/* n lane vectors set to zero, or copied */
+TNL_INLINE void tnl_zero(tnl_v *x, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        x[i] = tnl_all(0.0);
+}
+
+TNL_INLINE void tnl_copy(tnl_v *to, const tnl_v *from, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        to[i] = from[i];
+}
+
 TNL_INLINE int tnl_any(tnl_m m)
 {
-    return (m[0] | m[1] | m[2] | m[3]) != 0;
+    long long any = 0;
+    int i;
+    for (i = 0; i < TNL_W; i++)
+        any |= m[i];
+    return any != 0;
 }
 
 TNL_INLINE void tnl_cross(const tnl_v a[3], const tnl_v b[3], tnl_v out[3])
@@ -184,6 +210,42 @@ TNL_INLINE void tnl_rot_axis(int k, tnl_v c, tnl_v s, const tnl_v v[3], tnl_v ou
     out[k] = v[k];
     out[i] = c * vi - s * vj;
     out[j] = s * vi + c * vj;
+}
+
+/* tni_sincos of trig.h, lane by lane the same operations; libm for lanes out of its range */
+TNL_INLINE void tnl_sincos(tnl_v x, tnl_v *sine, tnl_v *cosine)
+{
+    tnl_v t, n, r, z, ps, pc, hz, w, sr, cr, s, c;
+    tnl_m q, swap, tiny, in_range = (tnl_m)(tnl_fabs(x) <= TNI_TRIG_RANGE);
+    int i;
+    t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
+    n = t - TNI_ROUND_SHIFT;
+    q = (tnl_m)t & 3;
+    r = ((x - n * TNI_PIO2_1) - n * TNI_PIO2_2) - n * TNI_PIO2_3;
+    z = r * r;
+    ps = TNI_S2 + z * (TNI_S3 + z * (TNI_S4 + z * (TNI_S5 + z * TNI_S6)));
+    sr = r + z * r * (TNI_S1 + z * ps);
+    pc = z * (TNI_C1 + z * (TNI_C2 + z * (TNI_C3 + z * (TNI_C4 + z * (TNI_C5 + z * TNI_C6)))));
+    hz = 0.5 * z;
+    w = 1.0 - hz;
+    cr = w + (((1.0 - w) - hz) + z * pc);
+    /* quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr) */
+    swap = (tnl_m)((q & 1) != 0);
+    s = tnl_sel(swap, cr, sr);
+    c = tnl_sel(swap, sr, cr);
+    s = tnl_sel((tnl_m)((q & 2) != 0), -s, s);
+    c = tnl_sel((tnl_m)(((q + 1) & 2) != 0), -c, c);
+    tiny = (tnl_m)(tnl_fabs(x) < TNI_TRIG_TINY);
+    s = tnl_sel(tiny, x, s);
+    c = tnl_sel(tiny, tnl_all(1.0), c);
+    if (tnl_any(~in_range))
+        for (i = 0; i < TNL_W; i++)
+            if (!in_range[i]) {
+                s[i] = sin(x[i]);
+                c[i] = cos(x[i]);
+            }
+    *sine = s;
+    *cosine = c;
 }
 
 /* Everything of the scalar path that the lanes' files share (lanes_dynamics.c). */

@@ -65,14 +65,12 @@ TNL_INLINE void sym_unpack(const tnl_v S[6], tnl_v M[9])
     M[6] = S[4]; M[7] = S[5]; M[8] = S[2];
 }
 
+/* the child's blocks I are turned in place (they are not needed again), then added */
 TNL_INLINE void inertia_to_parent_add(int k, tnl_v c, tnl_v s, const double r[3], int shifted,
-                                      const tnl_v I[21], tnl_v out[21])
+                                      tnl_v I[21], tnl_v out[21])
 {
-    tnl_v A[6], B[9], C[6];
+    tnl_v *A = I, *B = I + 6, *C = I + 15;
     int a, b;
-    memcpy(A, I, sizeof A);
-    memcpy(B, I + 6, sizeof B);
-    memcpy(C, I + 15, sizeof C);
     sandwich_sym(k, c, s, A);
     sandwich(k, c, s, B);
     sandwich_sym(k, c, s, C);
@@ -165,14 +163,11 @@ TNL_INLINE void force_cross(const tnl_v m[6], const tnl_v f[6], tnl_v out[6])
 
 TNL_INLINE void body_kinematics(int k, const tn_model *m, tnl_state *s, int b)
 {
-    int p = m->body_parent[b], i = (k + 1) % 3, j = (k + 2) % 3, a, l;
+    int p = m->body_parent[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
     tnl_v th = m->body_sign[b] * s->q[7 + b - 1], qd = m->body_sign[b] * s->v[6 + b - 1];
     tnl_v c, sn, *vel = s->vel[b], *cc = s->c[b], *R = s->R[b];
     const tnl_v *Rp = s->R[p];
-    for (l = 0; l < TNL_W; l++) {
-        c[l] = cos(th[l]);
-        sn[l] = sin(th[l]);
-    }
+    tnl_sincos(th, &sn, &c);
     s->cs[b][0] = c;
     s->cs[b][1] = sn;
     for (a = 0; a < 3; a++) {
@@ -188,7 +183,7 @@ TNL_INLINE void body_kinematics(int k, const tn_model *m, tnl_state *s, int b)
         s->p[b][2] = s->p[p][2] + rw[2];
         motion_to_child(k, c, sn, m->body_offset[b], s->vel[p], vel);
     } else {
-        memcpy(s->p[b], s->p[p], sizeof s->p[b]);
+        tnl_copy(s->p[b], s->p[p], 3);
         tnl_rot_axis(k, c, -sn, s->vel[p], vel);
         tnl_rot_axis(k, c, -sn, s->vel[p] + 3, vel + 3);
     }
@@ -208,7 +203,7 @@ void tnl_kinematics(const tn_model *m, tnl_state *s)
     s->p[0][0] = q[0]; s->p[0][1] = q[1]; s->p[0][2] = q[2];
     s->vel[0][0] = v[3]; s->vel[0][1] = v[4]; s->vel[0][2] = v[5];
     s->vel[0][3] = v[0]; s->vel[0][4] = v[1]; s->vel[0][5] = v[2];
-    memset(s->c[0], 0, sizeof s->c[0]);
+    tnl_zero(s->c[0], 6);
     for (b = 1; b < m->nbody; b++)
         AXIS_DISPATCH(m->body_axis[b], body_kinematics, m, s, b);
 }
@@ -256,7 +251,7 @@ static void solve_root(const tnl_v I[21], const tnl_v b[6], tnl_v x[6])
 static void external_forces(const tn_model *m, tnl_state *s)
 {
     int l, i;
-    memset(s->fext, 0, sizeof(s->fext[0]) * (size_t)m->nbody);
+    tnl_zero(s->fext[0], 6 * m->nbody);
     for (l = 0; l < m->nlink; l++) {
         const tnl_v *f = s->xfrc[l];
         int b = m->link_body[l];
@@ -335,7 +330,7 @@ void tnl_aba(const tn_model *m, tnl_state *s)
             for (i = 0; i < 6; i++)
                 pA[i] = vf[i] - s->fext[b][i];
         } else {
-            memset(IA, 0, sizeof(tnl_v) * 21);
+            tnl_zero(IA, 21);
             for (i = 0; i < 6; i++)
                 pA[i] = -s->fext[b][i];
         }
@@ -348,7 +343,7 @@ void tnl_aba(const tn_model *m, tnl_state *s)
     rhs[0] += s->qfrc[3]; rhs[1] += s->qfrc[4]; rhs[2] += s->qfrc[5];
     rhs[3] += s->qfrc[0]; rhs[4] += s->qfrc[1]; rhs[5] += s->qfrc[2];
     solve_root(s->IA[0], rhs, a0);
-    memcpy(s->acc[0], a0, sizeof a0);
+    tnl_copy(s->acc[0], a0, 6);
     for (b = 1; b < m->nbody; b++)
         AXIS_DISPATCH(m->body_axis[b], accelerate, m, s, b);
     /* gravity as the root's acceleration, in root axes */

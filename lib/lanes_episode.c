@@ -56,8 +56,8 @@ static tnl_m step(const tn_scenario *sc, tnl_state *s)
     tnl_m finite = ~(tnl_m){0};
     int nq = m->nq, nv = m->nv, st, i;
     s->step_start = t0;
-    memcpy(s->q0, s->q, sizeof(tnl_v) * (size_t)nq);
-    memcpy(s->v0, s->v, sizeof(tnl_v) * (size_t)nv);
+    tnl_copy(s->q0, s->q, nq);
+    tnl_copy(s->v0, s->v, nv);
     for (st = 0; st < 4; st++) {
         double a = stage_dt[st] * h, w = weight[st];
         if (st > 0) {
@@ -71,7 +71,7 @@ static tnl_m step(const tn_scenario *sc, tnl_state *s)
         tnl_forces(sc, s);
         tnl_aba(m, s);
         q_rate(m, s);
-        memcpy(s->kv, s->qacc, sizeof(tnl_v) * (size_t)nv);
+        tnl_copy(s->kv, s->qacc, nv);
         for (i = 0; i < nq; i++)
             s->sq[i] = st ? s->sq[i] + w * s->kq[i] : s->kq[i];
         for (i = 0; i < nv; i++)

@@ -12,7 +12,7 @@
 static void passive(const tn_model *m, tnl_state *s)
 {
     int j;
-    memset(s->qfrc, 0, sizeof(tnl_v) * 6);
+    tnl_zero(s->qfrc, 6);
     for (j = 0; j < m->ndof; j++) {
         tnl_v q = s->q[7 + j], qd = s->v[6 + j], t = -m->dof_damping[j] * qd;
         double lo = m->dof_range[j][0], hi = m->dof_range[j][1];
@@ -160,14 +160,19 @@ static void contact(const tn_model *m, tnl_state *s, int apply)
             ft = tnl_sqrt(fx * fx + fy * fy);
             cap = o->floor_friction * fn;
             capped = (tnl_m)(ft > cap);
-            fx = tnl_sel(capped, fx * (cap / ft), fx);
-            fy = tnl_sel(capped, fy * (cap / ft), fy);
-            /* first touch: regularized Coulomb */
-            vt = tnl_sqrt(v[0] * v[0] + v[1] * v[1]);
-            g = o->floor_friction * fn / tnl_sel((tnl_m)(vt > o->floor_slip), vt,
-                                                 tnl_all(o->floor_slip));
-            slide[0] = -g * v[0];
-            slide[1] = -g * v[1];
+            if (tnl_any(capped & stuck & pushing)) {
+                fx = tnl_sel(capped, fx * (cap / ft), fx);
+                fy = tnl_sel(capped, fy * (cap / ft), fy);
+            }
+            /* first touch: regularized Coulomb (rare: the touch is anchored at the step's end) */
+            slide[0] = slide[1] = tnl_all(0.0);
+            if (tnl_any(pushing & ~stuck)) {
+                vt = tnl_sqrt(v[0] * v[0] + v[1] * v[1]);
+                g = o->floor_friction * fn / tnl_sel((tnl_m)(vt > o->floor_slip), vt,
+                                                     tnl_all(o->floor_slip));
+                slide[0] = -g * v[0];
+                slide[1] = -g * v[1];
+            }
             f[0] = tnl_sel(pushing, tnl_sel(stuck, fx, slide[0]), tnl_all(0.0));
             f[1] = tnl_sel(pushing, tnl_sel(stuck, fy, slide[1]), tnl_all(0.0));
             f[2] = tnl_sel(pushing, fn, tnl_all(0.0));
@@ -184,7 +189,7 @@ void tnl_forces(const tn_scenario *sc, tnl_state *s)
 {
     const tn_model *m = &sc->model;
     int i;
-    memset(s->xfrc, 0, sizeof(s->xfrc[0]) * (size_t)m->nlink);
+    tnl_zero(s->xfrc[0], 6 * m->nlink);
     passive(m, s);
     if (m->opt.floor_enabled)
         contact(m, s, 1);
