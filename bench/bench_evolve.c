@@ -1,101 +1,172 @@
-/* Evolution benchmark: falling-fitness evaluations per second on 1 and 2 threads, the scaling
- * ratio, and the projected wall time of one group's full run (population 30, 500 generations).
+/* Evolution benchmark: falling-fitness evaluations per second, one by one and side by side in
+ * SIMD lanes, on 1 and 2 threads; then the paper's whole experiment run for real.
  *
- *   bench_evolve [--quick] [SCENARIO [RANGES]]
+ *   bench_evolve [--quick] [SCENARIO [RANGES RANGES]]
  *
- * Default: models/scenarios/paper-push.yaml with models/ranges/elderly-65-85.yaml, run from the
- * repository's top folder. Each measurement is a real GA: a population of 30 (--quick: 8) for
- * one generation after the initial one, i.e. the random genomes of generation 0 and their first
- * children; later generations fall differently, so the projection is an estimate. The same
- * genomes are evaluated on both thread counts (the GA is deterministic), so the ratio compares
- * equal work. */
+ * Default: models/scenarios/paper-push.yaml with the elderly and adult range tables, run from
+ * the repository's top folder.
+ *
+ * Rates: a real GA, population 30, generation 0 and its first children (59 evaluations), on
+ * the elderly table; each configuration evaluates the same genomes (the GA is deterministic),
+ * and the configurations take turns over 3 rounds, medians reported, so that the ratios
+ * compare equal work on the same machine moment.
+ *
+ * The whole experiment (skipped with --quick): both groups, population 30, 500 generations,
+ * seed 1, as `make paper` runs them -- both groups at once, one GA per core, each on one
+ * thread (no barrier between the cores at every generation). Its wall time is the target's
+ * number (<= 5 min on 2 cores). */
+#include <pthread.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "tentou.h"
 #include "timing.h"
+
+#define ROUNDS 3
 
 static double now_s(void)
 {
     return 1e-9 * now_ns();
 }
 
-/* evaluations per second of one short GA run on `threads` workers */
-static double rate(const tn_scenario *sc, int pop, int threads, long *evals)
+/* seconds of a GA run of pop x gens on `threads` workers, lanes on or off */
+static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int lanes,
+                     long *evals, double *best)
 {
     tn_fitness *f;
     tn_ga_problem pb;
     tn_ga_params p;
     tn_ga *ga;
     tn_error err;
-    double t0, t;
+    double t0, t = -1.0;
     tn_ga_params_default(&p);
     p.population = pop;
-    p.generations = 1;
+    p.generations = gens;
     p.seed = 1;
     p.threads = threads;
     if (tn_fitness_new(&f, sc, threads, &err) != TN_OK)
-        return 0.0;
-    tn_fitness_problem(f, NULL, &pb);
-    if (tn_ga_new(&ga, &pb, &p, &err) != TN_OK) {
-        tn_fitness_free(f);
-        return 0.0;
-    }
-    t0 = now_s();
-    if (tn_ga_run(ga, NULL, &err) != TN_OK) {
+        return -1.0;
+    tn_fitness_problem(f, &p, &pb);
+    if (!lanes)
+        pb.fitness_many = NULL;
+    if (tn_ga_new(&ga, &pb, &p, &err) == TN_OK) {
+        t0 = now_s();
+        if (tn_ga_run(ga, NULL, &err) == TN_OK) {
+            t = now_s() - t0;
+            *evals = tn_ga_evaluations(ga);
+            if (best)
+                *best = tn_ga_best(ga, NULL);
+        }
         tn_ga_free(ga);
-        tn_fitness_free(f);
-        return 0.0;
     }
-    t = now_s() - t0;
-    *evals = tn_ga_evaluations(ga);
-    tn_ga_free(ga);
     tn_fitness_free(f);
-    return (double)*evals / t;
+    return t;
+}
+
+typedef struct group_run {
+    const tn_scenario *sc;
+    double seconds, best;
+    long evals;
+} group_run;
+
+static void *full_run(void *arg)
+{
+    group_run *g = arg;
+    g->seconds = run_ga(g->sc, 30, 500, 1, 1, &g->evals, &g->best);
+    return NULL;
+}
+
+static double median3(double *x)
+{
+    qsort(x, ROUNDS, sizeof *x, cmp_double);
+    return x[ROUNDS / 2];
 }
 
 int main(int argc, char **argv)
 {
-    static tn_scenario sc;
+    static tn_scenario sc[2];
     const char *scenario = "models/scenarios/paper-push.yaml";
-    const char *ranges = "models/ranges/elderly-65-85.yaml";
+    const char *ranges[2] = {"models/ranges/elderly-65-85.yaml", "models/ranges/adult-30-50.yaml"};
+    static const char *name[4] = {"one by one, 1 thread", "one by one, 2 threads",
+                                  "lanes, 1 thread", "lanes, 2 threads"};
+    double secs[4][ROUNDS], rate[4], t0;
     tn_error err;
     char buf[600];
-    int i, quick = 0, pop, npos = 0;
-    long e1 = 0, e2 = 0, full;
-    double r1, r2, t0, load;
+    int i, r, c, quick = 0, npos = 0, lanes;
+    long evals = 0;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
-        else if (npos++ == 0)
+        else if (npos == 0 && ++npos)
             scenario = argv[i];
-        else
-            ranges = argv[i];
+        else if (npos <= 2)
+            ranges[npos++ - 1] = argv[i];
     }
-    pop = quick ? 8 : 30;
-    t0 = now_s();
-    if (tn_scenario_load(&sc, scenario, ranges, &err) != TN_OK) {
-        tn_error_format(&err, buf, sizeof buf);
-        fprintf(stderr, "bench_evolve: %s\n", buf);
-        return 1;
+    for (i = 0; i < 2; i++)
+        if (tn_scenario_load(&sc[i], scenario, ranges[i], &err) != TN_OK) {
+            tn_error_format(&err, buf, sizeof buf);
+            fprintf(stderr, "bench_evolve: %s\n", buf);
+            return 1;
+        }
+    {
+        tn_fitness *f;
+        if (tn_fitness_new(&f, &sc[0], 1, &err) != TN_OK)
+            return 1;
+        lanes = tn_fitness_lanes(f);
+        tn_fitness_free(f);
     }
-    load = now_s() - t0;
-    r1 = rate(&sc, pop, 1, &e1);
-    r2 = rate(&sc, pop, 2, &e2);
-    if (!(r1 > 0.0) || !(r2 > 0.0)) {
-        fprintf(stderr, "bench_evolve: the GA failed\n");
-        return 1;
+    printf("evolve: %s, %s (lanes: %d side by side%s)\n", scenario, ranges[0], lanes,
+           lanes > 1 ? "" : ", not on this processor");
+    for (r = 0; r < ROUNDS; r++)
+        for (c = 0; c < 4; c++) {
+            if (c >= 2 && lanes < 2) {
+                secs[c][r] = secs[c - 2][r];
+                continue;
+            }
+            secs[c][r] = run_ga(&sc[0], 30, 1, 1 + c % 2, c >= 2, &evals, NULL);
+            if (!(secs[c][r] > 0.0)) {
+                fprintf(stderr, "bench_evolve: the GA failed\n");
+                return 1;
+            }
+        }
+    for (c = 0; c < 4; c++) {
+        rate[c] = (double)evals / median3(secs[c]);
+        printf("evolve: %-38s %8.2f eval/s  (median of %d x %ld evaluations)\n", name[c],
+               rate[c], ROUNDS, evals);
     }
-    /* one elite per generation keeps its fitness: 30 + 500 * 29 evaluations */
-    full = 30 + 500L * 29;
-    printf("evolve: %s, %s (scenario load and settle %.2f s)\n", scenario, ranges, load);
-    printf("evolve: %-38s %8.2f eval/s  (%ld evaluations)\n", "fitness, 1 thread", r1, e1);
-    printf("evolve: %-38s %8.2f eval/s  (%ld evaluations)\n", "fitness, 2 threads", r2, e2);
-    printf("evolve: %-38s %8.2f x  (%ld online cores)\n", "scaling 2 / 1 threads", r2 / r1,
-           sysconf(_SC_NPROCESSORS_ONLN));
-    printf("evolve: %-38s %8.1f min on 1 thread, %.1f min on 2 (%ld evaluations)\n",
-           "projected full run (30 x 500)", full / r1 / 60.0, full / r2 / 60.0, full);
+    printf("evolve: %-38s %8.2f x\n", "lanes / one by one, 1 thread", rate[2] / rate[0]);
+    printf("evolve: %-38s %8.2f x\n", "lanes / one by one, 2 threads", rate[3] / rate[1]);
+    printf("evolve: %-38s %8.2f x  (%ld online cores)\n", "scaling 2 / 1 threads, lanes",
+           rate[3] / rate[2], sysconf(_SC_NPROCESSORS_ONLN));
+    if (quick)
+        return 0;
+    {
+        group_run g[2];
+        pthread_t th[2];
+        for (i = 0; i < 2; i++) {
+            g[i].sc = &sc[i];
+            g[i].seconds = -1.0;
+        }
+        t0 = now_s();
+        for (i = 0; i < 2; i++)
+            if (pthread_create(&th[i], NULL, full_run, &g[i]) != 0)
+                return 1;
+        for (i = 0; i < 2; i++)
+            pthread_join(th[i], NULL);
+        t0 = now_s() - t0;
+        for (i = 0; i < 2; i++) {
+            if (!(g[i].seconds > 0.0)) {
+                fprintf(stderr, "bench_evolve: the full run failed\n");
+                return 1;
+            }
+            printf("evolve: full run 30 x 500, %-27s %8.1f s  (%ld evaluations, %.1f eval/s, "
+                   "best D %.1f)\n", ranges[i], g[i].seconds, g[i].evals,
+                   (double)g[i].evals / g[i].seconds, g[i].best);
+        }
+        printf("evolve: %-38s %8.1f s = %.2f min  (both groups at once, a core each; target "
+               "<= 5 min)\n", "the paper's whole experiment, seed 1", t0, t0 / 60.0);
+    }
     return 0;
 }

@@ -3,18 +3,20 @@
 # (models/ranges/elderly-65-85.yaml) and the adult (models/ranges/adult-30-50.yaml) range tables
 # over several seeds, then Figures 2-7 and report.md in one folder.
 #
-#   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--threads N] [-o DIR]
+#   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N] [-o DIR]
 #
 # Default: the quick run, 5 seeds x 30 generations of 30; --full runs the paper's 500
-# generations. Runs already in DIR/runs are reused: a complete one is skipped, an interrupted
-# or shorter one is resumed (so --full extends a quick run). Needs gnuplot and python3
+# generations. --jobs runs (default: one per core) go side by side, each on --threads
+# threads (default 1). Runs already in DIR/runs are reused: a complete one is skipped, an
+# interrupted or shorter one is resumed (so --full extends a quick run). Needs gnuplot and python3
 # (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
 set -u
 OUT=out/paper
 SEEDS=5
 GENS=30
 POP=30
-THREADS=0
+THREADS=1
+JOBS=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 MODE=quick
 B=${B:-build}
 T="$B/bin/tentou"
@@ -23,7 +25,7 @@ SCENARIO=models/scenarios/paper-push.yaml
 GROUPS_="elderly-65-85 adult-30-50"
 
 die() { echo "paper: $*" >&2; exit 1; }
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
 num() { case $2 in '' | *[!0-9]*) die "$1 needs a non-negative integer, not '$2'" ;; esac; }
 
 while [ $# -gt 0 ]; do
@@ -33,49 +35,96 @@ while [ $# -gt 0 ]; do
     --gens) [ $# -ge 2 ] || die "--gens needs a value"; num --gens "$2"; GENS=$2; MODE=custom; shift ;;
     --pop) [ $# -ge 2 ] || die "--pop needs a value"; num --pop "$2"; POP=$2; shift ;;
     --threads) [ $# -ge 2 ] || die "--threads needs a value"; num --threads "$2"; THREADS=$2; shift ;;
+    --jobs) [ $# -ge 2 ] || die "--jobs needs a value"; num --jobs "$2"; JOBS=$2; shift ;;
     -o) [ $# -ge 2 ] || die "-o needs a folder"; OUT=$2; shift ;;
     -h | --help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
     esac
     shift
 done
+[ "$JOBS" -ge 1 ] || die "--jobs must be at least 1"
 [ "$SEEDS" -ge 2 ] || die "--seeds must be at least 2 (the report gives the spread over seeds)"
 [ -x "$T" ] || die "$T is missing: run make first"
 command -v gnuplot >/dev/null || die "gnuplot is missing: run scripts/setup.sh"
 command -v python3 >/dev/null || die "python3 is missing: run scripts/setup.sh"
 mkdir -p "$OUT/runs" || die "cannot create $OUT"
 
-# ---- the runs ----
-start=$(date +%s)
-for g in $GROUPS_; do
-    s=1
-    while [ "$s" -le "$SEEDS" ]; do
-        dir="$OUT/runs/$g/seed$s"
-        mkdir -p "$OUT/runs/$g"
-        if [ -f "$dir/summary.yaml" ] && grep -qx "generations: $GENS" "$dir/summary.yaml" &&
-           grep -qx "population: $POP" "$dir/summary.yaml"; then
-            echo "paper: $g seed $s: done already ($dir)"
-        elif [ -f "$dir/checkpoint.ga" ]; then
-            echo "paper: $g seed $s: resuming $dir to $GENS generations"
-            "$T" evolve --resume "$dir" --gens "$GENS" --threads "$THREADS"
-            rc=$?
-            [ "$rc" -eq 0 ] || { echo "paper: stopped ($g seed $s, exit $rc); run again to resume" >&2; exit "$rc"; }
-        else
-            echo "paper: $g seed $s: evolving $POP x $GENS -> $dir"
-            rm -rf "$dir"
-            "$T" evolve "$SCENARIO" --ranges "models/ranges/$g.yaml" --pop "$POP" --gens "$GENS" \
-                --seed "$s" --threads "$THREADS" -o "$dir"
-            rc=$?
-            [ "$rc" -eq 0 ] || { echo "paper: stopped ($g seed $s, exit $rc); run again to resume" >&2; exit "$rc"; }
-        fi
-        s=$((s + 1))
+# ---- the runs: JOBS at a time, each on THREADS threads, seed by seed ----
+# Independent runs side by side use the cores fully; threads inside one run wait for each
+# other at every generation. Each run's own progress goes to its log beside its folder.
+run_one() { # group seed: becomes the evolve (or resume) of one run into its folder
+    dir="$OUT/runs/$1/seed$2"
+    if [ -f "$dir/checkpoint.ga" ]; then
+        echo "paper: $1 seed $2: resuming $dir to $GENS generations"
+        exec "$T" evolve --resume "$dir" --gens "$GENS" --threads "$THREADS"
+    else
+        echo "paper: $1 seed $2: evolving $POP x $GENS -> $dir"
+        rm -rf "$dir"
+        exec "$T" evolve "$SCENARIO" --ranges "models/ranges/$1.yaml" --pop "$POP" --gens "$GENS" \
+            --seed "$2" --threads "$THREADS" -o "$dir"
+    fi
+}
+done_already() { # group seed
+    f="$OUT/runs/$1/seed$2/summary.yaml"
+    [ -f "$f" ] && grep -qx "generations: $GENS" "$f" && grep -qx "population: $POP" "$f"
+}
+# one status line of the running batch: each run's last "generation N/M" from its log
+status() {
+    line=""
+    for r in $batch; do
+        g=${r%:*}; s=${r#*:}
+        gen=$(tail -n 1 "$OUT/runs/$g/seed$s.log" 2>/dev/null | sed -n 's/^generation \([0-9]*\/[0-9]*\).*/\1/p')
+        line="$line  $g s$s ${gen:-starting}"
     done
+    echo "paper: $((($(date +%s) - start) / 60)) min:$line"
+}
+wait_batch() { # waits for the batch's runs, showing progress; fails on the first bad status
+    if [ -t 1 ]; then every=2; else every=60; fi
+    n=0
+    while :; do
+        alive=0
+        for pid in $pids; do kill -0 "$pid" 2>/dev/null && alive=1; done
+        [ $alive -eq 1 ] || break
+        sleep 1
+        n=$((n + 1))
+        if [ $((n % every)) -eq 0 ]; then
+            if [ -t 1 ]; then printf '\r%s ' "$(status)"; else status; fi
+        fi
+    done
+    [ -t 1 ] && printf '\n'
+    rc=0
+    for pid in $pids; do wait "$pid" || rc=$?; done
+    for r in $batch; do tail -n 1 "$OUT/runs/${r%:*}/seed${r#*:}.log"; done
+    [ $rc -eq 0 ] || { echo "paper: stopped (exit $rc); run again to resume" >&2; exit "$rc"; }
+    batch=""; pids=""
+}
+# Ctrl-C reaches the runs from the terminal; a signal sent to this script alone is passed on.
+# Either way every run saves its checkpoint and stops, and the next call resumes.
+trap 'kill -INT $pids 2>/dev/null' INT TERM
+start=$(date +%s)
+batch=""; pids=""; queued=0
+s=1
+while [ "$s" -le "$SEEDS" ]; do
+    for g in $GROUPS_; do
+        mkdir -p "$OUT/runs/$g"
+        if done_already "$g" "$s"; then
+            echo "paper: $g seed $s: done already ($OUT/runs/$g/seed$s)"
+            continue
+        fi
+        run_one "$g" "$s" >"$OUT/runs/$g/seed$s.log" 2>&1 &
+        pids="$pids $!"; batch="$batch $g:$s"
+        echo "paper: $g seed $s: started (log: $OUT/runs/$g/seed$s.log)"
+        queued=$((queued + 1))
+        [ $((queued % JOBS)) -eq 0 ] && wait_batch
+    done
+    s=$((s + 1))
 done
+[ -n "$pids" ] && wait_batch
 elapsed=$(($(date +%s) - start))
 
 # ---- numbers, figure data, report ----
 python3 scripts/paper_report.py --out "$OUT" --mode "$MODE" --seeds "$SEEDS" --gens "$GENS" \
-    --pop "$POP" --groups $GROUPS_ --elapsed "$elapsed" || die "the report failed"
+    --pop "$POP" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$JOBS" || die "the report failed"
 
 # ---- figures ----
 gnuplot -e "dir='$OUT'" scripts/plot_damage.gp || die "Figure 2 failed"
