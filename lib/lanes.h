@@ -96,6 +96,14 @@ TNL_INLINE tnl_v tnl_all(double x)
     return r;
 }
 
+/* a constant 3-vector (the model's) in every lane */
+TNL_INLINE void tnl_all3(const double x[3], tnl_v out[3])
+{
+    out[0] = tnl_all(x[0]);
+    out[1] = tnl_all(x[1]);
+    out[2] = tnl_all(x[2]);
+}
+
 TNL_INLINE tnl_v tnl_sel(tnl_m mask, tnl_v yes, tnl_v no)
 {
     return (tnl_v)(((tnl_m)yes & mask) | ((tnl_m)no & ~mask));
@@ -144,23 +152,6 @@ TNL_INLINE void tnl_cross(const tnl_v a[3], const tnl_v b[3], tnl_v out[3])
     out[0] = x; out[1] = y; out[2] = z;
 }
 
-/* a constant (the model's) crossed with a lane vector, and the other way round */
-TNL_INLINE void tnl_cross_cv(const double a[3], const tnl_v b[3], tnl_v out[3])
-{
-    tnl_v x = a[1] * b[2] - a[2] * b[1];
-    tnl_v y = a[2] * b[0] - a[0] * b[2];
-    tnl_v z = a[0] * b[1] - a[1] * b[0];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
-TNL_INLINE void tnl_cross_vc(const tnl_v a[3], const double b[3], tnl_v out[3])
-{
-    tnl_v x = a[1] * b[2] - a[2] * b[1];
-    tnl_v y = a[2] * b[0] - a[0] * b[2];
-    tnl_v z = a[0] * b[1] - a[1] * b[0];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
 TNL_INLINE void tnl_mat_vec(const tnl_v M[9], const tnl_v v[3], tnl_v out[3])
 {
     tnl_v x = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
@@ -169,23 +160,7 @@ TNL_INLINE void tnl_mat_vec(const tnl_v M[9], const tnl_v v[3], tnl_v out[3])
     out[0] = x; out[1] = y; out[2] = z;
 }
 
-TNL_INLINE void tnl_mat_vec_c(const tnl_v M[9], const double v[3], tnl_v out[3])
-{
-    tnl_v x = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
-    tnl_v y = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
-    tnl_v z = M[6] * v[0] + M[7] * v[1] + M[8] * v[2];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
 TNL_INLINE void tnl_mat_t_vec(const tnl_v M[9], const tnl_v v[3], tnl_v out[3])
-{
-    tnl_v x = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
-    tnl_v y = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
-    tnl_v z = M[2] * v[0] + M[5] * v[1] + M[8] * v[2];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
-TNL_INLINE void tnl_mat_t_vec_c(const tnl_v M[9], const double v[3], tnl_v out[3])
 {
     tnl_v x = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
     tnl_v y = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
@@ -221,14 +196,14 @@ TNL_INLINE void tnl_sincos(tnl_v x, tnl_v *sine, tnl_v *cosine)
     t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
     n = t - TNI_ROUND_SHIFT;
     q = (tnl_m)t & 3;
-    r = ((x - n * TNI_PIO2_1) - n * TNI_PIO2_2) - n * TNI_PIO2_3;
+    r = TNI_TRIG_REMAINDER(x, n);
     z = r * r;
-    ps = TNI_S2 + z * (TNI_S3 + z * (TNI_S4 + z * (TNI_S5 + z * TNI_S6)));
-    sr = r + z * r * (TNI_S1 + z * ps);
-    pc = z * (TNI_C1 + z * (TNI_C2 + z * (TNI_C3 + z * (TNI_C4 + z * (TNI_C5 + z * TNI_C6)))));
+    ps = TNI_SIN_POLY(z);
+    sr = TNI_SIN_KERNEL(r, z, ps);
+    pc = TNI_COS_POLY(z);
     hz = 0.5 * z;
     w = 1.0 - hz;
-    cr = w + (((1.0 - w) - hz) + z * pc);
+    cr = TNI_COS_KERNEL(z, hz, w, pc);
     /* quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr) */
     swap = (tnl_m)((q & 1) != 0);
     s = tnl_sel(swap, cr, sr);

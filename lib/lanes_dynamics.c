@@ -7,23 +7,23 @@
 
 /* ---- the transforms of a revolute body, as in spatial.h (E rotates by -angle about k) ---- */
 
-TNL_INLINE void motion_to_child(int k, tnl_v c, tnl_v s, const double r[3], const tnl_v m[6],
+TNL_INLINE void motion_to_child(int k, tnl_v c, tnl_v s, const tnl_v r[3], const tnl_v m[6],
                                 tnl_v out[6])
 {
     tnl_v t[3];
-    tnl_cross_cv(r, m, t);
+    tnl_cross(r, m, t);
     t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
     tnl_rot_axis(k, c, -s, m, out);
     tnl_rot_axis(k, c, -s, t, out + 3);
 }
 
-TNL_INLINE void force_to_parent(int k, tnl_v c, tnl_v s, const double r[3], const tnl_v f[6],
+TNL_INLINE void force_to_parent(int k, tnl_v c, tnl_v s, const tnl_v r[3], const tnl_v f[6],
                                 tnl_v out[6])
 {
     tnl_v n[3], g[3], t[3];
     tnl_rot_axis(k, c, s, f, n);
     tnl_rot_axis(k, c, s, f + 3, g);
-    tnl_cross_cv(r, g, t);
+    tnl_cross(r, g, t);
     out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
     out[3] = g[0]; out[4] = g[1]; out[5] = g[2];
 }
@@ -66,7 +66,7 @@ TNL_INLINE void sym_unpack(const tnl_v S[6], tnl_v M[9])
 }
 
 /* the child's blocks I are turned in place (they are not needed again), then added */
-TNL_INLINE void inertia_to_parent_add(int k, tnl_v c, tnl_v s, const double r[3], int shifted,
+TNL_INLINE void inertia_to_parent_add(int k, tnl_v c, tnl_v s, const tnl_v r[3], int shifted,
                                       tnl_v I[21], tnl_v out[21])
 {
     tnl_v *A = I, *B = I + 6, *C = I + 15;
@@ -79,15 +79,15 @@ TNL_INLINE void inertia_to_parent_add(int k, tnl_v c, tnl_v s, const double r[3]
         sym_unpack(C, Cf);
         for (b = 0; b < 3; b++) {
             tnl_v col[3] = {Cf[b], Cf[3 + b], Cf[6 + b]}, t[3];
-            tnl_cross_cv(r, col, t);
+            tnl_cross(r, col, t);
             rxC[b] = t[0]; rxC[3 + b] = t[1]; rxC[6 + b] = t[2];
         }
         for (a = 0; a < 3; a++)
-            tnl_cross_vc(B + 3 * a, r, BrX + 3 * a);
+            tnl_cross(B + 3 * a, r, BrX + 3 * a);
         sym_unpack(A, Af);
         for (a = 0; a < 3; a++) {
             tnl_v t[3];
-            tnl_cross_vc(rxC + 3 * a, r, t);
+            tnl_cross(rxC + 3 * a, r, t);
             for (b = 0; b < 3; b++)
                 Af[3 * a + b] += -BrX[3 * a + b] - BrX[3 * b + a] - t[b];
         }
@@ -128,27 +128,6 @@ TNL_INLINE void inertia_mul(const tnl_v I[21], const tnl_v m[6], tnl_v out[6])
     out[3] = c[0] + d[0]; out[4] = c[1] + d[1]; out[5] = c[2] + d[2];
 }
 
-/* the same for the model's (constant) rigid inertia */
-TNL_INLINE void inertia_mul_c(const double I[21], const tnl_v m[6], tnl_v out[6])
-{
-    const double *A = I, *B = I + 6, *C = I + 15;
-    tnl_v a[3], b[3], c[3], d[3];
-    a[0] = A[0] * m[0] + A[3] * m[1] + A[4] * m[2];
-    a[1] = A[3] * m[0] + A[1] * m[1] + A[5] * m[2];
-    a[2] = A[4] * m[0] + A[5] * m[1] + A[2] * m[2];
-    b[0] = B[0] * m[3] + B[1] * m[4] + B[2] * m[5];
-    b[1] = B[3] * m[3] + B[4] * m[4] + B[5] * m[5];
-    b[2] = B[6] * m[3] + B[7] * m[4] + B[8] * m[5];
-    c[0] = B[0] * m[0] + B[3] * m[1] + B[6] * m[2];
-    c[1] = B[1] * m[0] + B[4] * m[1] + B[7] * m[2];
-    c[2] = B[2] * m[0] + B[5] * m[1] + B[8] * m[2];
-    d[0] = C[0] * m[3] + C[3] * m[4] + C[4] * m[5];
-    d[1] = C[3] * m[3] + C[1] * m[4] + C[5] * m[5];
-    d[2] = C[4] * m[3] + C[5] * m[4] + C[2] * m[5];
-    out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
-    out[3] = c[0] + d[0]; out[4] = c[1] + d[1]; out[5] = c[2] + d[2];
-}
-
 TNL_INLINE void force_cross(const tnl_v m[6], const tnl_v f[6], tnl_v out[6])
 {
     tnl_v a[3], b[3], c[3];
@@ -176,12 +155,13 @@ TNL_INLINE void body_kinematics(int k, const tn_model *m, tnl_state *s, int b)
         R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
     }
     if (m->body_shifted[b]) {
-        tnl_v rw[3];
-        tnl_mat_vec_c(Rp, m->body_offset[b], rw);
+        tnl_v r[3], rw[3];
+        tnl_all3(m->body_offset[b], r);
+        tnl_mat_vec(Rp, r, rw);
         s->p[b][0] = s->p[p][0] + rw[0];
         s->p[b][1] = s->p[p][1] + rw[1];
         s->p[b][2] = s->p[p][2] + rw[2];
-        motion_to_child(k, c, sn, m->body_offset[b], s->vel[p], vel);
+        motion_to_child(k, c, sn, r, s->vel[p], vel);
     } else {
         tnl_copy(s->p[b], s->p[p], 3);
         tnl_rot_axis(k, c, -sn, s->vel[p], vel);
@@ -273,7 +253,7 @@ TNL_INLINE void articulate(int k, const tn_model *m, tnl_state *s, int b)
     int p = m->body_parent[b], i;
     tnl_v *IA = s->IA[b], *pA = s->pA[b], *U = s->U[b];
     tnl_v *A = IA, *B = IA + 6, *C = IA + 15;
-    tnl_v pa[6], Ic[6], w[6], D, u, inv, fp[6];
+    tnl_v pa[6], Ic[6], w[6], D, u, inv, fp[6], r[3];
     U[0] = A[col[k][0]]; U[1] = A[col[k][1]]; U[2] = A[col[k][2]];
     U[3] = B[3 * k]; U[4] = B[3 * k + 1]; U[5] = B[3 * k + 2];
     D = U[k];
@@ -293,9 +273,9 @@ TNL_INLINE void articulate(int k, const tn_model *m, tnl_state *s, int b)
     inertia_mul(IA, s->c[b], Ic);
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
-    inertia_to_parent_add(k, s->cs[b][0], s->cs[b][1], m->body_offset[b], m->body_shifted[b],
-                          IA, s->IA[p]);
-    force_to_parent(k, s->cs[b][0], s->cs[b][1], m->body_offset[b], pa, fp);
+    tnl_all3(m->body_offset[b], r);
+    inertia_to_parent_add(k, s->cs[b][0], s->cs[b][1], r, m->body_shifted[b], IA, s->IA[p]);
+    force_to_parent(k, s->cs[b][0], s->cs[b][1], r, pa, fp);
     for (i = 0; i < 6; i++)
         s->pA[p][i] += fp[i];
 }
@@ -303,9 +283,10 @@ TNL_INLINE void articulate(int k, const tn_model *m, tnl_state *s, int b)
 TNL_INLINE void accelerate(int k, const tn_model *m, tnl_state *s, int b)
 {
     int p = m->body_parent[b], i;
-    tnl_v *a = s->acc[b], qdd;
+    tnl_v *a = s->acc[b], qdd, r[3];
     const tnl_v *U = s->U[b];
-    motion_to_child(k, s->cs[b][0], s->cs[b][1], m->body_offset[b], s->acc[p], a);
+    tnl_all3(m->body_offset[b], r);
+    motion_to_child(k, s->cs[b][0], s->cs[b][1], r, s->acc[p], a);
     for (i = 0; i < 6; i++)
         a[i] += s->c[b][i];
     qdd = (s->u[b] - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] + U[4] * a[4] +
@@ -325,7 +306,7 @@ void tnl_aba(const tn_model *m, tnl_state *s)
             tnl_v Iv[6], vf[6];
             for (i = 0; i < 21; i++)
                 IA[i] = tnl_all(m->body_inertia[b][i]);
-            inertia_mul_c(m->body_inertia[b], s->vel[b], Iv);
+            inertia_mul(IA, s->vel[b], Iv);
             force_cross(s->vel[b], Iv, vf);
             for (i = 0; i < 6; i++)
                 pA[i] = vf[i] - s->fext[b][i];
@@ -347,7 +328,8 @@ void tnl_aba(const tn_model *m, tnl_state *s)
     for (b = 1; b < m->nbody; b++)
         AXIS_DISPATCH(m->body_axis[b], accelerate, m, s, b);
     /* gravity as the root's acceleration, in root axes */
-    tnl_mat_t_vec_c(s->R[0], m->opt.gravity, g);
+    tnl_all3(m->opt.gravity, g);
+    tnl_mat_t_vec(s->R[0], g, g);
     a0[0] += 0.0; a0[1] += 0.0; a0[2] += 0.0;
     a0[3] += g[0]; a0[4] += g[1]; a0[5] += g[2];
     s->qacc[0] = a0[3]; s->qacc[1] = a0[4]; s->qacc[2] = a0[5];

@@ -100,7 +100,8 @@ static tnl_v max_link_speed(const tn_model *m, const tnl_state *s)
         int b = m->link_body[l];
         const tnl_v *R = s->R[b], *p = s->p[b], *vel = s->vel[b];
         tnl_v c[3], d[3], lin[3], ang[3], t[3], v[3], sp;
-        tnl_mat_vec_c(R, m->link_com[l], t);
+        tnl_all3(m->link_com[l], t);
+        tnl_mat_vec(R, t, t);
         c[0] = p[0] + t[0]; c[1] = p[1] + t[1]; c[2] = p[2] + t[2];
         tnl_mat_vec(R, vel + 3, lin);
         tnl_mat_vec(R, vel, ang);

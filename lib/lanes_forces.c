@@ -80,7 +80,8 @@ static void pushes(const tn_scenario *sc, tnl_state *s)
             continue;
         R = s->R[m->link_body[p->link]];
         origin = s->p[m->link_body[p->link]];
-        tnl_mat_vec_c(R, p->point, w);
+        tnl_all3(p->point, w);
+        tnl_mat_vec(R, w, w);
         w[0] = origin[0] + w[0];
         w[1] = origin[1] + w[1];
         w[2] = origin[2] + w[2];
@@ -97,7 +98,8 @@ static tnl_v box_in_world(const tn_model *m, const tnl_state *s, int l, tnl_v ce
 {
     const tnl_v *R = s->R[m->link_body[l]], *origin = s->p[m->link_body[l]];
     int a;
-    tnl_mat_vec_c(R, m->link_box_center[l], centre);
+    tnl_all3(m->link_box_center[l], centre);
+    tnl_mat_vec(R, centre, centre);
     for (a = 0; a < 3; a++) {
         double h = 0.5 * m->link_box_size[l][a];
         centre[a] += origin[a];
@@ -146,7 +148,8 @@ static void contact(const tn_model *m, tnl_state *s, int apply)
             if (!tnl_any(touch))
                 continue;
             /* the corner's velocity (tni_link_point_velocity) */
-            tnl_cross_vc(vel, local, vb);
+            tnl_all3(local, vb);
+            tnl_cross(vel, vb, vb);
             vb[0] += vel[3]; vb[1] += vel[4]; vb[2] += vel[5];
             tnl_mat_vec(R, vb, v);
             fn = o->floor_stiffness * depth - o->floor_damping * v[2];

@@ -35,6 +35,18 @@
 #define TNI_C5 2.08757232129817482790e-09
 #define TNI_C6 -1.13596475577881948265e-11
 
+/* The steps shared with the lanes, as expressions of a double or of a lane vector (x the
+ * angle, n its nearest multiple of pi/2, r the remainder, z = r * r), so that both evaluate the
+ * same operations in the same order. */
+#define TNI_TRIG_REMAINDER(x, n) ((((x) - (n) * TNI_PIO2_1) - (n) * TNI_PIO2_2) - (n) * TNI_PIO2_3)
+#define TNI_SIN_POLY(z) (TNI_S2 + (z) * (TNI_S3 + (z) * (TNI_S4 + (z) * (TNI_S5 + (z) * TNI_S6))))
+#define TNI_SIN_KERNEL(r, z, ps) ((r) + (z) * (r) * (TNI_S1 + (z) * (ps)))
+#define TNI_COS_POLY(z)                                                                         \
+    ((z) * (TNI_C1 + (z) * (TNI_C2 + (z) * (TNI_C3 + (z) * (TNI_C4 + (z) * (TNI_C5 +           \
+                                                                        (z) * TNI_C6))))))
+/* cos r = w + (((1 - w) - z/2) + z poly), w = 1 - z/2: the rounding of w recovered */
+#define TNI_COS_KERNEL(z, hz, w, pc) ((w) + (((1.0 - (w)) - (hz)) + (z) * (pc)))
+
 static inline void tni_sincos(double x, double *sine, double *cosine)
 {
     double t, n, r, z, ps, pc, hz, w, sr, cr;
@@ -52,14 +64,14 @@ static inline void tni_sincos(double x, double *sine, double *cosine)
     t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
     n = t - TNI_ROUND_SHIFT;
     memcpy(&bits, &t, sizeof bits); /* its low bits are n mod 4 */
-    r = ((x - n * TNI_PIO2_1) - n * TNI_PIO2_2) - n * TNI_PIO2_3;
+    r = TNI_TRIG_REMAINDER(x, n);
     z = r * r;
-    ps = TNI_S2 + z * (TNI_S3 + z * (TNI_S4 + z * (TNI_S5 + z * TNI_S6)));
-    sr = r + z * r * (TNI_S1 + z * ps);
-    pc = z * (TNI_C1 + z * (TNI_C2 + z * (TNI_C3 + z * (TNI_C4 + z * (TNI_C5 + z * TNI_C6)))));
+    ps = TNI_SIN_POLY(z);
+    sr = TNI_SIN_KERNEL(r, z, ps);
+    pc = TNI_COS_POLY(z);
     hz = 0.5 * z;
     w = 1.0 - hz;
-    cr = w + (((1.0 - w) - hz) + z * pc);
+    cr = TNI_COS_KERNEL(z, hz, w, pc);
     switch (bits & 3) {
     case 0: *sine = sr; *cosine = cr; break;
     case 1: *sine = cr; *cosine = -sr; break;
