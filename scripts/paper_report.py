@@ -273,6 +273,15 @@ def write_report(a, runs, rep, falls):
     paper_agrees = end_apart and mf_e > mf_a
     if paper_agrees:
         w("- This is the paper's conclusion: the elderly end with higher damage than the adults.")
+    elif mf_e > mf_a:
+        fe = sorted(r["final"] for r in runs[g_e])
+        fa = sorted(r["final"] for r in runs[g_a])
+        w(f"- **Only in part as in the paper**, where the elderly end with higher damage than the "
+          f"adults: here they end higher on average ({mf_e - mf_a:+.0f} N), but by less than "
+          f"the spread across seeds, which is wide: the runs settle at different levels "
+          f"(final D per seed: elderly {fe[0]:.0f} .. {fe[-1]:.0f}, adult "
+          f"{fa[0]:.0f} .. {fa[-1]:.0f} N). With {a.seeds} seeds a group this run cannot tell "
+          "the groups apart at the end; more seeds would.")
     else:
         w("- **This differs from the paper**, where the elderly end with higher damage than the "
           "adults. " + ("Here the elderly end *lower*. " if mf_e < mf_a else "") +
