@@ -102,7 +102,8 @@ static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
 {
     static const double stage_dt[4] = {0.0, 0.5, 0.5, 1.0}, weight[4] = {1, 2, 2, 1};
     double h = m->opt.timestep, *q0 = s->work.q0, *v0 = s->work.v0;
-    double *kq = s->work.kq, *kv = s->work.kv, *sq = s->work.sq, *sv = s->work.sv;
+    /* the stage's v rate is s->qacc itself, which stays until the next stage's evaluation */
+    double *kq = s->work.kq, *kv = s->qacc, *sq = s->work.sq, *sv = s->work.sv;
     double t0 = s->time;
     int nq = m->nq, nv = m->nv, st, i;
     for (st = 0; st < 4; st++) {
@@ -116,7 +117,6 @@ static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
         s->time = t0 + a; /* forces that depend on time see the stage's time */
         evaluate(m, in, s, st == 0);
         q_rate(m, s->q, s->v, s->work.R[0], kq); /* the stage's kinematics has R */
-        memcpy(kv, s->qacc, sizeof(double) * (size_t)nv);
         for (i = 0; i < nq; i++)
             sq[i] = st ? sq[i] + w * kq[i] : kq[i];
         for (i = 0; i < nv; i++)

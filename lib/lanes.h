@@ -61,7 +61,7 @@ typedef long long tnl_m __attribute__((vector_size(TNL_W * sizeof(long long))));
 struct tnl_state {
     tnl_v time, step_start;
     tnl_v q[TN_MAX_NQ], v[TN_MAX_NV], qacc[TN_MAX_NV], qfrc[TN_MAX_NV];
-    tnl_v q0[TN_MAX_NQ], v0[TN_MAX_NV], kq[TN_MAX_NQ], kv[TN_MAX_NV];
+    tnl_v q0[TN_MAX_NQ], v0[TN_MAX_NV], kq[TN_MAX_NQ]; /* the stages' v rate is qacc */
     tnl_v sq[TN_MAX_NQ], sv[TN_MAX_NV];
     tnl_v xfrc[TN_MAX_LINKS][6];
     /* the genome's part of the control */

@@ -64,18 +64,17 @@ static tnl_m step(const tn_scenario *sc, tnl_state *s)
             for (i = 0; i < nq; i++)
                 s->q[i] = s->q0[i] + a * s->kq[i];
             for (i = 0; i < nv; i++)
-                s->v[i] = s->v0[i] + a * s->kv[i];
+                s->v[i] = s->v0[i] + a * s->qacc[i];
             tnl_kinematics(m, s);
         }
         s->time = t0 + a;
         tnl_forces(sc, s);
         tnl_aba(m, s);
         q_rate(m, s);
-        tnl_copy(s->kv, s->qacc, nv);
         for (i = 0; i < nq; i++)
             s->sq[i] = st ? s->sq[i] + w * s->kq[i] : s->kq[i];
         for (i = 0; i < nv; i++)
-            s->sv[i] = st ? s->sv[i] + w * s->kv[i] : s->kv[i];
+            s->sv[i] = st ? s->sv[i] + w * s->qacc[i] : s->qacc[i];
     }
     for (i = 0; i < nq; i++)
         s->q[i] = s->q0[i] + h / 6.0 * s->sq[i];

@@ -17,6 +17,7 @@
 
 #define TNI_TRIG_RANGE 1e5                       /* |x| the reduction is exact enough for */
 #define TNI_TRIG_TINY 7.450580596923828125e-09   /* 2^-27 */
+#define TNI_TRIG_NEAR 0.78                       /* below pi/4, where the nearest n is 0 */
 #define TNI_TWO_OVER_PI 6.36619772367581382433e-01
 #define TNI_ROUND_SHIFT 6755399441055744.0       /* 1.5 * 2^52: x + it - it rounds x */
 #define TNI_PIO2_1 1.57079632673412561417e+00    /* first 33 bits of pi/2 */
@@ -49,7 +50,7 @@
 
 static inline void tni_sincos(double x, double *sine, double *cosine)
 {
-    double t, n, r, z, ps, pc, hz, w, sr, cr;
+    double t, n, r, z, ps, pc, hz, w, sr, cr, s, c;
     uint64_t bits;
     if (!(fabs(x) <= TNI_TRIG_RANGE)) {
         *sine = sin(x);
@@ -61,10 +62,15 @@ static inline void tni_sincos(double x, double *sine, double *cosine)
         *cosine = 1.0;
         return;
     }
-    t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
-    n = t - TNI_ROUND_SHIFT;
-    memcpy(&bits, &t, sizeof bits); /* its low bits are n mod 4 */
-    r = TNI_TRIG_REMAINDER(x, n);
+    if (fabs(x) < TNI_TRIG_NEAR) { /* n = 0, so the reduction would give r = x exactly */
+        r = x;
+        bits = 0;
+    } else {
+        t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
+        n = t - TNI_ROUND_SHIFT;
+        memcpy(&bits, &t, sizeof bits); /* its low bits are n mod 4 */
+        r = TNI_TRIG_REMAINDER(x, n);
+    }
     z = r * r;
     ps = TNI_SIN_POLY(z);
     sr = TNI_SIN_KERNEL(r, z, ps);
@@ -72,12 +78,11 @@ static inline void tni_sincos(double x, double *sine, double *cosine)
     hz = 0.5 * z;
     w = 1.0 - hz;
     cr = TNI_COS_KERNEL(z, hz, w, pc);
-    switch (bits & 3) {
-    case 0: *sine = sr; *cosine = cr; break;
-    case 1: *sine = cr; *cosine = -sr; break;
-    case 2: *sine = -sr; *cosine = -cr; break;
-    default: *sine = -cr; *cosine = sr; break;
-    }
+    /* quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr), chosen without jumps */
+    s = bits & 1 ? cr : sr;
+    c = bits & 1 ? sr : cr;
+    *sine = bits & 2 ? -s : s;
+    *cosine = (bits + 1) & 2 ? -c : c;
 }
 
 #endif

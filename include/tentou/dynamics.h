@@ -105,7 +105,7 @@ typedef struct tn_state {
         double acc[TN_MAX_BODIES][6];   /* spatial acceleration */
         double f[TN_MAX_BODIES][6];     /* spatial force (RNEA) */
         double fext[TN_MAX_BODIES][6];  /* external spatial force, body coordinates */
-        double kq[TN_MAX_NQ], kv[TN_MAX_NV]; /* RK4: the last stage's q and v rates */
+        double kq[TN_MAX_NQ];           /* RK4: the last stage's q rate (its v rate is qacc) */
         double sq[TN_MAX_NQ], sv[TN_MAX_NV]; /* RK4: their weighted sums */
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];
         double step_start;              /* time at the start of the step being taken */
