@@ -193,10 +193,15 @@ TNL_INLINE void tnl_sincos(tnl_v x, tnl_v *sine, tnl_v *cosine)
     tnl_v t, n, r, z, ps, pc, hz, w, sr, cr, s, c;
     tnl_m q, swap, tiny, in_range = (tnl_m)(tnl_fabs(x) <= TNI_TRIG_RANGE);
     int i;
-    t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
-    n = t - TNI_ROUND_SHIFT;
-    q = (tnl_m)t & 3;
-    r = TNI_TRIG_REMAINDER(x, n);
+    if (!tnl_any(~(tnl_m)(tnl_fabs(x) < TNI_TRIG_NEAR))) { /* as trig.h: r = x exactly */
+        r = x;
+        q = (tnl_m){0};
+    } else {
+        t = x * TNI_TWO_OVER_PI + TNI_ROUND_SHIFT;
+        n = t - TNI_ROUND_SHIFT;
+        q = (tnl_m)t & 3;
+        r = TNI_TRIG_REMAINDER(x, n);
+    }
     z = r * r;
     ps = TNI_SIN_POLY(z);
     sr = TNI_SIN_KERNEL(r, z, ps);
