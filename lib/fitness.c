@@ -213,15 +213,17 @@ static void queue_put(void *user, int ticket, double damage)
 void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out, int worker)
 {
     int i;
-    if (f && f->lanes && worker >= 0 && worker < f->workers) {
+    if (!f || worker < 0 || worker >= f->workers) { /* as tn_fitness_eval: the worst */
+        for (i = 0; i < n; i++)
+            out[i] = INFINITY;
+    } else if (f->lanes) {
         genome_list list = {genes, n, f->ngene, 0, out};
         tnl_source src = {list_take, list_put, &list};
         tni_lanes_run(f->sc, f->lanes[worker], &src);
-        return;
+    } else {
+        for (i = 0; i < n; i++)
+            out[i] = tn_fitness_eval(genes + (size_t)i * f->ngene, f->ngene, f, worker);
     }
-    for (i = 0; i < n; i++)
-        out[i] = tn_fitness_eval(genes + (size_t)i * (f ? f->ngene : 0), f ? f->ngene : 0, f,
-                                 worker);
 }
 
 int tn_fitness_lanes(const tn_fitness *f)
@@ -233,7 +235,14 @@ static void fitness_many(tn_ga_queue *q, void *user, int worker)
 {
     tn_fitness *f = user;
     tnl_source src = {queue_take, queue_put, q};
-    tni_lanes_run(f->sc, f->lanes[worker], &src);
+    double genes[2 * TN_MAX_DOFS];
+    int ticket;
+    if (worker >= 0 && worker < f->workers) {
+        tni_lanes_run(f->sc, f->lanes[worker], &src);
+        return;
+    }
+    while ((ticket = tn_ga_queue_take(q, genes)) >= 0) /* a worker f has no scratch for */
+        tn_ga_queue_put(q, ticket, INFINITY);
 }
 
 tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,

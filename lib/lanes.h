@@ -9,7 +9,8 @@
  *
  * Built with GCC's vector extensions for x86-64, the lanes' files compiled for AVX2 and used
  * only when the processor has it (tni_lanes_supported); elsewhere the scalar path runs. The
- * state is structure-of-arrays: every number is a vector of TNL_W lanes. */
+ * state is structure-of-arrays: every number is a vector of TNL_W lanes. Names: tni_lanes_*
+ * is what fitness.c calls; tnl_* are the lane twins of the tni_* helpers of the scalar path. */
 #ifndef TENTOU_LANES_H
 #define TENTOU_LANES_H
 
@@ -39,7 +40,7 @@ typedef struct tnl_source {
     void *user;
 } tnl_source;
 
-/* A lane state for sc, 32-byte aligned (tni_lanes_free); NULL when out of memory. */
+/* A lane state, 32-byte aligned (tni_lanes_free); NULL when out of memory. */
 tnl_state *tni_lanes_new(void);
 void tni_lanes_free(tnl_state *s);
 /* Runs the episode of every genome src gives, TNL_W at a time, refilling a lane as soon as
@@ -228,10 +229,11 @@ TNL_INLINE void tnl_sincos(tnl_v x, tnl_v *sine, tnl_v *cosine)
     *cosine = c;
 }
 
-/* Everything of the scalar path that the lanes' files share (lanes_dynamics.c). */
+/* The stages of a lane evaluation, shared between the lanes' files: kinematics and ABA
+ * (lanes_dynamics.c) ... */
 void tnl_kinematics(const tn_model *m, tnl_state *s);
 void tnl_aba(const tn_model *m, tnl_state *s);
-/* the forces of one evaluation into s->qfrc, s->xfrc (lanes_forces.c) */
+/* ... the forces of one evaluation into s->qfrc, s->xfrc (lanes_forces.c) ... */
 void tnl_forces(const tn_scenario *sc, tnl_state *s);
 /* the end state's floor forces, then the anchors moved (tn_contact_forces + commit) */
 void tnl_contact_end(const tn_model *m, tnl_state *s);

@@ -114,6 +114,8 @@ static void any_count(void **ctx)
     (void)ctx;
     tn_fitness_eval_many(f, NULL, 0, &none, 0);
     assert_true(none == -1.0);
+    tn_fitness_eval_many(f, NULL, 1, &none, 1); /* no such worker: the worst, not a crash */
+    assert_true(isinf(none));
     tn_fitness_free(f);
     assert_int_equal(compare(&elderly, 21, 1), 0);
     assert_int_equal(compare(&elderly, 22, 5), 0);
