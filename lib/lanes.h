@@ -191,7 +191,7 @@ TNL_INLINE void tnl_rot_axis(int k, tnl_v c, tnl_v s, const tnl_v v[3], tnl_v ou
 /* tni_sincos of trig.h, lane by lane the same operations; libm for lanes out of its range */
 TNL_INLINE void tnl_sincos(tnl_v x, tnl_v *sine, tnl_v *cosine)
 {
-    tnl_v t, n, r, z, ps, pc, hz, w, sr, cr, s, c;
+    tnl_v t, n, r, z, sr, cr, s, c;
     tnl_m q, swap, tiny, in_range = (tnl_m)(tnl_fabs(x) <= TNI_TRIG_RANGE);
     int i;
     if (!tnl_any(~(tnl_m)(tnl_fabs(x) < TNI_TRIG_NEAR))) { /* as trig.h: r = x exactly */
@@ -204,12 +204,8 @@ TNL_INLINE void tnl_sincos(tnl_v x, tnl_v *sine, tnl_v *cosine)
         r = TNI_TRIG_REMAINDER(x, n);
     }
     z = r * r;
-    ps = TNI_SIN_POLY(z);
-    sr = TNI_SIN_KERNEL(r, z, ps);
-    pc = TNI_COS_POLY(z);
-    hz = 0.5 * z;
-    w = 1.0 - hz;
-    cr = TNI_COS_KERNEL(z, hz, w, pc);
+    sr = TNI_SIN(r, z);
+    cr = TNI_COS(z);
     /* quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr) */
     swap = (tnl_m)((q & 1) != 0);
     s = tnl_sel(swap, cr, sr);

@@ -41,16 +41,18 @@
  * same operations in the same order. */
 #define TNI_TRIG_REMAINDER(x, n) ((((x) - (n) * TNI_PIO2_1) - (n) * TNI_PIO2_2) - (n) * TNI_PIO2_3)
 #define TNI_SIN_POLY(z) (TNI_S2 + (z) * (TNI_S3 + (z) * (TNI_S4 + (z) * (TNI_S5 + (z) * TNI_S6))))
-#define TNI_SIN_KERNEL(r, z, ps) ((r) + (z) * (r) * (TNI_S1 + (z) * (ps)))
 #define TNI_COS_POLY(z)                                                                         \
     ((z) * (TNI_C1 + (z) * (TNI_C2 + (z) * (TNI_C3 + (z) * (TNI_C4 + (z) * (TNI_C5 +           \
                                                                         (z) * TNI_C6))))))
-/* cos r = w + (((1 - w) - z/2) + z poly), w = 1 - z/2: the rounding of w recovered */
-#define TNI_COS_KERNEL(z, hz, w, pc) ((w) + (((1.0 - (w)) - (hz)) + (z) * (pc)))
+/* sin r and cos r from r and z = r * r; cos r = w + (((1 - w) - z/2) + z poly) with
+ * w = 1 - z/2 recovers the rounding of w (the repeated subexpressions are computed once) */
+#define TNI_SIN(r, z) ((r) + (z) * (r) * (TNI_S1 + (z) * TNI_SIN_POLY(z)))
+#define TNI_COS(z)                                                                              \
+    ((1.0 - 0.5 * (z)) + (((1.0 - (1.0 - 0.5 * (z))) - 0.5 * (z)) + (z) * TNI_COS_POLY(z)))
 
 static inline void tni_sincos(double x, double *sine, double *cosine)
 {
-    double t, n, r, z, ps, pc, hz, w, sr, cr, s, c;
+    double t, n, r, z, sr, cr, s, c;
     uint64_t bits;
     if (!(fabs(x) <= TNI_TRIG_RANGE)) {
         *sine = sin(x);
@@ -72,12 +74,8 @@ static inline void tni_sincos(double x, double *sine, double *cosine)
         r = TNI_TRIG_REMAINDER(x, n);
     }
     z = r * r;
-    ps = TNI_SIN_POLY(z);
-    sr = TNI_SIN_KERNEL(r, z, ps);
-    pc = TNI_COS_POLY(z);
-    hz = 0.5 * z;
-    w = 1.0 - hz;
-    cr = TNI_COS_KERNEL(z, hz, w, pc);
+    sr = TNI_SIN(r, z);
+    cr = TNI_COS(z);
     /* quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr), chosen without jumps */
     s = bits & 1 ? cr : sr;
     c = bits & 1 ? sr : cr;
