@@ -55,14 +55,11 @@ mkdir -p "$OUT/runs" || die "cannot create $OUT"
 run_one() { # group seed: becomes the evolve (or resume) of one run into its folder
     dir="$OUT/runs/$1/seed$2"
     if [ -f "$dir/checkpoint.ga" ]; then
-        echo "paper: $1 seed $2: resuming $dir to $GENS generations"
         exec "$T" evolve --resume "$dir" --gens "$GENS" --threads "$THREADS"
-    else
-        echo "paper: $1 seed $2: evolving $POP x $GENS -> $dir"
-        rm -rf "$dir"
-        exec "$T" evolve "$SCENARIO" --ranges "models/ranges/$1.yaml" --pop "$POP" --gens "$GENS" \
-            --seed "$2" --threads "$THREADS" -o "$dir"
     fi
+    rm -rf "$dir"
+    exec "$T" evolve "$SCENARIO" --ranges "models/ranges/$1.yaml" --pop "$POP" --gens "$GENS" \
+        --seed "$2" --threads "$THREADS" -o "$dir"
 }
 done_already() { # group seed
     f="$OUT/runs/$1/seed$2/summary.yaml"
@@ -85,7 +82,7 @@ wait_batch() { # waits for the batch's runs, showing progress; fails on the firs
         alive=0
         for pid in $pids; do kill -0 "$pid" 2>/dev/null && alive=1; done
         [ $alive -eq 1 ] || break
-        sleep 1
+        sleep 1 & wait $! 2>/dev/null # a wait, so that a trapped signal is handled at once
         n=$((n + 1))
         if [ $((n % every)) -eq 0 ]; then
             if [ -t 1 ]; then printf '\r%s ' "$(status)"; else status; fi
@@ -111,9 +108,15 @@ while [ "$s" -le "$SEEDS" ]; do
             echo "paper: $g seed $s: done already ($OUT/runs/$g/seed$s)"
             continue
         fi
-        run_one "$g" "$s" >"$OUT/runs/$g/seed$s.log" 2>&1 &
+        log="$OUT/runs/$g/seed$s.log"
+        if [ -f "$OUT/runs/$g/seed$s/checkpoint.ga" ]; then
+            echo "paper: $g seed $s: resuming to $GENS generations (log: $log)"
+            run_one "$g" "$s" >>"$log" 2>&1 &
+        else
+            echo "paper: $g seed $s: evolving $POP x $GENS (log: $log)"
+            run_one "$g" "$s" >"$log" 2>&1 &
+        fi
         pids="$pids $!"; batch="$batch $g:$s"
-        echo "paper: $g seed $s: started (log: $OUT/runs/$g/seed$s.log)"
         queued=$((queued + 1))
         [ $((queued % JOBS)) -eq 0 ] && wait_batch
     done
