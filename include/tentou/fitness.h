@@ -8,8 +8,9 @@
  * damage D of one episode from the scenario's settled start (lower is better).
  *
  * An evaluator owns one state, one damage record and one control per worker (and a lane state
- * for evaluating several genomes side by side), allocated once by tn_fitness_new; the scenario is only read and must outlive the evaluator. tn_fitness_eval has
- * the tn_ga_fitness signature, so the GA calls it directly from its workers.
+ * for evaluating several genomes side by side), allocated once by tn_fitness_new; the scenario
+ * is only read and must outlive the evaluator. tn_fitness_eval has the tn_ga_fitness
+ * signature, so the GA calls it directly from its workers.
  *
  * GA parameters can be read from a small YAML file (tn_ga_params_load; docs/evolve.md). */
 #ifndef TENTOU_FITNESS_H
@@ -56,8 +57,9 @@ int tn_fitness_lanes(const tn_fitness *f);
 tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
                              tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end);
 /* Fills a GA problem for f: ngene, bounds (owned by f), the fitness (and fitness_many when f
- * has lanes) and its user, and the fingerprint of tn_fitness_fingerprint for p. With p NULL the fingerprint covers the scenario
- * only and tn_ga_load's own parameter checks (which name the parameter) cover the search. */
+ * has lanes) and its user, and the fingerprint of tn_fitness_fingerprint for p. With p NULL
+ * the fingerprint covers the scenario only and tn_ga_load's own parameter checks (which name
+ * the parameter) cover the search. */
 void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb);
 
 /* A hash of everything that defines the fitness landscape -- the body's numbers (masses,
