@@ -6,8 +6,8 @@
  * The classic reduction and kernels (as in fdlibm, Sun Microsystems 1993): x = n pi/2 + r with
  * pi/2 split in three 33-bit parts (Cody-Waite), |r| <= pi/4, then minimax polynomials for sin
  * and cos on r, and the quadrant n mod 4 picking signs and order. About 1 ulp from the true
- * values for |x| <= TNI_TRIG_RANGE (test/test_trig.c measures it against libm); beyond that range, and for
- * inf and NaN, libm answers. */
+ * values for |x| <= TNI_TRIG_RANGE (test/test_trig.c measures it against libm); beyond that
+ * range, and for inf and NaN, libm answers. */
 #ifndef TENTOU_TRIG_H
 #define TENTOU_TRIG_H
 

@@ -70,7 +70,8 @@ status() {
     line=""
     for r in $batch; do
         g=${r%:*}; s=${r#*:}
-        gen=$(tail -n 1 "$OUT/runs/$g/seed$s.log" 2>/dev/null | sed -n 's/^generation \([0-9]*\/[0-9]*\).*/\1/p')
+        gen=$(tail -n 1 "$OUT/runs/$g/seed$s.log" 2>/dev/null |
+              sed -n 's/^generation \([0-9]*\/[0-9]*\).*/\1/p')
         line="$line  $g s$s ${gen:-starting}"
     done
     echo "paper: $((($(date +%s) - start) / 60)) min:$line"

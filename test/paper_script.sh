@@ -18,7 +18,8 @@ args="--seeds 2 --pop 8 --jobs 2"
 # bad options: a clear error, nothing started
 # shellcheck disable=SC2086
 sh scripts/paper.sh $args --jobs 0 -o "$dir/bad" >"$dir/bad.out" 2>&1 && fail "--jobs 0 accepted"
-grep -q "jobs must be at least 1" "$dir/bad.out" || fail "no message for --jobs 0: $(cat "$dir/bad.out")"
+grep -q "jobs must be at least 1" "$dir/bad.out" ||
+    fail "no message for --jobs 0: $(cat "$dir/bad.out")"
 [ -d "$dir/bad/runs" ] && fail "--jobs 0 started runs"
 
 # never interrupted
@@ -29,8 +30,10 @@ for f in report.md fig2-damage.png fig3-head.png data/runs.csv; do
     [ -s "$dir/a/$f" ] || fail "no $f"
 done
 grep -q "^## 1. The GA lowers the damage" "$dir/a/report.md" || fail "report.md lacks section 1"
-grep -q "2 run(s) side by side" "$dir/a/report.md" || fail "report.md does not say the runs went side by side"
-[ "$(grep -c "evolving 8 x $gens" "$dir/a.out")" = 4 ] || fail "not 4 runs started: $(cat "$dir/a.out")"
+grep -q "2 run(s) side by side" "$dir/a/report.md" ||
+    fail "report.md does not say the runs went side by side"
+[ "$(grep -c "evolving 8 x $gens" "$dir/a.out")" = 4 ] ||
+    fail "not 4 runs started: $(cat "$dir/a.out")"
 
 # interrupted once the first two runs have checkpoints, then resumed by a second call
 # shellcheck disable=SC2086
