@@ -49,7 +49,7 @@ command -v gnuplot >/dev/null || die "gnuplot is missing: run scripts/setup.sh"
 command -v python3 >/dev/null || die "python3 is missing: run scripts/setup.sh"
 mkdir -p "$OUT/runs" || die "cannot create $OUT"
 
-# ---- the runs: JOBS at a time, each on THREADS threads, seed by seed ----
+# ---- the runs: JOBS at a time, each on THREADS threads, a new one as soon as one ends ----
 # Independent runs side by side use the cores fully; threads inside one run wait for each
 # other at every generation. Each run's own progress goes to its log beside its folder.
 run_one() { # group seed: becomes the evolve (or resume) of one run into its folder
@@ -65,65 +65,85 @@ done_already() { # group seed
     f="$OUT/runs/$1/seed$2/summary.yaml"
     [ -f "$f" ] && grep -qx "generations: $GENS" "$f" && grep -qx "population: $POP" "$f"
 }
-# one status line of the running batch: each run's last "generation N/M" from its log
+launch() { # group:seed -> a background run, added to $running as pid:group:seed
+    g=${1%:*}; s=${1#*:}
+    log="$OUT/runs/$g/seed$s.log"
+    if [ -f "$OUT/runs/$g/seed$s/checkpoint.ga" ]; then
+        echo "paper: $g seed $s: resuming to $GENS generations (log: $log)"
+        run_one "$g" "$s" >>"$log" 2>&1 &
+    else
+        echo "paper: $g seed $s: evolving $POP x $GENS (log: $log)"
+        run_one "$g" "$s" >"$log" 2>&1 &
+    fi
+    running="$running $!:$1"
+}
+# one status line of the running runs: each one's generations done (rows of its fitness.csv)
 status() {
     line=""
-    for r in $batch; do
-        g=${r%:*}; s=${r#*:}
-        gen=$(tail -n 1 "$OUT/runs/$g/seed$s.log" 2>/dev/null |
-              sed -n 's/^generation \([0-9]*\/[0-9]*\).*/\1/p')
-        line="$line  $g s$s ${gen:-starting}"
+    for r in $running; do
+        r=${r#*:}; g=${r%:*}; s=${r#*:}
+        rows=$(wc -l <"$OUT/runs/$g/seed$s/fitness.csv" 2>/dev/null || echo 0)
+        if [ "$rows" -ge 2 ]; then gen="$((rows - 2))/$GENS"; else gen=starting; fi
+        line="$line  $g s$s $gen"
     done
-    echo "paper: $((($(date +%s) - start) / 60)) min:$line"
-}
-wait_batch() { # waits for the batch's runs, showing progress; fails on the first bad status
-    if [ -t 1 ]; then every=2; else every=60; fi
-    n=0
-    while :; do
-        alive=0
-        for pid in $pids; do kill -0 "$pid" 2>/dev/null && alive=1; done
-        [ $alive -eq 1 ] || break
-        sleep 1 & wait $! 2>/dev/null # a wait, so that a trapped signal is handled at once
-        n=$((n + 1))
-        if [ $((n % every)) -eq 0 ]; then
-            if [ -t 1 ]; then printf '\r%s ' "$(status)"; else status; fi
-        fi
-    done
-    [ -t 1 ] && printf '\n'
-    rc=0
-    for pid in $pids; do wait "$pid" || rc=$?; done
-    for r in $batch; do tail -n 1 "$OUT/runs/${r%:*}/seed${r#*:}.log"; done
-    [ $rc -eq 0 ] || { echo "paper: stopped (exit $rc); run again to resume" >&2; exit "$rc"; }
-    batch=""; pids=""
+    echo "paper: $((($(date +%s) - start) / 60)) min, $left waiting:$line"
 }
 # Ctrl-C reaches the runs from the terminal; a signal sent to this script alone is passed on.
-# Either way every run saves its checkpoint and stops, and the next call resumes.
-trap 'kill -INT $pids 2>/dev/null' INT TERM
+# Either way every run saves its checkpoint and stops, no new one starts, and the next call
+# resumes.
+stop=0; running=""
+trap 'stop=130; for r in $running; do kill -INT "${r%%:*}" 2>/dev/null; done' INT TERM
 start=$(date +%s)
-batch=""; pids=""; queued=0
+todo=""
 s=1
 while [ "$s" -le "$SEEDS" ]; do
     for g in $GROUPS_; do
         mkdir -p "$OUT/runs/$g"
         if done_already "$g" "$s"; then
             echo "paper: $g seed $s: done already ($OUT/runs/$g/seed$s)"
-            continue
-        fi
-        log="$OUT/runs/$g/seed$s.log"
-        if [ -f "$OUT/runs/$g/seed$s/checkpoint.ga" ]; then
-            echo "paper: $g seed $s: resuming to $GENS generations (log: $log)"
-            run_one "$g" "$s" >>"$log" 2>&1 &
         else
-            echo "paper: $g seed $s: evolving $POP x $GENS (log: $log)"
-            run_one "$g" "$s" >"$log" 2>&1 &
+            todo="$todo $g:$s"
         fi
-        pids="$pids $!"; batch="$batch $g:$s"
-        queued=$((queued + 1))
-        [ $((queued % JOBS)) -eq 0 ] && wait_batch
     done
     s=$((s + 1))
 done
-[ -n "$pids" ] && wait_batch
+if [ -t 1 ]; then every=2; else every=60; fi
+n=0
+while :; do
+    # start runs while there are cores and runs to start
+    set -- $todo
+    while [ "$stop" -eq 0 ] && [ $# -gt 0 ] && [ "$(echo $running | wc -w)" -lt "$JOBS" ]; do
+        launch "$1"
+        shift
+    done
+    todo="$*"; left=$#
+    [ -n "$running" ] || break
+    sleep 1 & wait $! 2>/dev/null # a wait, so that a trapped signal is handled at once
+    # collect the runs that ended
+    still=""
+    for r in $running; do
+        if kill -0 "${r%%:*}" 2>/dev/null; then
+            still="$still $r"
+            continue
+        fi
+        wait "${r%%:*}"
+        rc=$?
+        [ -t 1 ] && printf '\n'
+        r=${r#*:}
+        tail -n 1 "$OUT/runs/${r%:*}/seed${r#*:}.log"
+        if [ "$rc" -ne 0 ] && [ "$stop" -eq 0 ]; then # one failed: stop the others cleanly
+            stop=$rc
+            for o in $running; do kill -INT "${o%%:*}" 2>/dev/null; done
+        fi
+    done
+    running=$still
+    n=$((n + 1))
+    if [ -n "$running" ] && [ $((n % every)) -eq 0 ]; then
+        if [ -t 1 ]; then printf '\r%s ' "$(status)"; else status; fi
+    fi
+done
+[ -t 1 ] && [ "$n" -ge "$every" ] && printf '\n'
+[ "$stop" -eq 0 ] || { echo "paper: stopped (exit $stop); run again to resume" >&2; exit "$stop"; }
 elapsed=$(($(date +%s) - start))
 
 # ---- numbers, figure data, report ----
