@@ -99,10 +99,12 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
-        else if (npos == 0 && ++npos)
+        else if (npos == 0) {
             scenario = argv[i];
-        else if (npos <= 2)
+            npos++;
+        } else if (npos <= 2) {
             ranges[npos++ - 1] = argv[i];
+        }
     }
     for (i = 0; i < 2; i++)
         if (tn_scenario_load(&sc[i], scenario, ranges[i], &err) != TN_OK) {

@@ -1,5 +1,6 @@
 /* The episode: the step loop of one fall, with pushes, control, damage and early stop. */
 #include "tentou/scenario.h"
+#include "internal.h"
 #include "spatial.h"
 
 /* the fastest point speed of any link origin or CoM (m/s): a cheap "still moving" test */
@@ -18,9 +19,9 @@ static double max_link_speed(const tn_model *m, const tn_state *s)
     return sqrt(top);
 }
 
-static double pushes_end(const tn_scenario *sc)
+double tni_quiet_from(const tn_scenario *sc, double onset)
 {
-    double t = 0.0;
+    double t = onset > 0.0 ? onset : 0.0;
     int i;
     for (i = 0; i < sc->npush; i++)
         if (sc->push[i].start + sc->push[i].duration > t)
@@ -33,7 +34,7 @@ tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s
 {
     const tn_model *m = &sc->model;
     tn_input in;
-    double h = m->opt.timestep, quiet_from = pushes_end(sc), still = 0.0;
+    double h = m->opt.timestep, quiet_from, still = 0.0;
     long nstep = (long)(sc->duration / h + 0.5), every, k;
     tn_episode_end why = TN_END_DURATION;
     tn_status st = TN_OK;
@@ -42,8 +43,7 @@ tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s
     in.npush = sc->npush;
     memcpy(in.push, sc->push, sizeof in.push);
     in.control = c ? c : &sc->control;
-    if (in.control->onset > quiet_from)
-        quiet_from = in.control->onset;
+    quiet_from = tni_quiet_from(sc, in.control->onset);
     every = sc->record_rate > 0 ? (long)(1.0 / (sc->record_rate * h) + 0.5) : 0;
     if (every < 1)
         every = 1;

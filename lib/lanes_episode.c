@@ -1,6 +1,7 @@
 /* Lanes: the RK4 step (integrate.c) and the falling fitness's episode (episode.c, fitness.c)
  * on TNL_W lanes, each lane refilled with the next genome as soon as its episode ends. */
 #define TNI_LANES_IMPL
+#include "internal.h"
 #include "lanes.h"
 
 #include <stdint.h>
@@ -159,15 +160,10 @@ static double damage(const tn_model *m, const tnl_state *s, int lane)
 void tni_lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src)
 {
     const tn_model *m = &sc->model;
-    double h = m->opt.timestep, quiet_from = 0.0;
+    double h = m->opt.timestep, quiet_from = tni_quiet_from(sc, sc->control.onset);
     double genes[2 * TN_MAX_DOFS] = {0};
     long nstep = (long)(sc->duration / h + 0.5);
-    int lane, i, l, active;
-    for (i = 0; i < sc->npush; i++)
-        if (sc->push[i].start + sc->push[i].duration > quiet_from)
-            quiet_from = sc->push[i].start + sc->push[i].duration;
-    if (sc->control.onset > quiet_from)
-        quiet_from = sc->control.onset;
+    int lane, l, active;
     for (lane = 0, active = 0; lane < TNL_W; lane++) {
         refill(sc, s, src, lane, genes);
         active += s->ticket[lane] >= 0;
