@@ -17,6 +17,19 @@ static int level_of(const char *s)
     return -1;
 }
 
+/* Ends the reply being written in b->reply with the request's id (if it had one) and sends it. */
+static void send_reply(tn_bridge *b, tni_client *c, const tn_json *id)
+{
+    tn_jw *w = &b->reply;
+    if (id) {
+        tn_jw_key(w, "id");
+        tn_jw_value(w, id);
+    }
+    tn_jw_object_end(w);
+    if (!w->out.failed)
+        tni_send_text(b, c, w->out.data, w->out.len);
+}
+
 void tni_rb_status(tn_bridge *b, tni_client *c, int level, const char *msg, const tn_json *id)
 {
     static const char *const names[] = {"none", "error", "warning", "info"};
@@ -31,13 +44,7 @@ void tni_rb_status(tn_bridge *b, tni_client *c, int level, const char *msg, cons
     tn_jw_string(w, names[level]);
     tn_jw_key(w, "msg");
     tn_jw_string(w, msg);
-    if (id) {
-        tn_jw_key(w, "id");
-        tn_jw_value(w, id);
-    }
-    tn_jw_object_end(w);
-    if (!w->out.failed)
-        tni_send_text(b, c, w->out.data, w->out.len);
+    send_reply(b, c, id);
 }
 
 /* a bad message: counted, and reported when the client asked for status frames */
@@ -280,13 +287,7 @@ static void respond(tn_bridge *b, tni_client *c, const char *spelling, int ok,
         tn_jw_raw(w, (const char *)values->out.data, values->out.len);
     else
         tn_jw_raw(w, "{}", 2);
-    if (id) {
-        tn_jw_key(w, "id");
-        tn_jw_value(w, id);
-    }
-    tn_jw_object_end(w);
-    if (!w->out.failed)
-        tni_send_text(b, c, w->out.data, w->out.len);
+    send_reply(b, c, id);
 }
 
 static void op_call_service(tn_bridge *b, tni_client *c, const tn_json *msg, const tn_json *id)
