@@ -14,7 +14,7 @@ SOMAJOR := $(firstword $(subst ., ,$(VERSION)))
 
 # flags the build needs, kept apart from the user's CFLAGS
 REQ_CFLAGS := -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L \
-              -Iinclude -MMD -MP
+              -Iinclude -Ilib -MMD -MP
 ifeq ($(SAN),1)
 B := build-san
 REQ_CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -31,7 +31,7 @@ YAML_CFLAGS := $(shell pkg-config --cflags $(PKGS_LIB) 2>/dev/null)
 YAML_LIBS := $(shell pkg-config --libs $(PKGS_LIB) 2>/dev/null || echo -lyaml)
 LIBS := $(YAML_LIBS) -lpthread -lm
 
-LIB_SRC    := $(sort $(wildcard lib/*.c))
+LIB_SRC    := $(sort $(wildcard lib/*/*.c))
 BRIDGE_SRC := $(sort $(wildcard bridge/*.c))
 TOOL_SRC   := $(sort $(wildcard tools/*.c))
 VIEW_SRC   := $(sort $(wildcard viewer/*.c))
@@ -56,15 +56,12 @@ PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 .PHONY: all test check bench install uninstall clean demo paper layering
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
-# the library never includes GL, windowing, image or socket headers, nor the tools
+# the library's layers point down only (scripts/layering.sh says how)
 layering:
-	$(Q)bad=$$(grep -lE '#include *[<"](GL/|GLFW/|png\.h|sys/socket\.h|netinet/|\.\./(tools|viewer|bridge)/)' lib/*.c lib/*.h include/*.h include/tentou/*.h 2>/dev/null | grep -v 'include/tentou/bridge.h'); \
-	 if [ -n "$$bad" ]; then echo "layering: forbidden include in: $$bad" >&2; exit 1; fi; \
-	 bad=$$(grep -l 'yaml\.h' lib/*.c lib/*.h include/*.h include/tentou/*.h 2>/dev/null | grep -v '^lib/loader'); \
-	 if [ -n "$$bad" ]; then echo "layering: only lib/loader*.c may include yaml.h: $$bad" >&2; exit 1; fi
+	$(Q)sh scripts/layering.sh
 
-$(B)/obj/lib/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
-$(B)/pic/lib/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+$(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+$(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 
 $(B)/obj/%.o: %.c
 	@mkdir -p $(dir $@)

@@ -1,4 +1,5 @@
-/* Tests of the lanes (lib/lanes*.c): several falls stepped side by side in SIMD lanes give,
+/* Tests of the lanes (lib/engine/lanes*.c, lib/sim/lanes_episode.c): several falls stepped
+ * side by side in SIMD lanes give,
  * genome by genome, the bit-identical damage of the scalar path (tn_fitness_eval), whatever
  * their neighbours, the number of genomes, a lane that blows up, or the GA that asks. */
 #include <setjmp.h>

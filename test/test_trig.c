@@ -1,4 +1,4 @@
-/* Tests of the joint-angle sine and cosine (lib/trig.h): within 1.5 ulp of libm (itself within
+/* Tests of the joint-angle sine and cosine (lib/engine/trig.h): within 1.5 ulp of libm (itself within
  * half an ulp of the truth, so about 1 ulp from the true value) over the angles
  * a body reaches and far beyond, exact at the quadrant points that matter (0, -0), libm's own
  * answer out of range, and NaN for NaN and infinity. */
@@ -8,7 +8,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "../lib/trig.h"
+#include "../lib/engine/trig.h"
 #include "tentou/rng.h"
 
 #include <float.h>

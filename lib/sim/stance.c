@@ -1,7 +1,7 @@
 /* The start of an episode: the range table's stance, balanced over the feet, on the floor. */
 #include "tentou/scenario.h"
-#include "internal.h"
-#include "spatial.h"
+#include "engine/internal.h"
+#include "engine/spatial.h"
 
 /* Residuals of the stance for root pitch p and balance angle a: the feet level, and the centre
  * of mass com_ahead in front of the ankles. */

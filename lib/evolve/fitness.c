@@ -1,7 +1,7 @@
 /* The falling fitness (tentou/fitness.h): genome <-> reflex control, per-worker episodes, and
  * the fingerprint that ties a GA checkpoint to its scenario. */
 #include "tentou/fitness.h"
-#include "lanes.h"
+#include "engine/lanes.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
-/* Internal: the GA's state, shared by lib/ga.c (set-up, run), lib/ga_ops.c (breeding) and
- * lib/ga_checkpoint.c (save, load). Not installed. */
+/* Internal: the GA's state, shared by ga.c (set-up, run), ga_ops.c (breeding) and
+ * ga_checkpoint.c (save, load). Not installed. */
 #ifndef TENTOU_GA_INTERNAL_H
 #define TENTOU_GA_INTERNAL_H
 

@@ -2,7 +2,7 @@
  * The schema is in docs/model-format.md; this file checks it node by node. */
 #include "tentou/loader.h"
 #include "loader_yaml.h"
-#include "spatial.h"
+#include "engine/spatial.h"
 
 #include <math.h>
 #include <stdio.h>

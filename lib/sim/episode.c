@@ -1,7 +1,8 @@
 /* The episode: the step loop of one fall, with pushes, control, damage and early stop. */
 #include "tentou/scenario.h"
-#include "internal.h"
-#include "spatial.h"
+#include "engine/internal.h"
+#include "sim.h"
+#include "engine/spatial.h"
 
 /* the fastest point speed of any link origin or CoM (m/s): a cheap "still moving" test */
 static double max_link_speed(const tn_model *m, const tn_state *s)

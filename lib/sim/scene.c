@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "spatial.h"
+#include "engine/spatial.h"
 
 /* a floor square at least this large (half edge, m), so a standing body has ground around it */
 #define TNI_FLOOR_MIN_EXTENT 2.0

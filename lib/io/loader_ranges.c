@@ -1,7 +1,7 @@
 /* The range table: every DOF's movable range and start angle for one age group. */
 #include "tentou/loader.h"
 #include "loader_yaml.h"
-#include "spatial.h"
+#include "engine/spatial.h"
 
 #include <string.h>
 

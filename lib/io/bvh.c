@@ -1,6 +1,6 @@
 /* BVH export: hierarchy from the model, motion resampled from a trajectory, y-up, degrees. */
 #include "tentou/bvh.h"
-#include "spatial.h"
+#include "engine/spatial.h"
 
 #include <math.h>
 #include <stdio.h>

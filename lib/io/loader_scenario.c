@@ -2,7 +2,7 @@
 #include "tentou/loader.h"
 #include "tentou/scenario.h"
 #include "loader_yaml.h"
-#include "spatial.h"
+#include "engine/spatial.h"
 
 #include <stdio.h>
 #include <stdlib.h>

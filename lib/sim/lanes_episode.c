@@ -1,8 +1,9 @@
 /* Lanes: the RK4 step (integrate.c) and the falling fitness's episode (episode.c, fitness.c)
  * on TNL_W lanes, each lane refilled with the next genome as soon as its episode ends. */
 #define TNI_LANES_IMPL
-#include "internal.h"
-#include "lanes.h"
+#include "engine/internal.h"
+#include "sim.h"
+#include "engine/lanes.h"
 
 #include <stdint.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* Lanes: TNL_W episodes of one scenario stepped side by side, one per SIMD lane -- what the
- * GA's evaluations run on (lib/fitness.c).
+ * GA's evaluations run on (lib/evolve/fitness.c).
  *
  * Every lane performs exactly the floating-point operations of the scalar path (kinematics.c,
  * dynamics.c, forces.c, passive.c, contact.c, integrate.c, episode.c), in the same order, on

@@ -1,6 +1,6 @@
 /* Damage (the paper's 5.1) and injury measures, accumulated step by step. */
 #include "tentou/damage.h"
-#include "spatial.h"
+#include "engine/spatial.h"
 
 #define TNI_G 9.80665 /* standard gravity: HIC is defined with accelerations in g */
 

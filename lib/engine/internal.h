@@ -27,9 +27,4 @@ double tni_lowest_corner(const tn_model *m, const tn_state *s);
 /* Moves the friction anchors after a completed step (needs tn_contact_forces at its end). */
 void tni_contact_commit(const tn_model *m, tn_state *s);
 
-/* When an episode's rest test may begin: once every push has ended and the reaction has
- * begun (at onset); episode.c and the lanes share it. */
-struct tn_scenario;
-double tni_quiet_from(const struct tn_scenario *sc, double onset);
-
 #endif
