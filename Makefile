@@ -93,10 +93,10 @@ $(PROGRAM): $(TOOL_OBJ) $(BRIDGE) $(STATIC)
 
 VIEW_PKGS := osmesa glfw3 libpng
 $(B)/obj/viewer/%.o: CFLAGS_EXTRA = $(shell pkg-config --cflags $(VIEW_PKGS) 2>/dev/null)
-$(B)/bin/tentou-view: $(VIEW_OBJ) $(STATIC)
+$(B)/bin/tentou-view: $(VIEW_OBJ) $(B)/obj/tools/opts.o $(STATIC)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(VIEW_OBJ) $(STATIC) $$(pkg-config --libs $(VIEW_PKGS)) -lGL $(LIBS)
+	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(VIEW_OBJ) $(B)/obj/tools/opts.o $(STATIC) $$(pkg-config --libs $(VIEW_PKGS)) -lGL $(LIBS)
 
 # the .pc file names the prefix it is installed under, so install writes it anew
 define write_pc

@@ -1,10 +1,10 @@
 /* tentou fall SCENARIO [--ranges FILE] [--keyframe FILE] -o DIR
  * Runs one episode and writes DIR/trajectory.csv and DIR/report.yaml. */
+#include "opts.h"
 #include "tools.h"
 
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 static const char usage[] =
     "usage: tentou fall SCENARIO [--ranges FILE] [--keyframe FILE] -o DIR\n"
@@ -12,45 +12,34 @@ static const char usage[] =
     "  DIR/report.yaml (the damage report), then prints a one-line summary.\n"
     "  --ranges FILE    joint-range table replacing the scenario's\n"
     "  --keyframe FILE  reflex keyframe (kp and target per DOF), e.g. an evolved best.yaml\n"
-    "  -o DIR           output folder (created if missing)\n";
+    "  -o, --output DIR output folder (created if missing)\n";
 
 int tnt_cmd_fall(int argc, char **argv)
 {
     static tn_scenario sc;
-    const char *scenario = NULL, *ranges = NULL, *keyframe = NULL, *dir = NULL;
+    const char *scenario = NULL, *ranges = NULL, *keyframe = NULL, *dir = NULL, *pos[1];
+    const tnt_opt opts[] = {
+        {"ranges", 0, TNT_OPT_STRING, &ranges, 0, 0, NULL},
+        {"keyframe", 0, TNT_OPT_STRING, &keyframe, 0, 0, NULL},
+        {"output", 'o', TNT_OPT_STRING, &dir, 0, 0, NULL},
+        {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
+    };
     tn_error err;
     tn_state *s = NULL;
     tn_damage *d = NULL;
     tn_control control;
     tn_episode_end end;
-    int i, rc = 1;
+    int npos, rc = 1;
 
-    for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            fputs(usage, stdout);
-            return 0;
-        } else if (!strcmp(argv[i], "--ranges") || !strcmp(argv[i], "--keyframe") ||
-                   !strcmp(argv[i], "-o")) {
-            if (i + 1 >= argc)
-                return tnt_usage_error("fall", "option %s needs a value", argv[i]);
-            if (argv[i][1] == 'o')
-                dir = argv[++i];
-            else if (argv[i][2] == 'r')
-                ranges = argv[++i];
-            else
-                keyframe = argv[++i];
-        } else if (argv[i][0] == '-') {
-            return tnt_usage_error("fall", "unknown option '%s'", argv[i]);
-        } else if (!scenario) {
-            scenario = argv[i];
-        } else {
-            return tnt_usage_error("fall", "unexpected argument '%s'", argv[i]);
-        }
-    }
+    rc = tnt_opts_parse("tentou fall", usage, opts, argc, argv, pos, 1, &npos);
+    if (rc != TNT_OPTS_OK)
+        return rc == TNT_OPTS_HELP ? 0 : 2;
+    rc = 1;
+    scenario = npos ? pos[0] : NULL;
     if (!scenario)
-        return tnt_usage_error("fall", "%s", "needs a SCENARIO file");
+        return tnt_opts_error("tentou fall", "needs a SCENARIO file");
     if (!dir)
-        return tnt_usage_error("fall", "%s", "needs an output folder: -o DIR");
+        return tnt_opts_error("tentou fall", "needs an output folder: -o DIR");
 
     tn_error_clear(&err);
     if (tn_scenario_load(&sc, scenario, ranges, &err) != TN_OK)

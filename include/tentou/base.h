@@ -3,6 +3,7 @@
 #define TENTOU_BASE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -48,6 +49,21 @@ tn_status tn_error_set(tn_error *err, tn_status code, const char *file, int line
     ;
 /* Writes "file:line:col: error: message" (GCC style) into buf; returns the length it needed. */
 int tn_error_format(const tn_error *err, char *buf, size_t size);
+
+/* ---- atomic file output: readers see the old file or the whole new one ---- */
+typedef struct tn_atomic_file {
+    FILE *fp;        /* write the contents here */
+    char path[4096]; /* the target */
+    char temp[4096]; /* the temporary beside it, renamed over the target by commit */
+} tn_atomic_file;
+
+/* Opens a temporary file beside path for writing (f->fp). */
+tn_status tn_atomic_open(tn_atomic_file *f, const char *path, tn_error *err);
+/* Flushes, fsyncs and closes the temporary, renames it over the target and fsyncs the folder;
+ * on any failure removes the temporary, leaves the target untouched and reports why. */
+tn_status tn_atomic_commit(tn_atomic_file *f, tn_error *err);
+/* Closes and removes the temporary: nothing reaches the target. Safe after commit. */
+void tn_atomic_abort(tn_atomic_file *f);
 
 #ifdef __cplusplus
 }
