@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """The numbers of the paper's experiment (scripts/paper.sh): reads OUT/runs/GROUP/seedN (each a
 `tentou evolve` folder), writes the figure data into OUT/data and the report OUT/report.md.
-Standard library only."""
+Standard library only; the statistics are scripts/stats.py."""
 import argparse
 import csv
 import math
 import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stats  # noqa: E402  (scripts/stats.py)
 
 LABEL = {"elderly-65-85": "elderly (65-85 y)", "adult-30-50": "adult (30-50 y)"}
 POSE_DOFS = ["waist_y", "neck_y", "r_shoulder_y", "r_elbow_y", "r_hip_y", "r_knee_y", "r_ankle_y"]
@@ -71,20 +74,11 @@ def head_height(traj):
     return out
 
 
-def mean_sd(xs):
-    m = statistics.fmean(xs)
-    return m, (statistics.stdev(xs) if len(xs) > 1 else 0.0)
+mean_sd = stats.mean_sd
 
 
 def fmt(m, s, digits=0):
     return f"{m:.{digits}f} ± {s:.{digits}f}"
-
-
-def welch(a, b):
-    ma, sa = mean_sd(a)
-    mb, sb = mean_sd(b)
-    se = math.sqrt(sa * sa / len(a) + sb * sb / len(b))
-    return (ma - mb) / se if se > 0 else float("inf")
 
 
 def touched(fall):
@@ -207,16 +201,16 @@ def write_report(a, runs, rep, falls):
       "deviation (band).*\n")
     w("| group | D, generation 0's best | D, final best | reduction | range of reduction |")
     w("|---|---|---|---|---|")
-    stats = {}
+    spread = {}
     for g in a.groups:
         i = [r["init"] for r in runs[g]]
         f = [r["final"] for r in runs[g]]
         red = [r["red"] for r in runs[g]]
-        stats[g] = (mean_sd(i), mean_sd(f), mean_sd(red))
+        spread[g] = (mean_sd(i), mean_sd(f), mean_sd(red))
         w(f"| {LABEL.get(g, g)} | {fmt(*mean_sd(i))} | {fmt(*mean_sd(f))} | "
           f"{fmt(*mean_sd(red), 1)} % | {min(red):.1f} .. {max(red):.1f} % |")
     w("\n(mean ± standard deviation over the seeds; D in N, weighted)\n")
-    reds = {g: stats[g][2][0] for g in a.groups}
+    reds = {g: spread[g][2][0] for g in a.groups}
     lowest = min(min(r["red"] for r in runs[g]) for g in a.groups)
     nlower = sum(1 for g in a.groups for r in runs[g] if r["red"] > 0)
     nruns = sum(len(runs[g]) for g in a.groups)
@@ -229,27 +223,47 @@ def write_report(a, runs, rep, falls):
 
     # (2) the groups start alike and end apart
     w("## 2. The groups start at about the same damage and end apart\n")
-    (mi_e, si_e), (mf_e, sf_e), _ = stats[g_e]
-    (mi_a, si_a), (mf_a, sf_a), _ = stats[g_a]
-    ti = welch([r["init"] for r in runs[g_e]], [r["init"] for r in runs[g_a]])
-    tf = welch([r["final"] for r in runs[g_e]], [r["final"] for r in runs[g_a]])
-    w("Welch's t of the two groups' seeds; |t| >= 2 is read as \"apart\" (a rough line: "
-      "with 5 seeds a group the 5 % two-sided level is about 2.3), |t| < 2 as \"within "
-      "the spread\".\n")
-    w("| | elderly − adult | spread over seeds (sd: elderly / adult) | Welch t |")
-    w("|---|---|---|---|")
-    w(f"| generation 0's best | {mi_e - mi_a:+.0f} | {si_e:.0f} / {si_a:.0f} | {ti:+.2f} |")
-    w(f"| final best | {mf_e - mf_a:+.0f} | {sf_e:.0f} / {sf_a:.0f} | {tf:+.2f} |")
+    (mi_e, si_e), (mf_e, sf_e), _ = spread[g_e]
+    (mi_a, si_a), (mf_a, sf_a), _ = spread[g_a]
+    ci = stats.compare([r["init"] for r in runs[g_e]], [r["init"] for r in runs[g_a]])
+    cf = stats.compare([r["final"] for r in runs[g_e]], [r["final"] for r in runs[g_a]])
+    w(f"Two tests of the two groups' {a.seeds} seeds each, at the 5 % level: Welch's t (unequal "
+      "variances) and the Mann-Whitney U test (no normality assumed); \"apart\" when both "
+      "reject equality. Intervals are 95 % percentile bootstrap intervals (10,000 resamples). "
+      "*Power* is the chance that this many seeds tell apart a true difference of the size "
+      "observed; *seeds needed* is how many per group give 80 % power (two-sample t).\n")
+    w("| | elderly [95 % CI] | adult [95 % CI] | elderly − adult [95 % CI] | Welch t (df), p | "
+      "Mann-Whitney U, p | power | seeds needed |")
+    w("|---|---|---|---|---|---|---|---|")
+    for label, c in (("generation 0's best", ci), ("final best", cf)):
+        w(f"| {label} | {c['mean'][0]:.0f} [{c['ci'][0][0]:.0f}, {c['ci'][0][1]:.0f}] | "
+          f"{c['mean'][1]:.0f} [{c['ci'][1][0]:.0f}, {c['ci'][1][1]:.0f}] | "
+          f"{c['diff']:+.0f} [{c['diff_ci'][0]:+.0f}, {c['diff_ci'][1]:+.0f}] | "
+          f"{c['welch_t']:+.2f} ({c['welch_df']:.1f}), {c['welch_p']:.2g} | "
+          f"{c['mw_u']:.0f}, {c['mw_p']:.2g} | {c['power']:.2f} | {c['seeds_needed']} |")
     w("")
-    start_alike = abs(ti) < 2.0
-    end_apart = abs(tf) >= 2.0
-    w(f"- Start: the difference of the groups' generation-0 best is {mi_e - mi_a:+.0f} N, "
-      f"{'within' if start_alike else 'beyond'} the spread across seeds (|t| = {abs(ti):.2f}"
-      f"{' < 2' if start_alike else ' >= 2'}): the groups "
-      f"{'start at about the same damage, as in the paper' if start_alike else 'do not start alike here'}.")
-    w(f"- End: the final best differs by {mf_e - mf_a:+.0f} N (|t| = {abs(tf):.2f}): "
-      + (("the groups end apart, the elderly " + ("higher" if mf_e > mf_a else "lower") +
-          ".") if end_apart else "the difference is within the spread across seeds."))
+
+    def apart(c):
+        return c["welch_p"] < 0.05 and c["mw_p"] < 0.05
+
+    def verdict(c):
+        if apart(c):
+            return "apart (both tests reject equality at 5 %)"
+        if c["welch_p"] < 0.05 or c["mw_p"] < 0.05:
+            return "not clearly apart (only one of the two tests rejects equality)"
+        return (f"not distinguishable with {a.seeds} seeds (power {c['power']:.2f}; "
+                f"{c['seeds_needed']} seeds a group would tell a difference of this size "
+                "apart 80 % of the time)")
+    start_alike = not apart(ci)
+    end_apart = apart(cf)
+    w(f"- Start: generation 0's best differs by {ci['diff']:+.0f} N: {verdict(ci)}. "
+      + (f"No difference is shown, as in the paper, where the groups start alike; not showing "
+         f"a difference is not showing none: the 95 % interval of the difference, "
+         f"[{ci['diff_ci'][0]:+.0f}, {ci['diff_ci'][1]:+.0f}] N, bounds it."
+         if start_alike else "The groups do not start alike here."))
+    w(f"- End: the final best differs by {cf['diff']:+.0f} N: {verdict(cf)}."
+      + ((" The elderly end " + ("higher" if mf_e > mf_a else "lower") + ".") if end_apart
+         else ""))
     if not start_alike:
         def head_stats(g):
             ss = [r["summary"]["initial_best"] for r in runs[g]]
@@ -267,9 +281,6 @@ def write_report(a, runs, rep, falls):
           "elderly table's narrow, flexed-only ranges a random reflex has fewer ways to keep "
           "the head up; the paper does not describe its initial population or damage weights "
           "in enough detail to tell whether its random falls were gentler.")
-    if end_apart and abs(tf) < 2.3:
-        w(f"- The end difference is marginal: |t| = {abs(tf):.2f} is below the 5 % level "
-          "(about 2.3); more seeds or the full run would settle it.")
     paper_agrees = end_apart and mf_e > mf_a
     if paper_agrees:
         w("- This is the paper's conclusion: the elderly end with higher damage than the adults.")

@@ -30,9 +30,9 @@ fi
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv || { echo "setup: no Python venv; Python checks will skip"; exit 0; }
 fi
-if ! .venv/bin/python -c 'import numpy, pinocchio, mujoco, bvhio, roslibpy' 2>/dev/null; then
-    echo "setup: installing Python packages into .venv (numpy pin mujoco bvhio roslibpy)"
-    .venv/bin/pip install -q --disable-pip-version-check numpy pin mujoco bvhio roslibpy \
+if ! .venv/bin/python -c 'import numpy, pinocchio, mujoco, bvhio, roslibpy, scipy, pytest' 2>/dev/null; then
+    echo "setup: installing Python packages into .venv (numpy pin mujoco bvhio roslibpy scipy pytest)"
+    .venv/bin/pip install -q --disable-pip-version-check numpy pin mujoco bvhio roslibpy scipy pytest \
         || echo "setup: some Python packages did not install; their checks will skip"
 fi
 # Node client for the bridge tests (best effort)
