@@ -53,7 +53,7 @@ PROGRAM := $(B)/bin/tentou
 VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 
-.PHONY: all test check bench install uninstall clean demo paper layering
+.PHONY: all test check bench install uninstall clean demo paper sensitivity layering
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
 # the library's layers point down only (scripts/layering.sh says how)
@@ -142,6 +142,13 @@ paper:
 	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory all
 	$(Q)B=$(B) sh scripts/paper.sh $(ARGS)
+
+# the sensitivity of the paper's second conclusion (scripts/sensitivity.sh): `make sensitivity`,
+# or `make sensitivity ARGS="--seeds 20 --gens 200"`
+sensitivity:
+	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory all
+	$(Q)B=$(B) sh scripts/sensitivity.sh $(ARGS)
 
 install: all
 	install -d $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)

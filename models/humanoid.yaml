@@ -4,15 +4,15 @@
 # stands upright, arms hanging at the sides with the palms facing the thighs.
 #
 # Each DOF's sign makes +q the anatomical motion named in `motion`, the left side mirrored, so a
-# range table written in the paper's anatomical signs (domain.md 2.4, 2.5) maps onto q directly.
+# range table written in the paper's anatomical signs (docs/model-format.md, "Frames and conventions") maps onto q directly.
 # Right-hand rule, for reference: +Y swings a hanging segment backward, +X swings it to the left
 # (+y), +Z turns a forward-pointing segment to the left.
 #
 # The ranges below are the body's own defaults: JOA/JARM 1995 reference values from anatomical
-# zero (domain.md 2.5, variant A), start angle 0 (upright). models/ranges/*.yaml replace them.
+# zero (JOA/JARM 1995, variant A), start angle 0 (upright). models/ranges/*.yaml replace them.
 
 name: humanoid
-stature: 1.70   # m; example subject of domain.md 1.3 (male, 1.70 m, 65 kg)
+stature: 1.70   # m; an example subject (male, 1.70 m, 65 kg)
 mass: 65.0      # kg; same example
 sex: male       # picks the male or female column of every {male:, female:} value below
 floating: true  # the pelvis is free: position + unit quaternion
@@ -34,33 +34,33 @@ defaults:
                         # adult isometric strength (approximate, order of magnitude).
 
 links:
-  - name: pelvis        # de Leva lower trunk LPT, navel (OMPH) to mid-hip (MIDH); domain.md 1.2
+  - name: pelvis        # de Leva lower trunk LPT, navel (OMPH) to mid-hip (MIDH); de Leva 1996
     segment:
       direction: -z
-      length: {male: 0.0837, female: 0.1046}   # L/H, de Leva 1996 via domain.md 1.3; female value depends on unverified trunk sub-lengths
-      mass: {male: 0.1117, female: 0.1247}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.6115, female: 0.492}      # from the proximal end, de Leva 1996 via domain.md 1.3 (from OMPH)
+      length: {male: 0.0837, female: 0.1046}   # L/H, de Leva 1996, Table 4; female value depends on unverified trunk sub-lengths
+      mass: {male: 0.1117, female: 0.1247}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.6115, female: 0.492}      # from the proximal end, de Leva 1996, Table 4 (from OMPH)
       gyration: {male: [0.615, 0.551, 0.587], female: [0.433, 0.402, 0.444]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
 
-  - name: torso         # upper + middle trunk (CERV-XYPH + XYPH-OMPH), C7 to navel; domain.md 1.2
+  - name: torso         # upper + middle trunk (CERV-XYPH + XYPH-OMPH), C7 to navel; de Leva 1996
     parent: pelvis
-    joint: waist        # at the navel (omphalion), the top of the pelvis link: domain.md 1.2
+    joint: waist        # at the navel (omphalion), the top of the pelvis link: de Leva 1996
     attach: origin
     segment:
       direction: +z
       proximal: end   # de Leva's proximal end is CERV, the far end from the waist
-      length: {male: 0.2628, female: 0.2497}   # L/H, de Leva 1996 via domain.md 1.3 (derived UPT+MPT); female value depends on unverified sub-lengths
-      mass: {male: 0.3229, female: 0.301}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.5073, female: 0.4965}      # from the proximal end, de Leva 1996 via domain.md 1.3 (derived, from CERV)
+      length: {male: 0.2628, female: 0.2497}   # L/H, de Leva 1996, Table 4 (derived UPT+MPT); female value depends on unverified sub-lengths
+      mass: {male: 0.3229, female: 0.301}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.5073, female: 0.4965}      # from the proximal end, de Leva 1996, Table 4 (derived, from CERV)
       gyration: {male: [0.342, 0.294, 0.233], female: [0.328, 0.29, 0.218]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3 (derived, parallel axes)
+                # sag/trans/long over L, de Leva 1996, Table 4 (derived, parallel axes)
     dofs:               # composed Y then Z (R = Ry Rz), as in the paper's list
       - name: waist_y
         axis: Y
         sign: -1
         motion: extension
-        range: [-45, 30]   # JOA thoracolumbar flexion 45 / extension 30; - = flexion (domain.md 2.5)
+        range: [-45, 30]   # JOA thoracolumbar flexion 45 / extension 30; - = flexion (JOA/JARM 1995)
         damping: 1.0   # default
         limit_stiffness: 500   # trunk carries ~60 % of the mass: stiffer
         limit_damping: 30   # ~1/2 critical for the upper body, I ~ 2 kg m^2 about the waist
@@ -69,7 +69,7 @@ links:
         axis: Z
         sign: +1
         motion: left_rotation
-        range: [-40, 40]   # JOA thoracolumbar rotation 40 each side (domain.md 2.5); + = turn to the left
+        range: [-40, 40]   # JOA thoracolumbar rotation 40 each side (JOA/JARM 1995); + = turn to the left
         damping: 1.0   # default
         limit_stiffness: 500   # trunk carries ~60 % of the mass: stiffer
         limit_damping: 30   # ~1/2 critical for the upper body, I ~ 2 kg m^2 about the waist
@@ -77,22 +77,22 @@ links:
 
   - name: head          # de Leva head VERT-CERV, neck included
     parent: torso
-    joint: neck         # at the cervicale C7, the top of the torso segment: domain.md 1.2
+    joint: neck         # at the cervicale C7, the top of the torso segment: de Leva 1996
     attach: end
     segment:
       direction: +z
       proximal: end   # de Leva's proximal end is the vertex, the far end from C7
-      length: {male: 0.1395, female: 0.1405}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0694, female: 0.0668}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.5002, female: 0.4841}      # from the proximal end, de Leva 1996 via domain.md 1.3 (from the vertex)
+      length: {male: 0.1395, female: 0.1405}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0694, female: 0.0668}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.5002, female: 0.4841}      # from the proximal end, de Leva 1996, Table 4 (from the vertex)
       gyration: {male: [0.303, 0.315, 0.261], female: [0.271, 0.295, 0.261]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:               # composed X, Y, Z (R = Rx Ry Rz)
       - name: neck_x
         axis: X
         sign: -1
         motion: left_lateral_flexion
-        range: [-50, 50]   # JOA lateral bending 50 each side (domain.md 2.5); + = bend to the left (side unresolved in the paper)
+        range: [-50, 50]   # JOA lateral bending 50 each side (JOA/JARM 1995); + = bend to the left (side unresolved in the paper)
         damping: 0.5   # head: lighter than the trunk
         limit_stiffness: 100   # head I ~ 0.09 kg m^2 about C7
         limit_damping: 3   # ~1/2 critical, 2 sqrt(100 * 0.09) = 6
@@ -101,7 +101,7 @@ links:
         axis: Y
         sign: +1
         motion: flexion
-        range: [-50, 60]   # JOA extension 50 / flexion 60 (domain.md 2.5); + = flexion
+        range: [-50, 60]   # JOA extension 50 / flexion 60 (JOA/JARM 1995); + = flexion
         damping: 0.5   # head: lighter than the trunk
         limit_stiffness: 100   # head I ~ 0.09 kg m^2 about C7
         limit_damping: 3   # ~1/2 critical, 2 sqrt(100 * 0.09) = 6
@@ -110,7 +110,7 @@ links:
         axis: Z
         sign: +1
         motion: left_rotation
-        range: [-60, 60]   # JOA rotation 60 each side (domain.md 2.5); + = turn to the left (side unresolved)
+        range: [-60, 60]   # JOA rotation 60 each side (JOA/JARM 1995); + = turn to the left (side unresolved)
         damping: 0.5   # head: lighter than the trunk
         limit_stiffness: 100   # head I ~ 0.09 kg m^2 about C7
         limit_damping: 3   # ~1/2 critical, 2 sqrt(100 * 0.09) = 6
@@ -119,21 +119,21 @@ links:
   - name: r_upper_arm   # de Leva upper arm SJC-EJC
     parent: torso
     joint: r_shoulder
-    attach: end         # at C7 height, the top of the upper trunk (HeiMan via domain.md 1.2)
-    offset: [0, -0.12005, 0]   # half the shoulder width 0.2401 H (Dumas 2007 via domain.md 1.2)
+    attach: end         # at C7 height, the top of the upper trunk (HeiMan via de Leva 1996)
+    offset: [0, -0.12005, 0]   # half the shoulder width 0.2401 H (Dumas 2007 via de Leva 1996)
     segment:
       direction: -z
-      length: {male: 0.1618, female: 0.1586}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0271, female: 0.0255}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.5772, female: 0.5754}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.1618, female: 0.1586}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0271, female: 0.0255}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.5772, female: 0.5754}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.285, 0.269, 0.158], female: [0.278, 0.26, 0.148]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
-    dofs:               # Z then Y: R = Rz Ry, Z a plane of elevation (domain.md 2.4 item 5)
+                # sag/trans/long over L, de Leva 1996, Table 4
+    dofs:               # Z then Y: R = Rz Ry, Z a plane of elevation (docs/model-format.md, "Frames and conventions")
       - name: r_shoulder_z
         axis: Z
         sign: -1
         motion: horizontal_abduction
-        range: [-45, 120]   # derived from JOA horizontal flexion 135 / extension 30 from 90 deg abduction: 90-135, 90+30 (domain.md 2.5); + = plane moves laterally
+        range: [-45, 120]   # derived from JOA horizontal flexion 135 / extension 30 from 90 deg abduction: 90-135, 90+30 (JOA/JARM 1995); + = plane moves laterally
         damping: 0.5   # arm: I ~ 0.35 kg m^2 about the shoulder
         limit_stiffness: 200
         limit_damping: 8   # ~1/2 critical, 2 sqrt(200 * 0.35) = 17
@@ -142,7 +142,7 @@ links:
         axis: Y
         sign: +1
         motion: extension
-        range: [-180, 50]   # JOA flexion 180 / extension 50 (domain.md 2.5); - = flexion/elevation
+        range: [-180, 50]   # JOA flexion 180 / extension 50 (JOA/JARM 1995); - = flexion/elevation
         damping: 0.5   # arm: I ~ 0.35 kg m^2 about the shoulder
         limit_stiffness: 200
         limit_damping: 8   # ~1/2 critical, 2 sqrt(200 * 0.35) = 17
@@ -155,17 +155,17 @@ links:
     segment:
       direction: -z
       sagittal: y   # forearm in neutral (palm to the thigh): de Leva's supinated axes turned 90 deg
-      length: {male: 0.1545, female: 0.1523}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0162, female: 0.0138}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4574, female: 0.4559}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.1545, female: 0.1523}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0162, female: 0.0138}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4574, female: 0.4559}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.276, 0.265, 0.121], female: [0.261, 0.257, 0.094]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:
       - name: r_elbow_y
         axis: Y
         sign: -1
         motion: flexion
-        range: [-5, 145]   # JOA flexion 145 / extension 5 (domain.md 2.5)
+        range: [-5, 145]   # JOA flexion 145 / extension 5 (JOA/JARM 1995)
         damping: 0.3   # forearm + hand: I ~ 0.07 kg m^2 about the elbow
         limit_stiffness: 100
         limit_damping: 2   # ~1/2 critical, 2 sqrt(100 * 0.07) = 5
@@ -178,17 +178,17 @@ links:
     segment:
       direction: -z
       sagittal: y   # palm faces the thigh: the hand's width runs along x
-      length: {male: 0.1079, female: 0.098}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0061, female: 0.0056}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.3624, female: 0.3427}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.1079, female: 0.098}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0061, female: 0.0056}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.3624, female: 0.3427}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.288, 0.235, 0.184], female: [0.244, 0.208, 0.154]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:
       - name: r_wrist_x
         axis: X
         sign: +1
         motion: flexion
-        range: [-70, 90]   # JOA dorsal 70 / palmar 90 (domain.md 2.5); + = palmar flexion, toward the midline
+        range: [-70, 90]   # JOA dorsal 70 / palmar 90 (JOA/JARM 1995); + = palmar flexion, toward the midline
         damping: 0.1   # hand: I ~ 0.003 kg m^2 about the wrist
         limit_stiffness: 20   # keeps sqrt(k/I) ~ 80 rad/s, far inside RK4 stability at 1 ms
         limit_damping: 0.2   # ~1/2 critical, 2 sqrt(20 * 0.003) = 0.5
@@ -197,21 +197,21 @@ links:
   - name: l_upper_arm   # de Leva upper arm SJC-EJC
     parent: torso
     joint: l_shoulder
-    attach: end         # at C7 height, the top of the upper trunk (HeiMan via domain.md 1.2)
-    offset: [0, 0.12005, 0]   # half the shoulder width 0.2401 H (Dumas 2007 via domain.md 1.2)
+    attach: end         # at C7 height, the top of the upper trunk (HeiMan via de Leva 1996)
+    offset: [0, 0.12005, 0]   # half the shoulder width 0.2401 H (Dumas 2007 via de Leva 1996)
     segment:
       direction: -z
-      length: {male: 0.1618, female: 0.1586}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0271, female: 0.0255}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.5772, female: 0.5754}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.1618, female: 0.1586}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0271, female: 0.0255}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.5772, female: 0.5754}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.285, 0.269, 0.158], female: [0.278, 0.26, 0.148]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
-    dofs:               # Z then Y: R = Rz Ry, Z a plane of elevation (domain.md 2.4 item 5)
+                # sag/trans/long over L, de Leva 1996, Table 4
+    dofs:               # Z then Y: R = Rz Ry, Z a plane of elevation (docs/model-format.md, "Frames and conventions")
       - name: l_shoulder_z
         axis: Z
         sign: +1
         motion: horizontal_abduction
-        range: [-45, 120]   # derived from JOA horizontal flexion 135 / extension 30 from 90 deg abduction: 90-135, 90+30 (domain.md 2.5); + = plane moves laterally (mirrored)
+        range: [-45, 120]   # derived from JOA horizontal flexion 135 / extension 30 from 90 deg abduction: 90-135, 90+30 (JOA/JARM 1995); + = plane moves laterally (mirrored)
         damping: 0.5   # arm: I ~ 0.35 kg m^2 about the shoulder
         limit_stiffness: 200
         limit_damping: 8   # ~1/2 critical, 2 sqrt(200 * 0.35) = 17
@@ -220,7 +220,7 @@ links:
         axis: Y
         sign: +1
         motion: extension
-        range: [-180, 50]   # JOA flexion 180 / extension 50 (domain.md 2.5); - = flexion/elevation
+        range: [-180, 50]   # JOA flexion 180 / extension 50 (JOA/JARM 1995); - = flexion/elevation
         damping: 0.5   # arm: I ~ 0.35 kg m^2 about the shoulder
         limit_stiffness: 200
         limit_damping: 8   # ~1/2 critical, 2 sqrt(200 * 0.35) = 17
@@ -233,17 +233,17 @@ links:
     segment:
       direction: -z
       sagittal: y   # forearm in neutral (palm to the thigh): de Leva's supinated axes turned 90 deg
-      length: {male: 0.1545, female: 0.1523}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0162, female: 0.0138}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4574, female: 0.4559}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.1545, female: 0.1523}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0162, female: 0.0138}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4574, female: 0.4559}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.276, 0.265, 0.121], female: [0.261, 0.257, 0.094]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:
       - name: l_elbow_y
         axis: Y
         sign: -1
         motion: flexion
-        range: [-5, 145]   # JOA flexion 145 / extension 5 (domain.md 2.5)
+        range: [-5, 145]   # JOA flexion 145 / extension 5 (JOA/JARM 1995)
         damping: 0.3   # forearm + hand: I ~ 0.07 kg m^2 about the elbow
         limit_stiffness: 100
         limit_damping: 2   # ~1/2 critical, 2 sqrt(100 * 0.07) = 5
@@ -256,17 +256,17 @@ links:
     segment:
       direction: -z
       sagittal: y   # palm faces the thigh: the hand's width runs along x
-      length: {male: 0.1079, female: 0.098}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0061, female: 0.0056}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.3624, female: 0.3427}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.1079, female: 0.098}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0061, female: 0.0056}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.3624, female: 0.3427}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.288, 0.235, 0.184], female: [0.244, 0.208, 0.154]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:
       - name: l_wrist_x
         axis: X
         sign: -1
         motion: flexion
-        range: [-70, 90]   # JOA dorsal 70 / palmar 90 (domain.md 2.5); + = palmar flexion, toward the midline (mirrored)
+        range: [-70, 90]   # JOA dorsal 70 / palmar 90 (JOA/JARM 1995); + = palmar flexion, toward the midline (mirrored)
         damping: 0.1   # hand: I ~ 0.003 kg m^2 about the wrist
         limit_stiffness: 20   # keeps sqrt(k/I) ~ 80 rad/s, far inside RK4 stability at 1 ms
         limit_damping: 0.2   # ~1/2 critical, 2 sqrt(20 * 0.003) = 0.5
@@ -276,20 +276,20 @@ links:
     parent: pelvis
     joint: r_hip
     attach: end         # at mid-hip (MIDH), the bottom of the pelvis segment
-    offset: [0, -0.0465, 0]   # half the hip joint distance 0.093 H (Dumas 2007 via domain.md 1.2)
+    offset: [0, -0.0465, 0]   # half the hip joint distance 0.093 H (Dumas 2007 via de Leva 1996)
     segment:
       direction: -z
-      length: {male: 0.2425, female: 0.2124}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.1416, female: 0.1478}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4095, female: 0.3612}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.2425, female: 0.2124}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.1416, female: 0.1478}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4095, female: 0.3612}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.329, 0.329, 0.149], female: [0.369, 0.364, 0.162]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:               # X then Y (R = Rx Ry)
       - name: r_hip_x
         axis: X
         sign: -1
         motion: abduction
-        range: [-20, 45]   # JOA adduction 20 / abduction 45 (domain.md 2.5); + = abduction, away from the midline
+        range: [-20, 45]   # JOA adduction 20 / abduction 45 (JOA/JARM 1995); + = abduction, away from the midline
         damping: 1.0   # default
         limit_stiffness: 500   # whole leg: I ~ 1.8 kg m^2 about the hip
         limit_damping: 30   # ~1/2 critical, 2 sqrt(500 * 1.8) = 60
@@ -298,7 +298,7 @@ links:
         axis: Y
         sign: -1
         motion: flexion
-        range: [-15, 125]   # JOA extension 15 / flexion 125 (domain.md 2.5)
+        range: [-15, 125]   # JOA extension 15 / flexion 125 (JOA/JARM 1995)
         damping: 1.0   # default
         limit_stiffness: 500   # whole leg: I ~ 1.8 kg m^2 about the hip
         limit_damping: 30   # ~1/2 critical, 2 sqrt(500 * 1.8) = 60
@@ -310,17 +310,17 @@ links:
     attach: end
     segment:
       direction: -z
-      length: {male: 0.2493, female: 0.2492}   # L/H, de Leva 1996 via domain.md 1.3 (biobuddy length)
-      mass: {male: 0.0433, female: 0.0481}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4459, female: 0.4416}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.2493, female: 0.2492}   # L/H, de Leva 1996, Table 4 (biobuddy length)
+      mass: {male: 0.0433, female: 0.0481}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4459, female: 0.4416}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.255, 0.249, 0.103], female: [0.271, 0.267, 0.093]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:
       - name: r_knee_y
         axis: Y
         sign: -1
         motion: extension
-        range: [-130, 0]   # JOA flexion 130 / extension 0 (domain.md 2.5); - = flexion, as in the paper's table
+        range: [-130, 0]   # JOA flexion 130 / extension 0 (JOA/JARM 1995); - = flexion, as in the paper's table
         damping: 1.0   # default
         limit_stiffness: 400   # shank + foot: I ~ 0.3 kg m^2 about the knee
         limit_damping: 10   # ~1/2 critical, 2 sqrt(400 * 0.3) = 22
@@ -334,22 +334,22 @@ links:
       direction: +x
       start: {male: [-0.0296, 0, -0.0195], female: [-0.0263, 0, -0.0195]}
              # the heel: assumed 20 % of the foot length behind the ankle (no source found), at half the ankle height 0.039 H (Winter) so the CoM lies inside the foot
-      length: {male: 0.1482, female: 0.1316}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0137, female: 0.0129}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4415, female: 0.4014}      # from the proximal end, de Leva 1996 via domain.md 1.3 (from the heel)
+      length: {male: 0.1482, female: 0.1316}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0137, female: 0.0129}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4415, female: 0.4014}      # from the proximal end, de Leva 1996, Table 4 (from the heel)
       gyration: {male: [0.257, 0.245, 0.124], female: [0.299, 0.279, 0.139]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
-    box:                # Winter 2009 foot proportions (domain.md 1.4): the sole at the ankle height
+                # sag/trans/long over L, de Leva 1996, Table 4
+    box:                # Winter 2009 foot proportions (docs/model-format.md, "Body file"): the sole at the ankle height
       center: {male: [0.0445, 0, -0.0195], female: [0.0395, 0, -0.0195]}
               # x: heel + L/2; z: half the ankle height 0.039 H below the ankle
       size: {male: [0.1482, 0.055, 0.039], female: [0.1316, 0.055, 0.039]}
-            # foot length (de Leva), foot width 0.055 H, ankle height 0.039 H (Winter via domain.md 1.4)
+            # foot length (de Leva), foot width 0.055 H, ankle height 0.039 H (Winter via docs/model-format.md, "Body file")
     dofs:
       - name: r_ankle_y
         axis: Y
         sign: -1
         motion: dorsiflexion
-        range: [-45, 20]   # JOA plantarflexion 45 / dorsiflexion 20 (domain.md 2.5); + = dorsiflexion
+        range: [-45, 20]   # JOA plantarflexion 45 / dorsiflexion 20 (JOA/JARM 1995); + = dorsiflexion
         damping: 0.5   # foot: I ~ 0.01 kg m^2 about the ankle
         limit_stiffness: 200   # sqrt(k/I) ~ 140 rad/s, inside RK4 stability at 1 ms
         limit_damping: 1.5   # ~1/2 critical, 2 sqrt(200 * 0.01) = 2.8
@@ -359,20 +359,20 @@ links:
     parent: pelvis
     joint: l_hip
     attach: end         # at mid-hip (MIDH), the bottom of the pelvis segment
-    offset: [0, 0.0465, 0]   # half the hip joint distance 0.093 H (Dumas 2007 via domain.md 1.2)
+    offset: [0, 0.0465, 0]   # half the hip joint distance 0.093 H (Dumas 2007 via de Leva 1996)
     segment:
       direction: -z
-      length: {male: 0.2425, female: 0.2124}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.1416, female: 0.1478}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4095, female: 0.3612}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.2425, female: 0.2124}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.1416, female: 0.1478}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4095, female: 0.3612}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.329, 0.329, 0.149], female: [0.369, 0.364, 0.162]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:               # X then Y (R = Rx Ry)
       - name: l_hip_x
         axis: X
         sign: +1
         motion: abduction
-        range: [-20, 45]   # JOA adduction 20 / abduction 45 (domain.md 2.5); + = abduction, away from the midline (mirrored)
+        range: [-20, 45]   # JOA adduction 20 / abduction 45 (JOA/JARM 1995); + = abduction, away from the midline (mirrored)
         damping: 1.0   # default
         limit_stiffness: 500   # whole leg: I ~ 1.8 kg m^2 about the hip
         limit_damping: 30   # ~1/2 critical, 2 sqrt(500 * 1.8) = 60
@@ -381,7 +381,7 @@ links:
         axis: Y
         sign: -1
         motion: flexion
-        range: [-15, 125]   # JOA extension 15 / flexion 125 (domain.md 2.5)
+        range: [-15, 125]   # JOA extension 15 / flexion 125 (JOA/JARM 1995)
         damping: 1.0   # default
         limit_stiffness: 500   # whole leg: I ~ 1.8 kg m^2 about the hip
         limit_damping: 30   # ~1/2 critical, 2 sqrt(500 * 1.8) = 60
@@ -393,17 +393,17 @@ links:
     attach: end
     segment:
       direction: -z
-      length: {male: 0.2493, female: 0.2492}   # L/H, de Leva 1996 via domain.md 1.3 (biobuddy length)
-      mass: {male: 0.0433, female: 0.0481}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4459, female: 0.4416}      # from the proximal end, de Leva 1996 via domain.md 1.3
+      length: {male: 0.2493, female: 0.2492}   # L/H, de Leva 1996, Table 4 (biobuddy length)
+      mass: {male: 0.0433, female: 0.0481}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4459, female: 0.4416}      # from the proximal end, de Leva 1996, Table 4
       gyration: {male: [0.255, 0.249, 0.103], female: [0.271, 0.267, 0.093]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
+                # sag/trans/long over L, de Leva 1996, Table 4
     dofs:
       - name: l_knee_y
         axis: Y
         sign: -1
         motion: extension
-        range: [-130, 0]   # JOA flexion 130 / extension 0 (domain.md 2.5); - = flexion, as in the paper's table
+        range: [-130, 0]   # JOA flexion 130 / extension 0 (JOA/JARM 1995); - = flexion, as in the paper's table
         damping: 1.0   # default
         limit_stiffness: 400   # shank + foot: I ~ 0.3 kg m^2 about the knee
         limit_damping: 10   # ~1/2 critical, 2 sqrt(400 * 0.3) = 22
@@ -417,22 +417,22 @@ links:
       direction: +x
       start: {male: [-0.0296, 0, -0.0195], female: [-0.0263, 0, -0.0195]}
              # the heel: assumed 20 % of the foot length behind the ankle (no source found), at half the ankle height 0.039 H (Winter) so the CoM lies inside the foot
-      length: {male: 0.1482, female: 0.1316}   # L/H, de Leva 1996 via domain.md 1.3
-      mass: {male: 0.0137, female: 0.0129}     # of body mass, de Leva 1996 via domain.md 1.3
-      com: {male: 0.4415, female: 0.4014}      # from the proximal end, de Leva 1996 via domain.md 1.3 (from the heel)
+      length: {male: 0.1482, female: 0.1316}   # L/H, de Leva 1996, Table 4
+      mass: {male: 0.0137, female: 0.0129}     # of body mass, de Leva 1996, Table 4
+      com: {male: 0.4415, female: 0.4014}      # from the proximal end, de Leva 1996, Table 4 (from the heel)
       gyration: {male: [0.257, 0.245, 0.124], female: [0.299, 0.279, 0.139]}
-                # sag/trans/long over L, de Leva 1996 via domain.md 1.3
-    box:                # Winter 2009 foot proportions (domain.md 1.4): the sole at the ankle height
+                # sag/trans/long over L, de Leva 1996, Table 4
+    box:                # Winter 2009 foot proportions (docs/model-format.md, "Body file"): the sole at the ankle height
       center: {male: [0.0445, 0, -0.0195], female: [0.0395, 0, -0.0195]}
               # x: heel + L/2; z: half the ankle height 0.039 H below the ankle
       size: {male: [0.1482, 0.055, 0.039], female: [0.1316, 0.055, 0.039]}
-            # foot length (de Leva), foot width 0.055 H, ankle height 0.039 H (Winter via domain.md 1.4)
+            # foot length (de Leva), foot width 0.055 H, ankle height 0.039 H (Winter via docs/model-format.md, "Body file")
     dofs:
       - name: l_ankle_y
         axis: Y
         sign: -1
         motion: dorsiflexion
-        range: [-45, 20]   # JOA plantarflexion 45 / dorsiflexion 20 (domain.md 2.5); + = dorsiflexion
+        range: [-45, 20]   # JOA plantarflexion 45 / dorsiflexion 20 (JOA/JARM 1995); + = dorsiflexion
         damping: 0.5   # foot: I ~ 0.01 kg m^2 about the ankle
         limit_stiffness: 200   # sqrt(k/I) ~ 140 rad/s, inside RK4 stability at 1 ms
         limit_damping: 1.5   # ~1/2 critical, 2 sqrt(200 * 0.01) = 2.8

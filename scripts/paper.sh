@@ -3,12 +3,14 @@
 # (models/ranges/elderly-65-85.yaml) and the adult (models/ranges/adult-30-50.yaml) range tables
 # over several seeds, then Figures 2-7 and report.md in one folder.
 #
-#   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N] [-o DIR]
+#   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N]
+#                    [--scenario FILE] [-o DIR]
 #
 # Default: the quick run, 5 seeds x 30 generations of 30; --full runs the paper's 500
 # generations. --jobs runs (default: one per core) go side by side, each on --threads
 # threads (default 1). Runs already in DIR/runs are reused: a complete one is skipped, an
-# interrupted or shorter one is resumed (so --full extends a quick run). Needs gnuplot and python3
+# interrupted or shorter one is resumed (so --full extends a quick run). --scenario replaces the
+# paper's push (models/scenarios/paper-push.yaml). Needs gnuplot and python3
 # (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
 set -u
 OUT=out/paper
@@ -25,7 +27,7 @@ SCENARIO=models/scenarios/paper-push.yaml
 GROUPS_="elderly-65-85 adult-30-50"
 
 die() { echo "paper: $*" >&2; exit 1; }
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
 num() { case $2 in '' | *[!0-9]*) die "$1 needs a non-negative integer, not '$2'" ;; esac; }
 
 while [ $# -gt 0 ]; do
@@ -36,6 +38,7 @@ while [ $# -gt 0 ]; do
     --pop) [ $# -ge 2 ] || die "--pop needs a value"; num --pop "$2"; POP=$2; shift ;;
     --threads) [ $# -ge 2 ] || die "--threads needs a value"; num --threads "$2"; THREADS=$2; shift ;;
     --jobs) [ $# -ge 2 ] || die "--jobs needs a value"; num --jobs "$2"; JOBS=$2; shift ;;
+    --scenario) [ $# -ge 2 ] || die "--scenario needs a file"; SCENARIO=$2; shift ;;
     -o) [ $# -ge 2 ] || die "-o needs a folder"; OUT=$2; shift ;;
     -h | --help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
@@ -45,6 +48,7 @@ done
 [ "$JOBS" -ge 1 ] || die "--jobs must be at least 1"
 [ "$SEEDS" -ge 2 ] || die "--seeds must be at least 2 (the report gives the spread over seeds)"
 [ -x "$T" ] || die "$T is missing: run make first"
+[ -f "$SCENARIO" ] || die "no scenario file $SCENARIO"
 command -v gnuplot >/dev/null || die "gnuplot is missing: run scripts/setup.sh"
 command -v python3 >/dev/null || die "python3 is missing: run scripts/setup.sh"
 mkdir -p "$OUT/runs" || die "cannot create $OUT"
@@ -148,7 +152,7 @@ elapsed=$(($(date +%s) - start))
 
 # ---- numbers, figure data, report ----
 python3 scripts/paper_report.py --out "$OUT" --mode "$MODE" --seeds "$SEEDS" --gens "$GENS" \
-    --pop "$POP" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$JOBS" || die "the report failed"
+    --pop "$POP" --scenario "$SCENARIO" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$JOBS" || die "the report failed"
 
 # ---- figures ----
 gnuplot -e "dir='$OUT'" scripts/plot_damage.gp || die "Figure 2 failed"

@@ -99,6 +99,7 @@ def main():
     ap.add_argument("--gens", type=int, required=True)
     ap.add_argument("--pop", type=int, required=True)
     ap.add_argument("--groups", nargs="+", required=True)
+    ap.add_argument("--scenario", default="models/scenarios/paper-push.yaml")
     ap.add_argument("--elapsed", type=float, default=0.0)
     ap.add_argument("--jobs", type=int, default=1)
     a = ap.parse_args()
@@ -182,7 +183,7 @@ def write_report(a, runs, rep, falls):
             "full": "the **full** run (the paper's 500 generations)",
             "custom": "a custom run"}[a.mode]
     w(f"- This report is from {kind}: {a.seeds} seeds x {a.gens} generations, population "
-      f"{a.pop}, per group; scenario `models/scenarios/paper-push.yaml`, range tables "
+      f"{a.pop}, per group; scenario `{a.scenario}`, range tables "
       f"`models/ranges/{g_e}.yaml` and `models/ranges/{g_a}.yaml`.")
     w(f"- {evals} fitness evaluations in {secs / 60:.1f} min of search summed over the runs "
       f"({evals / secs if secs else 0:.1f} evaluations/s per run, {a.jobs} run(s) side by "

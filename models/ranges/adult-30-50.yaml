@@ -1,95 +1,95 @@
-# Movable ranges of middle-aged adults (30-50 y), variant A of domain.md 2.5: clinical reference
+# Movable ranges of middle-aged adults (30-50 y), variant A of JOA/JARM 1995: clinical reference
 # values (JOA/JARM 1995) measured from anatomical zero. Degrees, in the model's anatomical signs
 # (models/humanoid.yaml); the left side mirrored (the same anatomical numbers). Note: these come
-# from clinical goniometry, the elderly table from another protocol (domain.md 2.4 item 1): do not
+# from clinical goniometry, the elderly table from another protocol (docs/model-format.md, "Frames and conventions"): do not
 # credit the whole difference to age. Schema: docs/model-format.md.
 #
 # Start stance: near upright, knees and hips slightly flexed, shanks leaning 3 forward.
 name: adult-30-50
-description: JOA/JARM 1995 reference ranges (domain.md 2.5 variant A)
+description: JOA/JARM 1995 reference ranges (JOA/JARM 1995, variant A)
 
 dofs:
   waist_y:   # + = extension, - = flexion
-    min: -45   # JOA/JARM 1995 via domain.md 2.5 variant A: thoracolumbar flexion 45
-    max: 30   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 30
+    min: -45   # JOA/JARM 1995 reference ROM, variant A: thoracolumbar flexion 45
+    max: 30   # JOA/JARM 1995 reference ROM, variant A: extension 30
     start: 0   # upright trunk
   waist_z:   # + = rotation to the left
-    min: -40   # JOA/JARM 1995 via domain.md 2.5 variant A: rotation 40
-    max: 40   # JOA/JARM 1995 via domain.md 2.5 variant A
+    min: -40   # JOA/JARM 1995 reference ROM, variant A: rotation 40
+    max: 40   # JOA/JARM 1995 reference ROM, variant A
     start: 0   # no twist
   neck_x:   # + = lateral flexion to the left
-    min: -50   # JOA/JARM 1995 via domain.md 2.5 variant A: lateral bending 50
-    max: 50   # JOA/JARM 1995 via domain.md 2.5 variant A
+    min: -50   # JOA/JARM 1995 reference ROM, variant A: lateral bending 50
+    max: 50   # JOA/JARM 1995 reference ROM, variant A
     start: 0   # head level
   neck_y:   # + = flexion
-    min: -50   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 50
-    max: 60   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 60
+    min: -50   # JOA/JARM 1995 reference ROM, variant A: extension 50
+    max: 60   # JOA/JARM 1995 reference ROM, variant A: flexion 60
     start: 0   # head upright
   neck_z:   # + = rotation to the left
-    min: -60   # JOA/JARM 1995 via domain.md 2.5 variant A: rotation 60
-    max: 60   # JOA/JARM 1995 via domain.md 2.5 variant A
+    min: -60   # JOA/JARM 1995 reference ROM, variant A: rotation 60
+    max: 60   # JOA/JARM 1995 reference ROM, variant A
     start: 0   # looking straight
   r_shoulder_z:   # + = plane of elevation moves laterally
-    min: -45   # derived from JOA horizontal flexion 135 (90 - 135), domain.md 2.5
-    max: 120   # derived from JOA horizontal extension 30 (90 + 30), domain.md 2.5
+    min: -45   # derived from JOA horizontal flexion 135 (90 - 135), JOA/JARM 1995
+    max: 120   # derived from JOA horizontal extension 30 (90 + 30), JOA/JARM 1995
     start: 0   # elevation plane forward
   r_shoulder_y:   # + = extension, - = flexion/elevation
-    min: -180   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 180
-    max: 50   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 50
+    min: -180   # JOA/JARM 1995 reference ROM, variant A: flexion 180
+    max: 50   # JOA/JARM 1995 reference ROM, variant A: extension 50
     start: 0   # arms hanging
   r_elbow_y:   # + = flexion
-    min: -5   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 5
-    max: 145   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 145
+    min: -5   # JOA/JARM 1995 reference ROM, variant A: extension 5
+    max: 145   # JOA/JARM 1995 reference ROM, variant A: flexion 145
     start: 10   # relaxed, slightly bent
   r_wrist_x:   # + = palmar flexion
-    min: -70   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsal flexion 70
-    max: 90   # JOA/JARM 1995 via domain.md 2.5 variant A: palmar flexion 90
+    min: -70   # JOA/JARM 1995 reference ROM, variant A: dorsal flexion 70
+    max: 90   # JOA/JARM 1995 reference ROM, variant A: palmar flexion 90
     start: 0   # neutral
   l_shoulder_z:   # + = plane of elevation moves laterally (left: mirrored, the same anatomical numbers)
-    min: -45   # derived from JOA horizontal flexion 135 (90 - 135), domain.md 2.5
-    max: 120   # derived from JOA horizontal extension 30 (90 + 30), domain.md 2.5
+    min: -45   # derived from JOA horizontal flexion 135 (90 - 135), JOA/JARM 1995
+    max: 120   # derived from JOA horizontal extension 30 (90 + 30), JOA/JARM 1995
     start: 0   # elevation plane forward
   l_shoulder_y:   # + = extension, - = flexion/elevation (left: mirrored, the same anatomical numbers)
-    min: -180   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 180
-    max: 50   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 50
+    min: -180   # JOA/JARM 1995 reference ROM, variant A: flexion 180
+    max: 50   # JOA/JARM 1995 reference ROM, variant A: extension 50
     start: 0   # arms hanging
   l_elbow_y:   # + = flexion (left: mirrored, the same anatomical numbers)
-    min: -5   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 5
-    max: 145   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 145
+    min: -5   # JOA/JARM 1995 reference ROM, variant A: extension 5
+    max: 145   # JOA/JARM 1995 reference ROM, variant A: flexion 145
     start: 10   # relaxed, slightly bent
   l_wrist_x:   # + = palmar flexion (left: mirrored, the same anatomical numbers)
-    min: -70   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsal flexion 70
-    max: 90   # JOA/JARM 1995 via domain.md 2.5 variant A: palmar flexion 90
+    min: -70   # JOA/JARM 1995 reference ROM, variant A: dorsal flexion 70
+    max: 90   # JOA/JARM 1995 reference ROM, variant A: palmar flexion 90
     start: 0   # neutral
   r_hip_x:   # + = abduction
-    min: -20   # JOA/JARM 1995 via domain.md 2.5 variant A: adduction 20
-    max: 45   # JOA/JARM 1995 via domain.md 2.5 variant A: abduction 45
+    min: -20   # JOA/JARM 1995 reference ROM, variant A: adduction 20
+    max: 45   # JOA/JARM 1995 reference ROM, variant A: abduction 45
     start: 0   # neutral
   r_hip_y:   # + = flexion
-    min: -15   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 15
-    max: 125   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 125
+    min: -15   # JOA/JARM 1995 reference ROM, variant A: extension 15
+    max: 125   # JOA/JARM 1995 reference ROM, variant A: flexion 125
     start: 5   # slightly flexed: standing with soft knees
   r_knee_y:   # + = extension, - = flexion
-    min: -130   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 130
-    max: 0   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 0
+    min: -130   # JOA/JARM 1995 reference ROM, variant A: flexion 130
+    max: 0   # JOA/JARM 1995 reference ROM, variant A: extension 0
     start: -6   # slightly flexed knees, so that standing is plausible
   r_ankle_y:   # + = dorsiflexion
-    min: -45   # JOA/JARM 1995 via domain.md 2.5 variant A: plantarflexion 45
-    max: 20   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsiflexion 20
+    min: -45   # JOA/JARM 1995 reference ROM, variant A: plantarflexion 45
+    max: 20   # JOA/JARM 1995 reference ROM, variant A: dorsiflexion 20
     start: 3   # shank leans 3 forward, hips over the ankles
   l_hip_x:   # + = abduction (left: mirrored, the same anatomical numbers)
-    min: -20   # JOA/JARM 1995 via domain.md 2.5 variant A: adduction 20
-    max: 45   # JOA/JARM 1995 via domain.md 2.5 variant A: abduction 45
+    min: -20   # JOA/JARM 1995 reference ROM, variant A: adduction 20
+    max: 45   # JOA/JARM 1995 reference ROM, variant A: abduction 45
     start: 0   # neutral
   l_hip_y:   # + = flexion (left: mirrored, the same anatomical numbers)
-    min: -15   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 15
-    max: 125   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 125
+    min: -15   # JOA/JARM 1995 reference ROM, variant A: extension 15
+    max: 125   # JOA/JARM 1995 reference ROM, variant A: flexion 125
     start: 5   # slightly flexed: standing with soft knees
   l_knee_y:   # + = extension, - = flexion (left: mirrored, the same anatomical numbers)
-    min: -130   # JOA/JARM 1995 via domain.md 2.5 variant A: flexion 130
-    max: 0   # JOA/JARM 1995 via domain.md 2.5 variant A: extension 0
+    min: -130   # JOA/JARM 1995 reference ROM, variant A: flexion 130
+    max: 0   # JOA/JARM 1995 reference ROM, variant A: extension 0
     start: -6   # slightly flexed knees, so that standing is plausible
   l_ankle_y:   # + = dorsiflexion (left: mirrored, the same anatomical numbers)
-    min: -45   # JOA/JARM 1995 via domain.md 2.5 variant A: plantarflexion 45
-    max: 20   # JOA/JARM 1995 via domain.md 2.5 variant A: dorsiflexion 20
+    min: -45   # JOA/JARM 1995 reference ROM, variant A: plantarflexion 45
+    max: 20   # JOA/JARM 1995 reference ROM, variant A: dorsiflexion 20
     start: 3   # shank leans 3 forward, hips over the ankles

@@ -8,8 +8,9 @@ timestep: 0.001          # s, the paper's RK4 step
 integrator: rk4
 floor:
   height: 0.0
-  stiffness: 5.0e4       # N/m per box corner: soft-tissue-like per link (domain.md 3.5) and
-                         # stable at 1 ms RK4 on the 0.4 kg hand (DESIGN.md, "Forces")
+  stiffness: 5.0e4       # N/m per box corner: soft-tissue-like per link (the pelvis measures
+                         # 25-36 kN/m: Choi, Park, Choi 2023, J Biomech 162:111885) and stable
+                         # at 1 ms RK4 on the 0.4 kg hand (docs/scenario-format.md, "Stability")
   damping: 150           # N s/m per corner, about critical for the hand's corners
   friction: 0.8          # Coulomb coefficient, shoe or skin on a floor
 push:
@@ -43,8 +44,11 @@ stance:
   balance: [r_ankle_y, l_ankle_y]  # ankle angles adjusted so the CoM is over the feet
 damage:
   head: head
-  # w_i = 1 / tolerance (kN), so D sums factors of risk (domain.md 3.2-3.3): head ~ 1 kN-scale
-  # impacts are the most dangerous, the hip (pelvis, thighs) ~ 3-4 kN, the wrist (hands) ~ 1-2 kN
+  # w_i = 1 / tolerance (kN), so D sums factors of risk (applied load / failure load): head
+  # impacts of ~1 kN are the most dangerous, the hip (pelvis, thighs) fails at ~3-4 kN (femora
+  # of elderly donors in a sideways-fall set-up: 3.9 +- 1.7 kN, Eckstein et al. 2004, J Bone
+  # Miner Res 19:379), the wrist (hands) at ~1-2 kN (2.1 +- 1.2 kN dynamic, Burkhart, Andrews,
+  # Dunning 2012, J Orthop Res 30:885)
   weights: {head: 3.0, torso: 0.5, pelvis: 0.3, r_thigh: 0.3, l_thigh: 0.3,
             r_hand: 0.7, l_hand: 0.7, r_forearm: 0.7, l_forearm: 0.7,
             r_upper_arm: 0.5, l_upper_arm: 0.5, r_shank: 0.3, l_shank: 0.3,

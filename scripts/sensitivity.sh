@@ -1,0 +1,49 @@
+#!/bin/sh
+# The sensitivity of the paper's second conclusion (the groups start alike and end apart) to
+# what the paper leaves open: the paper's experiment (scripts/paper.sh) once for the paper's
+# push and once for each variant in models/scenarios/sensitivity/, both age groups each, then
+# DIR/sensitivity.md with every variant's start and end differences and a verdict.
+#
+#   scripts/sensitivity.sh [--seeds N] [--gens N] [--pop N] [--jobs N] [--only NAME] [-o DIR]
+#
+# Default: 10 seeds x 150 generations of 30 per group and variant, into out/sensitivity. Runs
+# already there are reused or resumed, as paper.sh does, so a stopped study continues where it
+# was. --only runs one variant (a file name without .yaml, or "baseline").
+set -u
+OUT=out/sensitivity
+SEEDS=10
+GENS=150
+POP=30
+JOBS=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+ONLY=""
+die() { echo "sensitivity: $*" >&2; exit 1; }
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+while [ $# -gt 0 ]; do
+    case $1 in
+    --seeds | --gens | --pop | --jobs | --only | -o)
+        [ $# -ge 2 ] || die "$1 needs a value"
+        case $1 in
+        --seeds) SEEDS=$2 ;; --gens) GENS=$2 ;; --pop) POP=$2 ;; --jobs) JOBS=$2 ;;
+        --only) ONLY=$2 ;; -o) OUT=$2 ;;
+        esac
+        shift ;;
+    -h | --help) usage; exit 0 ;;
+    *) die "unknown argument '$1' (see --help)" ;;
+    esac
+    shift
+done
+variants="baseline"
+for f in models/scenarios/sensitivity/*.yaml; do variants="$variants $(basename "$f" .yaml)"; done
+if [ -n "$ONLY" ]; then
+    echo " $variants " | grep -q " $ONLY " || die "no variant '$ONLY' (the variants: $variants)"
+    variants=$ONLY
+fi
+for v in $variants; do
+    if [ "$v" = baseline ]; then s=models/scenarios/paper-push.yaml
+    else s=models/scenarios/sensitivity/$v.yaml; fi
+    echo "sensitivity: $v ($s)"
+    sh scripts/paper.sh --seeds "$SEEDS" --gens "$GENS" --pop "$POP" --jobs "$JOBS" \
+        --scenario "$s" -o "$OUT/$v" || die "$v stopped; run the same command again to resume"
+done
+python3 scripts/sensitivity_report.py --out "$OUT" || die "the report failed"
+echo "sensitivity: -> $OUT/sensitivity.md"

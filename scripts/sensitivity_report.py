@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""The sensitivity report (scripts/sensitivity.sh): for the paper's push and each variant, the
+groups' start and end differences with their intervals and tests, whether the curves have
+flattened, and a verdict on the paper's conclusion (ii) -- the elderly and the adults start at
+about the same damage and end far apart. Reads OUT/VARIANT/data (written by paper_report.py),
+writes OUT/sensitivity.md. Standard library only."""
+import argparse
+import csv
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stats  # noqa: E402  (scripts/stats.py)
+
+GROUPS = ("elderly-65-85", "adult-30-50")
+
+
+def describe(variant):
+    """The variant's one-line description, from the first line of its scenario file."""
+    if variant == "baseline":
+        return "the paper's push as reproduced (models/scenarios/paper-push.yaml)"
+    path = os.path.join("models", "scenarios", "sensitivity", variant + ".yaml")
+    try:
+        with open(path) as f:
+            line = f.readline()
+    except OSError:
+        return variant
+    return line.split(": ", 1)[-1].strip().rstrip(".") if ": " in line else variant
+
+
+def read_runs(folder):
+    runs = {g: {"init": [], "final": []} for g in GROUPS}
+    with open(os.path.join(folder, "data", "runs.csv")) as f:
+        for r in csv.DictReader(f):
+            if r["group"] in runs:
+                runs[r["group"]]["init"].append(float(r["initial_damage"]))
+                runs[r["group"]]["final"].append(float(r["final_damage"]))
+    return runs
+
+
+def flattening(folder, group):
+    """How much the mean best damage still fell over the last fifth of the generations, in
+    percent of its fall since generation 0 (small: the curve has flattened)."""
+    rows = []
+    with open(os.path.join(folder, "data", f"fig2-{group}.dat")) as f:
+        for line in f:
+            if not line.startswith("#"):
+                rows.append(float(line.split()[1]))
+    last = len(rows) - 1
+    at = rows[int(round(0.8 * last))]
+    total = rows[0] - rows[last]
+    return 100.0 * (at - rows[last]) / total if total > 0 else 0.0
+
+
+def verdict(start, end):
+    def apart(c):
+        return c["welch_p"] < 0.05 and c["mw_p"] < 0.05
+    if apart(start):
+        return "fails: the groups start apart"
+    if not apart(end):
+        return f"not shown: no end difference detected (power {end['power']:.2f})"
+    return "holds: elderly end higher" if end["diff"] > 0 else "flips: elderly end lower"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    variants = sorted(d for d in os.listdir(a.out)
+                      if os.path.isfile(os.path.join(a.out, d, "data", "runs.csv")))
+    if "baseline" in variants:
+        variants.remove("baseline")
+        variants.insert(0, "baseline")
+    if not variants:
+        sys.exit(f"sensitivity_report: no variant with data/runs.csv in {a.out}")
+    L = []
+    w = L.append
+    w("# How the paper's second conclusion depends on what the paper leaves open\n")
+    w("Conclusion (ii) of Zhao, Zhou and Cai: the elderly and the adults start at about the same "
+      "damage and end far apart after the evolution. Each row below reruns the paper's "
+      "experiment (both range tables, the same GA) with one assumption changed "
+      "(models/scenarios/sensitivity/), and tests the groups at the start (generation 0's best) "
+      "and at the end (the final best) with Welch's t and the Mann-Whitney U test; \"apart\" "
+      "when both reject equality at 5 %. Intervals: 95 % bootstrap intervals of the difference "
+      "elderly − adult (D in N). *Still falling*: how much the mean best damage fell over the "
+      "last fifth of the generations, in percent of its whole fall (a few percent: flattened).\n")
+    w("| variant | seeds | start: elderly − adult [95 % CI], p (Welch / MW) | "
+      "end: elderly − adult [95 % CI], p (Welch / MW) | seeds needed (end) | "
+      "still falling (elderly / adult) | conclusion (ii) |")
+    w("|---|---|---|---|---|---|---|")
+    for v in variants:
+        folder = os.path.join(a.out, v)
+        runs = read_runs(folder)
+        if any(len(runs[g]["final"]) < 2 for g in GROUPS):
+            continue
+        s = stats.compare(runs[GROUPS[0]]["init"], runs[GROUPS[1]]["init"])
+        e = stats.compare(runs[GROUPS[0]]["final"], runs[GROUPS[1]]["final"])
+        fl = [flattening(folder, g) for g in GROUPS]
+        w(f"| **{v}**: {describe(v)} ([Figure 2]({v}/fig2-damage.png)) | {s['n'][0]} | "
+          f"{s['diff']:+.0f} [{s['diff_ci'][0]:+.0f}, {s['diff_ci'][1]:+.0f}], "
+          f"{s['welch_p']:.2g} / {s['mw_p']:.2g} | "
+          f"{e['diff']:+.0f} [{e['diff_ci'][0]:+.0f}, {e['diff_ci'][1]:+.0f}], "
+          f"{e['welch_p']:.2g} / {e['mw_p']:.2g} | {e['seeds_needed']} | "
+          f"{fl[0]:.1f} % / {fl[1]:.1f} % | {verdict(s, e)} |")
+    w("\nRerun one variant with `scripts/sensitivity.sh --only NAME` (its runs, Figure 2 and "
+      "report land in out/sensitivity/NAME), the whole study with `make sensitivity`.")
+    with open(os.path.join(a.out, "sensitivity.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+if __name__ == "__main__":
+    main()
