@@ -91,6 +91,109 @@ def touched(fall):
     return [n for _, n in sorted(hits)]
 
 
+def read_ranges(path):
+    """{dof: (min, max)} in degrees from a range table (models/ranges/*.yaml)."""
+    out, dof = {}, None
+    with open(path) as f:
+        for raw in f:
+            line = raw.split("#")[0].rstrip()
+            if not line.strip():
+                continue
+            indent = len(line) - len(line.lstrip())
+            key, _, val = line.strip().partition(":")
+            if indent == 2 and not val.strip():
+                dof = key
+                out[dof] = [None, None]
+            elif indent == 4 and dof and key in ("min", "max"):
+                out[dof][0 if key == "min" else 1] = float(val)
+    return {k: tuple(v) for k, v in out.items() if None not in v}
+
+
+def read_keyframe(path):
+    """{dof: (kp, target in degrees)} of a keyframe file (best.yaml)."""
+    out = {}
+    with open(path) as f:
+        for raw in f:
+            line = raw.split("#")[0].strip()
+            if ": {" in line:
+                dof, _, rest = line.partition(": {")
+                fields = {k.strip(): v for k, v in (item.split(":") for item in rest.rstrip("}").split(","))}
+                out[dof.strip()] = (float(fields["kp"]), float(fields["target"]))
+    return out
+
+
+def limit_contacts(traj, ranges):
+    """{dof: (times the angle went past a limit, share of frames past one)} over a fall's
+    trajectory.csv (angles in radians there, ranges in degrees)."""
+    with open(traj) as f:
+        rows = list(csv.DictReader(l for l in f if not l.startswith("#")))
+    out = {}
+    for dof, (lo, hi) in ranges.items():
+        if not rows or dof not in rows[0]:
+            continue
+        past = [not (lo <= math.degrees(float(r[dof])) <= hi) for r in rows]
+        entries = sum(1 for i, p in enumerate(past) if p and (i == 0 or not past[i - 1]))
+        out[dof] = (entries, sum(past) / len(past))
+    return out
+
+
+def write_ranges_section(w, a, runs):
+    """Conclusion (iii) in numbers: where in its range each DOF's evolved target lies and how
+    stiff, how often the fall drives joints past their limits, and the order of impact."""
+    w("## 4. Conclusion (iii) in numbers: the ranges shape the fall\n")
+    w("Over all seeds of each group, the final best reflex: each DOF's target as a position in "
+      "its range (0 = the range's minimum, 1 = its maximum; mean ± sd), its stiffness kp (median, "
+      "N m/rad), and during the final best fall how many times the angle went past a limit "
+      "(mean per fall) and the share of the fall spent past one.\n")
+    table = {}
+    for g in a.groups:
+        ranges = read_ranges(os.path.join("models", "ranges", g + ".yaml"))
+        pos, kps, hits, share = {}, {}, {}, {}
+        for r in runs[g]:
+            kf = read_keyframe(os.path.join(r["dir"], "best.yaml"))
+            lc = limit_contacts(os.path.join(r["dir"], "best", "trajectory.csv"), ranges)
+            for dof, (lo, hi) in ranges.items():
+                if dof in kf and hi > lo:
+                    pos.setdefault(dof, []).append((kf[dof][1] - lo) / (hi - lo))
+                    kps.setdefault(dof, []).append(kf[dof][0])
+                if dof in lc:
+                    hits.setdefault(dof, []).append(lc[dof][0])
+                    share.setdefault(dof, []).append(lc[dof][1])
+        table[g] = (ranges, pos, kps, hits, share)
+    dofs = [d for d in table[a.groups[0]][0] if d in table[a.groups[0]][1]]
+    head = " | ".join(f"{LABEL.get(g, g)}: range (deg), target in range, kp, limit hits, "
+                      "time past" for g in a.groups)
+    w(f"| DOF | {head} |")
+    w("|---|" + "---|" * len(a.groups))
+    for dof in dofs:
+        cells = []
+        for g in a.groups:
+            ranges, pos, kps, hits, share = table[g]
+            lo, hi = ranges[dof]
+            cells.append(f"{lo:.0f}..{hi:.0f}, {fmt(*mean_sd(pos[dof]), 2)}, "
+                         f"{statistics.median(kps[dof]):.0f}, "
+                         f"{statistics.fmean(hits.get(dof, [0])):.1f}, "
+                         f"{100 * statistics.fmean(share.get(dof, [0])):.0f} %")
+        w(f"| {dof} | " + " | ".join(cells) + " |")
+    w("")
+    for g in a.groups:
+        ranges, pos, kps, hits, share = table[g]
+        edge = sorted((d for d in pos if abs(statistics.fmean(pos[d]) - 0.5) > 0.4),
+                      key=lambda d: -abs(statistics.fmean(pos[d]) - 0.5))
+        busy = sorted(hits, key=lambda d: -statistics.fmean(hits[d]))[:3]
+        orders = {}
+        for r in runs[g]:
+            order = tuple(touched(r["summary"]["final_best"])[:3])
+            orders[order] = orders.get(order, 0) + 1
+        common = max(orders.items(), key=lambda kv: kv[1])
+        w(f"- {LABEL.get(g, g)}: targets within 10 % of a range's end: "
+          f"{', '.join(edge) or 'none'}; most limit hits: "
+          + ", ".join(f"{d} ({statistics.fmean(hits[d]):.1f})" for d in busy)
+          + f"; the most common first three links to hit the floor: "
+          f"{' → '.join(common[0]) or '(none)'} ({common[1]} of {len(runs[g])} seeds).")
+    w("")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
@@ -355,6 +458,7 @@ def write_report(a, runs, rep, falls):
         w(f"*Figure {n}: {LABEL.get(g, g)}, {'generation 0' if which == 'initial' else 'final'} "
           f"best (seed {rep[g]['seed']}), every 250 ms. Files: `{fig}/trajectory.csv`, "
           f"`{fig}/trajectory.bvh`, `{fig}/report.yaml`.*\n")
+    write_ranges_section(w, a, runs)
     w("## Notes\n")
     w("- D, HIC and impact forces depend on the floor's stiffness and damping (5e4 N/m and "
       "150 N s/m per contact-box corner); compare numbers across runs of the same scenario only.")

@@ -1,5 +1,5 @@
-# Movable ranges of the elderly (65-85 y): the paper's Table 1 (Zhao, Zhou, Cai), as given in
-# the paper's Table 1, "Elderly" column. Degrees, in the model's anatomical signs (models/humanoid.yaml
+# Movable ranges of the elderly (65-85 y): the paper's Table 1 (Zhao, Zhou, Cai), "Elderly"
+# column. Degrees, in the model's anatomical signs (models/humanoid.yaml
 # gives each DOF's meaning of +q). The right side is as printed; the left side is mirrored, which in
 # anatomical signs means the same numbers. Schema: docs/model-format.md.
 #
