@@ -4,13 +4,14 @@
 # over several seeds, then Figures 2-7 and report.md in one folder.
 #
 #   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N]
-#                    [--scenario FILE] [-o DIR]
+#                    [--scenario FILE] [--groups "TABLE TABLE"] [-o DIR]
 #
 # Default: the quick run, 5 seeds x 30 generations of 30; --full runs the paper's 500
 # generations. --jobs runs (default: one per core) go side by side, each on --threads
 # threads (default 1). Runs already in DIR/runs are reused: a complete one is skipped, an
 # interrupted or shorter one is resumed (so --full extends a quick run). --scenario replaces the
-# paper's push (models/scenarios/paper-push.yaml). Needs gnuplot and python3
+# paper's push (models/scenarios/paper-push.yaml); --groups the two range tables (names in
+# models/ranges/, the elderly one first). Needs gnuplot and python3
 # (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
 set -u
 OUT=out/paper
@@ -27,7 +28,7 @@ SCENARIO=models/scenarios/paper-push.yaml
 GROUPS_="elderly-65-85 adult-30-50"
 
 die() { echo "paper: $*" >&2; exit 1; }
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
 num() { case $2 in '' | *[!0-9]*) die "$1 needs a non-negative integer, not '$2'" ;; esac; }
 
 while [ $# -gt 0 ]; do
@@ -39,6 +40,7 @@ while [ $# -gt 0 ]; do
     --threads) [ $# -ge 2 ] || die "--threads needs a value"; num --threads "$2"; THREADS=$2; shift ;;
     --jobs) [ $# -ge 2 ] || die "--jobs needs a value"; num --jobs "$2"; JOBS=$2; shift ;;
     --scenario) [ $# -ge 2 ] || die "--scenario needs a file"; SCENARIO=$2; shift ;;
+    --groups) [ $# -ge 2 ] || die "--groups needs two range tables"; GROUPS_=$2; shift ;;
     -o) [ $# -ge 2 ] || die "-o needs a folder"; OUT=$2; shift ;;
     -h | --help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
@@ -49,6 +51,8 @@ done
 [ "$SEEDS" -ge 2 ] || die "--seeds must be at least 2 (the report gives the spread over seeds)"
 [ -x "$T" ] || die "$T is missing: run make first"
 [ -f "$SCENARIO" ] || die "no scenario file $SCENARIO"
+[ "$(echo $GROUPS_ | wc -w)" -eq 2 ] || die "--groups needs two range tables, not '$GROUPS_'"
+for g in $GROUPS_; do [ -f "models/ranges/$g.yaml" ] || die "no range table models/ranges/$g.yaml"; done
 command -v gnuplot >/dev/null || die "gnuplot is missing: run scripts/setup.sh"
 command -v python3 >/dev/null || die "python3 is missing: run scripts/setup.sh"
 mkdir -p "$OUT/runs" || die "cannot create $OUT"

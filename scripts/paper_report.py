@@ -12,7 +12,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stats  # noqa: E402  (scripts/stats.py)
 
-LABEL = {"elderly-65-85": "elderly (65-85 y)", "adult-30-50": "adult (30-50 y)"}
+LABEL = {"elderly-65-85": "elderly (65-85 y)", "adult-30-50": "adult (30-50 y)",
+         "adult-30-50-elderly-stance": "adult (30-50 y), elderly stance"}
 POSE_DOFS = ["waist_y", "neck_y", "r_shoulder_y", "r_elbow_y", "r_hip_y", "r_knee_y", "r_ankle_y"]
 
 

@@ -1,8 +1,10 @@
 #!/bin/sh
 # The sensitivity of the paper's second conclusion (the groups start alike and end apart) to
 # what the paper leaves open: the paper's experiment (scripts/paper.sh) once for the paper's
-# push and once for each variant in models/scenarios/sensitivity/, both age groups each, then
-# DIR/sensitivity.md with every variant's start and end differences and a verdict.
+# push, once for each variant in models/scenarios/sensitivity/, and once with one stance for both
+# groups (stance-shared: the adults start from the elderly stance,
+# models/ranges/adult-30-50-elderly-stance.yaml), both age groups each, then DIR/sensitivity.md
+# with every variant's start and end differences and a verdict.
 #
 #   scripts/sensitivity.sh [--seeds N] [--gens N] [--pop N] [--jobs N] [--only NAME] [-o DIR]
 #
@@ -17,7 +19,7 @@ POP=30
 JOBS=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 ONLY=""
 die() { echo "sensitivity: $*" >&2; exit 1; }
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
     case $1 in
     --seeds | --gens | --pop | --jobs | --only | -o)
@@ -32,18 +34,22 @@ while [ $# -gt 0 ]; do
     esac
     shift
 done
-variants="baseline"
+variants="baseline stance-shared"
 for f in models/scenarios/sensitivity/*.yaml; do variants="$variants $(basename "$f" .yaml)"; done
 if [ -n "$ONLY" ]; then
     echo " $variants " | grep -q " $ONLY " || die "no variant '$ONLY' (the variants: $variants)"
     variants=$ONLY
 fi
 for v in $variants; do
-    if [ "$v" = baseline ]; then s=models/scenarios/paper-push.yaml
-    else s=models/scenarios/sensitivity/$v.yaml; fi
-    echo "sensitivity: $v ($s)"
+    s=models/scenarios/sensitivity/$v.yaml groups="elderly-65-85 adult-30-50"
+    case $v in
+    baseline) s=models/scenarios/paper-push.yaml ;;
+    stance-shared) s=models/scenarios/paper-push.yaml groups="elderly-65-85 adult-30-50-elderly-stance" ;;
+    esac
+    echo "sensitivity: $v ($s; $groups)"
     sh scripts/paper.sh --seeds "$SEEDS" --gens "$GENS" --pop "$POP" --jobs "$JOBS" \
-        --scenario "$s" -o "$OUT/$v" || die "$v stopped; run the same command again to resume"
+        --scenario "$s" --groups "$groups" -o "$OUT/$v" ||
+        die "$v stopped; run the same command again to resume"
 done
 python3 scripts/sensitivity_report.py --out "$OUT" || die "the report failed"
 echo "sensitivity: -> $OUT/sensitivity.md"

@@ -12,13 +12,13 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stats  # noqa: E402  (scripts/stats.py)
 
-GROUPS = ("elderly-65-85", "adult-30-50")
-
-
 def describe(variant):
     """The variant's one-line description, from the first line of its scenario file."""
     if variant == "baseline":
         return "the paper's push as reproduced (models/scenarios/paper-push.yaml)"
+    if variant == "stance-shared":
+        return ("one stance for both groups: the adults start from the elderly stance "
+                "(models/ranges/adult-30-50-elderly-stance.yaml)")
     path = os.path.join("models", "scenarios", "sensitivity", variant + ".yaml")
     try:
         with open(path) as f:
@@ -29,12 +29,13 @@ def describe(variant):
 
 
 def read_runs(folder):
-    runs = {g: {"init": [], "final": []} for g in GROUPS}
+    """{group: {"init": [...], "final": [...]}} in the order of data/runs.csv (elderly first)."""
+    runs = {}
     with open(os.path.join(folder, "data", "runs.csv")) as f:
         for r in csv.DictReader(f):
-            if r["group"] in runs:
-                runs[r["group"]]["init"].append(float(r["initial_damage"]))
-                runs[r["group"]]["final"].append(float(r["final_damage"]))
+            g = runs.setdefault(r["group"], {"init": [], "final": []})
+            g["init"].append(float(r["initial_damage"]))
+            g["final"].append(float(r["final_damage"]))
     return runs
 
 
@@ -91,11 +92,12 @@ def main():
     for v in variants:
         folder = os.path.join(a.out, v)
         runs = read_runs(folder)
-        if any(len(runs[g]["final"]) < 2 for g in GROUPS):
+        groups = list(runs)
+        if len(groups) != 2 or any(len(runs[g]["final"]) < 2 for g in groups):
             continue
-        s = stats.compare(runs[GROUPS[0]]["init"], runs[GROUPS[1]]["init"])
-        e = stats.compare(runs[GROUPS[0]]["final"], runs[GROUPS[1]]["final"])
-        fl = [flattening(folder, g) for g in GROUPS]
+        s = stats.compare(runs[groups[0]]["init"], runs[groups[1]]["init"])
+        e = stats.compare(runs[groups[0]]["final"], runs[groups[1]]["final"])
+        fl = [flattening(folder, g) for g in groups]
         w(f"| **{v}**: {describe(v)} ([Figure 2]({v}/fig2-damage.png)) | {s['n'][0]} | "
           f"{s['diff']:+.0f} [{s['diff_ci'][0]:+.0f}, {s['diff_ci'][1]:+.0f}], "
           f"{s['welch_p']:.2g} / {s['mw_p']:.2g} | "

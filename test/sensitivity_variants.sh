@@ -30,13 +30,22 @@ for v in models/scenarios/sensitivity/*.yaml; do
 done
 [ "$n" -ge 10 ] || fail "only $n variants"
 
-# the study's runner and report, tiny: the baseline and one variant, 2 seeds x 2 generations
-for v in baseline push-low; do
+# the shared stance: the adult table's ranges with the elderly table's start angles
+a=models/ranges/adult-30-50.yaml e=models/ranges/elderly-65-85.yaml
+x=models/ranges/adult-30-50-elderly-stance.yaml
+[ "$(grep -E '^ +(min|max):' $x)" = "$(grep -E '^ +(min|max):' $a)" ] || fail "$x: ranges differ from $a"
+[ "$(grep -E '^ +start:' $x | awk '{print $2}')" = "$(grep -E '^ +start:' $e | awk '{print $2}')" ] ||
+    fail "$x: start angles differ from $e"
+
+# the study's runner and report, tiny: the baseline and two variants, 2 seeds x 2 generations
+for v in baseline push-low stance-shared; do
     sh scripts/sensitivity.sh --seeds 2 --gens 2 --pop 6 --jobs 2 --only $v -o "$tmp/study" \
         > "$tmp/study-$v.out" 2>&1 || { tail -5 "$tmp/study-$v.out"; fail "sensitivity.sh --only $v"; }
 done
 rows=$(grep -c '^| \*\*' "$tmp/study/sensitivity.md")
-[ "$rows" -eq 2 ] || fail "sensitivity.md has $rows rows, expected 2"
+[ "$rows" -eq 3 ] || fail "sensitivity.md has $rows rows, expected 3"
+grep -q 'adult-30-50-elderly-stance,' "$tmp/study/stance-shared/data/runs.csv" ||
+    fail "stance-shared did not run the adults from the elderly stance"
 grep -q '^| \*\*push-low\*\*: the push 10 cm lower' "$tmp/study/sensitivity.md" ||
     fail "sensitivity.md does not describe push-low"
 grep -Eq '\| (holds|flips|fails|not shown)[^|]*\|$' "$tmp/study/sensitivity.md" || fail "no verdict"

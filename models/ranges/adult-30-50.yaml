@@ -1,12 +1,13 @@
-# Movable ranges of middle-aged adults (30-50 y), variant A of JOA/JARM 1995: clinical reference
-# values (JOA/JARM 1995) measured from anatomical zero. Degrees, in the model's anatomical signs
+# Movable ranges of middle-aged adults (30-50 y), variant A: clinical reference values (JOA/JARM
+# 1995, the reference ranges of the Japanese Orthopaedic Association and the Japanese Association
+# of Rehabilitation Medicine) measured from anatomical zero. Degrees, in the model's anatomical signs
 # (models/humanoid.yaml); the left side mirrored (the same anatomical numbers). Note: these come
 # from clinical goniometry, the elderly table from another protocol (docs/model-format.md, "Frames and conventions"): do not
 # credit the whole difference to age. Schema: docs/model-format.md.
 #
 # Start stance: near upright, knees and hips slightly flexed, shanks leaning 3 forward.
 name: adult-30-50
-description: JOA/JARM 1995 reference ranges (JOA/JARM 1995, variant A)
+description: JOA/JARM 1995 reference ranges (variant A)
 
 dofs:
   waist_y:   # + = extension, - = flexion
