@@ -107,7 +107,8 @@ int main(int argc, char **argv)
         }
     }
     for (i = 0; i < 2; i++)
-        if (tn_scenario_load(&sc[i], scenario, ranges[i], &err) != TN_OK) {
+        if (tn_scenario_load(&sc[i], scenario, ranges[i], &err) != TN_OK ||
+            tn_scenario_prepare(&sc[i], &err) != TN_OK) {
             tn_error_format(&err, buf, sizeof buf);
             fprintf(stderr, "bench_evolve: %s\n", buf);
             return 1;

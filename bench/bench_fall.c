@@ -28,7 +28,8 @@ int main(int argc, char **argv)
     tn_input in;
     long steps = 0;
     int r;
-    if (tn_scenario_load(&sc, path, NULL, &err) != TN_OK) {
+    if (tn_scenario_load(&sc, path, NULL, &err) != TN_OK ||
+        tn_scenario_prepare(&sc, &err) != TN_OK) {
         char buf[600];
         tn_error_format(&err, buf, sizeof buf);
         fprintf(stderr, "bench_fall: %s\n", buf);

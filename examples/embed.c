@@ -10,7 +10,8 @@ int main(int argc, char **argv)
     char msg[700];
     tn_error err;
     tn_input in;
-    if (tn_scenario_load(&sc, argc > 1 ? argv[1] : "models/scenarios/paper-push.yaml", NULL, &err)) {
+    if (tn_scenario_load(&sc, argc > 1 ? argv[1] : "models/scenarios/paper-push.yaml", NULL, &err) ||
+        tn_scenario_prepare(&sc, &err)) {       /* balance and settle the stance */
         tn_error_format(&err, msg, sizeof msg);
         return fprintf(stderr, "%s\n", msg), 1;
     }

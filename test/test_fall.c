@@ -20,6 +20,8 @@ static void load(tn_scenario *sc, const char *ranges)
 {
     tn_error err;
     tn_status st = tn_scenario_load(sc, SCENARIO, ranges, &err);
+    if (st == TN_OK)
+        st = tn_scenario_prepare(sc, &err);
     if (st != TN_OK) {
         char buf[600];
         tn_error_format(&err, buf, sizeof buf);

@@ -27,7 +27,9 @@ static int setup(void **ctx)
     tn_error err;
     (void)ctx;
     if (tn_scenario_load(&elderly, SCENARIO, ELDERLY, &err) != TN_OK ||
-        tn_scenario_load(&adult, SCENARIO, ADULT, &err) != TN_OK) {
+        tn_scenario_prepare(&elderly, &err) != TN_OK ||
+        tn_scenario_load(&adult, SCENARIO, ADULT, &err) != TN_OK ||
+        tn_scenario_prepare(&adult, &err) != TN_OK) {
         char buf[600];
         tn_error_format(&err, buf, sizeof buf);
         fprintf(stderr, "%s\n", buf);
@@ -250,6 +252,7 @@ static void fingerprint(void **ctx)
     tn_ga_params_default(&p);
     h = tn_fitness_fingerprint(&elderly, &p);
     assert_int_equal(tn_scenario_load(&again, SCENARIO, ELDERLY, NULL), TN_OK);
+    assert_int_equal(tn_scenario_prepare(&again, NULL), TN_OK);
     assert_true(tn_fitness_fingerprint(&again, &p) == h);
     assert_true(tn_fitness_fingerprint(&adult, &p) != h);
     q = p;

@@ -24,7 +24,9 @@ static int setup(void **ctx)
     tn_error err;
     (void)ctx;
     if (tn_scenario_load(&elderly, SCENARIO, "models/ranges/elderly-65-85.yaml", &err) != TN_OK ||
-        tn_scenario_load(&adult, SCENARIO, "models/ranges/adult-30-50.yaml", &err) != TN_OK) {
+        tn_scenario_prepare(&elderly, &err) != TN_OK ||
+        tn_scenario_load(&adult, SCENARIO, "models/ranges/adult-30-50.yaml", &err) != TN_OK ||
+        tn_scenario_prepare(&adult, &err) != TN_OK) {
         char buf[600];
         tn_error_format(&err, buf, sizeof buf);
         fprintf(stderr, "%s\n", buf);

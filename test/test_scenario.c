@@ -20,6 +20,12 @@ typedef struct broken {
     const char *message;  /* tn_error_format's output */
 } broken;
 
+/* refused by tn_scenario_prepare (the file itself is well formed), the others by the loader */
+static int refused_at_prepare(const char *name)
+{
+    return !strcmp(name, "floor-too-stiff") || !strcmp(name, "unstable-damping");
+}
+
 static const broken cases[] = {
     {"floor-too-stiff", TN_ERR_SCHEMA, "test/data/scenario/floor-too-stiff.yaml: error: the floor (stiffness 5e+06 N/m, damping 150 N s/m per corner) is too stiff for link 'r_hand' (0.397 kg) at a 0.001 s step: soften it or shorten the step"},
     {"bad-integrator", TN_ERR_SCHEMA, "test/data/scenario/bad-integrator.yaml:11:13: error: expected one of rk4, semi-implicit for 'integrator'"},
@@ -54,7 +60,39 @@ static void good_scenario_loads(void **ctx)
     assert_true(sc.model.opt.floor_enabled && sc.model.opt.floor_stiffness == 5e4);
     assert_int_equal(sc.feet[0], tn_model_link_index(&sc.model, "r_foot"));
     assert_true(sc.control.kp[0] == 100 && sc.control.stand_kp[0] == 600);
+    assert_false(sc.settled); /* loading only reads the file */
+    assert_int_equal(tn_scenario_prepare(&sc, &err), TN_OK);
     assert_true(sc.settled);
+}
+
+/* Preparing balances the scenario's stance and settles it; the model stays as loaded, and a
+ * second preparation gives the same start. */
+static void prepare_leaves_the_model_alone(void **ctx)
+{
+    static tn_scenario loaded, again;
+    tn_error err;
+    int j, k, moved = 0;
+    (void)ctx;
+    assert_int_equal(tn_scenario_load(&sc, DIR "good.yaml", NULL, &err), TN_OK);
+    loaded = sc;
+    assert_int_equal(tn_scenario_prepare(&sc, &err), TN_OK);
+    assert_memory_equal(&loaded.model, &sc.model, sizeof sc.model);
+    for (k = 0; k < 2; k++) {
+        j = sc.balance_dofs[k];
+        assert_true(j >= 0);
+        moved |= sc.start_dof[j] != sc.model.dof_start[j];
+    }
+    assert_true(moved);
+    assert_true(sc.start_pitch != 0.0);
+    for (j = 0; j < sc.model.ndof; j++) {
+        assert_true(sc.control.stand_target[j] == sc.start_dof[j]);
+        assert_true(sc.control.target[j] == sc.start_dof[j]);
+        if (j != sc.balance_dofs[0] && j != sc.balance_dofs[1])
+            assert_true(sc.start_dof[j] == sc.model.dof_start[j]);
+    }
+    again = sc;
+    assert_int_equal(tn_scenario_prepare(&again, &err), TN_OK);
+    assert_memory_equal(&again, &sc, sizeof sc);
 }
 
 static void broken_files_are_refused(void **ctx)
@@ -72,6 +110,9 @@ static void broken_files_are_refused(void **ctx)
             before = sc.control;
             st = tn_keyframe_load(&sc.control, &sc.model, path, &err);
             assert_memory_equal(&before, &sc.control, sizeof before); /* unchanged on failure */
+        } else if (refused_at_prepare(cases[i].name)) {
+            assert_int_equal(tn_scenario_load(&sc, path, NULL, &err), TN_OK);
+            st = tn_scenario_prepare(&sc, &err);
         } else {
             st = tn_scenario_load(&sc, path, NULL, &err);
         }
@@ -113,6 +154,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(good_scenario_loads),
+        cmocka_unit_test(prepare_leaves_the_model_alone),
         cmocka_unit_test(broken_files_are_refused),
         cmocka_unit_test(keyframes_round_trip),
     };

@@ -407,7 +407,7 @@ static int on_publish(void *user, const char *topic, const tn_json *msg, char *e
             int before = x->s->time < c.onset;
             x->control.kp[i] = before ? c.stand_kp[i] : c.kp[i];
             x->control.kv[i] = before ? c.stand_kv[i] : c.kv[i];
-            x->control.target[i] = before ? m->dof_start[i] : c.target[i];
+            x->control.target[i] = before ? c.stand_target[i] : c.target[i];
             x->control.target_vel[i] = before ? 0 : c.target_vel[i];
         }
         x->control.onset = -1e9;
@@ -784,7 +784,8 @@ int tnt_cmd_bridge(int argc, char **argv)
     tn_error_clear(&err);
     if (is_scenario(file)) {
         x.sc = malloc(sizeof *x.sc);
-        if (!x.sc || tn_scenario_load(x.sc, file, ranges, &err) != TN_OK) {
+        if (!x.sc || tn_scenario_load(x.sc, file, ranges, &err) != TN_OK ||
+            tn_scenario_prepare(x.sc, &err) != TN_OK) {
             free(x.sc);
             return tnt_fail(&err);
         }

@@ -341,7 +341,8 @@ int tnt_cmd_evolve(int argc, char **argv)
         free(args_buf);
         return 2;
     }
-    if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK) {
+    if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
+        tn_scenario_prepare(&sc, &err) != TN_OK) {
         free(args_buf);
         return tnt_fail(&err);
     }

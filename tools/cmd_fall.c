@@ -42,7 +42,8 @@ int tnt_cmd_fall(int argc, char **argv)
         return tnt_opts_error("tentou fall", "needs an output folder: -o DIR");
 
     tn_error_clear(&err);
-    if (tn_scenario_load(&sc, scenario, ranges, &err) != TN_OK)
+    if (tn_scenario_load(&sc, scenario, ranges, &err) != TN_OK ||
+        tn_scenario_prepare(&sc, &err) != TN_OK)
         return tnt_fail(&err);
     control = sc.control;
     if (keyframe && tn_keyframe_load(&control, &sc.model, keyframe, &err) != TN_OK)

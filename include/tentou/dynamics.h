@@ -40,12 +40,13 @@ typedef struct tn_push {
 } tn_push;
 
 /* PD control toward one keyframe (the paper's 4.1): tau = kp (target - q) + kv (target_vel - qd)
- * per DOF, bounded by dof_torque_limit. Before onset the body holds its start pose
- * (dof_start) with the standing gains. */
+ * per DOF, bounded by dof_torque_limit. Before onset the body holds its stance (stand_target)
+ * with the standing gains. */
 typedef struct tn_control {
     double onset;                     /* reaction time (s) */
     double stand_kp[TN_MAX_DOFS];     /* holding stiffness before the onset (N m/rad) */
     double stand_kv[TN_MAX_DOFS];     /* holding damping before the onset (N m s/rad) */
+    double stand_target[TN_MAX_DOFS]; /* the stance held before the onset (rad) */
     double kp[TN_MAX_DOFS];           /* reflex stiffness (N m/rad) */
     double kv[TN_MAX_DOFS];           /* reflex damping (N m s/rad) */
     double target[TN_MAX_DOFS];       /* reflex keyframe angles (rad) */
@@ -166,8 +167,8 @@ void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *
  * contact_pos, contact_force and link_floor_force of s; returns the number of corners touching.
  * A no-op returning 0 unless m->opt.floor_enabled. */
 int tn_contact_forces(const tn_model *m, tn_state *s);
-/* Fills a control that holds the start pose (standing gains kp, kv on every DOF) and reacts
- * with the same gains toward the start pose: a neutral controller to start from. */
+/* Fills a control that holds the model's start pose (standing gains kp, kv on every DOF) and
+ * reacts with the same gains toward it: a neutral controller to start from. */
 void tn_control_hold(const tn_model *m, tn_control *c, double kp, double kv);
 
 /* Advances s by m->opt.timestep with m->opt.integrator. in may be NULL (no inputs). On a

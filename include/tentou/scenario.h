@@ -21,7 +21,8 @@ typedef struct tn_scenario {
     double duration;           /* longest simulated time (s) */
     int npush;                 /* used entries of push */
     tn_push push[TN_MAX_PUSHES];
-    tn_control control;        /* standing gains, onset, reflex gains; targets = the stance */
+    tn_control control;        /* standing gains, onset, reflex gains; stand_target and the
+                                * reflex targets = the stance (start_dof) */
     double record_rate;        /* trajectory frames per second */
     double rest_speed;         /* early stop when every link is slower than this (m/s) ... */
     double rest_time;          /* ... for this long (s) after the pushes; 0: never stop early */
@@ -29,9 +30,12 @@ typedef struct tn_scenario {
     int feet[2];               /* links the body stands on (-1: none, just dropped to the floor) */
     int balance_dofs[2];       /* DOFs adjusted so the centre of mass is over the feet, -1 none */
     double com_ahead;          /* balanced stance: CoM this far in front of the ankles (m) */
-    double start_pitch;        /* root pitch of the balanced stance (rad), set by tn_scenario_balance */
+    /* the stance: the range table's start angles, the balance DOFs as tn_scenario_prepare
+     * balances them, and the root pitch that keeps the feet level */
+    double start_dof[TN_MAX_DOFS];
+    double start_pitch;
     /* the settled start: the stance at rest on the floor under its standing gains (set by
-     * tn_scenario_settle), so that an episode starts in static equilibrium */
+     * tn_scenario_prepare), so that an episode starts in static equilibrium */
     int settled;
     double start_q[TN_MAX_NQ];
     double start_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2];
@@ -50,22 +54,23 @@ typedef enum tn_episode_end {
 /* Called at the record rate (and for the first and last state); nonzero stops the episode. */
 typedef int (*tn_frame_fn)(const tn_model *m, const tn_state *s, void *user);
 
-/* Loads a scenario; ranges_path (may be NULL) overrides the scenario's range table. */
+/* Reads and validates a scenario file; ranges_path (may be NULL) overrides the scenario's
+ * range table. It does not simulate: the stance is the range table's until tn_scenario_prepare. */
 tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
                            tn_error *err);
+/* Prepares a loaded scenario for its episodes: balances the stance (start_dof, start_pitch: the
+ * feet level, the centre of mass over their middle; control's stand_target and reflex targets
+ * follow it), checks that the step can integrate every gain and the floor, and, with the floor
+ * on, settles the stance at rest on the floor (start_q). The model is left as it was. Call it
+ * after tn_scenario_load and before loading a keyframe into sc->control; again, it gives the
+ * same start. */
+tn_status tn_scenario_prepare(tn_scenario *sc, tn_error *err);
+
 /* Loads a keyframe file (per-DOF reflex kp and target angle) into c, over its current values. */
 tn_status tn_keyframe_load(tn_control *c, const tn_model *m, const char *path, tn_error *err);
 /* Writes c's reflex kp and targets as a keyframe file, atomically. */
 tn_status tn_keyframe_write(const tn_control *c, const tn_model *m, const char *path,
                             const char *comment, tn_error *err);
-
-/* Balances the stance: sets the balance DOFs' start angles and start_pitch so that the feet are
- * level and the centre of mass is over their middle (tn_scenario_load calls it). */
-tn_status tn_scenario_balance(tn_scenario *sc, tn_error *err);
-
-/* Settles the placed stance under the standing gains by dynamic relaxation (velocities bled
- * off every step) and stores it as the start; tn_scenario_load calls it when the floor is on. */
-tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err);
 
 /* Puts s at the scenario's start: the stance of the range table, balanced over the feet when
  * the scenario names them, resting on the floor, at rest, time 0. */

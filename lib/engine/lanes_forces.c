@@ -34,7 +34,7 @@ static void control(const tn_scenario *sc, tnl_state *s)
     for (j = 0; j < m->ndof; j++) {
         tnl_v q = s->q[7 + j], qd = s->v[6 + j], f, lim = tnl_all(m->dof_torque_limit[j]);
         tnl_v reflex = s->kp[j] * (s->target[j] - q) + c->kv[j] * (0.0 - qd);
-        tnl_v hold = c->stand_kp[j] * (m->dof_start[j] - q) - c->stand_kv[j] * qd;
+        tnl_v hold = c->stand_kp[j] * (c->stand_target[j] - q) - c->stand_kv[j] * qd;
         f = tnl_sel(react, reflex, hold);
         if (m->dof_torque_limit[j] > 0) {
             tnl_m over = (tnl_m)(f > lim);

@@ -29,7 +29,7 @@ void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *
         if (react)
             f = c->kp[j] * (c->target[j] - q) + c->kv[j] * (c->target_vel[j] - qd);
         else
-            f = c->stand_kp[j] * (m->dof_start[j] - q) - c->stand_kv[j] * qd;
+            f = c->stand_kp[j] * (c->stand_target[j] - q) - c->stand_kv[j] * qd;
         if (lim > 0 && f > lim)
             f = lim;
         else if (lim > 0 && f < -lim)
@@ -45,6 +45,6 @@ void tn_control_hold(const tn_model *m, tn_control *c, double kp, double kv)
     for (j = 0; j < m->ndof; j++) {
         c->stand_kp[j] = c->kp[j] = kp;
         c->stand_kv[j] = c->kv[j] = kv;
-        c->target[j] = m->dof_start[j];
+        c->stand_target[j] = c->target[j] = m->dof_start[j];
     }
 }

@@ -275,7 +275,8 @@ static uint64_t hash_string(uint64_t h, const char *s)
     return tn_ga_hash(h, s, strlen(s) + 1);
 }
 
-static uint64_t hash_model(uint64_t h, const tn_model *m)
+/* the model, with the scenario's stance in place of its start angles */
+static uint64_t hash_model(uint64_t h, const tn_model *m, const double *stance)
 {
     int l;
     H(m->floating);
@@ -307,7 +308,7 @@ static uint64_t hash_model(uint64_t h, const tn_model *m)
         H(m->dof_axis[l]);
         H(m->dof_sign[l]);
         HN(m->dof_range[l], 2);
-        H(m->dof_start[l]);
+        H(stance[l]);
         H(m->dof_damping[l]);
         H(m->dof_limit_stiffness[l]);
         H(m->dof_limit_damping[l]);
@@ -321,7 +322,7 @@ uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p)
     uint64_t h = hash_string(TN_GA_HASH_INIT, "tentou falling fitness 1");
     const tn_control *c = &sc->control;
     int i, nd = sc->model.ndof;
-    h = hash_model(h, &sc->model);
+    h = hash_model(h, &sc->model, sc->start_dof);
     H(sc->duration);
     H(sc->npush);
     for (i = 0; i < sc->npush; i++) {

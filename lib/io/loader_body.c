@@ -1,6 +1,7 @@
 /* The body file: links scaled from stature, mass and sex by segment fractions, joints, DOFs.
  * The schema is in docs/model-format.md; this file checks it node by node. */
 #include "tentou/loader.h"
+#include "io.h"
 #include "loader_yaml.h"
 #include "engine/spatial.h"
 
@@ -395,16 +396,13 @@ static tn_status read_body(body *b, const tni_ynode *root)
     for (ln = links->child; ln; ln = ln->next)
         if ((st = read_link(b, links, ln)))
             return st;
-    if ((st = tn_model_finish(b->m, b->err)))
-        return at_node(b, NULL, st);
     return TN_OK;
 }
 
-tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
-                        tn_error *err)
+tn_status tni_model_read(tn_model *m, const char *body_path, const char *ranges_path,
+                         tn_error *err)
 {
     tni_yfile f;
-    body *b;
     tn_status st;
 
     tn_model_init(m, "", 1);
@@ -413,11 +411,10 @@ tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_p
     {
         body ctx;
         memset(&ctx, 0, sizeof ctx);
-        b = &ctx;
-        b->f = &f;
-        b->err = err;
-        b->m = m;
-        st = read_body(b, f.root);
+        ctx.f = &f;
+        ctx.err = err;
+        ctx.m = m;
+        st = read_body(&ctx, f.root);
     }
     tni_yaml_free(&f);
     if (!st && ranges_path)
@@ -428,4 +425,22 @@ tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_p
     }
     tn_error_clear(err);
     return TN_OK;
+}
+
+tn_status tni_model_finish(tn_model *m, const char *body_path, tn_error *err)
+{
+    tn_status st = tn_model_finish(m, err);
+    if (st) {
+        if (err)
+            snprintf(err->file, sizeof err->file, "%s", body_path);
+        tn_model_init(m, "", 1);
+    }
+    return st;
+}
+
+tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
+                        tn_error *err)
+{
+    tn_status st = tni_model_read(m, body_path, ranges_path, err);
+    return st ? st : tni_model_finish(m, body_path, err);
 }

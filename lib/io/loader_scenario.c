@@ -1,6 +1,7 @@
 /* Scenario and keyframe files (schema: docs/scenario-format.md). */
 #include "tentou/loader.h"
 #include "tentou/scenario.h"
+#include "io.h"
 #include "loader_yaml.h"
 #include "engine/spatial.h"
 
@@ -195,68 +196,6 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
     return TN_OK;
 }
 
-/* Explicit integrators go unstable when a gain is too stiff for the inertia it moves: check
- * every DOF's springs and dampers against its diagonal mass-matrix entry at the stance. */
-static tn_status check_stability(const tn_scenario *sc, tn_error *err)
-{
-    const tn_model *m = &sc->model;
-    double h = m->opt.timestep;
-    tn_state *s = tn_state_new(m);
-    double *M = malloc(sizeof(double) * TN_MAX_NV * TN_MAX_NV);
-    int j;
-    if (!s || !M) {
-        tn_state_free(s);
-        free(M);
-        return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
-    }
-    tn_crba(m, s, M);
-    for (j = 0; j < m->ndof; j++) {
-        int k = 6 * m->floating + j;
-        double I = M[k * m->nv + k];
-        double kmax = sc->control.stand_kp[j], cmax = sc->control.stand_kv[j];
-        const char *what = "reaction gains";
-        if (sc->control.kp[j] > kmax) kmax = sc->control.kp[j];
-        if (sc->reflex_kp_range[1] > kmax) kmax = sc->reflex_kp_range[1];
-        if (sc->control.kv[j] > cmax) cmax = sc->control.kv[j];
-        kmax += m->dof_limit_stiffness[j];
-        cmax += m->dof_limit_damping[j] + m->dof_damping[j];
-        /* RK4 is stable for h * omega < 2.83 and h * c / I < 2.78; keep a small margin */
-        if (h * sqrt(kmax / I) > 2.6 || h * cmax / I > 2.6) {
-            tn_state_free(s);
-            free(M);
-            return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
-                                "%s of DOF '%s' are too stiff for a %g s step (stiffness %g N m/rad, "
-                                "damping %g N m s/rad on an inertia of %.3g kg m^2): lower them "
-                                "or the step", what, m->dof_name[j], h, kmax, cmax, I);
-        }
-    }
-    /* the floor: four corners on the lightest boxed link's own mass (a necessary condition; a
-     * box turning about its joint can be stiffer still, which the step reports as non-finite) */
-    if (m->opt.floor_enabled) {
-        int light = -1;
-        for (j = 0; j < m->nlink; j++)
-            if (m->link_box_size[j][0] > 0 && m->link_mass[j] > 0 &&
-                (light < 0 || m->link_mass[j] < m->link_mass[light]))
-                light = j;
-        if (light >= 0) {
-            double mass = m->link_mass[light];
-            if (h * sqrt(4 * m->opt.floor_stiffness / mass) > 2.6 ||
-                h * 4 * m->opt.floor_damping / mass > 2.6) {
-                tn_state_free(s);
-                free(M);
-                return tn_error_set(err, TN_ERR_SCHEMA, sc->path, 0, 0,
-                                    "the floor (stiffness %g N/m, damping %g N s/m per corner) is "
-                                    "too stiff for link '%s' (%.3g kg) at a %g s step: soften it "
-                                    "or shorten the step", m->opt.floor_stiffness,
-                                    m->opt.floor_damping, m->link_name[light], mass, h);
-            }
-        }
-    }
-    tn_state_free(s);
-    free(M);
-    return TN_OK;
-}
-
 tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
                            tn_error *err)
 {
@@ -291,8 +230,8 @@ tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges
             goto done;
         resolve(path, text, sc->ranges_path, sizeof sc->ranges_path);
     }
-    if ((st = tn_model_load(&sc->model, sc->body_path, sc->ranges_path[0] ? sc->ranges_path : NULL,
-                            err)))
+    if ((st = tni_model_read(&sc->model, sc->body_path,
+                             sc->ranges_path[0] ? sc->ranges_path : NULL, err)))
         goto done;
     {
         tn_options *o = &sc->model.opt;
@@ -324,21 +263,12 @@ tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges
     }
     sc->rest_speed = rest_speed;
     sc->rest_time = rest_time;
-    {
-        int j;
-        for (j = 0; j < sc->model.ndof; j++)
-            sc->control.target[j] = sc->model.dof_start[j];
-    }
-    if ((st = tn_model_finish(&sc->model, err)) || (st = tn_scenario_balance(sc, err)))
+    if ((st = tni_model_finish(&sc->model, sc->body_path, err)))
         goto done;
-    {
-        int j;
-        for (j = 0; j < sc->model.ndof; j++)
-            sc->control.target[j] = sc->model.dof_start[j];
-    }
-    if ((st = check_stability(sc, err)))
-        goto done;
-    st = tn_scenario_settle(sc, err);
+    /* the stance is the range table's until tn_scenario_prepare balances it */
+    memcpy(sc->start_dof, sc->model.dof_start, sizeof sc->start_dof);
+    memcpy(sc->control.stand_target, sc->start_dof, sizeof sc->start_dof);
+    memcpy(sc->control.target, sc->start_dof, sizeof sc->start_dof);
 done:
     tni_yaml_free(&f);
     return st;
@@ -374,30 +304,4 @@ tn_status tn_keyframe_load(tn_control *c, const tn_model *m, const char *path, t
 done:
     tni_yaml_free(&f);
     return st;
-}
-
-tn_status tn_keyframe_write(const tn_control *c, const tn_model *m, const char *path,
-                            const char *comment, tn_error *err)
-{
-    char temp[600];
-    FILE *f;
-    int j, bad;
-    snprintf(temp, sizeof temp, "%s.tmp", path);
-    f = fopen(temp, "w");
-    if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the keyframe here");
-    fprintf(f, "# tentou keyframe: reflex stiffness kp (N m/rad) and target angle (degrees) per DOF\n");
-    if (comment && comment[0])
-        fprintf(f, "# %s\n", comment);
-    fprintf(f, "keyframe:\n");
-    for (j = 0; j < m->ndof; j++)
-        fprintf(f, "  %s: {kp: %.17g, target: %.17g}\n", m->dof_name[j], c->kp[j],
-                c->target[j] / DEG);
-    bad = ferror(f);
-    bad |= fclose(f);
-    if (bad || rename(temp, path) != 0) {
-        remove(temp);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the keyframe");
-    }
-    return TN_OK;
 }

@@ -2,6 +2,7 @@
 #include "tentou/scenario.h"
 #include "engine/internal.h"
 #include "engine/spatial.h"
+#include "sim.h"
 
 /* Residuals of the stance for root pitch p and balance angle a: the feet level, and the centre
  * of mass com_ahead in front of the ankles. */
@@ -25,9 +26,10 @@ static void stance_residual(const tn_scenario *sc, tn_state *s, double p, double
     r[1] = com[0] - (mid + sc->com_ahead);
 }
 
+/* Newton's method on the two residuals, from the range table's start angles */
 static tn_status balance(tn_scenario *sc, tn_state *s, tn_error *err)
 {
-    tn_model *m = &sc->model;
+    const tn_model *m = &sc->model;
     double p = 0.0, a = sc->balance_dofs[0] >= 0 ? m->dof_start[sc->balance_dofs[0]] : 0.0;
     double r[2], rp[2], ra[2], eps = 1e-7;
     int it, j = sc->balance_dofs[0];
@@ -61,15 +63,17 @@ static tn_status balance(tn_scenario *sc, tn_state *s, tn_error *err)
                             m->dof_range[j][0] * 180 / TNI_PI, m->dof_range[j][1] * 180 / TNI_PI);
     for (it = 0; it < 2; it++)
         if (sc->balance_dofs[it] >= 0)
-            m->dof_start[sc->balance_dofs[it]] = a;
+            sc->start_dof[sc->balance_dofs[it]] = a;
     sc->start_pitch = p;
     return TN_OK;
 }
 
-tn_status tn_scenario_balance(tn_scenario *sc, tn_error *err)
+tn_status tni_stance_balance(tn_scenario *sc, tn_error *err)
 {
     tn_state *s;
     tn_status st;
+    memcpy(sc->start_dof, sc->model.dof_start, sizeof sc->start_dof);
+    sc->start_pitch = 0.0;
     if (!sc->model.floating || sc->feet[0] < 0 || sc->feet[1] < 0)
         return TN_OK;
     s = tn_state_new(&sc->model);
@@ -80,16 +84,18 @@ tn_status tn_scenario_balance(tn_scenario *sc, tn_error *err)
     return st;
 }
 
-/* the stance placed on the floor, before settling */
-static void place(const tn_scenario *sc, tn_state *s)
+void tni_stance_pose(const tn_scenario *sc, tn_state *s)
 {
     const tn_model *m = &sc->model;
     tn_state_reset(m, s);
+    memcpy(s->q + 7 * m->floating, sc->start_dof, sizeof(double) * (size_t)m->ndof);
+    if (m->floating) {
+        s->q[3] = cos(0.5 * sc->start_pitch);
+        s->q[5] = sin(0.5 * sc->start_pitch);
+    }
+    tn_kinematics(m, s);
     if (!m->floating)
         return;
-    s->q[3] = cos(0.5 * sc->start_pitch);
-    s->q[5] = sin(0.5 * sc->start_pitch);
-    tn_kinematics(m, s);
     if (sc->feet[0] >= 0 && sc->feet[1] >= 0) {
         /* centre the feet on the origin */
         double c0[3], c1[3];
@@ -105,7 +111,7 @@ static void place(const tn_scenario *sc, tn_state *s)
     }
 }
 
-tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err)
+tn_status tni_stance_settle(tn_scenario *sc, tn_error *err)
 {
     const tn_model *m = &sc->model;
     tn_control hold = sc->control;
@@ -118,7 +124,7 @@ tn_status tn_scenario_settle(tn_scenario *sc, tn_error *err)
     s = tn_state_new(m);
     if (!s)
         return tn_error_set(err, TN_ERR_NOMEM, sc->path, 0, 0, "out of memory");
-    place(sc, s);
+    tni_stance_pose(sc, s);
     hold.onset = 1e300; /* standing gains only */
     tn_input_clear(&in);
     in.control = &hold;
@@ -155,7 +161,7 @@ tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err)
     const tn_model *m = &sc->model;
     (void)err;
     if (!sc->settled) {
-        place(sc, s);
+        tni_stance_pose(sc, s);
         return TN_OK;
     }
     tn_state_reset(m, s);
