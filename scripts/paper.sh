@@ -4,14 +4,15 @@
 # over several seeds, then Figures 2-7 and report.md in one folder.
 #
 #   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N]
-#                    [--scenario FILE] [--groups "TABLE TABLE"] [-o DIR]
+#                    [--scenario FILE] [--groups "TABLE TABLE"] [--ga FILE] [-o DIR]
 #
 # Default: the quick run, 5 seeds x 30 generations of 30; --full runs the paper's 500
 # generations. --jobs runs (default: one per core) go side by side, each on --threads
 # threads (default 1). Runs already in DIR/runs are reused: a complete one is skipped, an
 # interrupted or shorter one is resumed (so --full extends a quick run). --scenario replaces the
 # paper's push (models/scenarios/paper-push.yaml); --groups the two range tables (names in
-# models/ranges/, the elderly one first). Needs gnuplot and python3
+# models/ranges/, the elderly one first); --ga a GA parameter file (docs/evolve.md) for every
+# run. Needs gnuplot and python3
 # (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
 set -u
 OUT=out/paper
@@ -25,10 +26,11 @@ B=${B:-build}
 T="$B/bin/tentou"
 V="$B/bin/tentou-view"
 SCENARIO=models/scenarios/paper-push.yaml
+GA=""
 GROUPS_="elderly-65-85 adult-30-50"
 
 die() { echo "paper: $*" >&2; exit 1; }
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
 num() { case $2 in '' | *[!0-9]*) die "$1 needs a non-negative integer, not '$2'" ;; esac; }
 
 while [ $# -gt 0 ]; do
@@ -41,6 +43,7 @@ while [ $# -gt 0 ]; do
     --jobs) [ $# -ge 2 ] || die "--jobs needs a value"; num --jobs "$2"; JOBS=$2; shift ;;
     --scenario) [ $# -ge 2 ] || die "--scenario needs a file"; SCENARIO=$2; shift ;;
     --groups) [ $# -ge 2 ] || die "--groups needs two range tables"; GROUPS_=$2; shift ;;
+    --ga) [ $# -ge 2 ] || die "--ga needs a file"; GA=$2; shift ;;
     -o) [ $# -ge 2 ] || die "-o needs a folder"; OUT=$2; shift ;;
     -h | --help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
@@ -51,6 +54,7 @@ done
 [ "$SEEDS" -ge 2 ] || die "--seeds must be at least 2 (the report gives the spread over seeds)"
 [ -x "$T" ] || die "$T is missing: run make first"
 [ -f "$SCENARIO" ] || die "no scenario file $SCENARIO"
+[ -z "$GA" ] || [ -f "$GA" ] || die "no GA parameter file $GA"
 [ "$(echo $GROUPS_ | wc -w)" -eq 2 ] || die "--groups needs two range tables, not '$GROUPS_'"
 for g in $GROUPS_; do [ -f "models/ranges/$g.yaml" ] || die "no range table models/ranges/$g.yaml"; done
 command -v gnuplot >/dev/null || die "gnuplot is missing: run scripts/setup.sh"
@@ -66,8 +70,8 @@ run_one() { # group seed: becomes the evolve (or resume) of one run into its fol
         exec "$T" evolve --resume "$dir" --gens "$GENS" --threads "$THREADS"
     fi
     rm -rf "$dir"
-    exec "$T" evolve "$SCENARIO" --ranges "models/ranges/$1.yaml" --pop "$POP" --gens "$GENS" \
-        --seed "$2" --threads "$THREADS" -o "$dir"
+    exec "$T" evolve "$SCENARIO" --ranges "models/ranges/$1.yaml" ${GA:+--ga "$GA"} \
+        --pop "$POP" --gens "$GENS" --seed "$2" --threads "$THREADS" -o "$dir"
 }
 done_already() { # group seed
     f="$OUT/runs/$1/seed$2/summary.yaml"

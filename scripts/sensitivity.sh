@@ -3,7 +3,8 @@
 # what the paper leaves open: the paper's experiment (scripts/paper.sh) once for the paper's
 # push, once for each variant in models/scenarios/sensitivity/, and once with one stance for both
 # groups (stance-shared: the adults start from the elderly stance,
-# models/ranges/adult-30-50-elderly-stance.yaml), both age groups each, then DIR/sensitivity.md
+# models/ranges/adult-30-50-elderly-stance.yaml) and once with an initial population near the
+# stance (init-stance: models/ga/near-stance.yaml), both age groups each, then DIR/sensitivity.md
 # with every variant's start and end differences and a verdict.
 #
 #   scripts/sensitivity.sh [--seeds N] [--gens N] [--pop N] [--jobs N] [--only NAME] [-o DIR]
@@ -19,7 +20,7 @@ POP=30
 JOBS=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 ONLY=""
 die() { echo "sensitivity: $*" >&2; exit 1; }
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
     case $1 in
     --seeds | --gens | --pop | --jobs | --only | -o)
@@ -34,21 +35,22 @@ while [ $# -gt 0 ]; do
     esac
     shift
 done
-variants="baseline stance-shared"
+variants="baseline stance-shared init-stance"
 for f in models/scenarios/sensitivity/*.yaml; do variants="$variants $(basename "$f" .yaml)"; done
 if [ -n "$ONLY" ]; then
     echo " $variants " | grep -q " $ONLY " || die "no variant '$ONLY' (the variants: $variants)"
     variants=$ONLY
 fi
 for v in $variants; do
-    s=models/scenarios/sensitivity/$v.yaml groups="elderly-65-85 adult-30-50"
+    s=models/scenarios/sensitivity/$v.yaml groups="elderly-65-85 adult-30-50" ga=""
     case $v in
     baseline) s=models/scenarios/paper-push.yaml ;;
     stance-shared) s=models/scenarios/paper-push.yaml groups="elderly-65-85 adult-30-50-elderly-stance" ;;
+    init-stance) s=models/scenarios/paper-push.yaml ga=models/ga/near-stance.yaml ;;
     esac
     echo "sensitivity: $v ($s; $groups)"
     sh scripts/paper.sh --seeds "$SEEDS" --gens "$GENS" --pop "$POP" --jobs "$JOBS" \
-        --scenario "$s" --groups "$groups" -o "$OUT/$v" ||
+        --scenario "$s" --groups "$groups" ${ga:+--ga "$ga"} -o "$OUT/$v" ||
         die "$v stopped; run the same command again to resume"
 done
 python3 scripts/sensitivity_report.py --out "$OUT" || die "the report failed"

@@ -16,6 +16,9 @@ def describe(variant):
     """The variant's one-line description, from the first line of its scenario file."""
     if variant == "baseline":
         return "the paper's push as reproduced (models/scenarios/paper-push.yaml)"
+    if variant == "init-stance":
+        return ("the initial population near the stance, not uniform in the ranges "
+                "(models/ga/near-stance.yaml: init_spread 0.1)")
     if variant == "stance-shared":
         return ("one stance for both groups: the adults start from the elderly stance "
                 "(models/ranges/adult-30-50-elderly-stance.yaml)")

@@ -34,6 +34,8 @@ expect_error "option --pop needs a value" $S -o "$dir/x" --pop
 expect_error "cannot" models/scenarios/missing.yaml -o "$dir/x"
 printf 'population: 8\nmutaton_prob: 0.1\n' >"$dir/bad-ga.yaml"
 expect_error "bad-ga.yaml:2:1: error: unknown key 'mutaton_prob'" $S --ga "$dir/bad-ga.yaml" -o "$dir/x"
+printf 'population: 8\ninit_spread: 1.5\n' >"$dir/bad-spread.yaml"
+expect_error "bad-spread.yaml:2:14: error: 'init_spread' must be within \[0, 1\]" $S --ga "$dir/bad-spread.yaml" -o "$dir/x"
 [ -e "$dir/x" ] && fail "a refused command created its output folder"
 
 # a small complete run to damage

@@ -38,12 +38,14 @@ x=models/ranges/adult-30-50-elderly-stance.yaml
     fail "$x: start angles differ from $e"
 
 # the study's runner and report, tiny: the baseline and two variants, 2 seeds x 2 generations
-for v in baseline push-low stance-shared; do
+for v in baseline push-low stance-shared init-stance; do
     sh scripts/sensitivity.sh --seeds 2 --gens 2 --pop 6 --jobs 2 --only $v -o "$tmp/study" \
         > "$tmp/study-$v.out" 2>&1 || { tail -5 "$tmp/study-$v.out"; fail "sensitivity.sh --only $v"; }
 done
 rows=$(grep -c '^| \*\*' "$tmp/study/sensitivity.md")
-[ "$rows" -eq 3 ] || fail "sensitivity.md has $rows rows, expected 3"
+[ "$rows" -eq 4 ] || fail "sensitivity.md has $rows rows, expected 4"
+grep -q 'init_spread: 0.1}' "$tmp/study/init-stance/runs/adult-30-50/seed1/summary.yaml" ||
+    fail "init-stance did not run with the near-stance GA file"
 grep -q 'adult-30-50-elderly-stance,' "$tmp/study/stance-shared/data/runs.csv" ||
     fail "stance-shared did not run the adults from the elderly stance"
 grep -q '^| \*\*push-low\*\*: the push 10 cm lower' "$tmp/study/sensitivity.md" ||

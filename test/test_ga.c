@@ -396,6 +396,101 @@ static void test_log_scale(void **state)
     tn_ga_free(ga);
 }
 
+/* ---- the initial population: uniform in the bounds, or around a centre ---- */
+
+typedef struct init_seen {
+    int n;
+    double sum[2], sum2[2], min[2], max[2]; /* gene 0 (linear), gene 1 (log scale, in ln) */
+} init_seen;
+
+static double record_init(const double *x, int n, void *user, int worker)
+{
+    init_seen *s = user;
+    double v[2];
+    int k;
+    (void)n;
+    (void)worker;
+    v[0] = x[0];
+    v[1] = log(x[1]);
+    for (k = 0; k < 2; k++) {
+        s->sum[k] += v[k];
+        s->sum2[k] += v[k] * v[k];
+        if (s->n == 0 || v[k] < s->min[k])
+            s->min[k] = v[k];
+        if (s->n == 0 || v[k] > s->max[k])
+            s->max[k] = v[k];
+    }
+    s->n++;
+    return 0.0;
+}
+
+static init_seen initial_population(double spread, const double *center)
+{
+    static double lo[2] = {-5.12, 0.01}, hi[2] = {5.12, 1000.0};
+    static unsigned char lg[2] = {0, 1};
+    init_seen seen;
+    tn_ga_problem pb;
+    tn_ga_params p;
+    tn_ga *ga;
+    memset(&seen, 0, sizeof seen);
+    memset(&pb, 0, sizeof pb);
+    pb.ngene = 2;
+    pb.lo = lo;
+    pb.hi = hi;
+    pb.log_scale = lg;
+    pb.init_center = center;
+    pb.fitness = record_init;
+    pb.user = &seen;
+    tn_ga_params_default(&p);
+    p.population = 2000;
+    p.generations = 0;
+    p.init_spread = spread;
+    ga = make(&pb, &p);
+    assert_int_equal(run(ga, NULL, NULL), TN_OK);
+    tn_ga_free(ga);
+    assert_int_equal(seen.n, 2000);
+    return seen;
+}
+
+/* init_spread 0 spreads generation 0 over the whole box; init_spread s puts it around the centre
+ * with a standard deviation of s x the search range (ln for log-scale genes), bounded at
+ * 2 sqrt(3) of them; a spread or centre out of range is refused */
+static void test_initial_spread(void **state)
+{
+    double center[2] = {2.0, 50.0}, width[2] = {10.24, log(1000.0 / 0.01)};
+    double bad_center[2] = {6.0, 50.0}, lo[2] = {-5.12, 0.01}, hi[2] = {5.12, 1000.0};
+    init_seen u = initial_population(0.0, NULL), c = initial_population(0.05, center);
+    tn_ga_problem pb;
+    tn_ga_params p;
+    tn_ga *ga = NULL;
+    tn_error err;
+    int k;
+    (void)state;
+    assert_true(u.min[0] < -5.0 && u.max[0] > 5.0);           /* uniform: the whole range */
+    assert_true(fabs(u.sum[0] / u.n) < 0.3);
+    for (k = 0; k < 2; k++) {
+        double ctr = k ? log(center[1]) : center[0], mean = c.sum[k] / c.n;
+        double sd = sqrt(c.sum2[k] / c.n - mean * mean), want = 0.05 * width[k];
+        assert_true(fabs(mean - ctr) < 0.1 * want);
+        assert_true(fabs(sd - want) < 0.05 * want);
+        assert_true(c.min[k] >= ctr - 2 * sqrt(3.0) * want - 1e-12);
+        assert_true(c.max[k] <= ctr + 2 * sqrt(3.0) * want + 1e-12);
+    }
+    memset(&pb, 0, sizeof pb);
+    pb.ngene = 2;
+    pb.lo = lo;
+    pb.hi = hi;
+    pb.fitness = record_init;
+    tn_ga_params_default(&p);
+    p.init_spread = 1.5;
+    assert_int_equal(tn_ga_new(&ga, &pb, &p, &err), TN_ERR_ARG);
+    assert_non_null(strstr(err.message, "init_spread"));
+    p.init_spread = 0.1;
+    pb.init_center = bad_center;
+    assert_int_equal(tn_ga_new(&ga, &pb, &p, &err), TN_ERR_ARG);
+    assert_non_null(strstr(err.message, "initial centre of gene 0"));
+}
+
 /* ---- determinism ---- */
 
 static void compare_runs(const history *a, const history *b, const double *xa, const double *xb)
@@ -791,6 +886,7 @@ int main(void)
         cmocka_unit_test(test_stop_flag),
         cmocka_unit_test(test_bad_checkpoints),
         cmocka_unit_test(test_bad_params),
+        cmocka_unit_test(test_initial_spread),
     };
     return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
 }

@@ -257,11 +257,12 @@ int tnt_evolve_finish(const tnt_evolve_paths *p, const tn_scenario *sc, const ch
     fprintf(f, "seed: %" PRIu64 "\npopulation: %d\ngenerations: %d\ngenes: %d\n", params->seed,
             params->population, params->generations, tn_ga_ngene(ga));
     fprintf(f, "ga: {tournament: %d, crossover: %s, sbx_eta: %.9g, blx_alpha: %.9g, "
-               "crossover_prob: %.9g, mutation_eta: %.9g, mutation_prob: %.9g, elites: %d}\n",
+               "crossover_prob: %.9g, mutation_eta: %.9g, mutation_prob: %.9g, elites: %d, "
+               "init_spread: %.9g}\n",
             params->tournament, params->crossover == TN_GA_BLX ? "blx" : "sbx", params->sbx_eta,
             params->blx_alpha, params->crossover_prob, params->mutation_eta,
             params->mutation_prob < 0 ? 1.0 / tn_ga_ngene(ga) : params->mutation_prob,
-            params->elites);
+            params->elites, params->init_spread);
     fprintf(f, "kp_range: [%.9g, %.9g]   # N m/rad, log scale\n", sc->reflex_kp_range[0],
             sc->reflex_kp_range[1]);
     fprintf(f, "threads: %d\nevaluations: %ld\nwall_time: %.3f   # s of search, resumes "

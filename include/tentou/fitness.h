@@ -56,8 +56,9 @@ int tn_fitness_lanes(const tn_fitness *f);
  * path, for writing out a best fall), with frames through frame (may be NULL). */
 tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
                              tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end);
-/* Fills a GA problem for f: ngene, bounds (owned by f), the fitness (and fitness_many when f
- * has lanes) and its user, and the fingerprint of tn_fitness_fingerprint for p. With p NULL
+/* Fills a GA problem for f: ngene, bounds (owned by f), the initial centre (the scenario's own
+ * reflex: its kp and the stance's angles), the fitness (and fitness_many when f has lanes) and
+ * its user, and the fingerprint of tn_fitness_fingerprint for p. With p NULL
  * the fingerprint covers the scenario only and tn_ga_load's own parameter checks (which name
  * the parameter) cover the search. */
 void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb);
@@ -71,7 +72,7 @@ uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p);
 
 /* Reads GA parameters from a YAML file over *p (keys absent keep their value): population,
  * generations, tournament, crossover (sbx | blx), sbx_eta, blx_alpha, crossover_prob,
- * mutation_eta, mutation_prob, elites, seed, threads. Unknown keys and bad values are errors
+ * mutation_eta, mutation_prob, elites, seed, threads, init_spread. Unknown keys and bad values are errors
  * at their line. Does not run tn_ga_check. */
 tn_status tn_ga_params_load(tn_ga_params *p, const char *path, tn_error *err);
 

@@ -55,6 +55,10 @@ typedef struct tn_ga_params {
     int elites;            /* best individuals copied unchanged, 0 .. population-1; default 1 */
     uint64_t seed;         /* random seed; default 1 */
     int threads;           /* evaluation threads; 0 = all online cores (default 1) */
+    double init_spread;    /* the initial population: 0 (default) uniform within the bounds;
+                              in (0, 1] around the problem's init_center, each gene offset by
+                              init_spread x its search range x a unit-sd bounded normal
+                              deviate, clipped to the bounds. Shapes generation 0 only. */
 } tn_ga_params;
 
 /* Fitness of one genome (ngene values in real units, not log); lower is better. Called from
@@ -84,6 +88,8 @@ typedef struct tn_ga_problem {
     tn_ga_fitness fitness;         /* required */
     tn_ga_fitness_many fitness_many; /* optional; used instead of fitness when set */
     void *user;                    /* passed to fitness and fitness_many */
+    const double *init_center;     /* (ngene) centre of the initial population in real units
+                                      when params.init_spread > 0; NULL: the bounds' middle */
     uint64_t fingerprint;          /* caller's hash of everything else that defines the
                                       problem (scenario, model...): a checkpoint with another
                                       fingerprint is refused; see tn_ga_hash */

@@ -17,6 +17,7 @@ struct tn_fitness {
     tnl_state **lanes;      /* (workers) lane states when the lanes can run sc, else NULL */
     double lo[2 * TN_MAX_DOFS], hi[2 * TN_MAX_DOFS];
     unsigned char logs[2 * TN_MAX_DOFS];
+    double center[2 * TN_MAX_DOFS]; /* the stance's genome: the scenario's kp and targets */
 };
 
 int tn_fitness_ngene(const tn_scenario *sc)
@@ -106,6 +107,11 @@ tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers, t
         tn_fitness_free(f);
         return st;
     }
+    /* a population "near the stance" starts around the scenario's own reflex: its kp and the
+     * stance's angles as targets (tn_ga_params.init_spread) */
+    tn_fitness_genes(sc, &sc->control, f->center);
+    for (w = 0; w < f->ngene; w++)
+        f->center[w] = fmin(fmax(f->center[w], f->lo[w]), f->hi[w]);
     f->state = calloc((size_t)workers, sizeof *f->state);
     f->damage = malloc((size_t)workers * sizeof *f->damage);
     f->control = malloc((size_t)workers * sizeof *f->control);
@@ -259,6 +265,7 @@ void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_proble
     pb->lo = f->lo;
     pb->hi = f->hi;
     pb->log_scale = f->logs;
+    pb->init_center = f->center;
     pb->fitness = tn_fitness_eval;
     pb->fitness_many = f->lanes ? fitness_many : NULL;
     pb->user = (void *)f;
@@ -358,6 +365,8 @@ uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p)
         H(p->mutation_prob);
         H(p->elites);
         H(p->seed);
+        if (p->init_spread != 0.0) /* hashed only when set: earlier runs keep their print */
+            H(p->init_spread);
     }
     return h;
 }

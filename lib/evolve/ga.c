@@ -67,6 +67,14 @@ tn_status tn_ga_check(const tn_ga_problem *pb, const tn_ga_params *p, tn_error *
                                 "GA: gene %d is log-scale but its lower bound %g is not positive",
                                 j, lo);
     }
+    if (!(p->init_spread >= 0.0 && p->init_spread <= 1.0))
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "GA: init_spread %g is outside [0, 1]",
+                            p->init_spread);
+    for (j = 0; pb->init_center && j < pb->ngene; j++)
+        if (!(pb->init_center[j] >= pb->lo[j] && pb->init_center[j] <= pb->hi[j]))
+            return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
+                                "GA: the initial centre of gene %d (%g) is outside its bounds",
+                                j, pb->init_center[j]);
     if (p->population < 2 || p->population > TN_GA_MAX_POPULATION)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "GA: population %d is outside 2 .. %d",
                             p->population, TN_GA_MAX_POPULATION);
@@ -149,6 +157,7 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->lo_real = malloc(n * sizeof *ga->lo_real);
     ga->hi_real = malloc(n * sizeof *ga->hi_real);
     ga->logs = calloc(n, 1);
+    ga->center = malloc(n * sizeof *ga->center);
     ga->genes = malloc(pop * n * sizeof *ga->genes);
     ga->fit = malloc(pop * sizeof *ga->fit);
     ga->best_genes = malloc(n * sizeof *ga->best_genes);
@@ -159,7 +168,7 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->rank = malloc(pop * sizeof *ga->rank);
     ga->decoded = malloc((size_t)ga->threads * n * sizeof *ga->decoded);
     ga->queue = tni_ga_queue_new(ga);
-    if (!ga->queue || !ga->lo || !ga->hi || !ga->lo_real || !ga->hi_real || !ga->logs || !ga->genes ||
+    if (!ga->queue || !ga->lo || !ga->hi || !ga->lo_real || !ga->hi_real || !ga->logs || !ga->center || !ga->genes ||
         !ga->fit || !ga->best_genes || !ga->next_genes || !ga->next_fit || !ga->spare ||
         !ga->order || !ga->rank || !ga->decoded) {
         tn_ga_free(ga);
@@ -173,6 +182,10 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
         ga->hi_real[j] = pb->hi[j];
         ga->lo[j] = lg ? log(pb->lo[j]) : pb->lo[j];
         ga->hi[j] = lg ? log(pb->hi[j]) : pb->hi[j];
+        if (pb->init_center)
+            ga->center[j] = lg ? log(pb->init_center[j]) : pb->init_center[j];
+        else
+            ga->center[j] = 0.5 * (ga->lo[j] + ga->hi[j]);
         ga->bounds_hash = tn_ga_hash(ga->bounds_hash, &pb->lo[j], sizeof pb->lo[j]);
         ga->bounds_hash = tn_ga_hash(ga->bounds_hash, &pb->hi[j], sizeof pb->hi[j]);
         ga->bounds_hash = tn_ga_hash(ga->bounds_hash, &ga->logs[j], 1);
@@ -194,6 +207,7 @@ void tn_ga_free(tn_ga *ga)
     free(ga->lo_real);
     free(ga->hi_real);
     free(ga->logs);
+    free(ga->center);
     free(ga->genes);
     free(ga->fit);
     free(ga->best_genes);

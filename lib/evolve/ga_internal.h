@@ -13,6 +13,7 @@ struct tn_ga {
     double *lo, *hi;           /* (ngene) search bounds */
     double *lo_real, *hi_real; /* (ngene) bounds in real units, for clamping decoded values */
     unsigned char *logs;       /* (ngene) 1: log-scale gene */
+    double *center;            /* (ngene) centre of the initial population, search coordinates */
     tn_ga_fitness fitness;
     tn_ga_fitness_many fitness_many;
     void *user;

@@ -21,15 +21,29 @@ void tni_ga_decode(const tn_ga *ga, const double *search, double *real)
         real[j] = ga->logs[j] ? clamp(exp(search[j]), ga->lo_real[j], ga->hi_real[j]) : search[j];
 }
 
+/* A deviate of mean 0 and sd 1, bounded at +-2 sqrt(3): the Irwin-Hall sum of four uniforms,
+ * centred and scaled. Plain arithmetic and sqrt only (IEEE-exact), so the same seed gives the
+ * same bits on every libm. */
+static double bounded_normal(tn_rng *r)
+{
+    double sum = tn_rng_uniform(r) + tn_rng_uniform(r) + tn_rng_uniform(r) + tn_rng_uniform(r);
+    return (sum - 2.0) * sqrt(3.0);
+}
+
 void tni_ga_init_population(tn_ga *ga)
 {
     int i, j;
+    double spread = ga->par.init_spread;
     for (i = 0; i < ga->pop; i++) {
         tn_rng r = tn_rng_stream(ga->par.seed, 0, (uint64_t)i);
         double *x = ga->genes + (size_t)i * ga->ngene;
         for (j = 0; j < ga->ngene; j++) {
-            double u = tn_rng_uniform(&r);
-            x[j] = clamp(ga->lo[j] + u * (ga->hi[j] - ga->lo[j]), ga->lo[j], ga->hi[j]);
+            double width = ga->hi[j] - ga->lo[j], v;
+            if (spread > 0.0)
+                v = ga->center[j] + spread * width * bounded_normal(&r);
+            else
+                v = ga->lo[j] + tn_rng_uniform(&r) * width;
+            x[j] = clamp(v, ga->lo[j], ga->hi[j]);
         }
         ga->fit[i] = NAN;
     }

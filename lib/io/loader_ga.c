@@ -27,7 +27,7 @@ tn_status tn_ga_params_load(tn_ga_params *p, const char *path, tn_error *err)
     static const char *const keys[] = {"population", "generations", "tournament", "crossover",
                                        "sbx_eta", "blx_alpha", "crossover_prob",
                                        "mutation_eta", "mutation_prob", "elites", "seed",
-                                       "threads", NULL};
+                                       "threads", "init_spread", NULL};
     static const char *const crossovers[] = {"sbx", "blx", NULL};
     tni_yfile f;
     tn_ga_params out = *p;
@@ -48,8 +48,13 @@ tn_status tn_ga_params_load(tn_ga_params *p, const char *path, tn_error *err)
         (st = tni_yaml_key_positive(&f, f.root, "mutation_eta", 0, &out.mutation_eta, err)) ||
         (st = tni_yaml_key_number(&f, f.root, "mutation_prob", 0, &out.mutation_prob, err)) ||
         (st = key_int(&f, f.root, "elites", 0, TN_GA_MAX_POPULATION - 1, &out.elites, err)) ||
-        (st = key_int(&f, f.root, "threads", 0, 4096, &out.threads, err)))
+        (st = key_int(&f, f.root, "threads", 0, 4096, &out.threads, err)) ||
+        (st = tni_yaml_key_nonnegative(&f, f.root, "init_spread", 0, &out.init_spread, err)))
         goto done;
+    if ((n = tni_yaml_get(f.root, "init_spread")) && out.init_spread > 1.0) {
+        st = tni_yaml_error(&f, n, err, "'init_spread' must be within [0, 1]");
+        goto done;
+    }
     if ((n = tni_yaml_get(f.root, "crossover_prob")) && out.crossover_prob > 1.0) {
         st = tni_yaml_error(&f, n, err, "'crossover_prob' must be within [0, 1]");
         goto done;
