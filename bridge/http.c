@@ -16,15 +16,21 @@ size_t tni_http_head_length(const char *buf, size_t n)
     return 0;
 }
 
-static int ieq(const char *a, size_t an, const char *b)
+/* 1 if a[0..an) and b[0..bn) are equal ignoring ASCII case */
+static int span_ieq(const char *a, size_t an, const char *b, size_t bn)
 {
-    size_t i, bn = strlen(b);
+    size_t i;
     if (an != bn)
         return 0;
     for (i = 0; i < an; i++)
         if (tolower((unsigned char)a[i]) != tolower((unsigned char)b[i]))
             return 0;
     return 1;
+}
+
+static int ieq(const char *a, size_t an, const char *b)
+{
+    return span_ieq(a, an, b, strlen(b));
 }
 
 /* 1 if the comma-separated list value[0..n) holds token (case-insensitive) */
@@ -47,26 +53,76 @@ static int has_token(const char *v, size_t n, const char *token)
     return 0;
 }
 
+/* An origin as RFC 6454 serialises it: scheme "://" host [":" port], nothing else (no userinfo,
+ * path, query or trailing dot games). Scheme and host compare case-insensitively (RFC 6454
+ * section 4 lowercases them; RFC 3986 section 6.2.2.1), the port as a number, an absent port
+ * being the scheme's default (RFC 6454 section 4: https://h and https://h:443 are one origin). */
+typedef struct {
+    const char *scheme, *host;
+    size_t scheme_n, host_n;
+    long port; /* -1: none given and the scheme has no default */
+} origin_parts;
+
+static int parse_origin(const char *o, size_t n, origin_parts *p)
+{
+    size_t i = 0, h;
+    if (n == 0 || !isalpha((unsigned char)o[0]))
+        return 0;
+    while (i < n && (isalnum((unsigned char)o[i]) || o[i] == '+' || o[i] == '-' || o[i] == '.'))
+        i++;
+    if (n - i < 3 || memcmp(o + i, "://", 3))
+        return 0;
+    p->scheme = o;
+    p->scheme_n = i;
+    h = i += 3;
+    if (i < n && o[i] == '[') { /* an IPv6 literal */
+        for (i++; i < n && (isxdigit((unsigned char)o[i]) || o[i] == ':' || o[i] == '.'); i++)
+            ;
+        if (i == n || o[i] != ']')
+            return 0;
+        i++;
+    } else {
+        while (i < n && (isalnum((unsigned char)o[i]) || o[i] == '-' || o[i] == '.'))
+            i++;
+    }
+    p->host = o + h;
+    p->host_n = i - h;
+    if (p->host_n == 0)
+        return 0;
+    p->port = ieq(o, p->scheme_n, "http") ? 80 : ieq(o, p->scheme_n, "https") ? 443 : -1;
+    if (i < n && o[i] == ':') {
+        long port = 0;
+        size_t d = ++i;
+        while (i < n && isdigit((unsigned char)o[i]) && i - d < 5)
+            port = port * 10 + (o[i++] - '0');
+        if (i == d || port < 1 || port > 65535)
+            return 0;
+        p->port = port;
+    }
+    return i == n; /* anything left over ('@', '/', a sixth digit) is not an origin */
+}
+
+static int same_origin(const origin_parts *a, const origin_parts *b)
+{
+    return span_ieq(a->scheme, a->scheme_n, b->scheme, b->scheme_n) &&
+           span_ieq(a->host, a->host_n, b->host, b->host_n) && a->port == b->port;
+}
+
 int tni_origin_allowed(const char *o, size_t n, const char *const *origins, int norigins)
 {
-    static const char *const local[] = {"http://localhost", "http://127.0.0.1", "http://[::1]"};
-    size_t i, k;
+    static const char *const loopback[] = {"localhost", "127.0.0.1", "[::1]"};
+    origin_parts got, allowed;
+    size_t i;
     int j;
-    for (i = 0; i < sizeof local / sizeof local[0]; i++) {
-        size_t ln = strlen(local[i]);
-        if (n < ln || !ieq(o, ln, local[i]))
-            continue;
-        if (n == ln)
-            return 1;
-        if (o[ln] != ':' || n == ln + 1 || n > ln + 6)
-            continue; /* "http://localhost.evil.example" must not pass */
-        for (k = ln + 1; k < n && isdigit((unsigned char)o[k]); k++)
-            ;
-        if (k == n)
-            return 1;
-    }
+    if (!parse_origin(o, n, &got))
+        return 0; /* "null", a path, userinfo, a bad port */
+    if (ieq(got.scheme, got.scheme_n, "http"))
+        for (i = 0; i < sizeof loopback / sizeof loopback[0]; i++)
+            if (ieq(got.host, got.host_n, loopback[i]))
+                return 1; /* a page served from this machine, on any port */
     for (j = 0; j < norigins; j++)
-        if (origins[j] && strlen(origins[j]) == n && !memcmp(origins[j], o, n))
+        if (origins[j] && parse_origin(origins[j], strlen(origins[j]), &allowed) &&
+            same_origin(&got, &allowed))
             return 1;
     return 0;
 }

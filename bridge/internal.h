@@ -31,7 +31,9 @@ int tni_http_handshake(const char *req, size_t n, const char *const *origins, in
                        char *resp, size_t resp_cap, char *why, size_t why_cap);
 /* A complete refusal response for status (400, 403, 405, 426, 503) into resp; returns length. */
 size_t tni_http_refusal(int status, char *resp, size_t cap);
-/* 1 if origin (n bytes) is accepted: loopback http origins or one of the configured ones. */
+/* 1 if origin (n bytes) is accepted: an http origin on a loopback host (any port), or the same
+ * origin (RFC 6454: scheme and host ignoring case, port, the scheme's default when absent) as
+ * one of the configured ones. A malformed origin (userinfo, a path, a port over 65535) never is. */
 int tni_origin_allowed(const char *origin, size_t n, const char *const *origins, int norigins);
 
 /* ---- RFC 6455 frames ---- */

@@ -174,7 +174,7 @@ typedef struct tn_bridge_config {
     int max_queue_frames;         /* frames queued per client; default 256 */
     int handshake_timeout_ms;     /* default 5000 */
     int ping_interval_ms;         /* keepalive ping period and pong timeout; default 20000 */
-    const char *const *allow_origins; /* extra accepted Origin values (exact), may be NULL */
+    const char *const *allow_origins; /* extra accepted origins (same origin), may be NULL */
     int nallow_origins;
     const char *node_name;        /* the node rosapi reports; default "/tentou_sim" */
     void *user;                   /* passed to the callbacks */

@@ -154,6 +154,15 @@ s.close()
 s, h, _ = upgrade(origin="https://app.foxglove.dev")
 check(h.startswith("HTTP/1.1 101 "), "an --allow-origin Origin: 101")
 s.close()
+# the same origin (RFC 6454): scheme and host ignoring case, the port; nothing more, nothing less
+for origin, want in (("HTTPS://App.Foxglove.DEV", "101"), ("https://app.foxglove.dev:443", "101"),
+                     ("https://app.foxglove.dev.evil.com", "403"), ("https://app.foxglove.dev:8443", "403"),
+                     ("http://app.foxglove.dev", "403"), ("https://app.foxglove.dev:000443", "403"),
+                     ("https://user@app.foxglove.dev", "403"), ("https://app.foxglove.dev/", "403"),
+                     ("http://localhost:123456", "403"), ("http://localhost@evil.example", "403")):
+    s, h, _ = upgrade(origin=origin)
+    check(h.startswith("HTTP/1.1 %s " % want), "Origin %s: %s" % (origin, want))
+    s.close()
 
 # ---- frames ----
 s, h, _ = upgrade()
