@@ -1,43 +1,53 @@
 #!/bin/sh
 # Installs what tentou's build, tests and benchmarks need on Debian, when it is missing.
 # Safe to run again: it installs nothing that is already there. Run as root (or with sudo).
-#   scripts/setup.sh           Debian packages, then the Python and Node test clients (best effort)
+# Each package is installed on its own, so one that fails is named; the script then goes on
+# with the others and exits non-zero at the end (a check whose tool is missing cannot run).
+#   scripts/setup.sh           Debian packages, then the Python and Node test clients
 #   TN_SETUP_CLIENTS=0 ...     Debian packages only
-set -eu
+set -u
 cd "$(dirname "$0")/.."
 
 DEBS="build-essential pkg-config libyaml-dev libcmocka-dev libosmesa6-dev libglfw3-dev \
-libgl-dev libpng-dev xvfb xauth gnuplot-nox python3-venv python3-pip nodejs npm"
+libgl-dev libpng-dev xvfb xauth gnuplot-nox ffmpeg python3-venv python3-pip nodejs npm"
+PIPS="numpy pin mujoco bvhio roslibpy scipy pytest"   # pin is Pinocchio (module pinocchio)
+failed=""
 
-missing=""
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "ok installed"; }
+SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+updated=0
 for p in $DEBS; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+    installed "$p" && continue
+    # a machine whose Node.js did not come from Debian still has node and npm: count them present
+    case $p in nodejs | npm) command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 && continue ;; esac
+    if [ $updated = 0 ]; then $SUDO apt-get update -qq || failed="$failed apt-get-update"; updated=1; fi
+    echo "setup: installing the Debian package $p"
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "$p" \
+        || failed="$failed $p"
 done
-# a machine whose Node.js did not come from Debian still has node and npm: count them present
-if command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1; then
-    missing=$(echo "$missing" | tr ' ' '\n' | grep -vx -e nodejs -e npm | tr '\n' ' ')
-fi
-if [ -n "$(echo "$missing" | tr -d ' ')" ]; then
-    echo "setup: installing Debian packages:$missing"
-    SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-    $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $missing
+
+if [ "${TN_SETUP_CLIENTS:-1}" = 1 ]; then
+    # Python packages for the cross-checks and clients, in the project's venv
+    if [ ! -x .venv/bin/python ]; then
+        python3 -m venv .venv || failed="$failed python-venv"
+    fi
+    if [ -x .venv/bin/python ]; then
+        for p in $PIPS; do
+            mod=$p; [ "$p" = pin ] && mod=pinocchio
+            .venv/bin/python -c "import $mod" 2>/dev/null && continue
+            echo "setup: installing the Python package $p into .venv"
+            .venv/bin/pip install -q --disable-pip-version-check "$p" || failed="$failed pip:$p"
+        done
+    fi
+    # the Node client for the bridge tests (test/node/package.json pins it)
+    if ! [ -f test/node/node_modules/roslib/package.json ]; then
+        echo "setup: installing the Node packages of test/node"
+        (cd test/node && npm install --silent --no-audit --no-fund) || failed="$failed npm:test/node"
+    fi
 fi
 
-[ "${TN_SETUP_CLIENTS:-1}" = 1 ] || exit 0
-
-# Python clients for the cross-checks (best effort: tests that need them skip with a message)
-if [ ! -x .venv/bin/python ]; then
-    python3 -m venv .venv || { echo "setup: no Python venv; Python checks will skip"; exit 0; }
-fi
-if ! .venv/bin/python -c 'import numpy, pinocchio, mujoco, bvhio, roslibpy, scipy, pytest' 2>/dev/null; then
-    echo "setup: installing Python packages into .venv (numpy pin mujoco bvhio roslibpy scipy pytest)"
-    .venv/bin/pip install -q --disable-pip-version-check numpy pin mujoco bvhio roslibpy scipy pytest \
-        || echo "setup: some Python packages did not install; their checks will skip"
-fi
-# Node client for the bridge tests (best effort)
-if [ -f test/node/package.json ] && [ ! -d test/node/node_modules ]; then
-    (cd test/node && npm install --silent --no-audit --no-fund) \
-        || echo "setup: npm install failed; the Node bridge test will skip"
+if [ -n "$failed" ]; then
+    echo "setup: these did not install:$failed" >&2
+    exit 1
 fi
 exit 0

@@ -31,7 +31,7 @@ def rel(x, ref):
 def load_dump(path):
     with open(path) as f:
         lines = [json.loads(line) for line in f if line.strip()]
-    return lines[0], lines[1:]
+    return (lines[0], lines[1:]) if lines else (None, [])
 
 
 class Pinocchio:
@@ -206,6 +206,9 @@ def main(argv):
         return 77
     import numpy as np
     head, states = load_dump(args.dump)
+    if head is None or not states:
+        print("FAIL: %s holds no states to compare" % args.dump)
+        return 1
     eng = (Pinocchio if args.engine == "pinocchio" else Mujoco)(args.urdf, head)
     worst = {}
     for k, st in enumerate(states):
@@ -215,6 +218,10 @@ def main(argv):
     ok = True
     print("%s vs tentou on %s: model '%s', nq %d, nv %d, %d random states"
           % (args.engine, args.urdf, head["model"], head["nq"], head["nv"], len(states)))
+    for key in eng.checked:
+        if key not in worst:
+            print("FAIL: %s was never compared" % key)
+            ok = False
     for key in sorted(worst):
         e, k = worst[key]
         checked = key in eng.checked
@@ -223,7 +230,7 @@ def main(argv):
         print("  %-8s max relative error %.3e (state %d)%s%s"
               % (key, e, k, "" if checked else "  (not checked: %s)" % eng.notes[key],
                  "  FAIL > %.0e" % args.tol if bad else ""))
-    if not ok:
+    if not ok and all(key in worst for key in eng.checked):
         k = max(worst[key] for key in eng.checked)[1]
         print("  worst state %d: q = %s" % (k, json.dumps(states[k]["q"])))
     return 0 if ok else 1

@@ -13,12 +13,14 @@ trap 'rm -rf "$T"' EXIT
 # ours (they show as "unknown module"): leak checking is off here, on in the OSMesa tests
 export LSAN_OPTIONS=${LSAN_OPTIONS:-detect_leaks=0}
 "$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
+# the only reason to skip is no display server at all: Xvfb itself would not start. Any other
+# failure (a GLFW error, no GLX visual) is the window back end's, and fails the test.
+if ! xvfb-run -a -s "-screen 0 1024x768x24" true >"$T/xvfb.log" 2>&1; then
+    echo "viewer_glfw: Xvfb does not start, so there is no display server:"; cat "$T/xvfb.log"; exit 77
+fi
 if ! xvfb-run -a -s "-screen 0 1024x768x24" "$V" "$T/demo.csv" --snapshot "$T/probe.png" \
         --size 32x32 --backend glfw >"$T/probe.log" 2>&1; then
-    if grep -q "no display\|GLFW error" "$T/probe.log"; then
-        echo "viewer_glfw: no usable X server with GLX under xvfb-run:"; cat "$T/probe.log"; exit 77
-    fi
-    cat "$T/probe.log"; exit 1
+    echo "viewer_glfw: the GLFW back end failed under Xvfb:"; cat "$T/probe.log"; exit 1
 fi
 fail=0
 for t in 0.00 0.70 1.20; do

@@ -1,10 +1,11 @@
 #!/bin/sh
-# tentou-view --video through ffmpeg (optional): an MP4 and a GIF of the demo fall, checked
-# with ffprobe for size and frame count. Skipped where ffmpeg is not installed.
+# tentou-view --video through ffmpeg: an MP4 and a GIF of the demo fall, checked with ffprobe
+# for size and frame count. ffmpeg is optional for users; scripts/setup.sh installs it for the
+# suite, which skips only where it is missing.
 B=${B:-build}
 V=$B/bin/tentou-view
 command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1 \
-    || { echo "skipped: ffmpeg is not installed (it is optional: apt-get install ffmpeg)"; exit 77; }
+    || { echo "skipped: ffmpeg is not installed (scripts/setup.sh installs it)"; exit 77; }
 [ -x "$V" ] || { echo "$V was not built"; exit 1; }
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT

@@ -6,7 +6,8 @@
 # .venv/bin/python with numpy and the engine (scripts/setup.sh); TN_PYTHON overrides the path.
 # MuJoCo sees the massless links between the DOFs of a joint at the URDF's bound mass
 # (tentou/urdf.h), so there ABA is checked through MuJoCo's inverse dynamics.
-#   sh test/crosscheck/run.sh ENGINE      exit 0 pass, 77 skipped, 1 fail
+#   sh test/crosscheck/run.sh ENGINE      exit 0 pass, 77 skipped, 1 fail (a missing body or an
+#   empty dump fails: nothing compared is not a pass)
 set -u
 B=${B:-build}
 PY=${TN_PYTHON:-.venv/bin/python}
@@ -28,11 +29,16 @@ for body in builtin models/humanoid.yaml; do
     name=$(basename "$body" .yaml)
     arg=$body
     [ "$body" = builtin ] && arg=""
-    [ -z "$arg" ] || [ -f "$arg" ] || { echo "skipped $body: missing"; continue; }
+    [ -z "$arg" ] || [ -f "$arg" ] || { echo "FAIL: $body is missing"; status=1; continue; }
     # shellcheck disable=SC2086
     "$dir/crosscheck_dump" "$dir/$ENGINE-$name.urdf" 200 20240611 $arg \
-        > "$dir/$ENGINE-$name.jsonl" || { status=1; continue; }
+        > "$dir/$ENGINE-$name.jsonl" || { echo "FAIL: crosscheck_dump on $body"; status=1; continue; }
     "$PY" test/crosscheck.py $ENGINE "$dir/$ENGINE-$name.urdf" "$dir/$ENGINE-$name.jsonl" \
         --tol 1e-8 || status=1
 done
+# the comparison itself fails on a dump with nothing to compare (here, the header alone)
+head -n 1 "$dir/$ENGINE-humanoid.jsonl" > "$dir/$ENGINE-empty.jsonl"
+if "$PY" test/crosscheck.py $ENGINE "$dir/$ENGINE-humanoid.urdf" "$dir/$ENGINE-empty.jsonl" >/dev/null; then
+    echo "FAIL: crosscheck.py passed a dump without states"; status=1
+fi
 exit $status
