@@ -4,6 +4,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "models.h"
@@ -153,6 +154,13 @@ static void joint_limits_push_back(void **ctx)
     s->q[7] = -0.6; s->v[6] = -1.0;
     tn_passive_torques(&m, s, tau);
     assert_true(fabs(tau[6] - (300.0 * 0.1 + 10.0 + 2.0)) < 1e-12);
+    /* past the upper limit and moving: the spring, the limit damper and the viscous torque */
+    s->q[7] = 0.7; s->v[6] = 0.8;
+    tn_passive_torques(&m, s, tau);
+    assert_true(fabs(tau[6] - (300.0 * (0.5 - 0.7) - 10.0 * 0.8 - 2.0 * 0.8)) < 1e-12);
+    s->q[7] = 0.7; s->v[6] = -0.8; /* moving back in: the dampers still resist the motion */
+    tn_passive_torques(&m, s, tau);
+    assert_true(fabs(tau[6] - (300.0 * (0.5 - 0.7) + 10.0 * 0.8 + 2.0 * 0.8)) < 1e-12);
     assert_true(tau[0] == 0 && tau[5] == 0);
     /* and dynamically: released past the limit, it ends inside the range */
     m.opt.gravity[2] = 0;
@@ -236,6 +244,67 @@ static void contact_creates_no_energy(void **ctx)
     tn_state_free(s);
 }
 
+/* The floor force on a box of edge 0.2 resting level 2 mm deep (100 N per corner, 400 N in all)
+ * and moving at (vx, vy); stuck: the corners' anchors sit (dx, dy) behind them. */
+static void floor_force(double vx, double vy, int stuck, double dx, double dy, double f[3])
+{
+    static tn_model m;
+    tn_state *s;
+    int k;
+    box_model(&m, 2.0, 0.2);
+    s = tn_state_new(&m);
+    s->q[2] = 0.1 - 0.002;
+    s->v[0] = vx;
+    s->v[1] = vy;
+    tn_kinematics(&m, s);
+    for (k = 0; k < TN_BOX_CORNERS; k++) {
+        s->contact_stuck[0][k] = (unsigned char)stuck;
+        s->contact_anchor[0][k][0] = (k & 1 ? 0.1 : -0.1) - dx;
+        s->contact_anchor[0][k][1] = (k & 2 ? 0.1 : -0.1) - dy;
+    }
+    assert_int_equal(tn_contact_forces(&m, s), 4);
+    memcpy(f, s->link_floor_force[0], 3 * sizeof(double));
+    tn_state_free(s);
+}
+
+static void assert_force(const double f[3], double fx, double fy, double fz)
+{
+    printf("    floor force (%.9g, %.9g, %.9g), expected (%g, %g, %g)\n", f[0], f[1], f[2], fx, fy, fz);
+    assert_true(fabs(f[0] - fx) < 1e-9 && fabs(f[1] - fy) < 1e-9 && fabs(f[2] - fz) < 1e-9);
+}
+
+/* Coulomb friction opposes the sliding velocity along x, y and diagonally, mu * N in size past
+ * the slip speed (mu 0.8, N 400 N: 320 N); below it, on first touch, it is regularized, mu N v /
+ * v_slip (v_slip 0.01 m/s); a stuck corner pulls back toward its anchor with k per metre, up to
+ * mu N. */
+static void friction_along_y_and_diagonally(void **ctx)
+{
+    double f[3];
+    (void)ctx;
+    floor_force(0.0, 0.5, 0, 0, 0, f);
+    assert_force(f, 0.0, -320.0, 400.0);
+    floor_force(0.0, -0.5, 0, 0, 0, f);
+    assert_force(f, 0.0, 320.0, 400.0);
+    floor_force(-0.5, 0.0, 0, 0, 0, f);
+    assert_force(f, 320.0, 0.0, 400.0);
+    floor_force(0.3, 0.4, 0, 0, 0, f); /* |v| = 0.5 along (0.6, 0.8) */
+    assert_force(f, -192.0, -256.0, 400.0);
+    /* first touch, slower than v_slip: 0.8 * 400 / 0.01 = 32000 N s/m times v */
+    floor_force(0.003, -0.004, 0, 0, 0, f);
+    assert_force(f, -96.0, 128.0, 400.0);
+    floor_force(0.0, 0.002, 0, 0, 0, f);
+    assert_force(f, 0.0, -64.0, 400.0);
+    /* stuck 0.1 mm along y ahead of the anchors: 4 corners * 5e4 N/m * 1e-4 m, under the cap */
+    floor_force(0.0, 0.0, 1, 0.0, 1e-4, f);
+    assert_force(f, 0.0, -20.0, 400.0);
+    /* stuck and dragged 5 mm diagonally: 4 * 250 N of spring, capped at 320 N along (0.6, 0.8) */
+    floor_force(0.0, 0.0, 1, 0.003, 0.004, f);
+    assert_force(f, -192.0, -256.0, 400.0);
+    /* stuck and moving along y: the tangential damper adds -c v per corner (150 N s/m) */
+    floor_force(0.0, 0.1, 1, 0.0, 0.0, f);
+    assert_force(f, 0.0, -60.0, 400.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -246,6 +315,7 @@ int main(void)
         cmocka_unit_test(joint_limits_push_back),
         cmocka_unit_test(push_impulse_is_exact),
         cmocka_unit_test(contact_creates_no_energy),
+        cmocka_unit_test(friction_along_y_and_diagonally),
     };
     return cmocka_run_group_tests_name("contact", tests, NULL, NULL);
 }
