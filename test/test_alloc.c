@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "models.h"
@@ -55,10 +56,48 @@ static void step_allocates_nothing(void **ctx)
     tn_state_free(s);
 }
 
+/* The paper's fall: floor on (the feet stand on it, the body lands), the 1000 N push, PD control,
+ * the damage record; from the settled start to the landing, no allocation. */
+static void fall_allocates_nothing(void **ctx)
+{
+    static tn_scenario sc;
+    static tn_damage d;
+    tn_error err;
+    tn_input in;
+    tn_state *s;
+    long before;
+    int i, integ, touched = 0, pushed = 0;
+    (void)ctx;
+    assert_int_equal(tn_scenario_load(&sc, "models/scenarios/paper-push.yaml", NULL, &err), TN_OK);
+    assert_true(sc.model.opt.floor_enabled && sc.npush > 0);
+    s = tn_state_new(&sc.model);
+    for (integ = 0; integ < 2; integ++) {
+        sc.model.opt.integrator = integ;
+        assert_int_equal(tn_scenario_start(&sc, s, &err), TN_OK);
+        tn_damage_init(&d, &sc.model, sc.head_link);
+        tn_input_clear(&in);
+        in.npush = sc.npush;
+        memcpy(in.push, sc.push, sizeof in.push);
+        in.control = &sc.control;
+        before = allocations;
+        for (i = 0; i < 1200; i++) { /* past the landing (about 0.7 s) */
+            assert_int_equal(tn_step(&sc.model, &in, s), TN_OK);
+            tn_damage_record(&d, &sc.model, s);
+            pushed |= s->time < sc.push[0].start + sc.push[0].duration;
+        }
+        assert_int_equal(allocations - before, 0);
+        for (i = 0; i < sc.model.nlink; i++)
+            touched += d.link_peak_force[i] > 0 && d.link_first_impact[i] > 0; /* landed, not stood */
+    }
+    assert_true(pushed && touched >= 2);
+    tn_state_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(step_allocates_nothing),
+        cmocka_unit_test(fall_allocates_nothing),
     };
     return cmocka_run_group_tests_name("alloc", tests, NULL, NULL);
 }
