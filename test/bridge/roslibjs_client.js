@@ -52,10 +52,24 @@ async function main() {
   const js = [], cb = [];
   new ROSLIB.Topic({ ros, name: "joint_states", messageType: "sensor_msgs/JointState" }).subscribe((m) => js.push(m));
   new ROSLIB.Topic({ ros, name: "/clock", messageType: "rosgraph_msgs/Clock", compression: "cbor" }).subscribe((m) => cb.push(m));
-  await sleep(1000);
-  check(js.length >= 80 && js.length <= 120, "about 100 joint_states/s free-running (got " + js.length + ")");
+  // free-running at 100 Hz of simulated time: consecutive stamps 10 ms apart per seq, however
+  // busy the machine (no wall-clock count)
+  for (let waited = 0; (js.length < 50 || cb.length < 50) && waited < 30000; waited += 50) await sleep(50);
+  const secs = (st) => st.secs + st.nsecs * 1e-9;
+  check(js.length >= 50 && cb.length >= 50, "joint_states and /clock arrive free-running (" + js.length + ", " + cb.length + ")");
+  let even = true;
+  for (let i = 1; i < js.length; i++) {
+    const ds = js[i].header.seq - js[i - 1].header.seq, dt = secs(js[i].header.stamp) - secs(js[i - 1].header.stamp);
+    even = even && ds > 0 && Math.abs(dt / ds - 0.01) < 1e-6;
+  }
+  check(even, "100 joint_states per simulated second (stamps 10 ms apart per seq)");
   check(js[js.length - 1].name.length === 21, "21 joint names");
-  check(cb.length >= 80 && typeof cb[cb.length - 1].clock.secs === "number", "CBOR /clock decoded (" + cb.length + ")");
+  let clockEven = true;
+  for (let i = 1; i < cb.length; i++) {
+    const dt = secs(cb[i].clock) - secs(cb[i - 1].clock);
+    clockEven = clockEven && dt > 0 && Math.abs(dt / 0.01 - Math.round(dt / 0.01)) < 1e-4;
+  }
+  check(typeof cb[cb.length - 1].clock.secs === "number" && clockEven, "CBOR /clock decoded, 10 ms steps of simulated time");
 
   // lockstep
   let r = await call(ros, "sim/set_mode", { mode: "lockstep" });

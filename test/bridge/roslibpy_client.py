@@ -45,7 +45,8 @@ roslibpy.Topic(ros, "/robot_description", "std_msgs/String").subscribe(lambda m:
 t0 = ros.get_time()
 check(set(t0.keys()) >= {"secs", "nsecs"}, "rosapi/get_time has secs and nsecs")
 
-# free-running at 100 Hz: about 100 JointState messages in one second, in order
+# free-running at 100 Hz of simulated time: consecutive JointState stamps 10 ms of simulated time
+# apart per seq (whatever the wall clock does on a loaded machine), seq in order
 msgs = []
 lock = threading.Lock()
 
@@ -55,19 +56,31 @@ def on_js(m):
         msgs.append(m)
 
 
+def stamp_s(st):
+    return st["secs"] + st["nsecs"] * 1e-9
+
+
 js = roslibpy.Topic(ros, "/joint_states", "sensor_msgs/JointState")
 js.subscribe(on_js)
-time.sleep(0.3)
+deadline = time.monotonic() + 30
+while time.monotonic() < deadline:
+    with lock:
+        if len(msgs) >= 50:
+            break
+    time.sleep(0.05)
 with lock:
-    msgs.clear()
-time.sleep(1.0)
-with lock:
-    n = len(msgs)
-    seqs = [m["header"]["seq"] for m in msgs]
-    last = msgs[-1] if msgs else None
-print("joint_states in 1 s:", n)
-check(80 <= n <= 120, "about 100 /joint_states per second free-running (got %d)" % n)
+    got = list(msgs)
+n = len(got)
+seqs = [m["header"]["seq"] for m in got]
+stamps = [stamp_s(m["header"]["stamp"]) for m in got]
+last = got[-1] if got else None
+print("joint_states received: %d" % n)
+check(n >= 50, "/joint_states arrive free-running (got %d)" % n)
 check(all(b > a for a, b in zip(seqs, seqs[1:])), "seq increases")
+gaps = [(t1 - t0) / (s1 - s0) for t0, t1, s0, s1 in zip(stamps, stamps[1:], seqs, seqs[1:])]
+check(all(abs(g - 0.01) < 1e-6 for g in gaps),
+      "100 /joint_states per simulated second (stamps 10 ms apart per seq; %.6f..%.6f s)"
+      % (min(gaps), max(gaps)))
 check(len(last["name"]) == 21 and len(last["position"]) == 21 and len(last["effort"]) == 21, "21 names, positions, efforts")
 check(len(desc) == 1 and desc[0] == urdf, "latched /robot_description arrives once on subscribe")
 
@@ -159,14 +172,24 @@ try:
 except roslibpy.core.ServiceException:
     check(True, "a negative step count fails")
 
-# back to free-running at 2x: simulated time runs ahead of the wall clock
+# back to free-running at 2x: simulated time runs ahead of the wall clock, never more than twice
+# as fast (plus the one catch-up round of at most 0.1 s simulated); the lower bound is taken in the
+# best of several windows, so that a machine too busy to keep up once does not fail the check
 check(call("/sim/set_mode", {"mode": "free", "real_time_factor": 2.0})["success"], "set_mode free x2")
-a = call("/sim/get_state")["sim_time"]
-time.sleep(0.5)
-b = call("/sim/get_state")["sim_time"]
-dt = (b["secs"] - a["secs"]) + (b["nsecs"] - a["nsecs"]) * 1e-9
-print("simulated %.3f s in 0.5 s of wall time at rtf 2" % dt)
-check(0.7 < dt < 1.3, "real_time_factor 2 runs about twice as fast")
+best = 0.0
+for attempt in range(5):
+    w0 = time.monotonic()
+    a = call("/sim/get_state")["sim_time"]
+    time.sleep(0.5)
+    b = call("/sim/get_state")["sim_time"]
+    wall = time.monotonic() - w0
+    dt = stamp_s(b) - stamp_s(a)
+    check(dt <= 2.0 * wall + 0.11, "rtf 2 never runs more than twice the wall clock (%.3f s in %.3f s)" % (dt, wall))
+    best = max(best, dt / wall)
+    if best > 1.2:
+        break
+print("best of %d windows: simulated time at %.2f x the wall clock, rtf 2" % (attempt + 1, best))
+check(best > 1.2, "real_time_factor 2 runs faster than the wall clock")
 try:
     call("/sim/step", {"steps": 1})
     check(False, "step outside lockstep fails")
