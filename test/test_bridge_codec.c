@@ -100,6 +100,16 @@ static void test_utf8(void **st)
     assert_false(tni_utf8_valid((const unsigned char *)"\xce", 1));             /* truncated */
     assert_false(tni_utf8_valid((const unsigned char *)"\xce\x41", 2));
     assert_false(tni_utf8_valid((const unsigned char *)"\xff", 1));
+    /* each boundary of RFC 3629's table 3: the shortest form only, surrogates excluded */
+    assert_true(tni_utf8_valid((const unsigned char *)"\xc2\x80", 2));         /* U+0080 */
+    assert_false(tni_utf8_valid((const unsigned char *)"\xc1\xbf", 2));        /* overlong U+007F */
+    assert_true(tni_utf8_valid((const unsigned char *)"\xe0\xa0\x80", 3));     /* U+0800 */
+    assert_false(tni_utf8_valid((const unsigned char *)"\xe0\x9f\xbf", 3));    /* overlong U+07FF */
+    assert_false(tni_utf8_valid((const unsigned char *)"\xe0\x82\x80", 3));    /* overlong U+0080 */
+    assert_true(tni_utf8_valid((const unsigned char *)"\xf0\x90\x80\x80", 4)); /* U+10000 */
+    assert_false(tni_utf8_valid((const unsigned char *)"\xf0\x8f\xbf\xbf", 4)); /* overlong U+FFFF */
+    assert_true(tni_utf8_valid((const unsigned char *)"\xed\x9f\xbf", 3));     /* U+D7FF */
+    assert_true(tni_utf8_valid((const unsigned char *)"\xee\x80\x80", 3));     /* U+E000 */
 }
 
 static void expect_cbor(tn_bytes *b, const char *want_hex)
