@@ -1,7 +1,7 @@
 #!/bin/sh
 # REGRESSION VALUES, not independent ones: D, the head's HIC15 and every link's peak vertical
-# floor force of the paper's push (models/scenarios/paper-push.yaml) on each range table in
-# models/ranges/, against the values pinned in test/ref/regression-falls.txt, to a relative
+# floor force of the paper's push (models/scenarios/paper-push.yaml) on each of the three range
+# tables (the paper's elderly Table 1, adult variants A and B), against the values pinned in test/ref/regression-falls.txt, to a relative
 # 1e-6 (a fall repeats bit for bit; the margin only absorbs the report's printed digits). They
 # say the physics did not move, not that it is right: the analytic tests say that. Regenerate
 # them only for a change meant to alter results, with the reason in the commit:
@@ -23,7 +23,7 @@ values() { # table report.yaml
         on && /^    peak_force:/ { print t, "peak_force." link, $2 }' "$2"
 }
 
-for r in models/ranges/*.yaml; do
+for r in models/ranges/elderly-65-85.yaml models/ranges/adult-30-50.yaml models/ranges/adult-30-50-b.yaml; do
     name=$(basename "$r" .yaml)
     "$T" fall models/scenarios/paper-push.yaml --ranges "$r" -o "$tmp/$name" >/dev/null \
         || { echo "FAIL: the fall on $r failed"; exit 1; }

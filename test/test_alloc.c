@@ -69,6 +69,7 @@ static void fall_allocates_nothing(void **ctx)
     int i, integ, touched = 0, pushed = 0;
     (void)ctx;
     assert_int_equal(tn_scenario_load(&sc, "models/scenarios/paper-push.yaml", NULL, &err), TN_OK);
+    assert_int_equal(tn_scenario_prepare(&sc, &err), TN_OK); /* the settled stance */
     assert_true(sc.model.opt.floor_enabled && sc.npush > 0);
     s = tn_state_new(&sc.model);
     for (integ = 0; integ < 2; integ++) {
