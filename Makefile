@@ -112,9 +112,12 @@ $(PCFILE): include/tentou.h Makefile
 $(B)/test/%: test/%.c $(STATIC) $(BRIDGE)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  TEST-CC $<")
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< $(TEST_OBJ) $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
 	   $(if $(findstring test_alloc,$@),-Wl$(,)--wrap=malloc$(,)--wrap=calloc$(,)--wrap=realloc$(,)--wrap=free)
 , := ,
+# the option parser's test links the programs' parser itself
+$(B)/test/test_opts: TEST_OBJ = $(B)/obj/tools/opts.o
+$(B)/test/test_opts: $(B)/obj/tools/opts.o
 
 test: all $(TESTS)
 	$(Q)B=$(B) SAN=$(SAN) sh test/run.sh $(TESTS)

@@ -7,7 +7,7 @@ out=${1:-out/demo}
 mkdir -p "$out"
 for group in elderly-65-85 adult-30-50; do
     dir="$out/$group"
-    build/bin/tentou fall models/scenarios/paper-push.yaml --ranges "models/ranges/$group.yaml" -o "$dir"
+    build/bin/tentou fall models/scenarios/paper-push.yaml --ranges "models/ranges/$group.yaml" -o "$dir" --force
     build/bin/tentou bvh "$dir/trajectory.csv" --model models/humanoid.yaml -o "$dir/fall.bvh"
     if [ -x build/bin/tentou-view ]; then
         GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe} build/bin/tentou-view --offscreen \

@@ -25,11 +25,12 @@ expect_error() { # pattern, then the arguments
 expect_error "needs a SCENARIO" -o "$dir/x"
 expect_error "needs an output folder" $S
 expect_error "unknown option '--bogus'" $S -o "$dir/x" --bogus
-expect_error "--pop '1' is not an integer from 2" $S -o "$dir/x" --pop 1
-expect_error "--pop 'ten'" $S -o "$dir/x" --pop ten
-expect_error "--gens '-1' is not a non-negative" $S -o "$dir/x" --gens -1
-expect_error "--seed '-3' is not a non-negative" $S -o "$dir/x" --seed -3
-expect_error "--threads 'many'" $S -o "$dir/x" --threads many
+expect_error "--pop: '1' is not an integer in \[2, 100000\]" $S -o "$dir/x" --pop 1
+expect_error "--pop: 'ten' is not an integer" $S -o "$dir/x" --pop ten
+expect_error "--gens: '-1' is not an integer in \[0, " $S -o "$dir/x" --gens -1
+expect_error "--seed: '-3' is not an integer in \[0, " $S -o "$dir/x" --seed -3
+expect_error "--threads: 'many' is not an integer in \[0, 4096\]" $S -o "$dir/x" --threads many
+expect_error "(see 'tentou evolve --help')" $S -o "$dir/x" --threads many
 expect_error "option --pop needs a value" $S -o "$dir/x" --pop
 expect_error "cannot" models/scenarios/missing.yaml -o "$dir/x"
 printf 'population: 8\nmutaton_prob: 0.1\n' >"$dir/bad-ga.yaml"

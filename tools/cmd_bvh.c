@@ -1,9 +1,9 @@
 /* tentou bvh TRAJECTORY.csv [--model BODY.yaml] [--ranges FILE] -o OUT.bvh [--fps N]
  * Writes a recorded motion as BVH (tentou/bvh.h) for animation tools. */
+#include "opts.h"
 #include "tools.h"
 #include "tentou/bvh.h"
 
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,18 +13,12 @@ static const char usage[] =
     "  Writes the trajectory as BVH: y-up (BVH X = tentou y, Y = z, Z = x; the body faces +Z),\n"
     "  metres, degrees, one joint per link with 3 rotation channels, resampled to N frames\n"
     "  per second (default 30; give the recording rate to keep every frame as recorded).\n"
-    "  --model FILE   the body the trajectory was recorded with (default: its header's body)\n"
-    "  --ranges FILE  the range table to load the body with (default: the header's)\n"
-    "  -o FILE        output file, written atomically\n"
-    "  --fps N        frames per second, above 0 and at most 10000\n";
+    "  --model FILE       the body the trajectory was recorded with (default: its header's)\n"
+    "  --ranges FILE      the range table to load the body with (default: the header's)\n"
+    "  -o, --output FILE  output file, written atomically\n"
+    "  --fps N            frames per second, above 0 and at most 10000\n";
 
-static int report(const tn_error *err)
-{
-    char msg[1100];
-    tn_error_format(err, msg, sizeof msg);
-    fprintf(stderr, "tentou bvh: %s\n", msg);
-    return 1;
-}
+#define PROG "tentou bvh"
 
 static int readable(const char *path)
 {
@@ -47,80 +41,67 @@ static void header_path(const char *traj, const char *p, char *out, size_t size)
         snprintf(out, size, "%s", p); /* report the path as recorded */
 }
 
+/* the body (and its range table) to load: --model, else the trajectory's header */
+static int find_body(const char *traj, const tn_trajectory_info *info, const char **body,
+                     const char **ranges, char *body_buf, char *ranges_buf, size_t size)
+{
+    if (*body)
+        return 0;
+    if (!info->body[0])
+        return tnt_failf(PROG, traj, "names no body; give --model BODY.yaml"), 2;
+    header_path(traj, info->body, body_buf, size);
+    *body = body_buf;
+    if (!*ranges && info->ranges[0]) {
+        header_path(traj, info->ranges, ranges_buf, size);
+        *ranges = ranges_buf;
+    }
+    return 0;
+}
+
 int tnt_cmd_bvh(int argc, char **argv)
 {
     static tn_model m;
-    const char *traj = NULL, *body = NULL, *ranges = NULL, *out = NULL, *fps_arg = NULL;
+    const char *traj, *body = NULL, *ranges = NULL, *out = NULL, *pos[1];
     char body_buf[1100], ranges_buf[1100];
+    double fps = TN_BVH_DEFAULT_FPS;
+    const tnt_opt opts[] = {
+        {"model", 0, TNT_OPT_STRING, &body, 0, 0, NULL},
+        {"ranges", 0, TNT_OPT_STRING, &ranges, 0, 0, NULL},
+        {"output", 'o', TNT_OPT_STRING, &out, 0, 0, NULL},
+        {"fps", 0, TNT_OPT_DOUBLE, &fps, 0, TN_BVH_MAX_FPS, NULL},
+        {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
+    };
     tn_trajectory_info info;
     tn_trajectory t;
     tn_error err;
-    double fps = TN_BVH_DEFAULT_FPS;
-    int i, rc;
+    int npos, rc;
 
-    for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            fputs(usage, stdout);
-            return 0;
-        } else if (!strcmp(argv[i], "--model") || !strcmp(argv[i], "--ranges") ||
-                   !strcmp(argv[i], "-o") || !strcmp(argv[i], "--fps")) {
-            if (i + 1 >= argc)
-                return tnt_usage_error("bvh", "option %s needs a value", argv[i]);
-            if (!strcmp(argv[i], "--model"))
-                body = argv[++i];
-            else if (!strcmp(argv[i], "--ranges"))
-                ranges = argv[++i];
-            else if (!strcmp(argv[i], "-o"))
-                out = argv[++i];
-            else
-                fps_arg = argv[++i];
-        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            return tnt_usage_error("bvh", "unknown option '%s'", argv[i]);
-        } else if (!traj) {
-            traj = argv[i];
-        } else {
-            return tnt_usage_error("bvh", "unexpected argument '%s'", argv[i]);
-        }
-    }
-    if (!traj)
-        return tnt_usage_error("bvh", "%s", "needs a TRAJECTORY.csv file");
+    rc = tnt_opts_parse(PROG, usage, opts, argc, argv, pos, 1, &npos);
+    if (rc != TNT_OPTS_OK)
+        return rc == TNT_OPTS_HELP ? 0 : 2;
+    if (!npos)
+        return tnt_opts_error(PROG, "needs a TRAJECTORY.csv file");
+    traj = pos[0];
     if (!out)
-        return tnt_usage_error("bvh", "%s", "needs an output file: -o OUT.bvh");
-    if (fps_arg) {
-        char *end;
-        fps = strtod(fps_arg, &end);
-        if (end == fps_arg || *end != '\0' || !isfinite(fps) || !(fps > 0) ||
-            fps > TN_BVH_MAX_FPS)
-            return tnt_usage_error("bvh",
-                                   "--fps '%s' is not a frame rate above 0 and at most 10000",
-                                   fps_arg);
-    }
+        return tnt_opts_error(PROG, "needs an output file: -o OUT.bvh");
+    if (!(fps > 0))
+        return tnt_opts_error(PROG, "--fps: a frame rate must be above 0");
 
     tn_error_clear(&err);
     if (tn_trajectory_read_info(traj, &info, &err) != TN_OK)
-        return report(&err);
-    if (!body) {
-        if (!info.body[0]) {
-            fprintf(stderr, "tentou bvh: %s names no body; give --model BODY.yaml\n", traj);
-            return 2;
-        }
-        header_path(traj, info.body, body_buf, sizeof body_buf);
-        body = body_buf;
-        if (!ranges && info.ranges[0]) {
-            header_path(traj, info.ranges, ranges_buf, sizeof ranges_buf);
-            ranges = ranges_buf;
-        }
-    }
+        return tnt_fail(PROG, &err);
+    if ((rc = find_body(traj, &info, &body, &ranges, body_buf, ranges_buf, sizeof body_buf)))
+        return rc;
     if (tn_model_load(&m, body, ranges, &err) != TN_OK) {
-        report(&err);
+        tnt_fail(PROG, &err);
         if (body == body_buf)
-            fprintf(stderr, "tentou bvh: (the body named in %s's header; give --model BODY.yaml)\n",
-                    traj);
+            fprintf(stderr, "%s: (the body named in %s's header; give --model BODY.yaml)\n",
+                    PROG, traj);
         return 1;
     }
     if (tn_trajectory_load(&t, traj, &m, &err) != TN_OK)
-        return report(&err);
-    rc = tn_bvh_write(out, &m, &t, fps, &err) == TN_OK ? 0 : report(&err);
+        return tnt_fail(PROG, &err);
+    rc = tn_bvh_write(out, &m, &t, fps, &err) == TN_OK ? 0 : tnt_fail(PROG, &err);
     if (rc == 0)
         printf("bvh: %ld frames at %g fps, %d joints -> %s\n", tn_bvh_frame_count(&t, fps), fps,
                m.nlink, out);

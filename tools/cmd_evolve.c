@@ -3,6 +3,7 @@
  * Evolves the reflex keyframe that minimises the damage of the scenario's fall (the paper's
  * GA), with a checkpoint after every generation so that a killed run resumes bit-identically.
  * The folder's files are described in docs/evolve.md. */
+#include "opts.h"
 #include "tools.h"
 #include "progress.h"
 #include "cmd_evolve.h"
@@ -35,6 +36,8 @@ static const char usage[] =
     "  --resume        continue the run in DIR from its checkpoint, with the options it was\n"
     "                  started with (options given now override them)\n";
 
+#define MAX_SEED 9007199254740992.0 /* 2^53: every seed up to it is exact in the range check */
+
 /* set by SIGINT/SIGTERM: the GA stops after the generation being evaluated */
 static volatile sig_atomic_t stop_flag;
 static volatile sig_atomic_t stop_signal;
@@ -45,66 +48,46 @@ static void on_signal(int sig)
     stop_signal = sig;
 }
 
-static int parse_int(const char *s, long lo, long hi, long *out)
-{
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || errno || v < lo || v > hi)
-        return -1;
-    *out = v;
-    return 0;
-}
-
 /* ---- options: the command line, on resume after the options the run was started with ---- */
 
 typedef struct options {
     const char *scenario, *ranges, *ga_file, *dir;
-    const char *pop, *gens, *seed, *threads; /* as given; NULL: not given */
-    int resume;
+    long pop, gens, seed, threads;
+    int pop_given, gens_given, seed_given, threads_given, resume;
 } options;
 
-/* 0 ok, 1 --help printed, 2 usage error printed */
-static int parse_options(int argc, char **argv, options *o, int from_file)
+static int is_folder(const char *path)
 {
-    int i;
-    for (i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            fputs(usage, stdout);
-            return 1;
-        } else if (!strcmp(a, "--resume")) {
-            o->resume = 1;
-            /* "--resume DIR": the folder, unless DIR is missing or looks like an option */
-            if (!o->dir && i + 1 < argc && argv[i + 1][0] != '-' && !from_file) {
-                struct stat st;
-                if (stat(argv[i + 1], &st) == 0 && S_ISDIR(st.st_mode))
-                    o->dir = argv[++i];
-            }
-        } else if (!strcmp(a, "--ranges") || !strcmp(a, "--ga") || !strcmp(a, "--pop") ||
-                   !strcmp(a, "--gens") || !strcmp(a, "--seed") || !strcmp(a, "--threads") ||
-                   !strcmp(a, "-o")) {
-            const char **slot = !strcmp(a, "--ranges") ? &o->ranges
-                              : !strcmp(a, "--ga")     ? &o->ga_file
-                              : !strcmp(a, "--pop")    ? &o->pop
-                              : !strcmp(a, "--gens")   ? &o->gens
-                              : !strcmp(a, "--seed")   ? &o->seed
-                              : !strcmp(a, "--threads") ? &o->threads : &o->dir;
-            if (i + 1 >= argc)
-                return tnt_usage_error("evolve", "option %s needs a value", a);
-            if (slot == &o->dir && from_file)
-                i++; /* the folder is where the file was found */
-            else
-                *slot = argv[++i];
-        } else if (a[0] == '-' && a[1] != '\0') {
-            return tnt_usage_error("evolve", "unknown option '%s'", a);
-        } else if (!o->scenario || from_file) {
-            o->scenario = a;
-        } else {
-            return tnt_usage_error("evolve", "unexpected argument '%s'", a);
-        }
-    }
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* Parses argv over what *o holds already (so a later parse overrides an earlier one):
+ * 0 ok, 1 --help printed, 2 usage error printed. */
+static int parse_options(int argc, char **argv, options *o)
+{
+    const tnt_opt opts[] = {
+        {"ranges", 0, TNT_OPT_STRING, &o->ranges, 0, 0, NULL},
+        {"ga", 0, TNT_OPT_STRING, &o->ga_file, 0, 0, NULL},
+        {"pop", 0, TNT_OPT_INT, &o->pop, 2, TN_GA_MAX_POPULATION, &o->pop_given},
+        {"gens", 0, TNT_OPT_INT, &o->gens, 0, INT_MAX, &o->gens_given},
+        {"seed", 0, TNT_OPT_INT, &o->seed, 0, MAX_SEED, &o->seed_given},
+        {"threads", 0, TNT_OPT_INT, &o->threads, 0, 4096, &o->threads_given},
+        {"output", 'o', TNT_OPT_STRING, &o->dir, 0, 0, NULL},
+        {"resume", 0, TNT_OPT_FLAG, &o->resume, 0, 0, NULL},
+        {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
+    };
+    const char *pos[2];
+    int npos, rc = tnt_opts_parse(PROG, usage, opts, argc, argv, pos, 2, &npos), first = 0;
+    if (rc != TNT_OPTS_OK)
+        return rc == TNT_OPTS_HELP ? 1 : 2;
+    /* "--resume DIR": the folder given as the argument */
+    if (o->resume && !o->dir && npos > 0 && is_folder(pos[0]))
+        o->dir = pos[first++];
+    if (npos - first > 1)
+        return tnt_opts_error(PROG, "unexpected argument '%s'", pos[first + 1]);
+    if (npos > first)
+        o->scenario = pos[first];
     return 0;
 }
 
@@ -112,40 +95,19 @@ static int parse_options(int argc, char **argv, options *o, int from_file)
 static int resolve_params(const options *o, tn_ga_params *p)
 {
     tn_error err;
-    long v;
     tn_ga_params_default(p);
     p->threads = 0; /* the command uses every core unless told otherwise */
     tn_error_clear(&err);
     if (o->ga_file && tn_ga_params_load(p, o->ga_file, &err) != TN_OK)
-        return tnt_fail(&err);
-    if (o->pop) {
-        if (parse_int(o->pop, 2, TN_GA_MAX_POPULATION, &v))
-            return tnt_usage_error("evolve", "--pop '%s' is not an integer from 2 to 100000",
-                                   o->pop);
-        p->population = (int)v;
-    }
-    if (o->gens) {
-        if (parse_int(o->gens, 0, INT_MAX, &v))
-            return tnt_usage_error("evolve", "--gens '%s' is not a non-negative integer",
-                                   o->gens);
-        p->generations = (int)v;
-    }
-    if (o->seed) {
-        char *end;
-        unsigned long long s;
-        errno = 0;
-        s = strtoull(o->seed, &end, 10);
-        if (end == o->seed || *end != '\0' || errno || o->seed[0] == '-')
-            return tnt_usage_error("evolve", "--seed '%s' is not a non-negative integer",
-                                   o->seed);
-        p->seed = (uint64_t)s;
-    }
-    if (o->threads) {
-        if (parse_int(o->threads, 0, 4096, &v))
-            return tnt_usage_error("evolve", "--threads '%s' is not an integer from 0 to 4096",
-                                   o->threads);
-        p->threads = (int)v;
-    }
+        return tnt_fail(PROG, &err);
+    if (o->pop_given)
+        p->population = (int)o->pop;
+    if (o->gens_given)
+        p->generations = (int)o->gens;
+    if (o->seed_given)
+        p->seed = (uint64_t)o->seed;
+    if (o->threads_given)
+        p->threads = (int)o->threads;
     return 0;
 }
 
@@ -163,51 +125,58 @@ static const char *absolute(const char *path, char *buf, size_t size)
 
 static int write_args(const char *dir, const options *o, tn_error *err)
 {
-    char path[1024], temp[1100], abs[PATH_MAX + 1024];
-    const char *names[] = {"--ranges", "--ga", "--pop", "--gens", "--seed", "--threads"};
-    const char *vals[6];
-    FILE *f;
+    char path[1024], abs[PATH_MAX + 1024];
+    const char *names[] = {"--pop", "--gens", "--seed", "--threads"};
+    const long vals[] = {o->pop, o->gens, o->seed, o->threads};
+    const int given[] = {o->pop_given, o->gens_given, o->seed_given, o->threads_given};
+    tn_atomic_file f;
     int i;
-    vals[0] = o->ranges, vals[1] = o->ga_file, vals[2] = o->pop, vals[3] = o->gens;
-    vals[4] = o->seed, vals[5] = o->threads;
-    for (i = 0; i < 6; i++)
-        if ((vals[i] && strchr(vals[i], '\n')) || strchr(o->scenario, '\n')) {
-            tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "an argument holds a newline");
-            return -1;
-        }
-    tnt_join(path, sizeof path, dir, "run.args");
-    if (!(f = tnt_atomic_open(path, temp, sizeof temp, err)))
+    if (strchr(o->scenario, '\n') || (o->ranges && strchr(o->ranges, '\n')) ||
+        (o->ga_file && strchr(o->ga_file, '\n'))) {
+        tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "an argument holds a newline");
         return -1;
-    fprintf(f, "%s\n", absolute(o->scenario, abs, sizeof abs));
-    for (i = 0; i < 6; i++) {
-        if (!vals[i])
-            continue;
-        fprintf(f, "%s\n%s\n", names[i], i < 2 ? absolute(vals[i], abs, sizeof abs) : vals[i]);
     }
-    return tnt_atomic_close(f, temp, path, err);
+    tnt_join(path, sizeof path, dir, "run.args");
+    if (tn_atomic_open(&f, path, err) != TN_OK)
+        return -1;
+    fprintf(f.fp, "%s\n", absolute(o->scenario, abs, sizeof abs));
+    if (o->ranges)
+        fprintf(f.fp, "--ranges\n%s\n", absolute(o->ranges, abs, sizeof abs));
+    if (o->ga_file)
+        fprintf(f.fp, "--ga\n%s\n", absolute(o->ga_file, abs, sizeof abs));
+    for (i = 0; i < 4; i++)
+        if (given[i])
+            fprintf(f.fp, "%s\n%ld\n", names[i], vals[i]);
+    return tn_atomic_commit(&f, err) == TN_OK ? 0 : -1;
 }
 
-/* reads DIR/run.args into a NULL-terminated vector of lines (in *buf, freed by the caller);
- * returns the count, 0 when the file is absent, -1 on error (printed) */
+/* reads DIR/run.args into an argument vector, "run.args" first and then one line each (in
+ * *buf, freed by the caller); returns the count, 0 when the file is absent, -1 on error
+ * (printed) */
 static int read_args(const char *dir, char **buf, char **argv, int max)
 {
     char path[1024];
     FILE *f;
-    long n;
-    int argc = 0;
+    long n = 0;
+    int argc = 1, e;
     char *p;
     *buf = NULL;
     tnt_join(path, sizeof path, dir, "run.args");
-    if (!(f = fopen(path, "rb")))
-        return errno == ENOENT ? 0 : -1;
+    if (!(f = fopen(path, "rb"))) {
+        if (errno == ENOENT)
+            return 0;
+        return tnt_failf(PROG, path, "cannot read the run's options: %s", strerror(errno)), -1;
+    }
     if (fseek(f, 0, SEEK_END) || (n = ftell(f)) < 0 || n > 65536 || fseek(f, 0, SEEK_SET) ||
         !(*buf = malloc((size_t)n + 1)) || fread(*buf, 1, (size_t)n, f) != (size_t)n) {
+        e = errno;
         fclose(f);
-        fprintf(stderr, "tentou evolve: %s: cannot read the run's options\n", path);
-        return -1;
+        return tnt_failf(PROG, path, "cannot read the run's options: %s",
+                         n > 65536 ? "larger than 64 KiB" : strerror(e)), -1;
     }
     fclose(f);
     (*buf)[n] = '\0';
+    argv[0] = "run.args";
     for (p = *buf; *p && argc < max - 1;) {
         char *nl = strchr(p, '\n');
         if (nl)
@@ -253,7 +222,8 @@ static int on_generation(const tn_ga_progress *g, void *user)
     fprintf(r->csv, "%d,%.17g,%.17g,%.17g,%.17g,%ld,%.3f\n", g->generation, g->best, g->mean,
             g->worst, g->std, g->evaluations, g->seconds);
     if (fflush(r->csv) != 0 || ferror(r->csv)) {
-        tn_error_set(&r->err, TN_ERR_IO, r->paths.csv, 0, 0, "cannot append a row");
+        tn_error_set(&r->err, TN_ERR_IO, r->paths.csv, 0, 0, "cannot append a row: %s",
+                     strerror(errno));
         r->failed = 1;
         return 1;
     }
@@ -273,177 +243,179 @@ static int exists(const char *path)
 
 #define MAX_ARGS 64
 
-int tnt_cmd_evolve(int argc, char **argv)
+/* The options of the run: the command line, and on --resume DIR the options the run was
+ * started with (DIR/run.args) under those given now. *args_buf keeps the stored strings.
+ * Returns -1 to go on, else the exit status (0 after --help). */
+static int gather_options(int argc, char **argv, options *o, char **args_buf)
 {
-    static tn_scenario sc;
-    char *args_buf = NULL, *stored[MAX_ARGS];
-    options o;
-    tn_ga_params params;
-    tn_ga_problem problem;
-    tn_ga_run_opts ropts;
-    tn_fitness *fit = NULL;
-    run_ctx r;
-    tn_error err;
-    int rc, nstored = 0, workers, resumed = 0, status = 1;
-    struct sigaction sa, old_int, old_term;
-
-    memset(&o, 0, sizeof o);
-    if ((rc = parse_options(argc - 1, argv + 1, &o, 0)) != 0)
+    char *stored[MAX_ARGS];
+    int rc, nstored;
+    memset(o, 0, sizeof *o);
+    *args_buf = NULL;
+    if ((rc = parse_options(argc, argv, o)) != 0)
         return rc == 1 ? 0 : rc;
-    if (o.resume && o.dir) {
-        /* the run's own options first, so that those given now override them */
-        options now = o;
-        nstored = read_args(o.dir, &args_buf, stored, MAX_ARGS);
+    if (o->resume && o->dir) {
+        const char *dir = o->dir;
+        nstored = read_args(dir, args_buf, stored, MAX_ARGS);
         if (nstored < 0)
             return 1;
         if (nstored > 0) {
-            memset(&o, 0, sizeof o);
-            o.dir = now.dir;
-            if ((rc = parse_options(nstored, stored, &o, 1)) != 0) {
-                free(args_buf);
+            memset(o, 0, sizeof *o);
+            if ((rc = parse_options(nstored, stored, o)) != 0 ||
+                (rc = parse_options(argc, argv, o)) != 0)
                 return rc == 1 ? 0 : rc;
-            }
-            o.resume = 1;
-            if (now.scenario)
-                o.scenario = now.scenario;
-#define OVERRIDE(x) if (now.x) o.x = now.x
-            OVERRIDE(ranges);
-            OVERRIDE(ga_file);
-            OVERRIDE(pop);
-            OVERRIDE(gens);
-            OVERRIDE(seed);
-            OVERRIDE(threads);
-#undef OVERRIDE
+            o->dir = dir;
         }
     }
-    if (!o.dir) {
-        free(args_buf);
-        return tnt_usage_error("evolve", "%s", "needs an output folder: -o DIR (or --resume DIR)");
-    }
-    if (!o.scenario) {
-        free(args_buf);
-        return tnt_usage_error("evolve", "%s", o.resume ? "the folder holds no run.args: give "
-                               "the SCENARIO and options of the run" : "needs a SCENARIO file");
-    }
-    if ((rc = resolve_params(&o, &params)) != 0) {
-        free(args_buf);
-        return rc;
-    }
+    if (!o->dir)
+        return tnt_opts_error(PROG, "needs an output folder: -o DIR (or --resume DIR)");
+    if (!o->scenario)
+        return tnt_opts_error(PROG, "%s", o->resume ? "the folder holds no run.args: give the "
+                              "SCENARIO and options of the run" : "needs a SCENARIO file");
+    return -1;
+}
 
-    memset(&r, 0, sizeof r);
+/* Resumes the run in the folder from its checkpoint, or starts one there; 0 on success. */
+static int open_run(run_ctx *r, const options *o, int *resumed)
+{
+    tn_error err;
     tn_error_clear(&err);
-    tnt_evolve_paths_init(&r.paths, o.dir);
-    /* never start over a run's folder: its checkpoint and results are good data */
-    if (!o.resume && (exists(r.paths.checkpoint) || exists(r.paths.csv))) {
-        fprintf(stderr, "tentou evolve: %s already holds a run (%s); continue it with --resume "
-                        "or choose another folder\n", o.dir,
-                exists(r.paths.checkpoint) ? "checkpoint.ga" : "fitness.csv");
-        free(args_buf);
-        return 2;
-    }
-    if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
-        tn_scenario_prepare(&sc, &err) != TN_OK) {
-        free(args_buf);
-        return tnt_fail(&err);
-    }
-    workers = params.threads;
-    if (workers == 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        workers = n < 1 ? 1 : (int)n;
-    }
-    if (workers > params.population)
-        workers = params.population;
-    if (tn_fitness_new(&fit, &sc, workers, &err) != TN_OK) {
-        free(args_buf);
-        return tnt_fail(&err);
-    }
-    tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters itself */
-    if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK) {
-        rc = tnt_fail(&err);
-        goto out;
-    }
-    r.sc = &sc;
-    r.params = &params;
-
+    *resumed = 0;
     /* resume: the checkpoint must load before anything in the folder is touched */
-    if (o.resume && exists(r.paths.checkpoint)) {
-        if (tn_ga_load(r.ga, r.paths.checkpoint, &err) != TN_OK) {
-            tnt_fail(&err);
+    if (o->resume && exists(r->paths.checkpoint)) {
+        if (tn_ga_load(r->ga, r->paths.checkpoint, &err) != TN_OK) {
+            tnt_fail(PROG, &err);
             if (strstr(err.message, "another problem"))
-                fprintf(stderr, "tentou evolve: the run in %s was made with another scenario or "
-                                "range table (its options are in run.args)\n", o.dir);
-            fprintf(stderr, "tentou evolve: nothing in %s was changed\n", o.dir);
-            goto out;
+                fprintf(stderr, "%s: the run in %s was made with another scenario or range "
+                                "table (its options are in run.args)\n", PROG, o->dir);
+            fprintf(stderr, "%s: nothing in %s was changed\n", PROG, o->dir);
+            return -1;
         }
-        resumed = 1;
-        if (tnt_evolve_check_genome(r.paths.init_genes, &sc, &params, NULL, NULL, &err) != 0) {
-            tnt_fail(&err);
-            fprintf(stderr, "tentou evolve: nothing in %s was changed\n", o.dir);
-            goto out;
+        *resumed = 1;
+        if (tnt_evolve_check_genome(r->paths.init_genes, r->sc, r->params, NULL, NULL,
+                                    &err) != 0) {
+            tnt_fail(PROG, &err);
+            fprintf(stderr, "%s: nothing in %s was changed\n", PROG, o->dir);
+            return -1;
         }
-        if (tnt_evolve_rebuild_csv(r.paths.csv, tn_ga_generation(r.ga), &err) != 0) {
-            tnt_fail(&err);
-            goto out;
-        }
+        if (tnt_evolve_rebuild_csv(r->paths.csv, tn_ga_generation(r->ga), &err) != 0)
+            return tnt_fail(PROG, &err), -1;
     } else {
-        if (tnt_make_dir(o.dir, &err) != 0 || tnt_evolve_new_csv(r.paths.csv, &err) != 0) {
-            tnt_fail(&err);
-            goto out;
-        }
-        if (o.resume)
-            fprintf(stderr, "tentou evolve: %s has no checkpoint yet; starting from generation "
-                            "0\n", o.dir);
+        if (tnt_make_dir(o->dir, &err) != 0 || tnt_evolve_new_csv(r->paths.csv, &err) != 0)
+            return tnt_fail(PROG, &err), -1;
+        if (o->resume)
+            fprintf(stderr, "%s: %s has no checkpoint yet; starting from generation 0\n", PROG,
+                    o->dir);
     }
-    if (!resumed && write_args(o.dir, &o, &err) != 0) {
-        tnt_fail(&err);
-        goto out;
-    }
-    if (!(r.csv = fopen(r.paths.csv, "a"))) {
-        fprintf(stderr, "tentou evolve: %s: cannot append: %s\n", r.paths.csv, strerror(errno));
-        goto out;
-    }
-    if (resumed)
-        fprintf(stderr, "evolve: resuming %s at generation %d of %d\n", o.dir,
-                tn_ga_generation(r.ga), params.generations);
+    if (!*resumed && write_args(o->dir, o, &err) != 0)
+        return tnt_fail(PROG, &err), -1;
+    if (!(r->csv = fopen(r->paths.csv, "a")))
+        return tnt_failf(PROG, r->paths.csv, "cannot append: %s", strerror(errno)), -1;
+    if (*resumed)
+        fprintf(stderr, "evolve: resuming %s at generation %d of %d\n", o->dir,
+                tn_ga_generation(r->ga), r->params->generations);
+    return 0;
+}
 
+/* Runs the GA to its end or to a signal, a row, checkpoint and progress line per generation;
+ * returns the exit status. */
+static int run_generations(run_ctx *r, const char *dir)
+{
+    struct sigaction sa, old_int, old_term;
+    tn_ga_run_opts ropts;
+    tn_error err;
+    int rc;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
     stop_flag = 0;
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
-    tnt_progress_init(&r.progress, stderr, "damage");
+    tnt_progress_init(&r->progress, stderr, "damage");
     memset(&ropts, 0, sizeof ropts);
     ropts.stop = &stop_flag;
     ropts.callback = on_generation;
-    ropts.callback_user = &r;
-    rc = tn_ga_run(r.ga, &ropts, &err);
-    tnt_progress_finish(&r.progress);
+    ropts.callback_user = r;
+    tn_error_clear(&err);
+    rc = tn_ga_run(r->ga, &ropts, &err);
+    tnt_progress_finish(&r->progress);
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
-    fclose(r.csv);
-    r.csv = NULL;
-    if (r.failed) {
-        tnt_fail(&r.err);
-        goto out;
-    }
+    if (r->failed)
+        return tnt_fail(PROG, &r->err);
     if (rc == TN_GA_STOPPED) {
         fprintf(stderr, "evolve: stopped by signal %d after generation %d of %d; the checkpoint "
                         "is saved: 'tentou evolve --resume %s' continues\n", (int)stop_signal,
-                tn_ga_generation(r.ga), params.generations, o.dir);
-        status = 128 + (stop_signal ? (int)stop_signal : SIGINT);
+                tn_ga_generation(r->ga), r->params->generations, dir);
+        return 128 + (stop_signal ? (int)stop_signal : SIGINT);
+    }
+    return rc == TN_OK ? 0 : tnt_fail(PROG, &err);
+}
+
+/* evaluation threads: as asked, 0 meaning every core, never more than the population */
+static int worker_count(const tn_ga_params *p)
+{
+    int workers = p->threads;
+    if (workers == 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        workers = n < 1 ? 1 : (int)n;
+    }
+    return workers > p->population ? p->population : workers;
+}
+
+int tnt_cmd_evolve(int argc, char **argv)
+{
+    static tn_scenario sc;
+    char *args_buf = NULL;
+    options o;
+    tn_ga_params params;
+    tn_ga_problem problem;
+    tn_fitness *fit = NULL;
+    run_ctx r;
+    tn_error err;
+    int rc, resumed, status = 1;
+
+    memset(&r, 0, sizeof r);
+    if ((rc = gather_options(argc, argv, &o, &args_buf)) >= 0 ||
+        (rc = resolve_params(&o, &params)) != 0)
+        goto out;
+    rc = 1;
+    tnt_evolve_paths_init(&r.paths, o.dir);
+    /* never start over a run's folder: its checkpoint and results are good data */
+    if (!o.resume && (exists(r.paths.checkpoint) || exists(r.paths.csv))) {
+        tnt_failf(PROG, o.dir, "the folder already holds a run (%s); continue it with --resume "
+                  "or choose another folder", exists(r.paths.checkpoint) ? "checkpoint.ga" :
+                  "fitness.csv");
+        rc = 2;
         goto out;
     }
-    if (rc != TN_OK) {
-        tnt_fail(&err);
+    tn_error_clear(&err);
+    if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
+        tn_scenario_prepare(&sc, &err) != TN_OK ||
+        tn_fitness_new(&fit, &sc, worker_count(&params), &err) != TN_OK) {
+        tnt_fail(PROG, &err);
         goto out;
     }
-    status = tnt_evolve_finish(&r.paths, &sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
+    tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters itself */
+    if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK) {
+        tnt_fail(PROG, &err);
+        goto out;
+    }
+    r.sc = &sc;
+    r.params = &params;
+    if (open_run(&r, &o, &resumed) != 0)
+        goto out;
+    status = run_generations(&r, o.dir);
+    fclose(r.csv);
+    r.csv = NULL;
+    if (status == 0)
+        status = tnt_evolve_finish(&r.paths, &sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
+    rc = status;
 out:
     if (r.csv)
         fclose(r.csv);
     tn_ga_free(r.ga);
     tn_fitness_free(fit);
     free(args_buf);
-    return status;
+    return rc;
 }

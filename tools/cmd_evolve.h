@@ -16,6 +16,8 @@ typedef struct tnt_evolve_paths {
     char summary[1024];     /* summary.yaml */
 } tnt_evolve_paths;
 
+#define PROG "tentou evolve" /* the command's name in its messages */
+
 #define TNT_EVOLVE_CSV_HEADER "generation,best,mean,worst,std,evaluations,seconds"
 
 void tnt_evolve_paths_init(tnt_evolve_paths *p, const char *dir);

@@ -27,17 +27,16 @@ void tnt_evolve_paths_init(tnt_evolve_paths *p, const char *dir)
 int tnt_evolve_write_genome(const char *path, const tn_scenario *sc, const tn_ga_params *params,
                             const double *genes, double fitness, tn_error *err)
 {
-    char temp[1100];
+    tn_atomic_file f;
     int j, n = tn_fitness_ngene(sc);
-    FILE *f = tnt_atomic_open(path, temp, sizeof temp, err);
-    if (!f)
+    if (tn_atomic_open(&f, path, err) != TN_OK)
         return -1;
-    fprintf(f, "%s: fitness and genes as hex floats (exact)\n", GENOME_MAGIC);
-    fprintf(f, "fingerprint %016" PRIx64 "\nngene %d\nfitness %a\n",
+    fprintf(f.fp, "%s: fitness and genes as hex floats (exact)\n", GENOME_MAGIC);
+    fprintf(f.fp, "fingerprint %016" PRIx64 "\nngene %d\nfitness %a\n",
             tn_fitness_fingerprint(sc, params), n, fitness);
     for (j = 0; j < n; j++)
-        fprintf(f, "%a\n", genes[j]);
-    return tnt_atomic_close(f, temp, path, err);
+        fprintf(f.fp, "%a\n", genes[j]);
+    return tn_atomic_commit(&f, err) == TN_OK ? 0 : -1;
 }
 
 int tnt_evolve_check_genome(const char *path, const tn_scenario *sc, const tn_ga_params *params,
@@ -96,18 +95,18 @@ int tnt_evolve_write_keyframe(const char *path, const tn_scenario *sc, const dou
 
 int tnt_evolve_new_csv(const char *path, tn_error *err)
 {
-    char temp[1100];
-    FILE *f = tnt_atomic_open(path, temp, sizeof temp, err);
-    if (!f)
+    tn_atomic_file f;
+    if (tn_atomic_open(&f, path, err) != TN_OK)
         return -1;
-    fprintf(f, "%s\n", TNT_EVOLVE_CSV_HEADER);
-    return tnt_atomic_close(f, temp, path, err);
+    fprintf(f.fp, "%s\n", TNT_EVOLVE_CSV_HEADER);
+    return tn_atomic_commit(&f, err) == TN_OK ? 0 : -1;
 }
 
 int tnt_evolve_rebuild_csv(const char *path, int generation, tn_error *err)
 {
-    char line[1024], temp[1100];
-    FILE *in = fopen(path, "r"), *out;
+    char line[1024];
+    FILE *in = fopen(path, "r");
+    tn_atomic_file out;
     int want = 0, lineno = 1;
     if (!in) {
         tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot read it to resume: %s",
@@ -119,30 +118,29 @@ int tnt_evolve_rebuild_csv(const char *path, int generation, tn_error *err)
         tn_error_set(err, TN_ERR_PARSE, path, 1, 1, "not a fitness.csv of tentou evolve");
         return -1;
     }
-    if (!(out = tnt_atomic_open(path, temp, sizeof temp, err))) {
+    if (tn_atomic_open(&out, path, err) != TN_OK) {
         fclose(in);
         return -1;
     }
-    fputs(line, out);
+    fputs(line, out.fp);
     while (want <= generation && fgets(line, sizeof line, in)) {
         char *end;
         long g = strtol(line, &end, 10);
         lineno++;
         if (end == line || *end != ',' || g != want || !strchr(line, '\n'))
             break;
-        fputs(line, out);
+        fputs(line, out.fp);
         want++;
     }
     fclose(in);
     if (want <= generation) {
-        fclose(out);
-        remove(temp);
+        tn_atomic_abort(&out);
         tn_error_set(err, TN_ERR_PARSE, path, lineno, 1,
                      "expected the row of generation %d (the checkpoint is at generation %d); "
                      "the file cannot be rebuilt, nothing was changed", want, generation);
         return -1;
     }
-    return tnt_atomic_close(out, temp, path, err);
+    return tn_atomic_commit(&out, err) == TN_OK ? 0 : -1;
 }
 
 /* ---- the falls of the initial and final best ---- */
@@ -158,7 +156,7 @@ static int write_fall(const tnt_evolve_paths *p, const char *sub, const tn_scena
     tn_episode_end end;
     snprintf(dir, sizeof dir, "%s/%s", p->dir, sub);
     tn_fitness_control(sc, genes, &c);
-    return tnt_write_fall(sc, &c, scenario, keyframe, dir, 1, s, d, &end);
+    return tnt_write_fall(PROG, sc, &c, scenario, keyframe, dir, 1, s, d, &end);
 }
 
 static void put_time(FILE *f, double t)
@@ -197,91 +195,102 @@ static void put_fall(FILE *f, const char *name, const tn_scenario *sc, const tn_
     }
 }
 
-int tnt_evolve_finish(const tnt_evolve_paths *p, const tn_scenario *sc, const char *scenario,
-                      const char *ranges, const tn_ga *ga, const tn_ga_params *params)
+/* search time from the checkpoint (kept across resumes) */
+static double search_seconds(const char *checkpoint)
 {
-    static double best[2 * TN_MAX_DOFS], init[2 * TN_MAX_DOFS];
-    tn_state *s_init = NULL, *s_best = NULL;
-    tn_damage *d = malloc(2 * sizeof *d);
-    double best_fit, init_fit, reduction, secs;
-    char temp[1100], ckpt_text[64];
-    tn_error err;
-    FILE *f;
-    long evals;
-    int rc = 1;
+    FILE *c = fopen(checkpoint, "r");
+    char line[256], text[64];
+    double secs = 0.0;
+    while (c && fgets(line, sizeof line, c))
+        if (sscanf(line, "seconds %63s", text) == 1)
+            secs = strtod(text, NULL);
+    if (c)
+        fclose(c);
+    return secs;
+}
 
-    tn_error_clear(&err);
-    s_init = tn_state_new(&sc->model);
-    s_best = tn_state_new(&sc->model);
-    if (!d || !s_init || !s_best) {
-        fprintf(stderr, "tentou evolve: out of memory\n");
-        goto out;
-    }
-    best_fit = tn_ga_best(ga, best);
-    if (tnt_evolve_check_genome(p->init_genes, sc, params, init, &init_fit, &err) != 0) {
-        tnt_fail(&err);
-        goto out;
-    }
-    if (tnt_evolve_write_keyframe(p->best_yaml, sc, best, best_fit, "evolved best", params,
-                                  &err) != 0) {
-        tnt_fail(&err);
-        goto out;
-    }
-    if (write_fall(p, "initial-best", sc, scenario, init, "initial-best.yaml", s_init, &d[0]) ||
-        write_fall(p, "best", sc, scenario, best, "best.yaml", s_best, &d[1]))
-        goto out;
-    /* the replay runs the same code on a fresh state: it must give the GA's number */
-    if (d[0].damage != init_fit || d[1].damage != best_fit)
-        fprintf(stderr, "tentou evolve: warning: replayed damage differs from the GA's "
-                        "(initial %.17g vs %.17g, best %.17g vs %.17g)\n", d[0].damage,
-                init_fit, d[1].damage, best_fit);
-    reduction = init_fit > 0 ? 100.0 * (init_fit - best_fit) / init_fit : 0.0;
-    evals = tn_ga_evaluations(ga);
-    /* search time from the checkpoint (kept across resumes) */
-    {
-        FILE *c = fopen(p->checkpoint, "r");
-        char line[256];
-        secs = 0.0;
-        while (c && fgets(line, sizeof line, c))
-            if (sscanf(line, "seconds %63s", ckpt_text) == 1)
-                secs = strtod(ckpt_text, NULL);
-        if (c)
-            fclose(c);
-    }
-    if (!(f = tnt_atomic_open(p->summary, temp, sizeof temp, &err))) {
-        tnt_fail(&err);
-        goto out;
-    }
-    fprintf(f, "# tentou evolve summary\nscenario: %s\nranges: %s\nbody: %s\n", scenario,
-            ranges ? ranges : (sc->ranges_path[0] ? sc->ranges_path : "null"), sc->body_path);
-    fprintf(f, "seed: %" PRIu64 "\npopulation: %d\ngenerations: %d\ngenes: %d\n", params->seed,
-            params->population, params->generations, tn_ga_ngene(ga));
-    fprintf(f, "ga: {tournament: %d, crossover: %s, sbx_eta: %.9g, blx_alpha: %.9g, "
-               "crossover_prob: %.9g, mutation_eta: %.9g, mutation_prob: %.9g, elites: %d}\n",
+/* summary.yaml: the run's settings, its speed and both falls */
+static int write_summary(const tnt_evolve_paths *p, const tn_scenario *sc, const char *scenario,
+                         const char *ranges, const tn_ga *ga, const tn_ga_params *params,
+                         const double fit[2], const tn_damage d[2], tn_state *const s[2],
+                         tn_error *err)
+{
+    double secs = search_seconds(p->checkpoint), reduction;
+    long evals = tn_ga_evaluations(ga);
+    char body[1100], ranges_clean[1100];
+    tn_atomic_file f;
+    if (tn_atomic_open(&f, p->summary, err) != TN_OK)
+        return -1;
+    tnt_clean_path(sc->body_path, body, sizeof body);
+    tnt_clean_path(ranges ? ranges : sc->ranges_path, ranges_clean, sizeof ranges_clean);
+    reduction = fit[0] > 0 ? 100.0 * (fit[0] - fit[1]) / fit[0] : 0.0;
+    fprintf(f.fp, "# tentou evolve summary\nscenario: %s\nranges: %s\nbody: %s\n", scenario,
+            ranges_clean[0] ? ranges_clean : "null", body);
+    fprintf(f.fp, "seed: %" PRIu64 "\npopulation: %d\ngenerations: %d\ngenes: %d\n",
+            params->seed, params->population, params->generations, tn_ga_ngene(ga));
+    fprintf(f.fp, "ga: {tournament: %d, crossover: %s, sbx_eta: %.9g, blx_alpha: %.9g, "
+                  "crossover_prob: %.9g, mutation_eta: %.9g, mutation_prob: %.9g, elites: %d}\n",
             params->tournament, params->crossover == TN_GA_BLX ? "blx" : "sbx", params->sbx_eta,
             params->blx_alpha, params->crossover_prob, params->mutation_eta,
             params->mutation_prob < 0 ? 1.0 / tn_ga_ngene(ga) : params->mutation_prob,
             params->elites);
-    fprintf(f, "kp_range: [%.9g, %.9g]   # N m/rad, log scale\n", sc->reflex_kp_range[0],
+    fprintf(f.fp, "kp_range: [%.9g, %.9g]   # N m/rad, log scale\n", sc->reflex_kp_range[0],
             sc->reflex_kp_range[1]);
-    fprintf(f, "threads: %d\nevaluations: %ld\nwall_time: %.3f   # s of search, resumes "
-               "included\nevaluations_per_second: %.3f\n", tn_ga_threads(ga), evals, secs,
+    fprintf(f.fp, "threads: %d\nevaluations: %ld\nwall_time: %.3f   # s of search, resumes "
+                  "included\nevaluations_per_second: %.3f\n", tn_ga_threads(ga), evals, secs,
             secs > 0 ? (double)evals / secs : 0.0);
-    fprintf(f, "initial_damage: %.17g   # best of generation 0\nfinal_damage: %.17g\n"
-               "reduction_percent: %.6f\n", init_fit, best_fit, reduction);
-    put_fall(f, "initial_best", sc, &d[0], s_init, init_fit, 0);
-    put_fall(f, "final_best", sc, &d[1], s_best, best_fit, tn_ga_generation(ga));
-    if (tnt_atomic_close(f, temp, p->summary, &err) != 0) {
-        tnt_fail(&err);
+    fprintf(f.fp, "initial_damage: %.17g   # best of generation 0\nfinal_damage: %.17g\n"
+                  "reduction_percent: %.6f\n", fit[0], fit[1], reduction);
+    put_fall(f.fp, "initial_best", sc, &d[0], s[0], fit[0], 0);
+    put_fall(f.fp, "final_best", sc, &d[1], s[1], fit[1], tn_ga_generation(ga));
+    if (tn_atomic_commit(&f, err) != TN_OK)
+        return -1;
+    printf("evolve: D %.1f (generation 0's best) -> %.1f after %d generations (%.1f%% lower), "
+           "%ld evaluations, %.1f eval/s -> %s\n", fit[0], fit[1], tn_ga_generation(ga),
+           reduction, evals, secs > 0 ? (double)evals / secs : 0.0, p->dir);
+    return 0;
+}
+
+int tnt_evolve_finish(const tnt_evolve_paths *p, const tn_scenario *sc, const char *scenario,
+                      const char *ranges, const tn_ga *ga, const tn_ga_params *params)
+{
+    static double best[2 * TN_MAX_DOFS], init[2 * TN_MAX_DOFS];
+    tn_state *s[2];
+    tn_damage *d = malloc(2 * sizeof *d);
+    double fit[2];
+    tn_error err;
+    int rc = 1;
+
+    tn_error_clear(&err);
+    s[0] = tn_state_new(&sc->model);
+    s[1] = tn_state_new(&sc->model);
+    if (!d || !s[0] || !s[1]) {
+        tnt_failf(PROG, NULL, "out of memory");
         goto out;
     }
-    printf("evolve: D %.1f (generation 0's best) -> %.1f after %d generations (%.1f%% lower), "
-           "%ld evaluations, %.1f eval/s -> %s\n", init_fit, best_fit, tn_ga_generation(ga),
-           reduction, evals, secs > 0 ? (double)evals / secs : 0.0, p->dir);
+    fit[1] = tn_ga_best(ga, best);
+    if (tnt_evolve_check_genome(p->init_genes, sc, params, init, &fit[0], &err) != 0 ||
+        tnt_evolve_write_keyframe(p->best_yaml, sc, best, fit[1], "evolved best", params,
+                                  &err) != 0) {
+        tnt_fail(PROG, &err);
+        goto out;
+    }
+    if (write_fall(p, "initial-best", sc, scenario, init, "initial-best.yaml", s[0], &d[0]) ||
+        write_fall(p, "best", sc, scenario, best, "best.yaml", s[1], &d[1]))
+        goto out;
+    /* the replay runs the same code on a fresh state: it must give the GA's number */
+    if (d[0].damage != fit[0] || d[1].damage != fit[1])
+        fprintf(stderr, "%s: warning: replayed damage differs from the GA's (initial %.17g vs "
+                        "%.17g, best %.17g vs %.17g)\n", PROG, d[0].damage, fit[0], d[1].damage,
+                fit[1]);
+    if (write_summary(p, sc, scenario, ranges, ga, params, fit, d, s, &err) != 0) {
+        tnt_fail(PROG, &err);
+        goto out;
+    }
     rc = 0;
 out:
-    tn_state_free(s_init);
-    tn_state_free(s_best);
+    tn_state_free(s[0]);
+    tn_state_free(s[1]);
     free(d);
     return rc;
 }

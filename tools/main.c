@@ -4,26 +4,69 @@
 #include <stdio.h>
 #include <string.h>
 
+/* in the order a user meets them: simulate, optimise, export, serve */
 static const tnt_command commands[] = {
-    {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},
     {"fall", tnt_cmd_fall, "simulate one fall: trajectory and damage report"},
-    {"version", tnt_cmd_version, "print the version"},
-    {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
-    {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
     {"evolve", tnt_cmd_evolve, "evolve the reflex that minimises the damage of a fall (GA)"},
+    {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
+    {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
+    {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},
+    {"version", tnt_cmd_version, "print the version"},
 };
+#define NCOMMANDS (sizeof commands / sizeof commands[0])
 
 static void usage(FILE *f)
 {
     size_t i;
     fprintf(f, "usage: tentou COMMAND [ARGS]\n\ncommands:\n");
-    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    for (i = 0; i < NCOMMANDS; i++)
         fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].help);
-    fprintf(f, "\n'tentou COMMAND --help' describes one command.\n");
+    fprintf(f, "\n'tentou COMMAND --help' describes one command; 'tentou --version' prints the "
+               "version.\n");
+}
+
+/* Levenshtein distance of a and b (short words: one row of at most 64 entries) */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t row[65], i, j, la = strlen(a), lb = strlen(b);
+    if (la > 64 || lb > 64)
+        return (size_t)-1;
+    for (j = 0; j <= lb; j++)
+        row[j] = j;
+    for (i = 1; i <= la; i++) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (j = 1; j <= lb; j++) {
+            size_t up = row[j], best = diag + (a[i - 1] != b[j - 1]);
+            if (up + 1 < best)
+                best = up + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            diag = up;
+            row[j] = best;
+        }
+    }
+    return row[lb];
+}
+
+/* the command a mistyped name most likely meant: within 2 edits (1 for short names), or NULL */
+static const char *closest(const char *name)
+{
+    const char *best = NULL;
+    size_t i, best_d = (size_t)-1;
+    for (i = 0; i < NCOMMANDS; i++) {
+        size_t d = edit_distance(name, commands[i].name);
+        if (d < best_d) {
+            best_d = d;
+            best = commands[i].name;
+        }
+    }
+    return best_d <= (strlen(name) <= 3 ? 1u : 2u) ? best : NULL;
 }
 
 int main(int argc, char **argv)
 {
+    const char *guess;
     size_t i;
     if (argc < 2) {
         usage(stderr);
@@ -33,10 +76,16 @@ int main(int argc, char **argv)
         usage(stdout);
         return 0;
     }
-    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (!strcmp(argv[1], "--version") || !strcmp(argv[1], "-V"))
+        return tnt_cmd_version(1, argv + 1);
+    for (i = 0; i < NCOMMANDS; i++)
         if (!strcmp(argv[1], commands[i].name))
             return commands[i].run(argc - 1, argv + 1);
-    fprintf(stderr, "tentou: unknown command '%s'\n", argv[1]);
-    usage(stderr);
+    guess = closest(argv[1]);
+    fprintf(stderr, "tentou: error: %s '%s'", argv[1][0] == '-' ? "unknown option" :
+            "unknown command", argv[1]);
+    if (guess && argv[1][0] != '-')
+        fprintf(stderr, "; did you mean '%s'?", guess);
+    fprintf(stderr, "\n(see 'tentou --help')\n");
     return 2;
 }

@@ -10,7 +10,7 @@
 int tnt_opts_error(const char *prog, const char *fmt, ...)
 {
     va_list ap;
-    fprintf(stderr, "%s: ", prog);
+    fprintf(stderr, "%s: error: ", prog);
     va_start(ap, fmt);
     vfprintf(stderr, fmt, ap);
     va_end(ap);
@@ -95,6 +95,13 @@ int tnt_opts_parse(const char *prog, const char *usage, const tnt_opt *opts, int
                 if (i + 1 >= argc)
                     return tnt_opts_error(prog, "option %s needs a value", arg);
                 value = argv[++i];
+            }
+            if (o->kind == TNT_OPT_LIST) {
+                if (*o->seen >= (int)o->max)
+                    return tnt_opts_error(prog, "option --%s is given more than %.0f times",
+                                          o->name, o->max);
+                ((const char **)o->out)[(*o->seen)++] = value;
+                continue;
             }
             if (store(prog, o, value) != TNT_OPTS_OK)
                 return TNT_OPTS_BAD;

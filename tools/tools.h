@@ -19,24 +19,29 @@ int tnt_cmd_bvh(int argc, char **argv);
 int tnt_cmd_bridge(int argc, char **argv);
 int tnt_cmd_evolve(int argc, char **argv);
 
-/* prints "tentou: file:line:col: error: message" to stderr; returns 1 */
-int tnt_fail(const tn_error *err);
-/* prints a usage error naming the command; returns 2 */
-int tnt_usage_error(const char *cmd, const char *fmt, const char *arg);
+/* One error format for every command, GCC's with the command in front:
+ * "tentou fall: file:line:col: error: message" (prog is "tentou fall"). Both return 1. */
+int tnt_fail(const char *prog, const tn_error *err);
+int tnt_failf(const char *prog, const char *file, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
 /* creates dir (one level) if needed and checks that it is a writable folder; 0 on success */
 int tnt_make_dir(const char *dir, tn_error *err);
-/* opens path's temp file for writing; close with tnt_atomic_close to rename it into place */
-FILE *tnt_atomic_open(const char *path, char *temp, size_t size, tn_error *err);
-int tnt_atomic_close(FILE *f, const char *temp, const char *path, tn_error *err);
+/* 1 when dir is a folder holding anything */
+int tnt_dir_has_entries(const char *dir);
 void tnt_join(char *out, size_t size, const char *dir, const char *name);
+/* path without "./" and "dir/.." detours (lexically), into out */
+void tnt_clean_path(const char *path, char *out, size_t size);
 
 /* Runs the scenario's episode under control c (from the settled start) into dir:
  * trajectory.csv, report.yaml (naming scenario and keyframe, which may be NULL) and, when bvh,
- * trajectory.bvh. *d and *end get the damage and why it ended. Prints the error and returns
+ * trajectory.bvh. *d and *end get the damage and why it ended. Prints the error (as prog) and returns
  * nonzero on failure, leaving no partial file. */
-int tnt_write_fall(const tn_scenario *sc, const tn_control *c, const char *scenario,
-                   const char *keyframe, const char *dir, int bvh, tn_state *s, tn_damage *d,
-                   tn_episode_end *end);
+int tnt_write_fall(const char *prog, const tn_scenario *sc, const tn_control *c,
+                   const char *scenario, const char *keyframe, const char *dir, int bvh,
+                   tn_state *s, tn_damage *d, tn_episode_end *end);
 const char *tnt_end_name(tn_episode_end e); /* "rest", "stopped" or "duration" */
 
 #endif
