@@ -22,7 +22,14 @@ expect() {
     fi
 }
 
-expect "missing file" "cannot open" "$V" --offscreen "$T/nope.csv" -o "$T/frames"
+expect "missing file" "nope.csv: error: cannot open the trajectory: No such file or directory" "$V" --offscreen "$T/nope.csv" -o "$T/frames"
+# the command line: each mistake named as what it is, with the --help hint
+expect "unknown option" "tentou-view: error: unknown option '--foo'" "$V" "$T/demo.csv" --foo bar
+expect "help hint" "(see 'tentou-view --help')" "$V" "$T/demo.csv" --foo
+expect "missing value" "option --time needs a value" "$V" "$T/demo.csv" --snapshot "$T/s.png" --time
+expect "value out of range" "--elevation: '95' is not a number in \[-10, 89\]" "$V" "$T/demo.csv" --elevation 95
+expect "two trajectories" "unexpected argument" "$V" "$T/demo.csv" "$T/demo.csv"
+"$V" --version | grep -qx "tentou-view [0-9][0-9.]*" || { echo "FAIL --version: $("$V" --version)"; fail=1; }
 printf 'time,a,b\n0,1,2\n' >"$T/plain.csv"
 expect "not a trajectory" "not a tentou trajectory" "$V" --offscreen "$T/plain.csv" -o "$T/f"
 sed '4s/r_knee_y/r_knee_q/' "$T/demo.csv" >"$T/renamed.csv"
@@ -47,7 +54,7 @@ mkdir "$T/ro" && chmod a-w "$T/ro"
 if [ "$(id -u)" -ne 0 ]; then
     expect "unwritable dir" "not writable" "$V" --offscreen "$T/demo.csv" -o "$T/ro"
 fi
-expect "unwritable png" "cannot write" "$V" "$T/demo.csv" --snapshot /nonexistent/dir/x.png
+expect "unwritable png" "x.png: error: cannot create a file in its folder: No such file" "$V" "$T/demo.csv" --snapshot /nonexistent/dir/x.png
 expect "filmstrip without step" "needs --every" "$V" --offscreen "$T/demo.csv" --filmstrip "$T/s.png"
 expect "bad size" "--size" "$V" --offscreen "$T/demo.csv" -o "$T/f" --size 10xfoo
 expect "missing golden" "cannot open" "$V" "$T/demo.csv" --check "$T/none.png"

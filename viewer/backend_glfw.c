@@ -8,7 +8,7 @@
 
 static void glfw_error(int code, const char *msg)
 {
-    fprintf(stderr, "tentou-view: GLFW error %d: %s\n", code, msg);
+    tnv_fail("GLFW error %d: %s", code, msg);
 }
 
 static int glfw_make_current(tnv_context *c)

@@ -165,50 +165,35 @@ static void demo_pose(const tn_model *m, tn_state *s, double t)
 
 int tnv_demo_write(const char *path)
 {
+    tn_trajectory_writer w;
+    tn_trajectory_info info;
     tn_model m;
     tn_state *s;
-    char tmp[4096];
-    FILE *f;
-    int i, j, l, ok;
+    tn_error err;
+    int i;
     if (tnv_demo_model(&m))
         return -1;
-    s = tn_state_new(&m);
-    if (!s)
+    if (!(s = tn_state_new(&m)))
         return tnv_fail("out of memory");
-    if (snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof tmp) {
+    /* the library's own writer: the same header, columns and atomic output as a real fall */
+    memset(&info, 0, sizeof info);
+    snprintf(info.body, sizeof info.body, "%s", TNV_DEMO_MODEL);
+    snprintf(info.scenario, sizeof info.scenario, "builtin:demo-fall");
+    tn_error_clear(&err);
+    if (tn_trajectory_open(&w, &m, path, &info, &err) != TN_OK) {
         tn_state_free(s);
-        return tnv_fail("%s: path too long", path);
+        return tnv_fail_error(&err);
     }
-    f = fopen(tmp, "w");
-    if (!f) {
-        tn_state_free(s);
-        return tnv_fail("%s: cannot write: %s", path, strerror(errno));
-    }
-    fprintf(f, "# tentou trajectory 1\n# body: %s\n# scenario: builtin:demo-fall\n", TNV_DEMO_MODEL);
-    fprintf(f, "time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz");
-    for (j = 0; j < m.ndof; j++)
-        fprintf(f, ",%s", m.dof_name[j]);
-    for (l = 0; l < m.nlink; l++)
-        fprintf(f, ",%s_x,%s_y,%s_z", m.link_name[l], m.link_name[l], m.link_name[l]);
-    fputc('\n', f);
     for (i = 0; i <= 120; i++) {
-        double t = i * 0.01;
-        demo_pose(&m, s, t);
-        fprintf(f, "%.3f", t);
-        for (j = 0; j < m.nq; j++)
-            fprintf(f, ",%.9g", s->q[j]);
-        for (l = 0; l < m.nlink; l++)
-            fprintf(f, ",%.6f,%.6f,%.6f", s->link_pos[l][0], s->link_pos[l][1], s->link_pos[l][2]);
-        fputc('\n', f);
+        demo_pose(&m, s, i * 0.01);
+        s->time = i * 0.01;
+        if (tn_trajectory_append(&w, &m, s, &err) != TN_OK)
+            break;
     }
     tn_state_free(s);
-    ok = !ferror(f);
-    if (fclose(f) != 0)
-        ok = 0;
-    if (!ok || rename(tmp, path) != 0) {
-        int e = errno;
-        remove(tmp);
-        return tnv_fail("%s: cannot write: %s", path, strerror(e));
+    if (err.code != TN_OK || tn_trajectory_commit(&w, &err) != TN_OK) {
+        tn_trajectory_abort(&w);
+        return tnv_fail_error(&err);
     }
     return 0;
 }

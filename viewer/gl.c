@@ -8,15 +8,41 @@
 
 #include <GL/gl.h>
 
+int tnv_fail_error(const tn_error *err)
+{
+    char buf[1024];
+    tn_error_format(err, buf, sizeof buf);
+    fprintf(stderr, "tentou-view: %s\n", buf);
+    return -1;
+}
+
+/* the message into err, then the one format: "tentou-view: file:line: error: message" */
+static int fail_v(const char *file, int line, const char *fmt, va_list ap)
+{
+    tn_error err;
+    tn_error_set(&err, TN_ERR_IO, file, line, 0, "%s", "");
+    vsnprintf(err.message, sizeof err.message, fmt, ap);
+    return tnv_fail_error(&err);
+}
+
 int tnv_fail(const char *fmt, ...)
 {
     va_list ap;
-    fputs("tentou-view: ", stderr);
+    int rc;
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    rc = fail_v(NULL, 0, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
-    return -1;
+    return rc;
+}
+
+int tnv_fail_at(const char *file, int line, const char *fmt, ...)
+{
+    va_list ap;
+    int rc;
+    va_start(ap, fmt);
+    rc = fail_v(file, line, fmt, ap);
+    va_end(ap);
+    return rc;
 }
 
 void tnv_read_rgb(int w, int h, unsigned char *rgb)

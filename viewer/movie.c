@@ -25,19 +25,17 @@ static int resolve(const char *path, const char *traj, char *out, size_t n)
 
 int tnv_model_load(tn_model *m, const char *body, const char *ranges, const char *named_by)
 {
-    char bpath[1024], rpath[1024], msg[600];
+    char bpath[1024], rpath[1024];
     tn_error err;
     const char *by = named_by ? named_by : "the command line";
     if (!strcmp(body, TNV_DEMO_MODEL))
         return tnv_demo_model(m);
     if (resolve(body, named_by ? named_by : "", bpath, sizeof bpath))
-        return tnv_fail("%s: body file not found (named by %s)", body, by);
+        return tnv_fail_at(body, 0, "body file not found (named by %s)", by);
     if (ranges && ranges[0] && resolve(ranges, named_by ? named_by : "", rpath, sizeof rpath))
-        return tnv_fail("%s: range table not found (named by %s)", ranges, by);
-    if (tn_model_load(m, bpath, ranges && ranges[0] ? rpath : NULL, &err) != TN_OK) {
-        tn_error_format(&err, msg, sizeof msg);
-        return tnv_fail("%s", msg);
-    }
+        return tnv_fail_at(ranges, 0, "range table not found (named by %s)", by);
+    if (tn_model_load(m, bpath, ranges && ranges[0] ? rpath : NULL, &err) != TN_OK)
+        return tnv_fail_error(&err);
     return 0;
 }
 
@@ -56,26 +54,25 @@ int tnv_movie_load(tnv_movie *mv, const char *path, const char *model_path)
     tn_trajectory_info info;
     tn_trajectory t;
     tn_error err;
-    char msg[600];
     memset(mv, 0, sizeof *mv);
     snprintf(mv->path, sizeof mv->path, "%s", path);
-    if (tn_trajectory_read_info(path, &info, &err) != TN_OK) {
-        tn_error_format(&err, msg, sizeof msg);
-        return tnv_fail("%s", msg);
-    }
+    if (tn_trajectory_read_info(path, &info, &err) != TN_OK)
+        return tnv_fail_error(&err);
     snprintf(mv->body, sizeof mv->body, "%s", model_path ? model_path : info.body);
     snprintf(mv->ranges, sizeof mv->ranges, "%s", info.ranges);
     snprintf(mv->scenario, sizeof mv->scenario, "%s", info.scenario);
     if (!mv->body[0])
-        return tnv_fail("%s: the header names no body ('# body: PATH'); give --model BODY.yaml",
-                        path);
+        return tnv_fail_at(path, 0, "the header names no body ('# body: PATH'); give --model BODY.yaml");
     if (tnv_model_load(&mv->model, mv->body, mv->ranges, path))
         return -1;
     if (tn_trajectory_load(&t, path, &mv->model, &err) != TN_OK) {
-        tn_error_format(&err, msg, sizeof msg);
-        if (err.code == TN_ERR_SCHEMA)
-            return tnv_fail("%s: the trajectory does not match body '%s'", msg, mv->model.name);
-        return tnv_fail("%s", msg);
+        if (err.code == TN_ERR_SCHEMA) {
+            char why[sizeof err.message];
+            memcpy(why, err.message, sizeof why);
+            snprintf(err.message, sizeof err.message, "%.180s: the trajectory does not match "
+                     "body '%s'", why, mv->model.name);
+        }
+        return tnv_fail_error(&err);
     }
     if (tnv_traj_verify(path, &mv->model, &t)) {
         tn_trajectory_free(&t);

@@ -44,12 +44,12 @@ static int dir_writable(const char *dir)
     struct stat st;
     if (stat(dir, &st) != 0) {
         if (mkdir(dir, 0777) != 0)
-            return tnv_fail("%s: cannot create the output directory: %s", dir, strerror(errno));
+            return tnv_fail_at(dir, 0, "cannot create the output directory: %s", strerror(errno));
     } else if (!S_ISDIR(st.st_mode)) {
-        return tnv_fail("%s: not a directory", dir);
+        return tnv_fail_at(dir, 0, "not a directory");
     }
     if (access(dir, W_OK) != 0)
-        return tnv_fail("%s: not writable", dir);
+        return tnv_fail_at(dir, 0, "not writable");
     return 0;
 }
 
@@ -161,29 +161,37 @@ static int shell_quote(const char *s, char *out, size_t n)
 static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *img)
 {
     const char *ext = strrchr(o->video, '.');
-    char tmp[4096], qtmp[8300], cmd[9000];
+    char qtmp[8300], cmd[9000];
     int gif, n = frame_count(mv, o->fps), k, ok = 1;
+    tn_atomic_file out;
+    tn_error err;
     FILE *p;
     if (!ext || (strcmp(ext, ".mp4") && strcmp(ext, ".gif")))
-        return tnv_fail("%s: --video writes .mp4 or .gif files", o->video);
+        return tnv_fail_at(o->video, 0, "--video writes .mp4 or .gif files");
     gif = !strcmp(ext, ".gif");
     if (!have_program("ffmpeg"))
         return tnv_fail("--video needs ffmpeg, which is not installed (on Debian: apt-get "
                         "install ffmpeg); '--offscreen -o DIR' writes the PNG frames instead");
-    /* ffmpeg picks the container from the extension: keep it last in the temp name */
-    snprintf(tmp, sizeof tmp, "%.*s.tmp%ld%s", (int)(ext - o->video), o->video, (long)getpid(),
-             ext);
-    if (shell_quote(tmp, qtmp, sizeof qtmp))
-        return tnv_fail("%s: path too long", o->video);
+    /* ffmpeg writes the atomic output's temporary (the container named, since the temporary's
+     * name has no extension to go by); the commit renames it over the target */
+    tn_error_clear(&err);
+    if (tn_atomic_open(&out, o->video, &err) != TN_OK)
+        return tnv_fail_error(&err);
+    if (shell_quote(out.temp, qtmp, sizeof qtmp)) {
+        tn_atomic_abort(&out);
+        return tnv_fail_at(o->video, 0, "path too long");
+    }
     snprintf(cmd, sizeof cmd,
-             "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - %s %s",
+             "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - %s -f %s %s",
              v->width, v->height, o->fps,
              gif ? "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'"
                  : "-pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'",
-             qtmp);
+             gif ? "gif" : "mp4", qtmp);
     p = popen(cmd, "w");
-    if (!p)
+    if (!p) {
+        tn_atomic_abort(&out);
         return tnv_fail("cannot start ffmpeg: %s", strerror(errno));
+    }
     for (k = 0; k < n && ok; k++) {
         int f = tnv_movie_frame_at(mv, mv->time[0] + k / o->fps);
         tnv_caption_frame(mv, f, v);
@@ -192,14 +200,11 @@ static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image
             ok = 0;
     }
     if (pclose(p) != 0 || !ok) {
-        remove(tmp);
-        return tnv_fail("%s: ffmpeg failed to write the video", o->video);
+        tn_atomic_abort(&out);
+        return tnv_fail_at(o->video, 0, "ffmpeg failed to write the video");
     }
-    if (rename(tmp, o->video) != 0) {
-        int e = errno;
-        remove(tmp);
-        return tnv_fail("%s: cannot write: %s", o->video, strerror(e));
-    }
+    if (tn_atomic_commit(&out, &err) != TN_OK)
+        return tnv_fail_error(&err);
     printf("wrote %s: %d frames at %.4g fps\n", o->video, n, o->fps);
     return 0;
 }
@@ -222,8 +227,9 @@ static int run_check(const tnv_options *o, tnv_image *actual)
     if (tnv_png_read(o->check, &golden))
         return -1;
     if (golden.width != actual->width || golden.height != actual->height) {
-        tnv_fail("%s is %dx%d, the rendering %dx%d: give --size %dx%d", o->check, golden.width,
-                 golden.height, actual->width, actual->height, golden.width, golden.height);
+        tnv_fail_at(o->check, 0, "the golden is %dx%d, the rendering %dx%d: give --size %dx%d",
+                    golden.width, golden.height, actual->width, actual->height, golden.width,
+                    golden.height);
         tnv_image_free(&golden);
         return -1;
     }
@@ -253,7 +259,7 @@ static int run_check(const tnv_options *o, tnv_image *actual)
         sibling(o->check, ".actual.png", apath, sizeof apath);
         sibling(o->check, ".diff.png", dpath, sizeof dpath);
         fprintf(stderr,
-                "tentou-view: %s: %ld of %ld pixels differ (%ld allowed%s)\n"
+                "tentou-view: %s: error: %ld of %ld pixels differ (%ld allowed%s)\n"
                 "  golden drawn by: %s / %s\n  this run:        %s / %s\n"
                 "  wrote %s and %s\n",
                 o->check, ndiff, npix, allowed, same_gl ? ", same renderer: exact" : "",
@@ -261,7 +267,7 @@ static int run_check(const tnv_options *o, tnv_image *actual)
                 golden.version[0] ? golden.version : "(unrecorded)", actual->renderer,
                 actual->version, apath, dpath);
         if (tnv_png_write(apath, actual) || tnv_png_write(dpath, &diff))
-            fprintf(stderr, "tentou-view: could not write the actual and diff images\n");
+            fprintf(stderr, "tentou-view: note: could not write the actual and diff images\n");
         rc = 1;
     } else {
         printf("%s: match (%ld of %ld pixels differ, %ld allowed; %s)\n", o->check, ndiff, npix,

@@ -81,28 +81,16 @@ static int encode(FILE *f, const tnv_image *img)
 
 int tnv_png_write(const char *path, const tnv_image *img)
 {
-    char tmp[4096];
-    FILE *f;
-    int rc;
-    /* a temp file in the same directory, renamed over the target: readers never see half */
-    if (snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof tmp)
-        return tnv_fail("%s: path too long", path);
-    f = fopen(tmp, "wb");
-    if (!f)
-        return tnv_fail("%s: cannot write: %s", path, strerror(errno));
-    rc = encode(f, img);
-    if (fclose(f) != 0)
-        rc = -1;
-    if (rc != 0) {
-        remove(tmp);
-        return tnv_fail("%s: writing the PNG failed (disk full?)", path);
+    tn_atomic_file f;
+    tn_error err;
+    tn_error_clear(&err);
+    if (tn_atomic_open(&f, path, &err) != TN_OK)
+        return tnv_fail_error(&err);
+    if (encode(f.fp, img) != 0) {
+        tn_atomic_abort(&f);
+        return tnv_fail_at(path, 0, "encoding the PNG failed");
     }
-    if (rename(tmp, path) != 0) {
-        int e = errno;
-        remove(tmp);
-        return tnv_fail("%s: cannot write: %s", path, strerror(e));
-    }
-    return 0;
+    return tn_atomic_commit(&f, &err) == TN_OK ? 0 : tnv_fail_error(&err);
 }
 
 int tnv_png_read(const char *path, tnv_image *img)
@@ -117,10 +105,10 @@ int tnv_png_read(const char *path, tnv_image *img)
     png_uint_32 w, h;
     memset(img, 0, sizeof *img);
     if (!f)
-        return tnv_fail("%s: cannot open: %s", path, strerror(errno));
+        return tnv_fail_at(path, 0, "cannot open: %s", strerror(errno));
     if (fread(sig, 1, 8, f) != 8 || png_sig_cmp(sig, 0, 8)) {
         fclose(f);
-        return tnv_fail("%s: not a PNG file", path);
+        return tnv_fail_at(path, 0, "not a PNG file");
     }
     png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
     info = png ? png_create_info_struct(png) : NULL;
@@ -134,7 +122,7 @@ int tnv_png_read(const char *path, tnv_image *img)
         fclose(f);
         free(rows);
         tnv_image_free(img);
-        return tnv_fail("%s: corrupt PNG", path);
+        return tnv_fail_at(path, 0, "corrupt PNG");
     }
     png_init_io(png, f);
     png_set_sig_bytes(png, 8);
@@ -152,7 +140,7 @@ int tnv_png_read(const char *path, tnv_image *img)
         png_get_rowbytes(png, info) != (size_t)w * 3) {
         png_destroy_read_struct(&png, &info, NULL);
         fclose(f);
-        return tnv_fail("%s: unsupported PNG layout or size", path);
+        return tnv_fail_at(path, 0, "unsupported PNG layout or size");
     }
     if (tnv_image_alloc(img, (int)w, (int)h)) {
         png_destroy_read_struct(&png, &info, NULL);

@@ -40,21 +40,21 @@ static int check_frames(const char *path, const tn_model *m, tn_trajectory *t)
 {
     int i, k;
     if (t->nframe < 1)
-        return tnv_fail("%s: no frames", path);
+        return tnv_fail_at(path, 0, "no frames");
     for (i = 0; i < t->nframe; i++) {
         double *q = t->q + (size_t)i * m->nq;
         if (!isfinite(t->time[i]))
-            return tnv_fail("%s: frame %d: time is not finite", path, i + 1);
+            return tnv_fail_at(path, 0, "frame %d: time is not finite", i + 1);
         if (i > 0 && t->time[i] < t->time[i - 1])
-            return tnv_fail("%s: frame %d: time goes backwards (%g after %g)", path, i + 1,
+            return tnv_fail_at(path, 0, "frame %d: time goes backwards (%g after %g)", i + 1,
                             t->time[i], t->time[i - 1]);
         for (k = 0; k < m->nq; k++)
             if (!isfinite(q[k]))
-                return tnv_fail("%s: frame %d: coordinate %d is not finite", path, i + 1, k + 1);
+                return tnv_fail_at(path, 0, "frame %d: coordinate %d is not finite", i + 1, k + 1);
         if (m->floating) {
             double n = sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]);
             if (fabs(n - 1) > 1e-3)
-                return tnv_fail("%s: frame %d: root quaternion has norm %g, not 1", path, i + 1, n);
+                return tnv_fail_at(path, 0, "frame %d: root quaternion has norm %g, not 1", i + 1, n);
             for (k = 3; k < 7; k++)
                 q[k] /= n;
         }
@@ -75,7 +75,7 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t)
     s = tn_state_new(m);
     if (!f || !line || !s) {
         if (!f)
-            tnv_fail("%s: cannot open: %s", path, strerror(errno));
+            tnv_fail_at(path, 0, "cannot open: %s", strerror(errno));
         else
             tnv_fail("out of memory");
         goto done;
@@ -84,14 +84,14 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t)
         int n;
         lineno++;
         if (!strchr(line, '\n') && !feof(f)) {
-            tnv_fail("%s:%d: line longer than %d bytes", path, lineno, LINE_MAX_LEN - 1);
+            tnv_fail_at(path, lineno, "line longer than %d bytes", LINE_MAX_LEN - 1);
             goto done;
         }
         if (line[0] == '#' || line[0] == '\n' || line[0] == '\r')
             continue;
         n = split(line, field, MAX_COLS);
         if (n < 0) {
-            tnv_fail("%s:%d: more than %d columns", path, lineno, MAX_COLS);
+            tnv_fail_at(path, lineno, "more than %d columns", MAX_COLS);
             goto done;
         }
         if (ncol < 0) {
@@ -111,15 +111,15 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t)
                         col_link[l] = j;
                 }
                 if (!ok) {
-                    tnv_fail("%s:%d: column '%s' names no link of body '%s': the trajectory "
-                             "does not match the model", path, lineno, field[j], m->name);
+                    tnv_fail_at(path, lineno, "column '%s' names no link of body '%s': the "
+                                "trajectory does not match the model", field[j], m->name);
                     goto done;
                 }
             }
             continue;
         }
         if (n != ncol) {
-            tnv_fail("%s:%d: %d fields, the header has %d", path, lineno, n, ncol);
+            tnv_fail_at(path, lineno, "%d fields, the header has %d", n, ncol);
             goto done;
         }
         if (frame >= t->nframe)
@@ -134,15 +134,15 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t)
                 char *end;
                 double e = strtod(field[col_link[l] + j], &end) - s->link_pos[l][j];
                 if (end == field[col_link[l] + j] || *end) {
-                    tnv_fail("%s:%d: '%s' is not a number", path, lineno, field[col_link[l] + j]);
+                    tnv_fail_at(path, lineno, "'%s' is not a number", field[col_link[l] + j]);
                     goto done;
                 }
                 d += e * e;
             }
             if (!(sqrt(d) <= LINK_TOLERANCE)) {
-                tnv_fail("%s:%d: link '%s' was recorded %.3f m from where body '%s' puts it: "
-                         "the trajectory does not match the model", path, lineno,
-                         m->link_name[l], sqrt(d), m->name);
+                tnv_fail_at(path, lineno, "link '%s' was recorded %.3f m from where body '%s' "
+                            "puts it: the trajectory does not match the model",
+                            m->link_name[l], sqrt(d), m->name);
                 goto done;
             }
         }

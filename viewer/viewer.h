@@ -3,7 +3,7 @@
  * The library's scene description (tentou/scene.h) says what to draw; draw.c draws it with
  * fixed-function OpenGL 1.x into whatever context is current; a back end (OSMesa offscreen or a
  * GLFW window) owns that context. Functions returning int give 0 on success and -1 after
- * printing one "tentou-view: ..." line to stderr. */
+ * printing one "tentou-view: file:line: error: message" line to stderr. */
 #ifndef TENTOU_VIEWER_H
 #define TENTOU_VIEWER_H
 
@@ -17,13 +17,21 @@
 #define TNV_CAPTION_LEN 112  /* bytes of one caption line */
 #define TNV_MAX_SIZE 8192    /* largest image edge (pixels) */
 
-/* ---- errors ---- */
-/* Prints "tentou-view: " and the message to stderr; returns -1. */
+/* ---- errors, in the format of every tentou program ---- */
+/* Prints "tentou-view: error: message" to stderr; returns -1. */
 int tnv_fail(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
+/* Prints "tentou-view: file:line: error: message" (line 0: none) to stderr; returns -1. */
+int tnv_fail_at(const char *file, int line, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/* Prints a library error as "tentou-view: file:line:col: error: message"; returns -1. */
+int tnv_fail_error(const tn_error *err);
 
 typedef struct tnv_view tnv_view;
 
@@ -170,6 +178,7 @@ typedef struct tnv_options {
     int peaks;                                  /* colour by peak force */
     double azimuth, elevation;                  /* camera direction (rad) */
     int frames;                                 /* window: close after this many, 0 = never */
+    int offscreen;                              /* --offscreen */
 } tnv_options;
 
 int tnv_run_offscreen(const tnv_options *o);
