@@ -323,7 +323,8 @@ static tn_status slurp(const char *path, char **out, long *len, tn_error *err)
                             strerror(errno));
     if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
         fclose(f);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "GA checkpoint: cannot size the file");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "GA checkpoint: cannot size the file: %s",
+                            strerror(errno));
     }
     if (n > MAX_FILE_BYTES) {
         fclose(f);
@@ -336,9 +337,11 @@ static tn_status slurp(const char *path, char **out, long *len, tn_error *err)
         return tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "GA checkpoint: out of memory");
     }
     if (fread(s, 1, (size_t)n, f) != (size_t)n) {
+        int e = ferror(f) ? errno : 0;
         fclose(f);
         free(s);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "GA checkpoint: read error");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "GA checkpoint: read error: %s",
+                            e ? strerror(e) : "the file ended early");
     }
     fclose(f);
     s[n] = '\0';

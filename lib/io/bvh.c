@@ -2,6 +2,7 @@
 #include "tentou/bvh.h"
 #include "engine/spatial.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -274,7 +275,8 @@ static tn_status write_bvh(const char *path, const tn_model *m, frame_fn frame, 
     memset(prev, 0, sizeof prev);
     f = fopen(temp, "w");
     if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write a BVH file here");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write a BVH file here: %s",
+                            strerror(errno));
 
     fputs("HIERARCHY\n", f);
     put_node(f, m, 0, 0);
@@ -284,11 +286,14 @@ static tn_status write_bvh(const char *path, const tn_model *m, frame_fn frame, 
         put_frame(f, m, order, q, prev);
     }
 
+    errno = 0;
     bad = ferror(f) | fflush(f);
     bad |= fclose(f);
     if (bad || rename(temp, path) != 0) {
+        int e = errno;
         remove(temp);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the BVH file");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the BVH file: %s",
+                            e ? strerror(e) : "write error");
     }
     return TN_OK;
 }

@@ -1,6 +1,7 @@
 /* Trajectory CSV files: atomic writer and a validating reader. */
 #include "tentou/trajectory.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,7 +19,8 @@ tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const c
     snprintf(w->temp, sizeof w->temp, "%s.tmp", path);
     w->file = fopen(w->temp, "w");
     if (!w->file)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the trajectory here");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the trajectory here: %s",
+                            strerror(errno));
     fprintf(w->file, "# tentou trajectory 1\n");
     if (info && info->body[0])
         fprintf(w->file, "# body: %s\n", info->body);
@@ -60,12 +62,15 @@ tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err)
     int bad;
     if (!w->file)
         return tn_error_set(err, TN_ERR_ARG, w->path, 0, 0, "the trajectory is not open");
+    errno = 0;
     bad = ferror(w->file) | fflush(w->file);
     bad |= fclose(w->file);
     w->file = NULL;
     if (bad || rename(w->temp, w->path) != 0) {
+        int e = errno;
         remove(w->temp);
-        return tn_error_set(err, TN_ERR_IO, w->path, 0, 0, "cannot write the trajectory");
+        return tn_error_set(err, TN_ERR_IO, w->path, 0, 0, "cannot write the trajectory: %s",
+                            e ? strerror(e) : "write error");
     }
     return TN_OK;
 }
@@ -120,7 +125,8 @@ tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn
     int lineno = 0, ok = 0;
     memset(info, 0, sizeof *info);
     if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
+                            strerror(errno));
     while (read_line(f, &line, &cap) >= 0) {
         lineno++;
         if (line[0] != '#')
@@ -182,7 +188,8 @@ tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model 
         return st;
     f = fopen(path, "r");
     if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
+                            strerror(errno));
     while (read_line(f, &line, &cap) >= 0) {
         char *p, *end;
         int i;

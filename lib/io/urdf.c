@@ -233,7 +233,8 @@ tn_status tn_urdf_fwrite(const tn_model *m, FILE *f, tn_error *err)
     s.f = f;
     out_model(&s, m);
     if (s.failed || ferror(f))
-        return tn_error_set(err, TN_ERR_IO, NULL, 0, 0, "writing the URDF failed");
+        return tn_error_set(err, TN_ERR_IO, NULL, 0, 0, "writing the URDF failed: %s",
+                            strerror(errno));
     return TN_OK;
 }
 
