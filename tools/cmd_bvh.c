@@ -95,8 +95,8 @@ int tnt_cmd_bvh(int argc, char **argv)
     if (tn_model_load(&m, body, ranges, &err) != TN_OK) {
         tnt_fail(PROG, &err);
         if (body == body_buf)
-            fprintf(stderr, "%s: (the body named in %s's header; give --model BODY.yaml)\n",
-                    PROG, traj);
+            fprintf(stderr, "%s: note: the body is named in %s's header; give --model "
+                            "BODY.yaml\n", PROG, traj);
         return 1;
     }
     if (tn_trajectory_load(&t, traj, &m, &err) != TN_OK)

@@ -286,16 +286,16 @@ static int open_run(run_ctx *r, const options *o, int *resumed)
         if (tn_ga_load(r->ga, r->paths.checkpoint, &err) != TN_OK) {
             tnt_fail(PROG, &err);
             if (strstr(err.message, "another problem"))
-                fprintf(stderr, "%s: the run in %s was made with another scenario or range "
-                                "table (its options are in run.args)\n", PROG, o->dir);
-            fprintf(stderr, "%s: nothing in %s was changed\n", PROG, o->dir);
+                fprintf(stderr, "%s: note: the run in %s was made with another scenario or "
+                                "range table (its options are in run.args)\n", PROG, o->dir);
+            fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, o->dir);
             return -1;
         }
         *resumed = 1;
         if (tnt_evolve_check_genome(r->paths.init_genes, r->sc, r->params, NULL, NULL,
                                     &err) != 0) {
             tnt_fail(PROG, &err);
-            fprintf(stderr, "%s: nothing in %s was changed\n", PROG, o->dir);
+            fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, o->dir);
             return -1;
         }
         if (tnt_evolve_rebuild_csv(r->paths.csv, tn_ga_generation(r->ga), &err) != 0)
@@ -304,8 +304,8 @@ static int open_run(run_ctx *r, const options *o, int *resumed)
         if (tnt_make_dir(o->dir, &err) != 0 || tnt_evolve_new_csv(r->paths.csv, &err) != 0)
             return tnt_fail(PROG, &err), -1;
         if (o->resume)
-            fprintf(stderr, "%s: %s has no checkpoint yet; starting from generation 0\n", PROG,
-                    o->dir);
+            fprintf(stderr, "%s: note: %s has no checkpoint yet; starting from generation 0\n",
+                    PROG, o->dir);
     }
     if (!*resumed && write_args(o->dir, o, &err) != 0)
         return tnt_fail(PROG, &err), -1;

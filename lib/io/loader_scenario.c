@@ -196,6 +196,28 @@ static tn_status read_damage(const tni_yfile *f, const tni_ynode *n, tn_scenario
     return TN_OK;
 }
 
+/* Another kind of file in a scenario's place (the range table or the body given instead, a
+ * common slip) is named by what its top-level keys say it is, not refused key by key. */
+static tn_status check_kind(const tni_yfile *f, const tni_ynode *r, tn_error *err)
+{
+    static const struct { const char *key, *kind, *hint; } kinds[] = {
+        {"dofs", "a joint-range table", "give it with --ranges"},
+        {"links", "a body file", "a scenario names its body under 'body:'"},
+        {"keyframe", "a reflex keyframe", "give it with --keyframe"},
+        {"population", "a GA settings file", "give it to 'tentou evolve --ga'"},
+        {"generations", "a GA settings file", "give it to 'tentou evolve --ga'"},
+    };
+    const tni_ynode *k;
+    size_t i;
+    if (r->kind != TNI_YMAP || tni_yaml_get(r, "body"))
+        return TN_OK;
+    for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+        if ((k = tni_yaml_get(r, kinds[i].key)))
+            return tni_yaml_key_error(f, k, err, "this is %s (top-level '%s'), not a scenario; "
+                                      "%s", kinds[i].kind, kinds[i].key, kinds[i].hint);
+    return TN_OK;
+}
+
 tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
                            tn_error *err)
 {
@@ -219,7 +241,7 @@ tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges
     if ((st = tni_yaml_load(&f, path, err)))
         return st;
     r = f.root;
-    if ((st = tni_yaml_map(&f, r, keys, err)) ||
+    if ((st = check_kind(&f, r, err)) || (st = tni_yaml_map(&f, r, keys, err)) ||
         (st = tni_yaml_key_string(&f, r, "body", 1, &text, err)))
         goto done;
     resolve(path, text, sc->body_path, sizeof sc->body_path);
