@@ -32,7 +32,7 @@ expect "two trajectories" "unexpected argument" "$V" "$T/demo.csv" "$T/demo.csv"
 "$V" --version | grep -qx "tentou-view [0-9][0-9.]*" || { echo "FAIL --version: $("$V" --version)"; fail=1; }
 printf 'time,a,b\n0,1,2\n' >"$T/plain.csv"
 expect "not a trajectory" "not a tentou trajectory" "$V" --offscreen "$T/plain.csv" -o "$T/f"
-sed '4s/r_knee_y/r_knee_q/' "$T/demo.csv" >"$T/renamed.csv"
+sed '/^time,/s/r_knee_y/r_knee_q/' "$T/demo.csv" >"$T/renamed.csv"
 expect "unknown column" "does not match" "$V" --offscreen "$T/renamed.csv" -o "$T/f"
 # a body without the column: drop r_knee_y everywhere
 awk -F, '/^#/{print;next} !k{for(i=1;i<=NF;i++)if($i=="r_knee_y")k=i}
@@ -42,9 +42,10 @@ expect "missing DOF column" "expects 'r_knee_y'" "$V" --offscreen "$T/dropped.cs
 awk -F, 'BEGIN{OFS=","} /^#/{print;next} !k{for(i=1;i<=NF;i++)if($i=="pelvis_x")k=i}
     n++==1{$k=$k+0.1} {print}' "$T/demo.csv" >"$T/moved.csv"
 expect "other body's links" "does not match the model" "$V" --offscreen "$T/moved.csv" -o "$T/f"
-sed '10s/,[^,]*$//' "$T/demo.csv" >"$T/short.csv"
+row=$(($(grep -c '^#' "$T/demo.csv") + 6)) # a frame's row, past the comments and the header
+sed "${row}s/,[^,]*\$//" "$T/demo.csv" >"$T/short.csv"
 expect "short row" "fields, the header has" "$V" --offscreen "$T/short.csv" -o "$T/f"
-sed '10s/^\([^,]*\),/\1x,/' "$T/demo.csv" >"$T/nan.csv"
+sed "${row}s/^\([^,]*\),/\1x,/" "$T/demo.csv" >"$T/nan.csv"
 expect "bad number" "expected a number" "$V" --offscreen "$T/nan.csv" -o "$T/f"
 sed 's|^# body: .*|# body: /nonexistent/body.yaml|' "$T/demo.csv" >"$T/nobody.csv"
 expect "missing body file" "body file not found" "$V" --offscreen "$T/nobody.csv" -o "$T/f"

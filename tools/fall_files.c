@@ -26,17 +26,20 @@ const char *tnt_end_name(tn_episode_end e)
     return e == TN_END_REST ? "rest" : e == TN_END_CALLER ? "stopped" : "duration";
 }
 
-/* the report: what was run, how it ended, the damage */
+/* the report: what was run, how it ended, the damage (paths as the loader resolved them,
+ * written without "dir/.." detours so a reader sees where the files are) */
 static int write_report(const char *path, const tn_scenario *sc, const char *scenario,
                         const char *keyframe, tn_episode_end end, const tn_damage *d,
                         tn_error *err)
 {
+    char body[1100], ranges[1100];
     tn_atomic_file f;
     if (tn_atomic_open(&f, path, err) != TN_OK)
         return -1;
+    tnt_clean_path(sc->body_path, body, sizeof body);
+    tnt_clean_path(sc->ranges_path, ranges, sizeof ranges);
     fprintf(f.fp, "# tentou fall report\nscenario: %s\nbody: %s\nranges: %s\nkeyframe: %s\n",
-            scenario, sc->body_path, sc->ranges_path[0] ? sc->ranges_path : "null",
-            keyframe ? keyframe : "null");
+            scenario, body, ranges[0] ? ranges : "null", keyframe ? keyframe : "null");
     fprintf(f.fp, "end: %s\n", tnt_end_name(end));
     tn_damage_print_yaml(d, &sc->model, f.fp);
     return tn_atomic_commit(&f, err) == TN_OK ? 0 : -1;
@@ -74,8 +77,8 @@ int tnt_write_fall(const char *prog, const tn_scenario *sc, const tn_control *c,
     if (tn_scenario_start(sc, s, &err) != TN_OK)
         return tnt_fail(prog, &err);
     memset(&info, 0, sizeof info);
-    snprintf(info.body, sizeof info.body, "%s", sc->body_path);
-    snprintf(info.ranges, sizeof info.ranges, "%s", sc->ranges_path);
+    tnt_clean_path(sc->body_path, info.body, sizeof info.body);
+    tnt_clean_path(sc->ranges_path, info.ranges, sizeof info.ranges);
     snprintf(info.scenario, sizeof info.scenario, "%s", scenario);
     memset(&rec, 0, sizeof rec);
     if (tn_trajectory_open(&rec.traj, &sc->model, traj_path, &info, &err) != TN_OK)

@@ -8,6 +8,24 @@
 static const char *const root_cols[7] = {"root_x", "root_y", "root_z", "root_qw",
                                          "root_qx", "root_qy", "root_qz"};
 
+/* What every column is and its unit, as header comments (readers skip '#' lines). */
+static void put_column_notes(FILE *f, const tn_model *m)
+{
+    const char *first_link = m->link_name[0], *last_link = m->link_name[m->nlink - 1];
+    fprintf(f, "# column time: simulated time (s)\n");
+    if (m->floating) {
+        fprintf(f, "# column root_x,root_y,root_z: the root link's (%s) origin in the world "
+                   "frame (m; z up)\n", first_link);
+        fprintf(f, "# column root_qw,root_qx,root_qy,root_qz: the root link's orientation, a "
+                   "unit quaternion, w first\n");
+    }
+    if (m->ndof > 0)
+        fprintf(f, "# column %s .. %s: the %d joint angles, in the body's DOF order (rad)\n",
+                m->dof_name[0], m->dof_name[m->ndof - 1], m->ndof);
+    fprintf(f, "# column %s_x,%s_y,%s_z .. %s_z: each link's origin in the world frame (m)\n",
+            first_link, first_link, first_link, last_link);
+}
+
 tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
                              const tn_trajectory_info *info, tn_error *err)
 {
@@ -28,6 +46,7 @@ tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const c
         fprintf(w->file, "# ranges: %s\n", info->ranges);
     if (info && info->scenario[0])
         fprintf(w->file, "# scenario: %s\n", info->scenario);
+    put_column_notes(w->file, m);
     fprintf(w->file, "time");
     if (m->floating)
         for (i = 0; i < 7; i++)

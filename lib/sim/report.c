@@ -21,7 +21,10 @@ void tn_damage_print_yaml(const tn_damage *d, const tn_model *m, FILE *f)
         fprintf(f, "  %s:\n", m->link_name[l]);
         fprintf(f, "    weight: %.9g\n", m->link_damage_weight[l]);
         fprintf(f, "    peak_force: %.9g       # N, vertical\n", d->link_peak_force[l]);
-        fprintf(f, "    peak_time: %.9g\n", d->link_peak_time[l]);
+        if (d->link_first_impact[l] < 0)
+            fprintf(f, "    peak_time: null         # never touched the floor\n");
+        else
+            fprintf(f, "    peak_time: %.9g          # s\n", d->link_peak_time[l]);
         fprintf(f, "    impulse: %.9g          # N s, vertical\n", d->link_impulse[l]);
         if (d->link_first_impact[l] < 0)
             fprintf(f, "    first_impact: null      # never touched the floor\n");
