@@ -1,11 +1,30 @@
 /* Trajectory CSV files: atomic writer and a validating reader. */
 #include "tentou/trajectory.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
 static const char *const root_cols[7] = {"root_x", "root_y", "root_z", "root_qw",
                                          "root_qx", "root_qy", "root_qz"};
+
+/* What every column is and its unit, as header comments (readers skip '#' lines). */
+static void put_column_notes(FILE *f, const tn_model *m)
+{
+    const char *first_link = m->link_name[0], *last_link = m->link_name[m->nlink - 1];
+    fprintf(f, "# column time: simulated time (s)\n");
+    if (m->floating) {
+        fprintf(f, "# column root_x,root_y,root_z: the root link's (%s) origin in the world "
+                   "frame (m; z up)\n", first_link);
+        fprintf(f, "# column root_qw,root_qx,root_qy,root_qz: the root link's orientation, a "
+                   "unit quaternion, w first\n");
+    }
+    if (m->ndof > 0)
+        fprintf(f, "# column %s .. %s: the %d joint angles, in the body's DOF order (rad)\n",
+                m->dof_name[0], m->dof_name[m->ndof - 1], m->ndof);
+    fprintf(f, "# column %s_x,%s_y,%s_z .. %s_z: each link's origin in the world frame (m)\n",
+            first_link, first_link, first_link, last_link);
+}
 
 tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
                              const tn_trajectory_info *info, tn_error *err)
@@ -18,7 +37,8 @@ tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const c
     snprintf(w->temp, sizeof w->temp, "%s.tmp", path);
     w->file = fopen(w->temp, "w");
     if (!w->file)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the trajectory here");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the trajectory here: %s",
+                            strerror(errno));
     fprintf(w->file, "# tentou trajectory 1\n");
     if (info && info->body[0])
         fprintf(w->file, "# body: %s\n", info->body);
@@ -26,6 +46,7 @@ tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const c
         fprintf(w->file, "# ranges: %s\n", info->ranges);
     if (info && info->scenario[0])
         fprintf(w->file, "# scenario: %s\n", info->scenario);
+    put_column_notes(w->file, m);
     fprintf(w->file, "time");
     if (m->floating)
         for (i = 0; i < 7; i++)
@@ -60,12 +81,15 @@ tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err)
     int bad;
     if (!w->file)
         return tn_error_set(err, TN_ERR_ARG, w->path, 0, 0, "the trajectory is not open");
+    errno = 0;
     bad = ferror(w->file) | fflush(w->file);
     bad |= fclose(w->file);
     w->file = NULL;
     if (bad || rename(w->temp, w->path) != 0) {
+        int e = errno;
         remove(w->temp);
-        return tn_error_set(err, TN_ERR_IO, w->path, 0, 0, "cannot write the trajectory");
+        return tn_error_set(err, TN_ERR_IO, w->path, 0, 0, "cannot write the trajectory: %s",
+                            e ? strerror(e) : "write error");
     }
     return TN_OK;
 }
@@ -120,7 +144,8 @@ tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn
     int lineno = 0, ok = 0;
     memset(info, 0, sizeof *info);
     if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
+                            strerror(errno));
     while (read_line(f, &line, &cap) >= 0) {
         lineno++;
         if (line[0] != '#')
@@ -182,7 +207,8 @@ tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model 
         return st;
     f = fopen(path, "r");
     if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory");
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
+                            strerror(errno));
     while (read_line(f, &line, &cap) >= 0) {
         char *p, *end;
         int i;
