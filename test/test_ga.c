@@ -12,6 +12,7 @@
 #include "tentou/rng.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -508,6 +509,118 @@ static void compare_runs(const history *a, const history *b, const double *xa, c
     assert_memory_equal(xa, xb, N * sizeof(double));
 }
 
+/* ---- one search shared by several processes (tn_ga_problem.share) ---- */
+
+#define NPROC 3
+typedef struct shared_search {
+    pthread_barrier_t barrier;
+    double slot[NPROC][64]; /* each process's part of the current generation */
+} shared_search;
+
+typedef struct process {
+    shared_search *all;
+    int index;
+    long calls; /* fitness calls this process made */
+    history h;
+    double best[N];
+} process;
+
+static double counted_rastrigin(const double *x, int n, void *user, int worker)
+{
+    ((process *)user)->calls++;
+    return rastrigin(x, n, NULL, worker);
+}
+
+/* an in-memory allreduce: every process adds up all the parts in the same order */
+static void share_in_memory(double *part, int n, void *user)
+{
+    process *me = user;
+    int i, k;
+    memcpy(me->all->slot[me->index], part, (size_t)n * sizeof *part);
+    pthread_barrier_wait(&me->all->barrier);
+    for (i = 0; i < n; i++) {
+        double sum = -0.0;
+        for (k = 0; k < NPROC; k++)
+            sum += me->all->slot[k][i];
+        part[i] = sum;
+    }
+    pthread_barrier_wait(&me->all->barrier); /* nobody writes the next part before all read */
+}
+
+static tn_ga_params shared_params(void)
+{
+    tn_ga_params p;
+    tn_ga_params_default(&p);
+    p.population = 31; /* not a multiple of the process count */
+    p.generations = 40;
+    p.elites = 2;
+    return p;
+}
+
+static void *run_process(void *arg)
+{
+    process *me = arg;
+    tn_ga_problem pb = problem(counted_rastrigin, me);
+    tn_ga_params p = shared_params();
+    tn_ga *ga;
+    pb.share_index = me->index;
+    pb.share_count = NPROC;
+    pb.share = share_in_memory;
+    pb.share_user = me;
+    ga = make(&pb, &p);
+    history_init(&me->h);
+    run(ga, &me->h, NULL);
+    tn_ga_best(ga, me->best);
+    tn_ga_free(ga);
+    return NULL;
+}
+
+/* three processes sharing a search each evaluate about a third of it and all end with the
+ * history and best genome of one process searching alone, bit for bit */
+static void test_shared_search(void **state)
+{
+    static shared_search all;
+    static process procs[NPROC], alone;
+    pthread_t th[NPROC];
+    tn_ga_problem pb;
+    tn_ga_params p = shared_params();
+    tn_ga *ga;
+    tn_error err;
+    int k;
+    (void)state;
+    pthread_barrier_init(&all.barrier, NULL, NPROC);
+    for (k = 0; k < NPROC; k++) {
+        procs[k].all = &all;
+        procs[k].index = k;
+        assert_int_equal(pthread_create(&th[k], NULL, run_process, &procs[k]), 0);
+    }
+    for (k = 0; k < NPROC; k++)
+        pthread_join(th[k], NULL);
+    pthread_barrier_destroy(&all.barrier);
+
+    pb = problem(counted_rastrigin, &alone);
+    ga = make(&pb, &p);
+    history_init(&alone.h);
+    assert_int_equal(run(ga, &alone.h, NULL), TN_OK);
+    tn_ga_best(ga, alone.best);
+    tn_ga_free(ga);
+    for (k = 0; k < NPROC; k++) {
+        compare_runs(&alone.h, &procs[k].h, alone.best, procs[k].best);
+        assert_true(procs[k].calls >= alone.calls / NPROC - 41 &&
+                    procs[k].calls <= alone.calls / NPROC + 41); /* a third, +-1 a generation */
+    }
+    assert_int_equal(procs[0].calls + procs[1].calls + procs[2].calls, alone.calls);
+
+    /* a share count without a share function, or an index out of range, is refused */
+    pb.share_count = 2;
+    pb.share = NULL;
+    assert_int_equal(tn_ga_new(&ga, &pb, &p, &err), TN_ERR_ARG);
+    pb.share = share_in_memory;
+    pb.share_index = 2;
+    assert_int_equal(tn_ga_new(&ga, &pb, &p, &err), TN_ERR_ARG);
+    assert_non_null(strstr(err.message, "shared search"));
+}
+
 /* 1, 2 and 4 threads give bit-identical genomes and histories (and all threads took part) */
 static void test_threads_identical(void **state)
 {
@@ -887,6 +1000,7 @@ int main(void)
         cmocka_unit_test(test_bad_checkpoints),
         cmocka_unit_test(test_bad_params),
         cmocka_unit_test(test_initial_spread),
+        cmocka_unit_test(test_shared_search),
     };
     return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
 }

@@ -90,6 +90,17 @@ typedef struct tn_ga_problem {
     void *user;                    /* passed to fitness and fitness_many */
     const double *init_center;     /* (ngene) centre of the initial population in real units
                                       when params.init_spread > 0; NULL: the bounds' middle */
+    /* One search shared by several processes (MPI ranks, machines): each runs the same GA with
+     * the same parameters and evaluates only its share of every generation -- the k-th genome
+     * still without a fitness goes to process k % share_count -- then share(part, n, user)
+     * turns part (n: this process's new fitness values, -0.0 elsewhere) into the element-wise
+     * sum over the processes (an allreduce; exact in any order, -0.0 being the identity of
+     * addition), so that every process holds the same generation and the results are bit for
+     * bit those of one process. share NULL: this process evaluates all. */
+    int share_index;               /* this process, 0 .. share_count-1 */
+    int share_count;               /* processes sharing the search; 0 or 1: none */
+    void (*share)(double *part, int n, void *user);
+    void *share_user;
     uint64_t fingerprint;          /* caller's hash of everything else that defines the
                                       problem (scenario, model...): a checkpoint with another
                                       fingerprint is refused; see tn_ga_hash */

@@ -75,6 +75,11 @@ tn_status tn_ga_check(const tn_ga_problem *pb, const tn_ga_params *p, tn_error *
             return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
                                 "GA: the initial centre of gene %d (%g) is outside its bounds",
                                 j, pb->init_center[j]);
+    if (pb->share_count > 1 && (!pb->share || pb->share_index < 0 ||
+                                pb->share_index >= pb->share_count))
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
+                            "GA: a shared search needs a share function and an index in "
+                            "0 .. %d (got %d)", pb->share_count - 1, pb->share_index);
     if (p->population < 2 || p->population > TN_GA_MAX_POPULATION)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "GA: population %d is outside 2 .. %d",
                             p->population, TN_GA_MAX_POPULATION);
@@ -151,6 +156,10 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->fitness = pb->fitness;
     ga->fitness_many = pb->fitness_many;
     ga->user = pb->user;
+    ga->share_count = pb->share_count > 1 ? pb->share_count : 1;
+    ga->share_index = ga->share_count > 1 ? pb->share_index : 0;
+    ga->share = ga->share_count > 1 ? pb->share : NULL;
+    ga->share_user = pb->share_user;
     ga->fingerprint = pb->fingerprint;
     ga->lo = malloc(n * sizeof *ga->lo);
     ga->hi = malloc(n * sizeof *ga->hi);
@@ -158,6 +167,8 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->hi_real = malloc(n * sizeof *ga->hi_real);
     ga->logs = calloc(n, 1);
     ga->center = malloc(n * sizeof *ga->center);
+    ga->mine = malloc(pop);
+    ga->part = malloc(pop * sizeof *ga->part);
     ga->genes = malloc(pop * n * sizeof *ga->genes);
     ga->fit = malloc(pop * sizeof *ga->fit);
     ga->best_genes = malloc(n * sizeof *ga->best_genes);
@@ -168,7 +179,7 @@ tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *pb, const tn_ga_params *p,
     ga->rank = malloc(pop * sizeof *ga->rank);
     ga->decoded = malloc((size_t)ga->threads * n * sizeof *ga->decoded);
     ga->queue = tni_ga_queue_new(ga);
-    if (!ga->queue || !ga->lo || !ga->hi || !ga->lo_real || !ga->hi_real || !ga->logs || !ga->center || !ga->genes ||
+    if (!ga->queue || !ga->lo || !ga->hi || !ga->lo_real || !ga->hi_real || !ga->logs || !ga->center || !ga->mine || !ga->part || !ga->genes ||
         !ga->fit || !ga->best_genes || !ga->next_genes || !ga->next_fit || !ga->spare ||
         !ga->order || !ga->rank || !ga->decoded) {
         tn_ga_free(ga);
@@ -208,6 +219,8 @@ void tn_ga_free(tn_ga *ga)
     free(ga->hi_real);
     free(ga->logs);
     free(ga->center);
+    free(ga->mine);
+    free(ga->part);
     free(ga->genes);
     free(ga->fit);
     free(ga->best_genes);
@@ -228,8 +241,8 @@ static void evaluate_one(void *ctx, int i, int worker)
     tn_ga *ga = ctx;
     double *real = ga->decoded + (size_t)worker * ga->ngene;
     double f;
-    if (!isnan(ga->fit[i]))
-        return; /* an elite: already known */
+    if (!ga->mine[i])
+        return; /* an elite (already known), or another process's share */
     tni_ga_decode(ga, ga->genes + (size_t)i * ga->ngene, real);
     f = ga->fitness(real, ga->ngene, ga->user, worker);
     ga->fit[i] = isfinite(f) ? f : INFINITY; /* a failed evaluation is the worst, not a crash */
@@ -247,16 +260,28 @@ static long evaluate(tn_ga *ga, tni_pool *pool)
 {
     long todo = 0;
     int i;
-    for (i = 0; i < ga->pop; i++)
+    /* this process's share: every share_count-th individual still without a fitness */
+    for (i = 0; i < ga->pop; i++) {
+        ga->mine[i] = isnan(ga->fit[i]) && todo % ga->share_count == ga->share_index;
         todo += isnan(ga->fit[i]) != 0;
+    }
     if (ga->fitness_many) {
         tni_ga_queue_rewind(ga->queue);
         tni_pool_run(pool, ga->threads, evaluate_many, ga);
         for (i = 0; i < ga->pop; i++)
-            if (isnan(ga->fit[i]))
+            if (ga->mine[i] && isnan(ga->fit[i]))
                 ga->fit[i] = INFINITY; /* never put back: counts as failed, not as a crash */
     } else {
         tni_pool_run(pool, ga->pop, evaluate_one, ga);
+    }
+    if (ga->share) { /* the others' shares: -0.0 is the identity of addition (x + -0.0 is x
+                      * for every x, -0.0 included), so the sum is exact in any order */
+        for (i = 0; i < ga->pop; i++)
+            ga->part[i] = ga->mine[i] ? ga->fit[i] : -0.0;
+        ga->share(ga->part, ga->pop, ga->share_user);
+        for (i = 0; i < ga->pop; i++)
+            if (isnan(ga->fit[i]))
+                ga->fit[i] = ga->part[i];
     }
     ga->evaluations += todo;
     return todo;

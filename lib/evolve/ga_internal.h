@@ -17,6 +17,9 @@ struct tn_ga {
     tn_ga_fitness fitness;
     tn_ga_fitness_many fitness_many;
     void *user;
+    int share_index, share_count; /* this process's share of each generation (share_count >= 1) */
+    void (*share)(double *part, int n, void *user);
+    void *share_user;
     uint64_t fingerprint;      /* the caller's problem hash */
     uint64_t bounds_hash;      /* our own hash of ngene, bounds and log flags */
     int threads;               /* resolved worker count */
@@ -37,6 +40,8 @@ struct tn_ga {
     int *order;                /* (pop) indices sorted by (fitness, index) */
     int *rank;                 /* (pop) position of each individual in order */
     double *decoded;           /* (threads x ngene) genes in real units, one row per worker */
+    unsigned char *mine;       /* (pop) 1: this process evaluates individual i now */
+    double *part;              /* (pop) this process's new fitness values, for share */
     tn_ga_queue *queue;        /* the generation's genomes for fitness_many */
 };
 

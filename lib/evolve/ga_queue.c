@@ -1,5 +1,6 @@
 /* The queue of a generation's genomes for tn_ga_fitness_many: workers take the individuals
- * still without a fitness, in index order, and put their fitness back. */
+ * still without a fitness that are this process's share (tn_ga_problem.share_count), in
+ * index order, and put their fitness back. */
 #include "ga_internal.h"
 
 #include <math.h>
@@ -40,8 +41,8 @@ int tn_ga_queue_take(tn_ga_queue *q, double *genes)
     tn_ga *ga = q->ga;
     int i;
     pthread_mutex_lock(&q->lock);
-    for (i = q->next; i < ga->pop && !isnan(ga->fit[i]); i++)
-        ; /* elites keep their fitness */
+    for (i = q->next; i < ga->pop && !ga->mine[i]; i++)
+        ; /* elites keep their fitness; other processes evaluate their share */
     q->next = i < ga->pop ? i + 1 : i;
     pthread_mutex_unlock(&q->lock);
     if (i >= ga->pop)
