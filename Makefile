@@ -22,6 +22,12 @@ LDSAN := -fsanitize=address,undefined
 else
 B := build
 endif
+# `make MPI=1`: the tentou program built with mpicc, its evolve and sweep sharing their work over
+# MPI ranks (tools/mpi.c); the library is the same, and never sees MPI
+ifeq ($(MPI),1)
+B := $(B)-mpi
+MPICC ?= mpicc
+endif
 ifneq ($(V),1)
 Q := @
 endif
@@ -86,6 +92,10 @@ $(BRIDGE): $(BRIDGE_OBJ)
 	@mkdir -p $(dir $@)
 	$(Q)rm -f $@ && ar rcs $@ $^ $(if $(BRIDGE_OBJ),,)
 
+ifeq ($(MPI),1)
+$(TOOL_OBJ) $(PROGRAM): CC = $(MPICC)
+$(TOOL_OBJ): CFLAGS_EXTRA += -DTN_MPI
+endif
 $(PROGRAM): $(TOOL_OBJ) $(BRIDGE) $(STATIC)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  LD      $@")

@@ -5,6 +5,7 @@
  * The folder's files are described in docs/evolve.md. */
 #include "opts.h"
 #include "tools.h"
+#include "mpi.h"
 #include "progress.h"
 #include "cmd_evolve.h"
 
@@ -206,6 +207,8 @@ typedef struct run_ctx {
 static int on_generation(const tn_ga_progress *g, void *user)
 {
     run_ctx *r = user;
+    if (!tnt_mpi_leader()) /* the leader writes; every rank stops where any one must */
+        return tnt_mpi_any(stop_flag);
     if (g->generation == 0) {
         double genes[2 * TN_MAX_DOFS];
         double fit = tn_ga_best(r->ga, genes);
@@ -214,7 +217,7 @@ static int on_generation(const tn_ga_progress *g, void *user)
             tnt_evolve_write_keyframe(r->paths.init_yaml, r->sc, genes, fit,
                                       "best of generation 0", r->params, &r->err) != 0) {
             r->failed = 1;
-            return 1;
+            return tnt_mpi_size() > 1 ? tnt_mpi_any(1) : 1;
         }
     }
     /* the row first, then the checkpoint: a checkpoint at generation g always has the rows
@@ -225,14 +228,12 @@ static int on_generation(const tn_ga_progress *g, void *user)
         tn_error_set(&r->err, TN_ERR_IO, r->paths.csv, 0, 0, "cannot append a row: %s",
                      strerror(errno));
         r->failed = 1;
-        return 1;
-    }
-    if (tn_ga_save(r->ga, r->paths.checkpoint, &r->err) != TN_OK) {
+    } else if (tn_ga_save(r->ga, r->paths.checkpoint, &r->err) != TN_OK) {
         r->failed = 1;
-        return 1;
+    } else {
+        tnt_progress_update(&r->progress, g);
     }
-    tnt_progress_update(&r->progress, g);
-    return 0;
+    return tnt_mpi_size() > 1 ? tnt_mpi_any(r->failed || stop_flag) : r->failed;
 }
 
 static int exists(const char *path)
@@ -298,9 +299,13 @@ static int open_run(run_ctx *r, const options *o, int *resumed)
             fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, o->dir);
             return -1;
         }
+        if (!tnt_mpi_leader())
+            return 0; /* the others only needed the checkpoint */
         if (tnt_evolve_rebuild_csv(r->paths.csv, tn_ga_generation(r->ga), &err) != 0)
             return tnt_fail(PROG, &err), -1;
     } else {
+        if (!tnt_mpi_leader())
+            return 0;
         if (tnt_make_dir(o->dir, &err) != 0 || tnt_evolve_new_csv(r->paths.csv, &err) != 0)
             return tnt_fail(PROG, &err), -1;
         if (o->resume)
@@ -314,6 +319,9 @@ static int open_run(run_ctx *r, const options *o, int *resumed)
     if (*resumed)
         fprintf(stderr, "evolve: resuming %s at generation %d of %d\n", o->dir,
                 tn_ga_generation(r->ga), r->params->generations);
+    if (tnt_mpi_size() > 1)
+        fprintf(stderr, "evolve: %d MPI ranks share every generation (%s)\n", tnt_mpi_size(),
+                tnt_mpi_name());
     return 0;
 }
 
@@ -333,7 +341,7 @@ static int run_generations(run_ctx *r, const char *dir)
     sigaction(SIGTERM, &sa, &old_term);
     tnt_progress_init(&r->progress, stderr, "damage");
     memset(&ropts, 0, sizeof ropts);
-    ropts.stop = &stop_flag;
+    ropts.stop = tnt_mpi_size() > 1 ? NULL : &stop_flag; /* over MPI the callback agrees */
     ropts.callback = on_generation;
     ropts.callback_user = r;
     tn_error_clear(&err);
@@ -343,6 +351,8 @@ static int run_generations(run_ctx *r, const char *dir)
     sigaction(SIGTERM, &old_term, NULL);
     if (r->failed)
         return tnt_fail(PROG, &r->err);
+    if (rc == TN_GA_STOPPED && !tnt_mpi_leader())
+        return 128 + (stop_signal ? (int)stop_signal : SIGINT);
     if (rc == TN_GA_STOPPED) {
         fprintf(stderr, "evolve: stopped by signal %d after generation %d of %d; the checkpoint "
                         "is saved: 'tentou evolve --resume %s' continues\n", (int)stop_signal,
@@ -381,34 +391,35 @@ int tnt_cmd_evolve(int argc, char **argv)
         goto out;
     rc = 1;
     tnt_evolve_paths_init(&r.paths, o.dir);
+    tn_error_clear(&err);
     /* never start over a run's folder: its checkpoint and results are good data */
     if (!o.resume && (exists(r.paths.checkpoint) || exists(r.paths.csv))) {
         tnt_failf(PROG, o.dir, "the folder already holds a run (%s); continue it with --resume "
                   "or choose another folder", exists(r.paths.checkpoint) ? "checkpoint.ga" :
                   "fitness.csv");
         rc = 2;
-        goto out;
-    }
-    tn_error_clear(&err);
-    if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
-        tn_scenario_prepare(&sc, &err) != TN_OK ||
-        tn_fitness_new(&fit, &sc, worker_count(&params), &err) != TN_OK) {
+    } else if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
+               tn_scenario_prepare(&sc, &err) != TN_OK ||
+               tn_fitness_new(&fit, &sc, worker_count(&params), &err) != TN_OK) {
         tnt_fail(PROG, &err);
-        goto out;
+    } else {
+        tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters */
+        tnt_mpi_share(&problem);
+        if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK)
+            tnt_fail(PROG, &err);
     }
-    tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters itself */
-    if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK) {
-        tnt_fail(PROG, &err);
+    /* over MPI: every rank has read its inputs before the leader writes anything */
+    if (!tnt_mpi_all(r.ga != NULL))
         goto out;
-    }
     r.sc = &sc;
     r.params = &params;
-    if (open_run(&r, &o, &resumed) != 0)
+    if (!tnt_mpi_all(open_run(&r, &o, &resumed) == 0))
         goto out;
     status = run_generations(&r, o.dir);
-    fclose(r.csv);
+    if (r.csv)
+        fclose(r.csv);
     r.csv = NULL;
-    if (status == 0)
+    if (status == 0 && tnt_mpi_leader())
         status = tnt_evolve_finish(&r.paths, &sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
     rc = status;
 out:

@@ -1,4 +1,5 @@
 /* tentou version (also `tentou --version`) */
+#include "mpi.h"
 #include "opts.h"
 #include "tools.h"
 
@@ -15,5 +16,7 @@ int tnt_cmd_version(int argc, char **argv)
     if (rc != TNT_OPTS_OK)
         return rc == TNT_OPTS_HELP ? 0 : 2;
     printf("tentou %s\n", TN_VERSION_STRING);
+    if (tnt_mpi_name())
+        printf("built with MPI: %s\n", tnt_mpi_name());
     return 0;
 }

@@ -1,4 +1,5 @@
 /* tentou: the command-line program. Each subcommand lives in its own tools/cmd_*.c file. */
+#include "mpi.h"
 #include "tools.h"
 
 #include <stdio.h>
@@ -64,7 +65,13 @@ static const char *closest(const char *name)
     return best_d <= (strlen(name) <= 3 ? 1u : 2u) ? best : NULL;
 }
 
-int main(int argc, char **argv)
+/* the commands that share their work over MPI ranks; the others run on one */
+static int runs_on_ranks(const char *name)
+{
+    return !strcmp(name, "evolve") || !strcmp(name, "sweep");
+}
+
+static int run(int argc, char **argv)
 {
     const char *guess;
     size_t i;
@@ -79,8 +86,16 @@ int main(int argc, char **argv)
     if (!strcmp(argv[1], "--version") || !strcmp(argv[1], "-V"))
         return tnt_cmd_version(1, argv + 1);
     for (i = 0; i < NCOMMANDS; i++)
-        if (!strcmp(argv[1], commands[i].name))
+        if (!strcmp(argv[1], commands[i].name)) {
+            if (tnt_mpi_size() > 1 && !runs_on_ranks(argv[1])) {
+                if (tnt_mpi_leader())
+                    fprintf(stderr, "tentou %s: error: runs on one MPI rank, not %d (only "
+                                    "evolve and sweep share their work over ranks)\n",
+                            argv[1], tnt_mpi_size());
+                return 2;
+            }
             return commands[i].run(argc - 1, argv + 1);
+        }
     guess = closest(argv[1]);
     fprintf(stderr, "tentou: error: %s '%s'", argv[1][0] == '-' ? "unknown option" :
             "unknown command", argv[1]);
@@ -88,4 +103,13 @@ int main(int argc, char **argv)
         fprintf(stderr, "; did you mean '%s'?", guess);
     fprintf(stderr, "\n(see 'tentou --help')\n");
     return 2;
+}
+
+int main(int argc, char **argv)
+{
+    int status;
+    tnt_mpi_init(&argc, &argv);
+    status = run(argc, argv);
+    tnt_mpi_finalize();
+    return status;
 }
