@@ -1,5 +1,6 @@
-/* The step never allocates: every allocation of the library goes through these counters
- * (the test is linked with -Wl,--wrap=malloc,calloc,realloc,free). */
+/* The step never allocates, and the large objects' allocations fail cleanly: every allocation
+ * of the library goes through these counters (the test is linked with
+ * -Wl,--wrap=malloc,calloc,realloc,free), which can also refuse it. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -20,10 +21,11 @@ void *__wrap_realloc(void *p, size_t n);
 void __wrap_free(void *p);
 
 static long allocations;
+static int refuse; /* 1: every allocation fails */
 
-void *__wrap_malloc(size_t n) { allocations++; return __real_malloc(n); }
-void *__wrap_calloc(size_t n, size_t k) { allocations++; return __real_calloc(n, k); }
-void *__wrap_realloc(void *p, size_t n) { allocations++; return __real_realloc(p, n); }
+void *__wrap_malloc(size_t n) { allocations++; return refuse ? NULL : __real_malloc(n); }
+void *__wrap_calloc(size_t n, size_t k) { allocations++; return refuse ? NULL : __real_calloc(n, k); }
+void *__wrap_realloc(void *p, size_t n) { allocations++; return refuse ? NULL : __real_realloc(p, n); }
 void __wrap_free(void *p) { __real_free(p); }
 
 static void step_allocates_nothing(void **ctx)
@@ -94,11 +96,45 @@ static void fall_allocates_nothing(void **ctx)
     tn_state_free(s);
 }
 
+/* tn_model_new, tn_scenario_new, tn_damage_new: initialised objects, or TN_ERR_NOMEM and NULL */
+static void large_objects_allocate_or_fail_cleanly(void **ctx)
+{
+    tn_model *m, *m2 = &(tn_model){0};
+    tn_scenario *sc, *sc2 = &(tn_scenario){0};
+    tn_damage *d, *d2 = &(tn_damage){0};
+    tn_error err;
+    (void)ctx;
+    assert_int_equal(tn_model_new(&m, "body", 0, &err), TN_OK);
+    assert_string_equal(m->name, "body");
+    assert_true(m->floating == 0 && m->opt.timestep == 0.001); /* tn_model_init's */
+    assert_int_equal(tn_scenario_new(&sc, &err), TN_OK);
+    assert_int_equal(sc->npush, 0);
+    assert_int_equal(tn_damage_new(&d, m, 1, &err), TN_OK);
+    assert_true(d->head_link == 1 && d->link_first_impact[0] == -1.0); /* tn_damage_init's */
+
+    refuse = 1;
+    assert_int_equal(tn_model_new(&m2, "body", 0, &err), TN_ERR_NOMEM);
+    assert_string_equal(err.message, "model: out of memory");
+    assert_int_equal(tn_scenario_new(&sc2, &err), TN_ERR_NOMEM);
+    assert_string_equal(err.message, "scenario: out of memory");
+    assert_int_equal(tn_damage_new(&d2, m, 1, NULL), TN_ERR_NOMEM); /* err may be NULL */
+    refuse = 0;
+    assert_true(m2 == NULL && sc2 == NULL && d2 == NULL);
+
+    tn_damage_free(d);
+    tn_scenario_free(sc);
+    tn_model_free(m);
+    tn_model_free(m2); /* NULL is fine */
+    tn_scenario_free(sc2);
+    tn_damage_free(d2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(step_allocates_nothing),
         cmocka_unit_test(fall_allocates_nothing),
+        cmocka_unit_test(large_objects_allocate_or_fail_cleanly),
     };
     return cmocka_run_group_tests_name("alloc", tests, NULL, NULL);
 }

@@ -365,7 +365,7 @@ static int worker_count(const tn_ga_params *p)
 
 int tnt_cmd_evolve(int argc, char **argv)
 {
-    static tn_scenario sc;
+    tn_scenario *sc = NULL;
     char *args_buf = NULL;
     options o;
     tn_ga_params params;
@@ -390,9 +390,9 @@ int tnt_cmd_evolve(int argc, char **argv)
         goto out;
     }
     tn_error_clear(&err);
-    if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
-        tn_scenario_prepare(&sc, &err) != TN_OK ||
-        tn_fitness_new(&fit, &sc, worker_count(&params), &err) != TN_OK) {
+    if (tn_scenario_new(&sc, &err) || tn_scenario_load(sc, o.scenario, o.ranges, &err) != TN_OK ||
+        tn_scenario_prepare(sc, &err) != TN_OK ||
+        tn_fitness_new(&fit, sc, worker_count(&params), &err) != TN_OK) {
         tnt_fail(PROG, &err);
         goto out;
     }
@@ -401,7 +401,7 @@ int tnt_cmd_evolve(int argc, char **argv)
         tnt_fail(PROG, &err);
         goto out;
     }
-    r.sc = &sc;
+    r.sc = sc;
     r.params = &params;
     if (open_run(&r, &o, &resumed) != 0)
         goto out;
@@ -409,13 +409,14 @@ int tnt_cmd_evolve(int argc, char **argv)
     fclose(r.csv);
     r.csv = NULL;
     if (status == 0)
-        status = tnt_evolve_finish(&r.paths, &sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
+        status = tnt_evolve_finish(&r.paths, sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
     rc = status;
 out:
     if (r.csv)
         fclose(r.csv);
     tn_ga_free(r.ga);
     tn_fitness_free(fit);
+    tn_scenario_free(sc);
     free(args_buf);
     return rc;
 }

@@ -20,7 +20,7 @@ static const char usage[] =
 
 int tnt_cmd_fall(int argc, char **argv)
 {
-    static tn_scenario sc;
+    tn_scenario *sc = NULL;
     const char *scenario = NULL, *ranges = NULL, *keyframe = NULL, *dir = NULL, *pos[1];
     int npos, force = 0, rc = 1;
     const tnt_opt opts[] = {
@@ -51,26 +51,30 @@ int tnt_cmd_fall(int argc, char **argv)
                          "or choose another folder"), 2;
 
     tn_error_clear(&err);
-    if (tn_scenario_load(&sc, scenario, ranges, &err) != TN_OK ||
-        tn_scenario_prepare(&sc, &err) != TN_OK)
-        return tnt_fail(PROG, &err);
-    control = sc.control;
-    if (keyframe && tn_keyframe_load(&control, &sc.model, keyframe, &err) != TN_OK)
-        return tnt_fail(PROG, &err);
-    s = tn_state_new(&sc.model);
-    d = malloc(sizeof *d);
-    if (!s || !d) {
+    if (tn_scenario_new(&sc, &err) || tn_scenario_load(sc, scenario, ranges, &err) != TN_OK ||
+        tn_scenario_prepare(sc, &err) != TN_OK) {
+        rc = tnt_fail(PROG, &err);
+        goto out;
+    }
+    control = sc->control;
+    if ((keyframe && tn_keyframe_load(&control, &sc->model, keyframe, &err) != TN_OK) ||
+        tn_damage_new(&d, &sc->model, sc->head_link, &err)) {
+        rc = tnt_fail(PROG, &err);
+        goto out;
+    }
+    if (!(s = tn_state_new(&sc->model))) {
         tnt_failf(PROG, NULL, "out of memory");
         goto out;
     }
-    if (tnt_write_fall(PROG, &sc, &control, scenario, keyframe, dir, 0, s, d, &end) != 0)
+    if (tnt_write_fall(PROG, sc, &control, scenario, keyframe, dir, 0, s, d, &end) != 0)
         goto out;
     printf("fall: D = %.1f  HIC15 = %.1f  t = %.2f s (%s)  floor k = %g N/m, c = %g N s/m  -> %s\n",
-           d->damage, d->hic15, s->time, tnt_end_name(end), sc.model.opt.floor_stiffness,
-           sc.model.opt.floor_damping, dir);
+           d->damage, d->hic15, s->time, tnt_end_name(end), sc->model.opt.floor_stiffness,
+           sc->model.opt.floor_damping, dir);
     rc = 0;
 out:
     tn_state_free(s);
-    free(d);
+    tn_damage_free(d);
+    tn_scenario_free(sc);
     return rc;
 }

@@ -90,6 +90,10 @@ typedef struct tn_model {
 
 /* Fills m with an empty model: a floating root is added later by the first tn_model_add_link. */
 void tn_model_init(tn_model *m, const char *name, int floating);
+/* The same in memory of its own (a model is tens of KB), to build or load into; on failure
+ * *out is NULL and err says why. Free it with tn_model_free (NULL is fine). */
+tn_status tn_model_new(tn_model **out, const char *name, int floating, tn_error *err);
+void tn_model_free(tn_model *m);
 /* Default options (documented in tn_options). */
 tn_options tn_options_default(void);
 /* Appends a link; parent is -1 for the first link (the root) only. Returns its index or -1. */

@@ -54,6 +54,11 @@ typedef enum tn_episode_end {
 /* Called at the record rate (and for the first and last state); nonzero stops the episode. */
 typedef int (*tn_frame_fn)(const tn_model *m, const tn_state *s, void *user);
 
+/* An empty scenario in memory of its own (a scenario is tens of KB), to load into; on
+ * failure *out is NULL and err says why. Free it with tn_scenario_free (NULL is fine). */
+tn_status tn_scenario_new(tn_scenario **out, tn_error *err);
+void tn_scenario_free(tn_scenario *sc);
+
 /* Reads and validates a scenario file; ranges_path (may be NULL) overrides the scenario's
  * range table. It does not simulate: the stance is the range table's until tn_scenario_prepare. */
 tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,

@@ -4,7 +4,21 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+tn_status tn_model_new(tn_model **out, const char *name, int floating, tn_error *err)
+{
+    if (!(*out = malloc(sizeof **out)))
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "model: out of memory");
+    tn_model_init(*out, name, floating);
+    return TN_OK;
+}
+
+void tn_model_free(tn_model *m)
+{
+    free(m);
+}
 
 tn_options tn_options_default(void)
 {

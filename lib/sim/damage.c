@@ -2,6 +2,8 @@
 #include "tentou/damage.h"
 #include "engine/spatial.h"
 
+#include <stdlib.h>
+
 #define TNI_G 9.80665 /* standard gravity: HIC is defined with accelerations in g */
 
 void tn_damage_init(tn_damage *d, const tn_model *m, int head_link)
@@ -13,6 +15,19 @@ void tn_damage_init(tn_damage *d, const tn_model *m, int head_link)
     d->floor_damping = m->opt.floor_damping;
     for (l = 0; l < TN_MAX_LINKS; l++)
         d->link_first_impact[l] = -1.0;
+}
+
+tn_status tn_damage_new(tn_damage **out, const tn_model *m, int head_link, tn_error *err)
+{
+    if (!(*out = malloc(sizeof **out)))
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "damage: out of memory");
+    tn_damage_init(*out, m, head_link);
+    return TN_OK;
+}
+
+void tn_damage_free(tn_damage *d)
+{
+    free(d);
 }
 
 /* world velocity of link l's CoM */

@@ -1,11 +1,23 @@
-/* Preparing a loaded scenario for its episodes: the balanced stance, the stability check of
- * the gains and the floor against the step, the settled start. */
+/* A scenario outside its file: its allocation, and its preparation for episodes (the balanced
+ * stance, the stability check of the gains and the floor against the step, the settled start). */
 #include "tentou/scenario.h"
 #include "sim.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+tn_status tn_scenario_new(tn_scenario **out, tn_error *err)
+{
+    if (!(*out = calloc(1, sizeof **out)))
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "scenario: out of memory");
+    return TN_OK;
+}
+
+void tn_scenario_free(tn_scenario *sc)
+{
+    free(sc);
+}
 
 /* Explicit integrators go unstable when a gain is too stiff for the inertia it moves: check
  * every DOF's springs and dampers against its diagonal mass-matrix entry at the stance. */
