@@ -62,6 +62,8 @@ layering:
 
 $(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+# the libraries export their TN_API functions only (test/exports.sh checks libtentou.so)
+$(B)/obj/lib/%.o $(B)/pic/lib/%.o $(B)/obj/bridge/%.o: REQ_CFLAGS += -fvisibility=hidden
 
 $(B)/obj/%.o: %.c
 	@mkdir -p $(dir $@)

@@ -9,6 +9,15 @@
 extern "C" {
 #endif
 
+/* ---- the public interface: TN_API marks every function of it. The shared library is built
+ * with -fvisibility=hidden, so these are all it exports; the internal tni_ and tnl_ functions
+ * stay inside it. ---- */
+#if defined(__GNUC__) && __GNUC__ >= 4
+#define TN_API __attribute__((visibility("default")))
+#else
+#define TN_API
+#endif
+
 /* ---- size limits (fixed so that a state needs no allocation inside a step) ---- */
 #define TN_MAX_LINKS 32                 /* links, the root included */
 #define TN_MAX_DOFS 64                  /* joint degrees of freedom, the root excluded */
@@ -38,17 +47,17 @@ typedef struct tn_error {
     char message[256]; /* what went wrong, one sentence, no trailing newline */
 } tn_error;
 
-const char *tn_status_string(tn_status code); /* a static, human-readable name for a status */
-void tn_error_clear(tn_error *err);           /* resets err to TN_OK; err may be NULL */
+TN_API const char *tn_status_string(tn_status code); /* a static, readable name for a status */
+TN_API void tn_error_clear(tn_error *err);           /* resets err to TN_OK; err may be NULL */
 /* Records an error in err (which may be NULL) and returns code; fmt is printf-style. */
-tn_status tn_error_set(tn_error *err, tn_status code, const char *file, int line, int column,
-                       const char *fmt, ...)
+TN_API tn_status tn_error_set(tn_error *err, tn_status code, const char *file, int line, int column,
+                              const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 6, 7)))
 #endif
     ;
 /* Writes "file:line:col: error: message" (GCC style) into buf; returns the length it needed. */
-int tn_error_format(const tn_error *err, char *buf, size_t size);
+TN_API int tn_error_format(const tn_error *err, char *buf, size_t size);
 
 /* ---- atomic file output: readers see the old file or the whole new one ---- */
 typedef struct tn_atomic_file {
@@ -58,12 +67,12 @@ typedef struct tn_atomic_file {
 } tn_atomic_file;
 
 /* Opens a temporary file beside path for writing (f->fp). */
-tn_status tn_atomic_open(tn_atomic_file *f, const char *path, tn_error *err);
+TN_API tn_status tn_atomic_open(tn_atomic_file *f, const char *path, tn_error *err);
 /* Flushes, fsyncs and closes the temporary, renames it over the target and fsyncs the folder;
  * on any failure removes the temporary, leaves the target untouched and reports why. */
-tn_status tn_atomic_commit(tn_atomic_file *f, tn_error *err);
+TN_API tn_status tn_atomic_commit(tn_atomic_file *f, tn_error *err);
 /* Closes and removes the temporary: nothing reaches the target. Safe after commit. */
-void tn_atomic_abort(tn_atomic_file *f);
+TN_API void tn_atomic_abort(tn_atomic_file *f);
 
 #ifdef __cplusplus
 }

@@ -29,8 +29,8 @@ typedef struct tn_bytes {
     int failed;          /* 1 after an allocation failure */
 } tn_bytes;
 
-void tn_bytes_free(tn_bytes *b);                               /* frees and zeroes b */
-void tn_bytes_put(tn_bytes *b, const void *data, size_t n);    /* appends n bytes */
+TN_API void tn_bytes_free(tn_bytes *b);                               /* frees and zeroes b */
+TN_API void tn_bytes_put(tn_bytes *b, const void *data, size_t n);    /* appends n bytes */
 
 /* ---------------------------------------------------------------- JSON reader */
 
@@ -68,13 +68,13 @@ typedef struct tn_json_doc {
 
 /* Parses len bytes of text (strict RFC 8259, depth <= max_depth) into doc; on failure err holds
  * the column (byte offset + 1) and doc is empty. */
-tn_status tn_json_parse(tn_json_doc *doc, const char *text, size_t len, int max_depth,
-                        tn_error *err);
-void tn_json_doc_free(tn_json_doc *doc);                      /* frees and zeroes doc */
-const tn_json *tn_json_get(const tn_json *obj, const char *key); /* member, NULL if absent */
-const tn_json *tn_json_at(const tn_json *arr, size_t i);      /* element i, NULL if absent */
-int tn_json_number(const tn_json *v, double *out);            /* 1 and *out if v is a number */
-const char *tn_json_string(const tn_json *v);                 /* the string, NULL if not one */
+TN_API tn_status tn_json_parse(tn_json_doc *doc, const char *text, size_t len, int max_depth,
+                               tn_error *err);
+TN_API void tn_json_doc_free(tn_json_doc *doc);                      /* frees and zeroes doc */
+TN_API const tn_json *tn_json_get(const tn_json *obj, const char *key); /* member, NULL if absent */
+TN_API const tn_json *tn_json_at(const tn_json *arr, size_t i);    /* element i, NULL if absent */
+TN_API int tn_json_number(const tn_json *v, double *out);          /* 1 and *out if v is a number */
+TN_API const char *tn_json_string(const tn_json *v);               /* the string, NULL if not one */
 
 /* ---------------------------------------------------------------- JSON writer */
 
@@ -89,24 +89,24 @@ typedef struct tn_jw {
     int failed;                            /* 1 after misuse (depth) or allocation failure */
 } tn_jw;
 
-void tn_jw_init(tn_jw *w);          /* empty writer */
-void tn_jw_reset(tn_jw *w);         /* empties w, keeping its buffer */
-void tn_jw_free(tn_jw *w);          /* frees its buffer */
-void tn_jw_object_begin(tn_jw *w);
-void tn_jw_object_end(tn_jw *w);
-void tn_jw_array_begin(tn_jw *w);
-void tn_jw_array_end(tn_jw *w);
-void tn_jw_key(tn_jw *w, const char *key);                     /* member name (NUL-terminated) */
-void tn_jw_string(tn_jw *w, const char *s);                    /* NULL writes null */
-void tn_jw_string_n(tn_jw *w, const char *s, size_t n);        /* n bytes of UTF-8 */
-void tn_jw_double(tn_jw *w, double x);                         /* shortest round-trip form */
-void tn_jw_int(tn_jw *w, long long x);
-void tn_jw_bool(tn_jw *w, int b);
-void tn_jw_null(tn_jw *w);
-void tn_jw_raw(tn_jw *w, const char *json, size_t n);          /* an already encoded value */
-void tn_jw_value(tn_jw *w, const tn_json *v);                  /* a parsed value, re-encoded */
+TN_API void tn_jw_init(tn_jw *w);          /* empty writer */
+TN_API void tn_jw_reset(tn_jw *w);         /* empties w, keeping its buffer */
+TN_API void tn_jw_free(tn_jw *w);          /* frees its buffer */
+TN_API void tn_jw_object_begin(tn_jw *w);
+TN_API void tn_jw_object_end(tn_jw *w);
+TN_API void tn_jw_array_begin(tn_jw *w);
+TN_API void tn_jw_array_end(tn_jw *w);
+TN_API void tn_jw_key(tn_jw *w, const char *key);                 /* member name (NUL-terminated) */
+TN_API void tn_jw_string(tn_jw *w, const char *s);                /* NULL writes null */
+TN_API void tn_jw_string_n(tn_jw *w, const char *s, size_t n);    /* n bytes of UTF-8 */
+TN_API void tn_jw_double(tn_jw *w, double x);                     /* shortest round-trip form */
+TN_API void tn_jw_int(tn_jw *w, long long x);
+TN_API void tn_jw_bool(tn_jw *w, int b);
+TN_API void tn_jw_null(tn_jw *w);
+TN_API void tn_jw_raw(tn_jw *w, const char *json, size_t n);        /* an already encoded value */
+TN_API void tn_jw_value(tn_jw *w, const tn_json *v);                /* a parsed value, re-encoded */
 /* Formats x as JSON into buf (>= 32 bytes), "null" when not finite; returns the length. */
-int tn_json_format_double(char *buf, double x);
+TN_API int tn_json_format_double(char *buf, double x);
 
 /* ---------------------------------------------------------------- message writer */
 
@@ -126,23 +126,24 @@ typedef struct tn_msg {
     int failed;                    /* 1 after misuse or allocation failure */
 } tn_msg;
 
-void tn_msg_init(tn_msg *m);
-void tn_msg_reset(tn_msg *m);                                  /* empties m, keeps buffers */
-void tn_msg_free(tn_msg *m);
-void tn_msg_struct_begin(tn_msg *m, const char *key);          /* a nested message */
-void tn_msg_struct_end(tn_msg *m);
-void tn_msg_array_begin(tn_msg *m, const char *key);           /* a variable-length array */
-void tn_msg_array_end(tn_msg *m);
-void tn_msg_f64(tn_msg *m, const char *key, double x);         /* float64 */
-void tn_msg_u32(tn_msg *m, const char *key, uint32_t x);       /* uint32 */
-void tn_msg_i8(tn_msg *m, const char *key, int x);             /* int8 / byte */
-void tn_msg_bool(tn_msg *m, const char *key, int b);           /* bool (uint8 in ROS 1) */
-void tn_msg_string(tn_msg *m, const char *key, const char *s); /* string (UTF-8) */
-void tn_msg_string_n(tn_msg *m, const char *key, const char *s, size_t n);
+TN_API void tn_msg_init(tn_msg *m);
+TN_API void tn_msg_reset(tn_msg *m);                                  /* empties m, keeps buffers */
+TN_API void tn_msg_free(tn_msg *m);
+TN_API void tn_msg_struct_begin(tn_msg *m, const char *key);          /* a nested message */
+TN_API void tn_msg_struct_end(tn_msg *m);
+TN_API void tn_msg_array_begin(tn_msg *m, const char *key);           /* a variable-length array */
+TN_API void tn_msg_array_end(tn_msg *m);
+TN_API void tn_msg_f64(tn_msg *m, const char *key, double x);         /* float64 */
+TN_API void tn_msg_u32(tn_msg *m, const char *key, uint32_t x);       /* uint32 */
+TN_API void tn_msg_i8(tn_msg *m, const char *key, int x);             /* int8 / byte */
+TN_API void tn_msg_bool(tn_msg *m, const char *key, int b);           /* bool (uint8 in ROS 1) */
+TN_API void tn_msg_string(tn_msg *m, const char *key, const char *s); /* string (UTF-8) */
+TN_API void tn_msg_string_n(tn_msg *m, const char *key, const char *s, size_t n);
 /* A ROS 1 time {secs, nsecs} from seconds t >= 0 (clamped at 0). */
-void tn_msg_time(tn_msg *m, const char *key, double t);
+TN_API void tn_msg_time(tn_msg *m, const char *key, double t);
 /* A std_msgs/Header {seq, stamp, frame_id}. */
-void tn_msg_header(tn_msg *m, const char *key, uint32_t seq, double stamp, const char *frame);
+TN_API void tn_msg_header(tn_msg *m, const char *key, uint32_t seq, double stamp,
+                          const char *frame);
 
 /* ---------------------------------------------------------------- server */
 
@@ -194,36 +195,36 @@ typedef struct tn_bridge_stats {
     unsigned long bad_messages;   /* messages answered with an error or ignored */
 } tn_bridge_stats;
 
-tn_bridge_config tn_bridge_config_default(void); /* the defaults documented above */
+TN_API tn_bridge_config tn_bridge_config_default(void); /* the defaults documented above */
 /* Creates a server listening on cfg->bind:cfg->port (cfg is copied; strings must outlive it).
  * NULL on failure with err set. */
-tn_bridge *tn_bridge_new(const tn_bridge_config *cfg, tn_error *err);
+TN_API tn_bridge *tn_bridge_new(const tn_bridge_config *cfg, tn_error *err);
 /* Closes every client (1001) and frees b; b may be NULL. */
-void tn_bridge_free(tn_bridge *b);
-int tn_bridge_port(const tn_bridge *b);          /* the bound TCP port */
+TN_API void tn_bridge_free(tn_bridge *b);
+TN_API int tn_bridge_port(const tn_bridge *b);          /* the bound TCP port */
 /* Registers a topic (name with a leading '/'); typedef_text NULL looks the type up among the
  * built-in definitions. Returns 0, or -1 with err set. */
-int tn_bridge_add_topic(tn_bridge *b, const char *name, const char *type,
-                        const char *typedef_text, unsigned flags, tn_error *err);
+TN_API int tn_bridge_add_topic(tn_bridge *b, const char *name, const char *type,
+                               const char *typedef_text, unsigned flags, tn_error *err);
 /* Registers a service answered by on_service. Returns 0, or -1 with err set. */
-int tn_bridge_add_service(tn_bridge *b, const char *name, const char *type, tn_error *err);
+TN_API int tn_bridge_add_service(tn_bridge *b, const char *name, const char *type, tn_error *err);
 /* Sets a parameter for rosapi/get_param to an encoded JSON value. Returns 0 or -1. */
-int tn_bridge_set_param(tn_bridge *b, const char *name, const char *json_value);
+TN_API int tn_bridge_set_param(tn_bridge *b, const char *name, const char *json_value);
 /* Publishes m on an TN_BRIDGE_OUT topic to its subscribers; stamp (s) goes into the cbor-raw
  * envelope. A latched topic keeps m for later subscribers. Returns subscribers reached or -1. */
-int tn_bridge_publish(tn_bridge *b, const char *topic, const tn_msg *m, double stamp);
-int tn_bridge_subscribers(const tn_bridge *b, const char *topic); /* current subscriptions */
+TN_API int tn_bridge_publish(tn_bridge *b, const char *topic, const tn_msg *m, double stamp);
+TN_API int tn_bridge_subscribers(const tn_bridge *b, const char *topic); /* current subscriptions */
 /* Waits up to timeout_ms (0: do not wait) for network events and handles them. Returns 0, or
  * -1 on a fatal error of the listening socket. */
-int tn_bridge_poll(tn_bridge *b, int timeout_ms);
-void tn_bridge_stats_get(const tn_bridge *b, tn_bridge_stats *out);
+TN_API int tn_bridge_poll(tn_bridge *b, int timeout_ms);
+TN_API void tn_bridge_stats_get(const tn_bridge *b, tn_bridge_stats *out);
 /* Sets the simulation time (s) that rosapi/get_time reports. */
-void tn_bridge_set_time(tn_bridge *b, double sim_time);
+TN_API void tn_bridge_set_time(tn_bridge *b, double sim_time);
 /* Sends a status frame (level "error", "warning" or "info") to every client whose set_level
  * admits it, and to nobody else (unsolicited status breaks roslibpy). */
-void tn_bridge_status(tn_bridge *b, const char *level, const char *msg);
+TN_API void tn_bridge_status(tn_bridge *b, const char *level, const char *msg);
 /* The built-in full definition text (ROS 1 gendeps layout) of a type, NULL if unknown. */
-const char *tn_bridge_typedef(const char *type);
+TN_API const char *tn_bridge_typedef(const char *type);
 
 #ifdef __cplusplus
 }

@@ -32,34 +32,35 @@ extern "C" {
 #define TN_BVH_MAX_FPS 10000.0  /* highest accepted frame rate */
 
 /* Maps a tentou world vector (z-up, x-forward) to BVH axes (y-up, facing +Z); out may alias v. */
-void tn_bvh_from_world(const double v[3], double out[3]);
+TN_API void tn_bvh_from_world(const double v[3], double out[3]);
 
 /* The End Site of a leaf link in link coordinates (tentou axes, m): the centre of the box face
  * farthest from the joint; without a box, twice the centre of mass. Returns 1 when the link has
  * an End Site (it has no children), 0 otherwise (local is then left untouched). */
-int tn_bvh_end_site(const tn_model *m, int link, double local[3]);
+TN_API int tn_bvh_end_site(const tn_model *m, int link, double local[3]);
 
 /* World positions of every link's BVH node (nlink x 3, BVH axes, m) for the pose q (nq), from
  * tentou's own kinematics: runs tn_kinematics on s (caller-owned scratch, its q is replaced). */
-void tn_bvh_joint_positions(const tn_model *m, tn_state *s, const double *q, double (*pos)[3]);
+TN_API void tn_bvh_joint_positions(const tn_model *m, tn_state *s, const double *q,
+                                   double (*pos)[3]);
 
 /* The pose at time t interpolated from a trajectory: joint angles and root position linearly,
  * the root quaternion by slerp along the shorter arc; t is clamped to the recorded span. */
-void tn_bvh_sample(const tn_model *m, const tn_trajectory *t, double time, double *q);
+TN_API void tn_bvh_sample(const tn_model *m, const tn_trajectory *t, double time, double *q);
 
 /* Frames a trajectory spanning [time[0], time[n-1]] gives at fps: 1 + floor(span * fps),
  * allowing 1e-9 s of rounding at the end. */
-long tn_bvh_frame_count(const tn_trajectory *t, double fps);
+TN_API long tn_bvh_frame_count(const tn_trajectory *t, double fps);
 
 /* Writes nframe poses (q: nframe x nq) with frame_time seconds apart as a BVH file at path,
  * atomically (a temp file beside it, then rename): on failure path is left as it was. */
-tn_status tn_bvh_write_frames(const char *path, const tn_model *m, const double *q, long nframe,
-                              double frame_time, tn_error *err);
+TN_API tn_status tn_bvh_write_frames(const char *path, const tn_model *m, const double *q,
+                                     long nframe, double frame_time, tn_error *err);
 
 /* Writes the trajectory t (loaded for m) resampled at fps frames per second as a BVH file at
  * path, atomically. Checks that t matches m and that time increases; fps in (0, TN_BVH_MAX_FPS]. */
-tn_status tn_bvh_write(const char *path, const tn_model *m, const tn_trajectory *t, double fps,
-                       tn_error *err);
+TN_API tn_status tn_bvh_write(const char *path, const tn_model *m, const tn_trajectory *t,
+                              double fps, tn_error *err);
 
 #ifdef __cplusplus
 }

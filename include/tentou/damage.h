@@ -43,16 +43,16 @@ typedef struct tn_damage {
 } tn_damage;
 
 /* Starts a report for model m; head_link (-1 for none) gets the HIC. */
-void tn_damage_init(tn_damage *d, const tn_model *m, int head_link);
+TN_API void tn_damage_init(tn_damage *d, const tn_model *m, int head_link);
 /* The same in memory of its own (a report is tens of KB); on failure *out is NULL and err
  * says why. Free it with tn_damage_free (NULL is fine). */
-tn_status tn_damage_new(tn_damage **out, const tn_model *m, int head_link, tn_error *err);
-void tn_damage_free(tn_damage *d);
+TN_API tn_status tn_damage_new(tn_damage **out, const tn_model *m, int head_link, tn_error *err);
+TN_API void tn_damage_free(tn_damage *d);
 /* Records one completed step (call after each tn_step; needs the step's contact forces). */
-void tn_damage_record(tn_damage *d, const tn_model *m, const tn_state *s);
+TN_API void tn_damage_record(tn_damage *d, const tn_model *m, const tn_state *s);
 
 /* Writes the report as YAML to f, every force number beside the floor it was measured on. */
-void tn_damage_print_yaml(const tn_damage *d, const tn_model *m, FILE *f);
+TN_API void tn_damage_print_yaml(const tn_damage *d, const tn_model *m, FILE *f);
 
 #ifdef __cplusplus
 }

@@ -116,64 +116,65 @@ typedef struct tn_state {
 } tn_state;
 
 /* ---- state ---- */
-tn_state *tn_state_new(const tn_model *m); /* allocates a state at the start pose; NULL on failure */
-void tn_state_free(tn_state *s);           /* frees s; s may be NULL */
-void tn_state_reset(const tn_model *m, tn_state *s); /* start pose, at rest, time 0 */
-void tn_input_clear(tn_input *in);         /* zero torques, no forces */
+/* allocates a state at the start pose; NULL on failure */
+TN_API tn_state *tn_state_new(const tn_model *m);
+TN_API void tn_state_free(tn_state *s);           /* frees s; s may be NULL */
+TN_API void tn_state_reset(const tn_model *m, tn_state *s); /* start pose, at rest, time 0 */
+TN_API void tn_input_clear(tn_input *in);         /* zero torques, no forces */
 
 /* ---- kinematics ---- */
 /* Link poses and velocities (link_pos, link_rot, link_vel) from s->q and s->v. */
-void tn_kinematics(const tn_model *m, tn_state *s);
+TN_API void tn_kinematics(const tn_model *m, tn_state *s);
 /* A point given in link coordinates, in world coordinates (needs tn_kinematics). */
-void tn_point_world(const tn_model *m, const tn_state *s, int link, const double local[3],
-                    double world[3]);
+TN_API void tn_point_world(const tn_model *m, const tn_state *s, int link, const double local[3],
+                           double world[3]);
 /* World velocity of a point fixed on a link, given in world coordinates (needs tn_kinematics). */
-void tn_point_velocity(const tn_model *m, const tn_state *s, int link, const double world[3],
-                       double vel[3]);
+TN_API void tn_point_velocity(const tn_model *m, const tn_state *s, int link, const double world[3],
+                              double vel[3]);
 /* Whole-body centre of mass in world (needs tn_kinematics). */
-void tn_com(const tn_model *m, const tn_state *s, double com[3]);
+TN_API void tn_com(const tn_model *m, const tn_state *s, double com[3]);
 
 /* ---- dynamics on s->q, s->v (each runs tn_kinematics itself) ---- */
 /* Forward dynamics by the articulated-body algorithm: qacc from tau (nv, may be NULL) and
  * link forces xfrc (nlink x 6 in the layout of tn_state.xfrc, may be NULL). */
-void tn_aba(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],
-            double *qacc);
+TN_API void tn_aba(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],
+                   double *qacc);
 /* Inverse dynamics by the recursive Newton-Euler algorithm: tau (nv) for qacc (nv). */
-void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*xfrc)[6],
-             double *tau);
+TN_API void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*xfrc)[6],
+                    double *tau);
 /* Joint-space mass matrix by the composite-rigid-body algorithm, M (nv x nv, row-major). */
-void tn_crba(const tn_model *m, tn_state *s, double *M);
+TN_API void tn_crba(const tn_model *m, tn_state *s, double *M);
 /* Kinetic and potential energy (J); either pointer may be NULL. */
-void tn_energy(const tn_model *m, tn_state *s, double *kinetic, double *potential);
+TN_API void tn_energy(const tn_model *m, tn_state *s, double *kinetic, double *potential);
 /* Linear momentum (kg m/s) and angular momentum about the world origin (kg m^2/s), world axes. */
-void tn_momentum(const tn_model *m, tn_state *s, double linear[3], double angular[3]);
+TN_API void tn_momentum(const tn_model *m, tn_state *s, double linear[3], double angular[3]);
 
 /* ---- integration ---- */
 /* q_out = q advanced along velocity v for dt (quaternion renormalized); q_out may alias q. */
-void tn_integrate_q(const tn_model *m, const double *q, const double *v, double dt,
-                    double *q_out);
+TN_API void tn_integrate_q(const tn_model *m, const double *q, const double *v, double dt,
+                           double *q_out);
 /* Time derivative of q (nq) for velocity v: the root's position and quaternion rates. */
-void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot);
+TN_API void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot);
 
 /* ---- forces (each needs tn_kinematics for the current q, v) ---- */
 /* Joint passive torques (nv): viscous friction inside the range (3.4), a restoring
  * spring-damper past a limit (3.5). Root entries are zero. */
-void tn_passive_torques(const tn_model *m, const tn_state *s, double *tau);
+TN_API void tn_passive_torques(const tn_model *m, const tn_state *s, double *tau);
 /* PD torques (nv) at time t, bounded by dof_torque_limit. */
-void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *c, double t,
-                        double *tau);
+TN_API void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *c, double t,
+                               double *tau);
 /* Floor forces at every box corner below the floor (3.6): a one-sided spring-damper normal
  * force plus Coulomb friction (a stick spring at the anchor, sliding past mu * normal). Writes
  * contact_pos, contact_force and link_floor_force of s; returns the number of corners touching.
  * A no-op returning 0 unless m->opt.floor_enabled. */
-int tn_contact_forces(const tn_model *m, tn_state *s);
+TN_API int tn_contact_forces(const tn_model *m, tn_state *s);
 /* Fills a control that holds the model's start pose (standing gains kp, kv on every DOF) and
  * reacts with the same gains toward it: a neutral controller to start from. */
-void tn_control_hold(const tn_model *m, tn_control *c, double kp, double kv);
+TN_API void tn_control_hold(const tn_model *m, tn_control *c, double kp, double kv);
 
 /* Advances s by m->opt.timestep with m->opt.integrator. in may be NULL (no inputs). On a
  * non-finite result it returns TN_ERR_NONFINITE and leaves s as it was. Never allocates. */
-tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s);
+TN_API tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s);
 
 #ifdef __cplusplus
 }

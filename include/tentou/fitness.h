@@ -28,53 +28,56 @@ extern "C" {
 typedef struct tn_fitness tn_fitness; /* per-worker scratch over a shared scenario; opaque */
 
 /* Genes of a scenario's genome: 2 * ndof. */
-int tn_fitness_ngene(const tn_scenario *sc);
+TN_API int tn_fitness_ngene(const tn_scenario *sc);
 /* Bounds and log flags of every gene into lo, hi, log_scale (each ngene long). Fails when the
  * scenario's kp range is not 0 < min <= max or a DOF's range is reversed. */
-tn_status tn_fitness_bounds(const tn_scenario *sc, double *lo, double *hi,
-                            unsigned char *log_scale, tn_error *err);
+TN_API tn_status tn_fitness_bounds(const tn_scenario *sc, double *lo, double *hi,
+                                   unsigned char *log_scale, tn_error *err);
 /* The control of a genome: the scenario's control with kp and target replaced (genes in real
  * units, as the GA passes them) and target_vel 0. */
-void tn_fitness_control(const tn_scenario *sc, const double *genes, tn_control *c);
+TN_API void tn_fitness_control(const tn_scenario *sc, const double *genes, tn_control *c);
 /* The genome of a control (the inverse of tn_fitness_control; clamps nothing). */
-void tn_fitness_genes(const tn_scenario *sc, const tn_control *c, double *genes);
+TN_API void tn_fitness_genes(const tn_scenario *sc, const tn_control *c, double *genes);
 
 /* Creates an evaluator for sc with `workers` (>= 1) independent scratch sets; *out is owned by
  * the caller (tn_fitness_free). sc is borrowed and must not change while it is in use. */
-tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers, tn_error *err);
-void tn_fitness_free(tn_fitness *f); /* frees f; f may be NULL */
+TN_API tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers,
+                                tn_error *err);
+TN_API void tn_fitness_free(tn_fitness *f); /* frees f; f may be NULL */
 /* The fitness of a genome (tn_ga_fitness): D of one episode run with worker's scratch; +inf
  * when the simulation blew up or worker/ngene are wrong. user is the tn_fitness. */
-double tn_fitness_eval(const double *genes, int ngene, void *user, int worker);
+TN_API double tn_fitness_eval(const double *genes, int ngene, void *user, int worker);
 /* The fitness of n genomes (genes: n x ngene, row by row) into out (n), on worker's scratch:
  * side by side in SIMD lanes where the processor and the scenario allow it (see
  * tn_fitness_lanes), else one by one. Each out[i] is bit-identical to tn_fitness_eval's. */
-void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out, int worker);
+TN_API void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out,
+                                 int worker);
 /* How many episodes f runs side by side: the lane width, or 1 without lanes. */
-int tn_fitness_lanes(const tn_fitness *f);
+TN_API int tn_fitness_lanes(const tn_fitness *f);
 /* Runs the genome's episode once more on caller-owned s and d (either from the worker-free
  * path, for writing out a best fall), with frames through frame (may be NULL). */
-tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
-                             tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end);
+TN_API tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,
+                                    tn_damage *d, tn_frame_fn frame, void *user,
+                                    tn_episode_end *end);
 /* Fills a GA problem for f: ngene, bounds (owned by f), the initial centre (the scenario's own
  * reflex: its kp and the stance's angles), the fitness (and fitness_many when f has lanes) and
  * its user, and the fingerprint of tn_fitness_fingerprint for p. With p NULL
  * the fingerprint covers the scenario only and tn_ga_load's own parameter checks (which name
  * the parameter) cover the search. */
-void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb);
+TN_API void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_problem *pb);
 
 /* A hash of everything that defines the fitness landscape -- the body's numbers (masses,
  * geometry, ranges, joint properties), the floor and step, the pushes, the control, the
  * settled start, the damage weights, the episode's length and rest rule -- and of the search
  * parameters of p (may be NULL) that a resumed run must share (all but generations and
  * threads). Paths are left out, so a run may be resumed from another working folder. */
-uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p);
+TN_API uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p);
 
 /* Reads GA parameters from a YAML file over *p (keys absent keep their value): population,
  * generations, tournament, crossover (sbx | blx), sbx_eta, blx_alpha, crossover_prob,
  * mutation_eta, mutation_prob, elites, seed, threads, init_spread. Unknown keys and bad values are errors
  * at their line. Does not run tn_ga_check. */
-tn_status tn_ga_params_load(tn_ga_params *p, const char *path, tn_error *err);
+TN_API tn_status tn_ga_params_load(tn_ga_params *p, const char *path, tn_error *err);
 
 #ifdef __cplusplus
 }

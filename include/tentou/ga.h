@@ -70,9 +70,9 @@ typedef double (*tn_ga_fitness)(const double *genes, int ngene, void *user, int 
 typedef struct tn_ga_queue tn_ga_queue;
 /* Takes the next genome (ngene values in real units) into genes and returns its ticket, or
  * returns -1 (genes untouched) when none is left. Safe from several workers at once. */
-int tn_ga_queue_take(tn_ga_queue *q, double *genes);
+TN_API int tn_ga_queue_take(tn_ga_queue *q, double *genes);
 /* Gives the fitness of the genome of `ticket`; NaN or infinite counts as +inf. */
-void tn_ga_queue_put(tn_ga_queue *q, int ticket, double fitness);
+TN_API void tn_ga_queue_put(tn_ga_queue *q, int ticket, double fitness);
 /* Optional: many evaluations at once (several genomes side by side, say). Called once per
  * worker and generation; takes genomes from q until it is empty and puts each one's fitness,
  * which must be exactly what `fitness` returns for that genome -- so that results never depend
@@ -135,44 +135,45 @@ typedef struct tn_ga_run_opts {
 
 typedef struct tn_ga tn_ga; /* a GA run: problem, parameters, population; opaque */
 
-void tn_ga_params_default(tn_ga_params *p); /* fills p with the defaults documented above */
+TN_API void tn_ga_params_default(tn_ga_params *p); /* fills p with the defaults documented above */
 /* Checks params against problem and explains the first problem found in err. */
-tn_status tn_ga_check(const tn_ga_problem *problem, const tn_ga_params *params, tn_error *err);
+TN_API tn_status tn_ga_check(const tn_ga_problem *problem, const tn_ga_params *params,
+                             tn_error *err);
 /* Creates a GA (problem and params are copied) with its initial population drawn but not yet
  * evaluated; *out is owned by the caller (tn_ga_free). */
-tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *problem, const tn_ga_params *params,
-                    tn_error *err);
-void tn_ga_free(tn_ga *ga); /* frees ga; ga may be NULL */
+TN_API tn_status tn_ga_new(tn_ga **out, const tn_ga_problem *problem, const tn_ga_params *params,
+                           tn_error *err);
+TN_API void tn_ga_free(tn_ga *ga); /* frees ga; ga may be NULL */
 
 /* Evaluates and breeds until params.generations are done (or stopped): returns TN_OK when
  * complete, TN_GA_STOPPED when stopped between generations, or a tn_status error (err says
  * why; the state is that of the last completed generation). Starts and ends its threads. */
-int tn_ga_run(tn_ga *ga, const tn_ga_run_opts *opts, tn_error *err);
+TN_API int tn_ga_run(tn_ga *ga, const tn_ga_run_opts *opts, tn_error *err);
 
 /* Writes the complete state to path atomically (temp file in the same directory, fsync,
  * rename), as text with hex floats so that every double round-trips exactly. */
-tn_status tn_ga_save(const tn_ga *ga, const char *path, tn_error *err);
+TN_API tn_status tn_ga_save(const tn_ga *ga, const char *path, tn_error *err);
 /* Replaces ga's state by the checkpoint at path, so tn_ga_run continues bit-identically.
  * Refuses (leaving ga untouched) a file that is truncated or corrupt (checksum), of another
  * format version, of another problem (fingerprint, gene count, bounds) or made with other
  * search parameters; params.generations and params.threads may differ. */
-tn_status tn_ga_load(tn_ga *ga, const char *path, tn_error *err);
+TN_API tn_status tn_ga_load(tn_ga *ga, const char *path, tn_error *err);
 
-int tn_ga_generation(const tn_ga *ga);  /* generations completed; -1 before the first run */
-int tn_ga_threads(const tn_ga *ga);     /* worker count fitness calls may see */
-long tn_ga_evaluations(const tn_ga *ga);/* fitness evaluations so far */
-int tn_ga_population(const tn_ga *ga);  /* individuals per generation */
-int tn_ga_ngene(const tn_ga *ga);       /* genes per individual */
+TN_API int tn_ga_generation(const tn_ga *ga);  /* generations completed; -1 before the first run */
+TN_API int tn_ga_threads(const tn_ga *ga);     /* worker count fitness calls may see */
+TN_API long tn_ga_evaluations(const tn_ga *ga);/* fitness evaluations so far */
+TN_API int tn_ga_population(const tn_ga *ga);  /* individuals per generation */
+TN_API int tn_ga_ngene(const tn_ga *ga);       /* genes per individual */
 /* The best genome seen so far (ngene values, real units) into genes (may be NULL); returns
  * its fitness, +inf before any evaluation. */
-double tn_ga_best(const tn_ga *ga, double *genes);
+TN_API double tn_ga_best(const tn_ga *ga, double *genes);
 /* Individual i of the current population into genes (may be NULL); returns its fitness
  * (NaN if not evaluated yet). */
-double tn_ga_individual(const tn_ga *ga, int i, double *genes);
+TN_API double tn_ga_individual(const tn_ga *ga, int i, double *genes);
 
 /* FNV-1a 64 of n bytes, continuing from h (start with TN_GA_HASH_INIT): a fingerprint helper. */
 #define TN_GA_HASH_INIT 0xcbf29ce484222325ULL
-uint64_t tn_ga_hash(uint64_t h, const void *data, size_t n);
+TN_API uint64_t tn_ga_hash(uint64_t h, const void *data, size_t n);
 
 #ifdef __cplusplus
 }

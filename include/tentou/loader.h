@@ -18,13 +18,13 @@ extern "C" {
  * body's own ranges and start angles) and finishes the model (tn_model_finish). m is
  * caller-owned; on failure it is left empty (tn_model_init with name "", no links) and err
  * (may be NULL) says why: TN_ERR_IO, TN_ERR_PARSE, TN_ERR_SCHEMA or TN_ERR_MODEL. */
-tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
-                        tn_error *err);
+TN_API tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
+                               tn_error *err);
 
 /* Applies the range table ranges_path to the finished model m: every DOF's [min, max] and
  * start angle (degrees in the file). The table must name exactly the DOFs of m, each start
  * inside its range. On failure m is unchanged and err (may be NULL) says why. */
-tn_status tn_model_apply_ranges(tn_model *m, const char *ranges_path, tn_error *err);
+TN_API tn_status tn_model_apply_ranges(tn_model *m, const char *ranges_path, tn_error *err);
 
 #ifdef __cplusplus
 }

@@ -89,27 +89,27 @@ typedef struct tn_model {
 } tn_model;
 
 /* Fills m with an empty model: a floating root is added later by the first tn_model_add_link. */
-void tn_model_init(tn_model *m, const char *name, int floating);
+TN_API void tn_model_init(tn_model *m, const char *name, int floating);
 /* The same in memory of its own (a model is tens of KB), to build or load into; on failure
  * *out is NULL and err says why. Free it with tn_model_free (NULL is fine). */
-tn_status tn_model_new(tn_model **out, const char *name, int floating, tn_error *err);
-void tn_model_free(tn_model *m);
+TN_API tn_status tn_model_new(tn_model **out, const char *name, int floating, tn_error *err);
+TN_API void tn_model_free(tn_model *m);
 /* Default options (documented in tn_options). */
-tn_options tn_options_default(void);
+TN_API tn_options tn_options_default(void);
 /* Appends a link; parent is -1 for the first link (the root) only. Returns its index or -1. */
-int tn_model_add_link(tn_model *m, const char *name, int parent, const char *joint,
-                      const double offset[3], double mass, const double com[3],
-                      const double inertia[6], tn_error *err);
+TN_API int tn_model_add_link(tn_model *m, const char *name, int parent, const char *joint,
+                             const double offset[3], double mass, const double com[3],
+                             const double inertia[6], tn_error *err);
 /* Appends a DOF to the joint of the most recently added link. Returns its index or -1. */
-int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
-                     const char *motion, tn_error *err);
+TN_API int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
+                            const char *motion, tn_error *err);
 /* Validates m and derives the internal bodies and totals; call it once after building. */
-tn_status tn_model_finish(tn_model *m, tn_error *err);
+TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
 
-int tn_model_link_index(const tn_model *m, const char *name); /* -1 when absent */
-int tn_model_dof_index(const tn_model *m, const char *name);  /* -1 when absent */
+TN_API int tn_model_link_index(const tn_model *m, const char *name); /* -1 when absent */
+TN_API int tn_model_dof_index(const tn_model *m, const char *name);  /* -1 when absent */
 /* Writes the start pose (root at rest at the origin, DOFs at dof_start) into q (nq). */
-void tn_model_start_q(const tn_model *m, double *q);
+TN_API void tn_model_start_q(const tn_model *m, double *q);
 
 #ifdef __cplusplus
 }

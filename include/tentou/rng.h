@@ -9,6 +9,8 @@
 
 #include <stdint.h>
 
+#include "base.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -19,12 +21,12 @@ typedef struct tn_rng {
 } tn_rng;
 
 /* The stream keyed by (seed, a, b); different keys give unrelated sequences. */
-tn_rng tn_rng_stream(uint64_t seed, uint64_t a, uint64_t b);
-uint64_t tn_rng_u64(tn_rng *r);            /* the next 64 uniformly random bits */
-double tn_rng_uniform(tn_rng *r);          /* uniform in [0, 1), 53 random bits */
-uint64_t tn_rng_below(tn_rng *r, uint64_t n); /* uniform in [0, n), unbiased; n > 0 */
+TN_API tn_rng tn_rng_stream(uint64_t seed, uint64_t a, uint64_t b);
+TN_API uint64_t tn_rng_u64(tn_rng *r);            /* the next 64 uniformly random bits */
+TN_API double tn_rng_uniform(tn_rng *r);          /* uniform in [0, 1), 53 random bits */
+TN_API uint64_t tn_rng_below(tn_rng *r, uint64_t n); /* uniform in [0, n), unbiased; n > 0 */
 /* The 64-bit finaliser of SplitMix64: a bijective mix of x (a building block for hashes). */
-uint64_t tn_rng_mix(uint64_t x);
+TN_API uint64_t tn_rng_mix(uint64_t x);
 
 #ifdef __cplusplus
 }

@@ -56,36 +56,37 @@ typedef int (*tn_frame_fn)(const tn_model *m, const tn_state *s, void *user);
 
 /* An empty scenario in memory of its own (a scenario is tens of KB), to load into; on
  * failure *out is NULL and err says why. Free it with tn_scenario_free (NULL is fine). */
-tn_status tn_scenario_new(tn_scenario **out, tn_error *err);
-void tn_scenario_free(tn_scenario *sc);
+TN_API tn_status tn_scenario_new(tn_scenario **out, tn_error *err);
+TN_API void tn_scenario_free(tn_scenario *sc);
 
 /* Reads and validates a scenario file; ranges_path (may be NULL) overrides the scenario's
  * range table. It does not simulate: the stance is the range table's until tn_scenario_prepare. */
-tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
-                           tn_error *err);
+TN_API tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
+                                  tn_error *err);
 /* Prepares a loaded scenario for its episodes: balances the stance (start_dof, start_pitch: the
  * feet level, the centre of mass over their middle; control's stand_target and reflex targets
  * follow it), checks that the step can integrate every gain and the floor, and, with the floor
  * on, settles the stance at rest on the floor (start_q). The model is left as it was. Call it
  * after tn_scenario_load and before loading a keyframe into sc->control; again, it gives the
  * same start. */
-tn_status tn_scenario_prepare(tn_scenario *sc, tn_error *err);
+TN_API tn_status tn_scenario_prepare(tn_scenario *sc, tn_error *err);
 
 /* Loads a keyframe file (per-DOF reflex kp and target angle) into c, over its current values. */
-tn_status tn_keyframe_load(tn_control *c, const tn_model *m, const char *path, tn_error *err);
+TN_API tn_status tn_keyframe_load(tn_control *c, const tn_model *m, const char *path,
+                                  tn_error *err);
 /* Writes c's reflex kp and targets as a keyframe file, atomically. */
-tn_status tn_keyframe_write(const tn_control *c, const tn_model *m, const char *path,
-                            const char *comment, tn_error *err);
+TN_API tn_status tn_keyframe_write(const tn_control *c, const tn_model *m, const char *path,
+                                   const char *comment, tn_error *err);
 
 /* Puts s at the scenario's start: the stance of the range table, balanced over the feet when
  * the scenario names them, resting on the floor, at rest, time 0. */
-tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err);
+TN_API tn_status tn_scenario_start(const tn_scenario *sc, tn_state *s, tn_error *err);
 
 /* Runs one episode from s (normally fresh from tn_scenario_start) under control c (NULL: the
  * scenario's), recording damage into d (may be NULL) and frames through frame (may be NULL).
  * Returns TN_ERR_NONFINITE if the simulation blew up; *end (may be NULL) says why it ended. */
-tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s, tn_damage *d,
-                         tn_frame_fn frame, void *user, tn_episode_end *end);
+TN_API tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s,
+                                tn_damage *d, tn_frame_fn frame, void *user, tn_episode_end *end);
 
 #ifdef __cplusplus
 }

@@ -62,42 +62,42 @@ typedef struct tn_camera {
 
 /* The default colour of a link: warm for right-side links, cool for left, neutral otherwise,
  * judged from its name ("r_", "right", "l_", "left" prefixes); rgb gets 3 values in [0, 1]. */
-void tn_scene_link_color(const tn_model *m, int link, float rgb[3]);
+TN_API void tn_scene_link_color(const tn_model *m, int link, float rgb[3]);
 
 /* Fills sc from m and s (s must hold tn_kinematics of its q): boxes with their default colours,
  * floor at m->opt.floor_height centred under the root, centre of mass, no contacts. */
-tn_status tn_scene_build(const tn_model *m, const tn_state *s, tn_scene *sc, tn_error *err);
+TN_API tn_status tn_scene_build(const tn_model *m, const tn_state *s, tn_scene *sc, tn_error *err);
 
 /* Appends a contact point (world point, world force in N); TN_ERR_ARG when sc is full or the
  * link is out of range. */
-tn_status tn_scene_add_contact(tn_scene *sc, int link, const double point[3],
-                               const double force[3], tn_error *err);
+TN_API tn_status tn_scene_add_contact(tn_scene *sc, int link, const double point[3],
+                                      const double force[3], tn_error *err);
 
 /* Recolours boxes by a per-link value (nlink entries, e.g. peak force in N): 0 is a cool grey,
  * vmax and above full red; vmax <= 0 leaves the colours as they are. */
-void tn_scene_color_by_value(tn_scene *sc, const double *value, double vmax);
+TN_API void tn_scene_color_by_value(tn_scene *sc, const double *value, double vmax);
 
 /* The 8 world corners of a box, corner k at signs (x, y, z) = bits (0, 1, 2) of k. */
-void tn_scene_box_corners(const tn_scene_box *b, double corners[8][3]);
+TN_API void tn_scene_box_corners(const tn_scene_box *b, double corners[8][3]);
 
 /* Empties b (lo = +inf, hi = -inf). */
-void tn_bounds_reset(tn_bounds *b);
+TN_API void tn_bounds_reset(tn_bounds *b);
 /* Grows b to hold the point p (m). */
-void tn_bounds_add_point(tn_bounds *b, const double p[3]);
+TN_API void tn_bounds_add_point(tn_bounds *b, const double p[3]);
 /* Grows b to hold every box corner of sc. */
-void tn_bounds_add_scene(tn_bounds *b, const tn_scene *sc);
+TN_API void tn_bounds_add_scene(tn_bounds *b, const tn_scene *sc);
 /* Grows b to hold every link box over nframe poses q (nframe x m->nq, row-major); s is scratch
  * that tn_kinematics overwrites. TN_ERR_ARG when q is NULL with nframe > 0. */
-tn_status tn_bounds_add_trajectory(tn_bounds *b, const tn_model *m, tn_state *s,
-                                   const double *q, int nframe, tn_error *err);
+TN_API tn_status tn_bounds_add_trajectory(tn_bounds *b, const tn_model *m, tn_state *s,
+                                          const double *q, int nframe, tn_error *err);
 
 /* A camera that looks at the centre of b from (azimuth, elevation) and stands just far enough
  * for every corner of b to fit in a view of vertical field fovy (rad) and aspect width/height,
  * with margin (0.1 = 10 % of the view left free around the box). b must not be empty. */
-tn_status tn_camera_frame(const tn_bounds *b, double fovy, double aspect, double azimuth,
-                          double elevation, double margin, tn_camera *cam, tn_error *err);
+TN_API tn_status tn_camera_frame(const tn_bounds *b, double fovy, double aspect, double azimuth,
+                                 double elevation, double margin, tn_camera *cam, tn_error *err);
 /* The eye position of cam in world coordinates (m). */
-void tn_camera_eye(const tn_camera *cam, double eye[3]);
+TN_API void tn_camera_eye(const tn_camera *cam, double eye[3]);
 
 #ifdef __cplusplus
 }

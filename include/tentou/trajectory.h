@@ -41,21 +41,22 @@ typedef struct tn_trajectory {
 } tn_trajectory;
 
 /* Opens path for writing (through a temp file) and writes the header. info may be NULL. */
-tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
-                             const tn_trajectory_info *info, tn_error *err);
+TN_API tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
+                                    const tn_trajectory_info *info, tn_error *err);
 /* Appends the state's time, q and link positions (needs tn_kinematics, as tn_step leaves it). */
-tn_status tn_trajectory_append(tn_trajectory_writer *w, const tn_model *m, const tn_state *s,
-                               tn_error *err);
+TN_API tn_status tn_trajectory_append(tn_trajectory_writer *w, const tn_model *m, const tn_state *s,
+                                      tn_error *err);
 /* Flushes and renames the temp file into place. */
-tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err);
+TN_API tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err);
 /* Discards an unfinished trajectory (the temp file is removed); safe on a closed writer. */
-void tn_trajectory_abort(tn_trajectory_writer *w);
+TN_API void tn_trajectory_abort(tn_trajectory_writer *w);
 
 /* Reads the header's recorded paths without a model. */
-tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn_error *err);
+TN_API tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn_error *err);
 /* Loads a trajectory written for model m: the columns must match m's root and DOF names. */
-tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model *m, tn_error *err);
-void tn_trajectory_free(tn_trajectory *t); /* frees the arrays; t may be NULL */
+TN_API tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model *m,
+                                    tn_error *err);
+TN_API void tn_trajectory_free(tn_trajectory *t); /* frees the arrays; t may be NULL */
 
 #ifdef __cplusplus
 }

@@ -35,15 +35,15 @@ extern "C" {
 #define TN_URDF_MUJOCO_BOUNDINERTIA 1e-14
 
 /* Checks that m can be exported (names usable in URDF, no clash with intermediate links). */
-tn_status tn_urdf_validate(const tn_model *m, tn_error *err);
+TN_API tn_status tn_urdf_validate(const tn_model *m, tn_error *err);
 /* Writes the URDF of m into buf (size bytes, NUL-terminated, truncated like snprintf; buf may
  * be NULL when size is 0) and returns the length it needs without the NUL; 0 when m fails
  * tn_urdf_validate. */
-size_t tn_urdf_string(const tn_model *m, char *buf, size_t size);
+TN_API size_t tn_urdf_string(const tn_model *m, char *buf, size_t size);
 /* Writes the URDF of m to the open stream f (owned by the caller). */
-tn_status tn_urdf_fwrite(const tn_model *m, FILE *f, tn_error *err);
+TN_API tn_status tn_urdf_fwrite(const tn_model *m, FILE *f, tn_error *err);
 /* Writes the URDF of m to path atomically (a temporary file in the same directory, renamed). */
-tn_status tn_urdf_write(const tn_model *m, const char *path, tn_error *err);
+TN_API tn_status tn_urdf_write(const tn_model *m, const char *path, tn_error *err);
 
 #ifdef __cplusplus
 }
