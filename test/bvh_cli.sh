@@ -57,7 +57,7 @@ expect_error "expects" "$dir/trajectory.csv" --model models/humanoid.yaml -o "$d
 # not a trajectory at all
 expect_error "not a tentou trajectory" models/humanoid.yaml -o "$dir/keep.bvh"
 # an unwritable place
-expect_error "cannot write" "$traj" -o "$dir/no/such/dir/x.bvh"
+expect_error "cannot create a file in its folder" "$traj" -o "$dir/no/such/dir/x.bvh"
 
 [ "$fails" -eq 0 ] && echo "bvh command: all cases behave" 
 [ "$fails" -eq 0 ]

@@ -15,6 +15,7 @@
 
 #include "models.h"
 #include "tentou/bvh.h"
+#include "writes.h"
 
 #define PI 3.14159265358979323846
 
@@ -941,17 +942,17 @@ static void errors_leave_no_file(void **ctx)
     tn_trajectory t;
     tn_model other;
     tn_error err;
-    char out[512], temp[600], bad[512];
+    char out[512], bad[512];
     FILE *f;
     static const double fps[3] = {0, -30, 1e9};
-    int i;
+    int i, files;
     (void)ctx;
     tmp_path(out, sizeof out, "keep.bvh");
-    snprintf(temp, sizeof temp, "%s.tmp", out);
     f = fopen(out, "w");
     assert_non_null(f);
     fputs("old\n", f);
     fclose(f);
+    files = tt_entries(tmpdir);
     assert_int_equal(tn_trajectory_load(&t, traj_path, &hum, NULL), TN_OK);
     for (i = 0; i < 4; i++) {
         double r = i == 3 ? NAN : fps[i];
@@ -979,7 +980,7 @@ static void errors_leave_no_file(void **ctx)
     snprintf(bad, sizeof bad, "%s/no/such/dir/x.bvh", tmpdir);
     assert_int_equal(tn_bvh_write(bad, &hum, &t, 30, &err), TN_ERR_IO);
     assert_false(file_exists(bad));
-    assert_false(file_exists(temp));
+    assert_int_equal(tt_entries(tmpdir), files); /* no temporary left by any of them */
     {
         char line[16] = "";
         f = fopen(out, "r");
@@ -987,6 +988,50 @@ static void errors_leave_no_file(void **ctx)
         fclose(f);
         assert_string_equal(line, "old\n");
     }
+    tn_trajectory_free(&t);
+}
+
+static tn_status write_bvh_file(const char *path, void *t, tn_error *err)
+{
+    return tn_bvh_write(path, &hum, t, 100, err);
+}
+
+/* ten frames of the recorded motion as a trajectory file */
+static tn_status write_trajectory_file(const char *path, void *t_, tn_error *err)
+{
+    const tn_trajectory *t = t_;
+    tn_trajectory_writer w;
+    tn_state *s = tn_state_new(&hum);
+    tn_status st;
+    int k;
+    assert_non_null(s);
+    if ((st = tn_trajectory_open(&w, &hum, path, NULL, err)) == TN_OK) {
+        for (k = 0; k < 10; k++) {
+            s->time = t->time[k];
+            memcpy(s->q, t->q + (size_t)k * (size_t)t->nq, sizeof(double) * (size_t)t->nq);
+            tn_kinematics(&hum, s);
+            assert_int_equal(tn_trajectory_append(&w, &hum, s, NULL), TN_OK);
+        }
+        st = tn_trajectory_commit(&w, err);
+    }
+    tn_state_free(s);
+    return st;
+}
+
+/* The BVH and trajectory writers are atomic: a write that fails half-way leaves the old file
+ * and no temporary, a good one replaces it (writes.h). */
+static void writers_are_atomic(void **ctx)
+{
+    tn_trajectory t;
+    char *text;
+    (void)ctx;
+    assert_int_equal(tn_trajectory_load(&t, traj_path, &hum, NULL), TN_OK);
+    text = tt_check_atomic_writer(write_bvh_file, &t);
+    assert_true(strncmp(text, "HIERARCHY\n", 10) == 0);
+    free(text);
+    text = tt_check_atomic_writer(write_trajectory_file, &t);
+    assert_true(strncmp(text, "# tentou trajectory 1\n", 22) == 0);
+    free(text);
     tn_trajectory_free(&t);
 }
 
@@ -1045,6 +1090,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(random_models_match),
         cmocka_unit_test(single_pose_channels),
         cmocka_unit_test(errors_leave_no_file),
+        cmocka_unit_test(writers_are_atomic),
     };
     if (argc == 3 && !strcmp(argv[1], "--fixture"))
         return write_fixture(argv[2]);

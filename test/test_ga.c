@@ -10,6 +10,7 @@
 #include "tentou.h"
 #include "tentou/ga.h"
 #include "tentou/rng.h"
+#include "writes.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -908,6 +909,31 @@ static void test_bad_checkpoints(void **state)
 
 /* ---- bad parameters ---- */
 
+static tn_status save_ga(const char *path, void *ga, tn_error *err)
+{
+    return tn_ga_save(ga, path, err);
+}
+
+/* tn_ga_save is atomic: a save that fails half-way leaves the old checkpoint and no temporary
+ * beside it; a good one replaces it with a checkpoint that loads (writes.h). */
+static void test_save_is_atomic(void **state)
+{
+    tn_ga_problem pb = problem(sphere, NULL);
+    tn_ga_params p;
+    tn_ga *ga;
+    char *text;
+    (void)state;
+    tn_ga_params_default(&p);
+    p.generations = 2;
+    ga = make(&pb, &p);
+    run(ga, NULL, NULL);
+    text = tt_check_atomic_writer(save_ga, ga);
+    assert_true(strncmp(text, "tentou-ga-checkpoint ", 21) == 0);
+    assert_non_null(strstr(text, "\nchecksum "));
+    free(text);
+    tn_ga_free(ga);
+}
+
 static void expect_bad(const tn_ga_problem *pb, const tn_ga_params *p, const char *words)
 {
     tn_ga *ga = (tn_ga *)1;
@@ -998,6 +1024,7 @@ int main(void)
         cmocka_unit_test(test_resume_identical),
         cmocka_unit_test(test_stop_flag),
         cmocka_unit_test(test_bad_checkpoints),
+        cmocka_unit_test(test_save_is_atomic),
         cmocka_unit_test(test_bad_params),
         cmocka_unit_test(test_initial_spread),
         cmocka_unit_test(test_shared_search),

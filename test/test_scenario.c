@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include "tentou.h"
+#include "writes.h"
 
 #define DIR "test/data/scenario/"
 
@@ -150,6 +151,26 @@ static void keyframes_round_trip(void **ctx)
     remove(path);
 }
 
+static tn_status write_keyframe(const char *path, void *c, tn_error *err)
+{
+    return tn_keyframe_write(c, &sc.model, path, "test", err);
+}
+
+/* tn_keyframe_write is atomic: a write that fails half-way leaves the old file and no
+ * temporary; a good one replaces it with a keyframe that loads back (writes.h). */
+static void keyframe_write_is_atomic(void **ctx)
+{
+    tn_control c;
+    char *text;
+    (void)ctx;
+    assert_int_equal(tn_scenario_load(&sc, DIR "good.yaml", NULL, NULL), TN_OK);
+    c = sc.control;
+    c.kp[3] = 42.5;
+    text = tt_check_atomic_writer(write_keyframe, &c);
+    assert_non_null(strstr(text, "{kp: 42.5, target: "));
+    free(text);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -157,6 +178,7 @@ int main(void)
         cmocka_unit_test(prepare_leaves_the_model_alone),
         cmocka_unit_test(broken_files_are_refused),
         cmocka_unit_test(keyframes_round_trip),
+        cmocka_unit_test(keyframe_write_is_atomic),
     };
     return cmocka_run_group_tests_name("scenario", tests, NULL, NULL);
 }

@@ -13,6 +13,7 @@
 #include "tentou.h"
 #include "tentou/urdf.h"
 #include "crosscheck_model.h"
+#include "writes.h"
 
 static char *urdf_of(const tn_model *m)
 {
@@ -262,6 +263,26 @@ static void test_file_output(void **state)
     free(u);
 }
 
+static tn_status write_urdf(const char *path, void *m, tn_error *err)
+{
+    return tn_urdf_write(m, path, err);
+}
+
+/* tn_urdf_write is atomic: a write that fails half-way leaves the old file and no temporary;
+ * a good one replaces it with the URDF text (writes.h). */
+static void test_write_is_atomic(void **state)
+{
+    static tn_model m;
+    char *u, *text;
+    (void)state;
+    assert_int_equal(xc_build_model(&m, NULL), TN_OK);
+    u = urdf_of(&m);
+    text = tt_check_atomic_writer(write_urdf, &m);
+    assert_string_equal(text, u);
+    free(text);
+    free(u);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -270,6 +291,7 @@ int main(void)
         cmocka_unit_test(test_buffer_sizing),
         cmocka_unit_test(test_name_clash_and_escaping),
         cmocka_unit_test(test_file_output),
+        cmocka_unit_test(test_write_is_atomic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -23,11 +23,9 @@ typedef struct tn_trajectory_info {
     char scenario[512];
 } tn_trajectory_info;
 
-/* A trajectory being written; the file appears only when committed (temp file + rename). */
+/* A trajectory being written; the file appears only when committed (tn_atomic_commit). */
 typedef struct tn_trajectory_writer {
-    FILE *file;          /* the temp file, NULL when closed */
-    char path[512];      /* final path */
-    char temp[540];      /* temp path beside it */
+    tn_atomic_file out;  /* the temporary file beside the target; out.fp NULL when closed */
     long frames;         /* rows written */
 } tn_trajectory_writer;
 
@@ -46,7 +44,8 @@ TN_API tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, 
 /* Appends the state's time, q and link positions (needs tn_kinematics, as tn_step leaves it). */
 TN_API tn_status tn_trajectory_append(tn_trajectory_writer *w, const tn_model *m, const tn_state *s,
                                       tn_error *err);
-/* Flushes and renames the temp file into place. */
+/* Puts the whole file in place atomically (tn_atomic_commit); on failure the target is left
+ * as it was and no temporary file stays behind. */
 TN_API tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err);
 /* Discards an unfinished trajectory (the temp file is removed); safe on a closed writer. */
 TN_API void tn_trajectory_abort(tn_trajectory_writer *w);

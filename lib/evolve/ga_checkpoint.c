@@ -20,13 +20,11 @@
 
 #include <errno.h>
 #include <stdarg.h>
-#include <fcntl.h>
 #include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #define MAGIC "tentou-ga-checkpoint"
 #define MAX_FILE_BYTES ((long)1 << 30)
@@ -109,73 +107,27 @@ static void build(const tn_ga *ga, text *t)
         put(t, "checksum %016" PRIx64 "\n", tn_ga_hash(TN_GA_HASH_INIT, t->s, t->len));
 }
 
-/* the directory part of path ("." when none), for the temp file and the directory fsync */
-static void dir_of(const char *path, char *dir, size_t size)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash)
-        snprintf(dir, size, ".");
-    else if (slash == path)
-        snprintf(dir, size, "/");
-    else
-        snprintf(dir, size, "%.*s", (int)(slash - path), path);
-}
-
 tn_status tn_ga_save(const tn_ga *ga, const char *path, tn_error *err)
 {
     text t = {NULL, 0, 0, 0};
-    char tmp[4096], dir[4096];
-    size_t off = 0;
-    int fd, dfd;
+    tn_atomic_file out;
+    tn_status st;
     if (!ga || !path || !path[0])
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "GA checkpoint: no GA or no path");
     if (ga->generation < 0)
         return tn_error_set(err, TN_ERR_ARG, path, 0, 0,
                             "GA checkpoint: nothing to save before the first generation");
-    if (snprintf(tmp, sizeof tmp, "%s.tmp.XXXXXX", path) >= (int)sizeof tmp)
-        return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "GA checkpoint: path too long");
     build(ga, &t);
     if (t.failed) {
         free(t.s);
         return tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "GA checkpoint: out of memory");
     }
-    fd = mkstemp(tmp);
-    if (fd < 0) {
-        free(t.s);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0,
-                            "GA checkpoint: cannot create a temporary file next to it: %s",
-                            strerror(errno));
-    }
-    while (off < t.len) {
-        ssize_t w = write(fd, t.s + off, t.len - off);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0)
-            break;
-        off += (size_t)w;
+    if ((st = tn_atomic_open(&out, path, err)) == TN_OK) {
+        fwrite(t.s, 1, t.len, out.fp); /* a short write sets the stream's error: commit fails */
+        st = tn_atomic_commit(&out, err);
     }
     free(t.s);
-    if (off < t.len || fsync(fd) != 0) {
-        int e = errno;
-        close(fd);
-        unlink(tmp);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "GA checkpoint: cannot write %s: %s",
-                            tmp, strerror(e));
-    }
-    if (close(fd) != 0 || rename(tmp, path) != 0) {
-        int e = errno;
-        unlink(tmp);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "GA checkpoint: cannot replace it: %s",
-                            strerror(e));
-    }
-    /* make the rename itself durable; a failure here loses nothing already written */
-    dir_of(path, dir, sizeof dir);
-    dfd = open(dir, O_RDONLY);
-    if (dfd >= 0) {
-        fsync(dfd);
-        close(dfd);
-    }
-    return TN_OK;
+    return st;
 }
 
 /* ---- reading ---- */

@@ -2,7 +2,6 @@
 #include "tentou/bvh.h"
 #include "engine/spatial.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -257,11 +256,11 @@ static void put_frame(FILE *f, const tn_model *m, const int *order, const double
 static tn_status write_bvh(const char *path, const tn_model *m, frame_fn frame, const void *ctx,
                            long nframe, double frame_time, tn_error *err)
 {
-    char temp[1024];
+    tn_atomic_file out;
     double q[TN_MAX_NQ], prev[TN_MAX_LINKS][3];
-    int order[TN_MAX_LINKS], bad;
+    int order[TN_MAX_LINKS];
+    tn_status st;
     long k;
-    FILE *f;
     if (m->nlink < 1 || m->nbody != 1 + m->ndof)
         return tn_error_set(err, TN_ERR_MODEL, path, 0, 0, "the model is empty or not finished");
     if (nframe < 1 || nframe > MAX_FRAMES)
@@ -269,33 +268,18 @@ static tn_status write_bvh(const char *path, const tn_model *m, frame_fn frame, 
                             nframe, MAX_FRAMES);
     if (!(frame_time > 0) || !isfinite(frame_time))
         return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "the frame time must be positive");
-    if ((size_t)snprintf(temp, sizeof temp, "%s.tmp", path) >= sizeof temp)
-        return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "the path is too long");
     dfs_order(m, 0, order, 0);
     memset(prev, 0, sizeof prev);
-    f = fopen(temp, "w");
-    if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write a BVH file here: %s",
-                            strerror(errno));
-
-    fputs("HIERARCHY\n", f);
-    put_node(f, m, 0, 0);
-    fprintf(f, "MOTION\nFrames: %ld\nFrame Time: %.9f\n", nframe, frame_time);
+    if ((st = tn_atomic_open(&out, path, err)))
+        return st;
+    fputs("HIERARCHY\n", out.fp);
+    put_node(out.fp, m, 0, 0);
+    fprintf(out.fp, "MOTION\nFrames: %ld\nFrame Time: %.9f\n", nframe, frame_time);
     for (k = 0; k < nframe; k++) {
         frame(ctx, m, k, q);
-        put_frame(f, m, order, q, prev);
+        put_frame(out.fp, m, order, q, prev);
     }
-
-    errno = 0;
-    bad = ferror(f) | fflush(f);
-    bad |= fclose(f);
-    if (bad || rename(temp, path) != 0) {
-        int e = errno;
-        remove(temp);
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the BVH file: %s",
-                            e ? strerror(e) : "write error");
-    }
-    return TN_OK;
+    return tn_atomic_commit(&out, err);
 }
 
 /* ---- frames from an array ---- */

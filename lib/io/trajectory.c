@@ -1,4 +1,4 @@
-/* Trajectory CSV files: atomic writer and a validating reader. */
+/* Trajectory CSV files: a writer (through tn_atomic_*) and a validating reader. */
 #include "tentou/trajectory.h"
 
 #include <errno.h>
@@ -29,78 +29,58 @@ static void put_column_notes(FILE *f, const tn_model *m)
 tn_status tn_trajectory_open(tn_trajectory_writer *w, const tn_model *m, const char *path,
                              const tn_trajectory_info *info, tn_error *err)
 {
+    FILE *f;
+    tn_status st;
     int i;
     memset(w, 0, sizeof *w);
-    if (strlen(path) >= sizeof w->path)
-        return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "path is too long");
-    snprintf(w->path, sizeof w->path, "%s", path);
-    snprintf(w->temp, sizeof w->temp, "%s.tmp", path);
-    w->file = fopen(w->temp, "w");
-    if (!w->file)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot write the trajectory here: %s",
-                            strerror(errno));
-    fprintf(w->file, "# tentou trajectory 1\n");
+    if ((st = tn_atomic_open(&w->out, path, err)))
+        return st;
+    f = w->out.fp;
+    fprintf(f, "# tentou trajectory 1\n");
     if (info && info->body[0])
-        fprintf(w->file, "# body: %s\n", info->body);
+        fprintf(f, "# body: %s\n", info->body);
     if (info && info->ranges[0])
-        fprintf(w->file, "# ranges: %s\n", info->ranges);
+        fprintf(f, "# ranges: %s\n", info->ranges);
     if (info && info->scenario[0])
-        fprintf(w->file, "# scenario: %s\n", info->scenario);
-    put_column_notes(w->file, m);
-    fprintf(w->file, "time");
+        fprintf(f, "# scenario: %s\n", info->scenario);
+    put_column_notes(f, m);
+    fprintf(f, "time");
     if (m->floating)
         for (i = 0; i < 7; i++)
-            fprintf(w->file, ",%s", root_cols[i]);
+            fprintf(f, ",%s", root_cols[i]);
     for (i = 0; i < m->ndof; i++)
-        fprintf(w->file, ",%s", m->dof_name[i]);
+        fprintf(f, ",%s", m->dof_name[i]);
     for (i = 0; i < m->nlink; i++)
-        fprintf(w->file, ",%s_x,%s_y,%s_z", m->link_name[i], m->link_name[i], m->link_name[i]);
-    fprintf(w->file, "\n");
+        fprintf(f, ",%s_x,%s_y,%s_z", m->link_name[i], m->link_name[i], m->link_name[i]);
+    fprintf(f, "\n");
     return TN_OK;
 }
 
 tn_status tn_trajectory_append(tn_trajectory_writer *w, const tn_model *m, const tn_state *s,
                                tn_error *err)
 {
+    FILE *f = w->out.fp;
     int i;
-    if (!w->file)
-        return tn_error_set(err, TN_ERR_ARG, w->path, 0, 0, "the trajectory is not open");
-    fprintf(w->file, "%.9g", s->time);
+    if (!f)
+        return tn_error_set(err, TN_ERR_ARG, w->out.path, 0, 0, "the trajectory is not open");
+    fprintf(f, "%.9g", s->time);
     for (i = 0; i < m->nq; i++)
-        fprintf(w->file, ",%.17g", s->q[i]);
+        fprintf(f, ",%.17g", s->q[i]);
     for (i = 0; i < m->nlink; i++)
-        fprintf(w->file, ",%.9g,%.9g,%.9g", s->link_pos[i][0], s->link_pos[i][1],
-                s->link_pos[i][2]);
-    fputc('\n', w->file);
+        fprintf(f, ",%.9g,%.9g,%.9g", s->link_pos[i][0], s->link_pos[i][1], s->link_pos[i][2]);
+    fputc('\n', f);
     w->frames++;
     return TN_OK;
 }
 
 tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err)
 {
-    int bad;
-    if (!w->file)
-        return tn_error_set(err, TN_ERR_ARG, w->path, 0, 0, "the trajectory is not open");
-    errno = 0;
-    bad = ferror(w->file) | fflush(w->file);
-    bad |= fclose(w->file);
-    w->file = NULL;
-    if (bad || rename(w->temp, w->path) != 0) {
-        int e = errno;
-        remove(w->temp);
-        return tn_error_set(err, TN_ERR_IO, w->path, 0, 0, "cannot write the trajectory: %s",
-                            e ? strerror(e) : "write error");
-    }
-    return TN_OK;
+    return tn_atomic_commit(&w->out, err);
 }
 
 void tn_trajectory_abort(tn_trajectory_writer *w)
 {
-    if (w->file) {
-        fclose(w->file);
-        w->file = NULL;
-        remove(w->temp);
-    }
+    tn_atomic_abort(&w->out);
 }
 
 /* Reads one line of any length into *buf (grown with realloc); returns its length or -1. */

@@ -6,8 +6,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 /* Where the text goes: a caller buffer (counting what it would need) or a stream. */
 typedef struct sink {
@@ -240,50 +238,15 @@ tn_status tn_urdf_fwrite(const tn_model *m, FILE *f, tn_error *err)
 
 tn_status tn_urdf_write(const tn_model *m, const char *path, tn_error *err)
 {
-    char *tmp;
-    size_t n;
-    int fd;
-    FILE *f;
+    tn_atomic_file out;
     tn_status st = tn_urdf_validate(m, err);
-    if (st != TN_OK)
+    if (st != TN_OK || (st = tn_atomic_open(&out, path, err)))
         return st;
-    if (!path || !path[0])
-        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "no output path");
-    n = strlen(path);
-    tmp = malloc(n + 16);
-    if (!tmp)
-        return tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "out of memory");
-    /* the temporary file sits beside the target so that rename stays on one file system */
-    memcpy(tmp, path, n);
-    memcpy(tmp + n, ".tmp.XXXXXX", 12);
-    fd = mkstemp(tmp);
-    if (fd < 0) {
-        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot create a temporary file: %s",
-                          strerror(errno));
-        free(tmp);
-        return st;
-    }
-    fchmod(fd, 0644); /* mkstemp makes 0600; a URDF is meant to be read by other programs */
-    f = fdopen(fd, "w");
-    if (!f) {
-        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open a temporary file: %s",
-                          strerror(errno));
-        close(fd);
-        unlink(tmp);
-        free(tmp);
-        return st;
-    }
-    st = tn_urdf_fwrite(m, f, err);
-    if (fclose(f) != 0 && st == TN_OK)
-        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "writing failed: %s", strerror(errno));
-    if (st == TN_OK && rename(tmp, path) != 0)
-        st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot rename the temporary file: %s",
-                          strerror(errno));
-    if (st != TN_OK) {
-        unlink(tmp);
-        if (err && !err->file[0])
+    if ((st = tn_urdf_fwrite(m, out.fp, err))) {
+        tn_atomic_abort(&out);
+        if (err)
             snprintf(err->file, sizeof err->file, "%s", path);
+        return st;
     }
-    free(tmp);
-    return st;
+    return tn_atomic_commit(&out, err);
 }
