@@ -265,7 +265,8 @@ static void test_msg(void **st)
     tn_msg m;
     char h[256];
     (void)st;
-    /* rosgraph_msgs/Clock at 0.72 s, the frame recorded in bridge.md */
+    /* rosgraph_msgs/Clock at 0.72 s in its three encodings: the ROS 1 serialization (secs and
+     * nsecs as little-endian uint32), rosbridge v2's JSON, and CBOR (RFC 8949) */
     tn_msg_init(&m);
     tn_msg_struct_begin(&m, NULL);
     tn_msg_time(&m, "clock", 0.72);

@@ -116,7 +116,9 @@ static void test_masses(void **unused)
     }
 }
 
-/* domain.md 1.3/1.4 give derived values for a 1.70 m, 65 kg male: check a few against them */
+/* Values worked out by hand from de Leva (1996, J. Biomech. 29(9):1223-1230: mass fractions,
+ * lengths, radii of gyration) for a 1.70 m, 65 kg male, and the uniform boxes with the same
+ * moments: check a few against them */
 static void test_segment_values(void **unused)
 {
     tn_model *m = load(BODY, NULL);

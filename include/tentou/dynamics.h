@@ -157,16 +157,16 @@ TN_API void tn_integrate_q(const tn_model *m, const double *q, const double *v, 
 TN_API void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot);
 
 /* ---- forces (each needs tn_kinematics for the current q, v) ---- */
-/* Joint passive torques (nv): viscous friction inside the range (3.4), a restoring
+/* Joint passive torques (nv): viscous friction inside the range (the paper's 3.4), a restoring
  * spring-damper past a limit (3.5). Root entries are zero. */
 TN_API void tn_passive_torques(const tn_model *m, const tn_state *s, double *tau);
 /* PD torques (nv) at time t, bounded by dof_torque_limit. */
 TN_API void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *c, double t,
                                double *tau);
-/* Floor forces at every box corner below the floor (3.6): a one-sided spring-damper normal
- * force plus Coulomb friction (a stick spring at the anchor, sliding past mu * normal). Writes
- * contact_pos, contact_force and link_floor_force of s; returns the number of corners touching.
- * A no-op returning 0 unless m->opt.floor_enabled. */
+/* Floor forces at every box corner below the floor (the paper's 3.6): a one-sided
+ * spring-damper normal force plus Coulomb friction (a stick spring at the anchor, sliding past
+ * mu * normal). Writes contact_pos, contact_force and link_floor_force of s; returns the number
+ * of corners touching. A no-op returning 0 unless m->opt.floor_enabled. */
 TN_API int tn_contact_forces(const tn_model *m, tn_state *s);
 /* Fills a control that holds the model's start pose (standing gains kp, kv on every DOF) and
  * reacts with the same gains toward it: a neutral controller to start from. */

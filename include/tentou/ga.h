@@ -2,8 +2,10 @@
  *
  * The GA knows only a vector of real genes, each with bounds [lo, hi] and optionally a
  * log scale, and a fitness callback (lower is better). Each generation keeps the best
- * `elites` individuals unchanged and breeds the rest: binary tournament selection, SBX or
- * BLX-alpha crossover, polynomial mutation (data/domain.md section 5.1).
+ * `elites` individuals unchanged and breeds the rest: binary tournament selection, SBX
+ * (Deb & Agrawal 1995, Complex Systems 9:115-148) or BLX-alpha (Eshelman & Schaffer 1993,
+ * Foundations of Genetic Algorithms 2) crossover, polynomial mutation (Deb & Goyal 1996,
+ * Computer Science and Informatics 26(4):30-45).
  *
  * Determinism: every random draw happens in the single-threaded breeding step, from a stream
  * keyed by (seed, generation, pair), so a run is bit-identical for any thread count and any

@@ -57,7 +57,7 @@ typedef struct tn_model {
     double link_inertia[TN_MAX_LINKS][6];       /* about the CoM, link axes: xx yy zz xy xz yz (kg m^2) */
     double link_box_center[TN_MAX_LINKS][3];    /* contact box centre in the link frame (m) */
     double link_box_size[TN_MAX_LINKS][3];      /* contact box full edge lengths (m); 0 = no box */
-    double link_damage_weight[TN_MAX_LINKS];    /* w_i of the damage sum (5.1); default 1 */
+    double link_damage_weight[TN_MAX_LINKS];    /* w_i of the paper's damage sum (5.1); default 1 */
     int link_dof_adr[TN_MAX_LINKS];             /* first DOF of the link's joint */
     int link_dof_num[TN_MAX_LINKS];             /* DOFs of the link's joint: 0 (root) .. 3 */
     int link_body[TN_MAX_LINKS];                /* internal body that carries the link's mass */

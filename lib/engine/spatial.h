@@ -60,18 +60,6 @@ static inline void tni_mat_mul(const double A[9], const double B[9], double out[
     memcpy(out, t, sizeof t);
 }
 
-/* out = A * B^T */
-static inline void tni_mat_mul_t(const double A[9], const double B[9], double out[9])
-{
-    double t[9];
-    int i, j;
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++)
-            t[3 * i + j] = A[3 * i] * B[3 * j] + A[3 * i + 1] * B[3 * j + 1] +
-                           A[3 * i + 2] * B[3 * j + 2];
-    memcpy(out, t, sizeof t);
-}
-
 /* Rotation matrix of a unit quaternion (w, x, y, z); q need not be normalized. */
 static inline void tni_quat_to_mat(const double q[4], double R[9])
 {
@@ -106,12 +94,6 @@ static inline void tni_sym_unpack(const double S[6], double M[9])
     M[0] = S[0]; M[1] = S[3]; M[2] = S[4];
     M[3] = S[3]; M[4] = S[1]; M[5] = S[5];
     M[6] = S[4]; M[7] = S[5]; M[8] = S[2];
-}
-
-static inline void tni_sym_pack(const double M[9], double S[6])
-{
-    S[0] = M[0]; S[1] = M[4]; S[2] = M[8];
-    S[3] = 0.5 * (M[1] + M[3]); S[4] = 0.5 * (M[2] + M[6]); S[5] = 0.5 * (M[5] + M[7]);
 }
 
 /* ---- spatial inertia blocks: IA[0..5] = A, IA[6..14] = B, IA[15..20] = C ---- */
@@ -161,97 +143,7 @@ static inline void tni_inertia_rigid(double m, const double h[3], const double I
     C[3] = C[4] = C[5] = 0;
 }
 
-/* out += X^T I X for X = {E, r}: an inertia in child coordinates expressed in the parent's. */
-static inline void tni_inertia_to_parent_add(const double E[9], const double r[3],
-                                             const double I[21], double out[21])
-{
-    double A[9], B[9], C[9], T[9], Ar[9], Br[9], Cr[9];
-    double rx[9] = {0, -r[2], r[1], r[2], 0, -r[0], -r[1], r[0], 0};
-    int k;
-    /* rotate: A' = E^T A E, B' = E^T B E, C' = E^T C E */
-    tni_sym_unpack(TNI_A(I), A);
-    memcpy(B, TNI_B(I), sizeof B);
-    tni_sym_unpack(TNI_C(I), C);
-    tni_mat_mul(A, E, T); for (k = 0; k < 9; k++) Ar[k] = 0;
-    {   /* Ar = E^T T */
-        int i, j;
-        for (i = 0; i < 3; i++)
-            for (j = 0; j < 3; j++) {
-                Ar[3 * i + j] = E[i] * T[j] + E[3 + i] * T[3 + j] + E[6 + i] * T[6 + j];
-            }
-        tni_mat_mul(B, E, T);
-        for (i = 0; i < 3; i++)
-            for (j = 0; j < 3; j++)
-                Br[3 * i + j] = E[i] * T[j] + E[3 + i] * T[3 + j] + E[6 + i] * T[6 + j];
-        tni_mat_mul(C, E, T);
-        for (i = 0; i < 3; i++)
-            for (j = 0; j < 3; j++)
-                Cr[3 * i + j] = E[i] * T[j] + E[3 + i] * T[3 + j] + E[6 + i] * T[6 + j];
-    }
-    /* translate: A'' = A' - B' rx + rx B'^T - rx C' rx, B'' = B' + rx C', C'' = C' */
-    {
-        double BrX[9], rxBt[9], rxC[9], rxCrx[9], Bt[9];
-        int i, j;
-        tni_mat_mul(Br, rx, BrX);
-        for (i = 0; i < 3; i++)
-            for (j = 0; j < 3; j++)
-                Bt[3 * i + j] = Br[3 * j + i];
-        tni_mat_mul(rx, Bt, rxBt);
-        tni_mat_mul(rx, Cr, rxC);
-        tni_mat_mul(rxC, rx, rxCrx);
-        for (k = 0; k < 9; k++) {
-            Ar[k] += -BrX[k] + rxBt[k] - rxCrx[k];
-            Br[k] += rxC[k];
-        }
-    }
-    {
-        double pa[6], pc[6];
-        tni_sym_pack(Ar, pa);
-        tni_sym_pack(Cr, pc);
-        for (k = 0; k < 6; k++) {
-            TNI_A(out)[k] += pa[k];
-            TNI_C(out)[k] += pc[k];
-        }
-        for (k = 0; k < 9; k++)
-            TNI_B(out)[k] += Br[k];
-    }
-}
-
-/* ---- spatial vectors under X = {E, r} ---- */
-/* motion, parent -> child: [E w; E (v - r x w)] */
-static inline void tni_motion_to_child(const double E[9], const double r[3], const double m[6],
-                                       double out[6])
-{
-    double t[3];
-    tni_cross(r, m, t);
-    t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
-    tni_mat_vec(E, m, out);
-    tni_mat_vec(E, t, out + 3);
-}
-
-/* force, child -> parent (X^T f): [E^T n + r x E^T f; E^T f] */
-static inline void tni_force_to_parent(const double E[9], const double r[3], const double f[6],
-                                       double out[6])
-{
-    double n[3], g[3], t[3];
-    tni_mat_t_vec(E, f, n);
-    tni_mat_t_vec(E, f + 3, g);
-    tni_cross(r, g, t);
-    out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
-    out[3] = g[0]; out[4] = g[1]; out[5] = g[2];
-}
-
-/* motion cross product: out = m x s (s a motion vector) */
-static inline void tni_motion_cross(const double m[6], const double s[6], double out[6])
-{
-    double a[3], b[3], c[3];
-    tni_cross(m, s, a);
-    tni_cross(m, s + 3, b);
-    tni_cross(m + 3, s, c);
-    out[0] = a[0]; out[1] = a[1]; out[2] = a[2];
-    out[3] = b[0] + c[0]; out[4] = b[1] + c[1]; out[5] = b[2] + c[2];
-}
-
+/* ---- spatial vectors ---- */
 /* force cross product: out = m x* f */
 TNI_HOT void tni_force_cross(const double m[6], const double f[6], double out[6])
 {

@@ -1,7 +1,7 @@
 /* GA breeding: initial population, tournament selection, SBX / BLX-alpha crossover,
- * polynomial mutation, elitism (data/domain.md section 5.1). Single-threaded: every random
- * draw of generation g comes from the stream (seed, g, pair), so breeding is reproducible
- * whatever happened in the parallel evaluation. */
+ * polynomial mutation, elitism (their sources are cited in tentou/ga.h). Single-threaded:
+ * every random draw of generation g comes from the stream (seed, g, pair), so breeding is
+ * reproducible whatever happened in the parallel evaluation. */
 #include "ga_internal.h"
 
 #include "tentou/rng.h"

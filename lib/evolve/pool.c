@@ -122,11 +122,6 @@ void tni_pool_run(tni_pool *p, int n, tni_pool_job job, void *ctx)
     pthread_mutex_unlock(&p->lock);
 }
 
-int tni_pool_threads(const tni_pool *p)
-{
-    return p->threads;
-}
-
 void tni_pool_free(tni_pool *p)
 {
     int i;

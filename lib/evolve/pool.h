@@ -15,7 +15,6 @@ typedef void (*tni_pool_job)(void *ctx, int index, int worker);
 tn_status tni_pool_new(tni_pool **out, int threads, tn_error *err);
 /* Runs job for every index in [0, n) and returns when all are done. */
 void tni_pool_run(tni_pool *p, int n, tni_pool_job job, void *ctx);
-int tni_pool_threads(const tni_pool *p); /* the worker count, the caller included */
-void tni_pool_free(tni_pool *p);         /* joins the helpers and frees p; p may be NULL */
+void tni_pool_free(tni_pool *p); /* joins the helpers and frees p; p may be NULL */
 
 #endif
