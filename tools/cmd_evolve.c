@@ -375,7 +375,7 @@ static int worker_count(const tn_ga_params *p)
 
 int tnt_cmd_evolve(int argc, char **argv)
 {
-    static tn_scenario sc;
+    tn_scenario *sc = NULL;
     char *args_buf = NULL;
     options o;
     tn_ga_params params;
@@ -398,9 +398,10 @@ int tnt_cmd_evolve(int argc, char **argv)
                   "or choose another folder", exists(r.paths.checkpoint) ? "checkpoint.ga" :
                   "fitness.csv");
         rc = 2;
-    } else if (tn_scenario_load(&sc, o.scenario, o.ranges, &err) != TN_OK ||
-               tn_scenario_prepare(&sc, &err) != TN_OK ||
-               tn_fitness_new(&fit, &sc, worker_count(&params), &err) != TN_OK) {
+    } else if (tn_scenario_new(&sc, &err) != TN_OK ||
+               tn_scenario_load(sc, o.scenario, o.ranges, &err) != TN_OK ||
+               tn_scenario_prepare(sc, &err) != TN_OK ||
+               tn_fitness_new(&fit, sc, worker_count(&params), &err) != TN_OK) {
         tnt_fail(PROG, &err);
     } else {
         tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters */
@@ -411,7 +412,7 @@ int tnt_cmd_evolve(int argc, char **argv)
     /* over MPI: every rank has read its inputs before the leader writes anything */
     if (!tnt_mpi_all(r.ga != NULL))
         goto out;
-    r.sc = &sc;
+    r.sc = sc;
     r.params = &params;
     if (!tnt_mpi_all(open_run(&r, &o, &resumed) == 0))
         goto out;
@@ -420,13 +421,14 @@ int tnt_cmd_evolve(int argc, char **argv)
         fclose(r.csv);
     r.csv = NULL;
     if (status == 0 && tnt_mpi_leader())
-        status = tnt_evolve_finish(&r.paths, &sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
+        status = tnt_evolve_finish(&r.paths, sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
     rc = status;
 out:
     if (r.csv)
         fclose(r.csv);
     tn_ga_free(r.ga);
     tn_fitness_free(fit);
+    tn_scenario_free(sc);
     free(args_buf);
     return rc;
 }
