@@ -5,32 +5,6 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const rosapi[][2] = {
-    {"/rosapi/topics", "rosapi/Topics"},
-    {"/rosapi/topic_type", "rosapi/TopicType"},
-    {"/rosapi/topics_for_type", "rosapi/TopicsForType"},
-    {"/rosapi/topics_and_raw_types", "rosapi/TopicsAndRawTypes"},
-    {"/rosapi/services", "rosapi/Services"},
-    {"/rosapi/service_type", "rosapi/ServiceType"},
-    {"/rosapi/get_time", "rosapi/GetTime"},
-    {"/rosapi/get_param", "rosapi/GetParam"},
-    {"/rosapi/get_param_names", "rosapi/GetParamNames"},
-    {"/rosapi/has_param", "rosapi/HasParam"},
-    {"/rosapi/set_param", "rosapi/SetParam"},
-    {"/rosapi/delete_param", "rosapi/DeleteParam"},
-    {"/rosapi/nodes", "rosapi/Nodes"},
-    {"/rosapi/node_details", "rosapi/NodeDetails"},
-    {"/rosapi/publishers", "rosapi/Publishers"},
-    {"/rosapi/subscribers", "rosapi/Subscribers"},
-};
-
-void tni_rosapi_register(tn_bridge *b)
-{
-    size_t i;
-    for (i = 0; i < sizeof rosapi / sizeof rosapi[0]; i++)
-        tn_bridge_add_service(b, rosapi[i][0], rosapi[i][1], NULL);
-}
-
 static const char *arg_string(const tn_json *args, const char *key)
 {
     return tn_json_string(tn_json_get(args, key));
@@ -86,107 +60,216 @@ static const tni_param *param_find(const tn_bridge *b, const char *name)
     return NULL;
 }
 
+/* ---- the services: each writes its reply's members into the open object w and returns 1,
+ * or writes error and returns 0 ---- */
+
+typedef struct call {
+    tn_bridge *b;
+    const char *name;
+    const tn_json *args;
+    tn_jw *w;
+    char *error;
+    size_t error_size;
+} call;
+
+static int get_topics(const call *c)
+{
+    int i;
+    tn_jw_key(c->w, "topics");
+    topic_list(c->b, c->w, 0, NULL);
+    tn_jw_key(c->w, "types");
+    tn_jw_array_begin(c->w);
+    for (i = 0; i < c->b->ntopic; i++)
+        tn_jw_string(c->w, c->b->topics[i].type);
+    tn_jw_array_end(c->w);
+    return 1;
+}
+
+/* the table index of the topic (or service) named by argument key, -1 when none */
+static int named(const call *c, const char *key, int service)
+{
+    char norm[TNI_NAME_MAX];
+    const char *s = arg_string(c->args, key);
+    if (!s || tni_name_normalize(s, norm, sizeof norm))
+        return -1;
+    return service ? tni_service_find(c->b, norm) : tni_topic_find(c->b, norm);
+}
+
+static int get_topic_type(const call *c)
+{
+    int i = named(c, "topic", 0);
+    tn_jw_key(c->w, "type");
+    tn_jw_string(c->w, i >= 0 ? c->b->topics[i].type : "");
+    return 1;
+}
+
+static int get_topics_for_type(const call *c)
+{
+    const char *s = arg_string(c->args, "type");
+    tn_jw_key(c->w, "topics");
+    topic_list(c->b, c->w, 0, s ? s : "");
+    return 1;
+}
+
+static int get_services(const call *c)
+{
+    int i;
+    tn_jw_key(c->w, "services");
+    tn_jw_array_begin(c->w);
+    for (i = 0; i < c->b->nservice; i++)
+        tn_jw_string(c->w, c->b->services[i].name);
+    tn_jw_array_end(c->w);
+    return 1;
+}
+
+static int get_service_type(const call *c)
+{
+    int i = named(c, "service", 1);
+    tn_jw_key(c->w, "type");
+    tn_jw_string(c->w, i >= 0 ? c->b->services[i].type : "");
+    return 1;
+}
+
+static int get_time(const call *c)
+{
+    tn_msg m;
+    tn_msg_init(&m);
+    tn_msg_time(&m, NULL, c->b->sim_time);
+    tn_jw_key(c->w, "time");
+    tn_jw_raw(c->w, (const char *)m.json.out.data, m.json.out.len);
+    tn_msg_free(&m);
+    return 1;
+}
+
+static int get_param(const call *c)
+{
+    const tni_param *p = param_find(c->b, arg_string(c->args, "name"));
+    const char *dflt = arg_string(c->args, "default");
+    /* the value travels as JSON text inside a string */
+    tn_jw_key(c->w, "value");
+    tn_jw_string(c->w, p ? p->json : dflt && dflt[0] ? dflt : "null");
+    tn_jw_key(c->w, "successful");
+    tn_jw_bool(c->w, p != NULL);
+    tn_jw_key(c->w, "reason");
+    tn_jw_string(c->w, p ? "" : "parameter not set");
+    return 1;
+}
+
+static int get_param_names(const call *c)
+{
+    int i;
+    tn_jw_key(c->w, "names");
+    tn_jw_array_begin(c->w);
+    for (i = 0; i < c->b->nparam; i++)
+        tn_jw_string(c->w, c->b->params[i].name);
+    tn_jw_array_end(c->w);
+    return 1;
+}
+
+static int has_param(const call *c)
+{
+    tn_jw_key(c->w, "exists");
+    tn_jw_bool(c->w, param_find(c->b, arg_string(c->args, "name")) != NULL);
+    return 1;
+}
+
+static int read_only(const call *c)
+{
+    snprintf(c->error, c->error_size, "parameters are read-only");
+    return 0;
+}
+
+static int get_nodes(const call *c)
+{
+    tn_jw_key(c->w, "nodes");
+    tn_jw_array_begin(c->w);
+    tn_jw_string(c->w, c->b->cfg.node_name);
+    tn_jw_array_end(c->w);
+    return 1;
+}
+
+static int get_node_details(const call *c)
+{
+    char norm[TNI_NAME_MAX], self[TNI_NAME_MAX];
+    const char *s = arg_string(c->args, "node");
+    int i, me = s && !tni_name_normalize(s, norm, sizeof norm) &&
+                !tni_name_normalize(c->b->cfg.node_name, self, sizeof self) &&
+                !strcmp(norm, self);
+    tn_jw_key(c->w, "subscribing");
+    if (me) topic_list(c->b, c->w, TN_BRIDGE_IN, NULL); else tn_jw_raw(c->w, "[]", 2);
+    tn_jw_key(c->w, "publishing");
+    if (me) topic_list(c->b, c->w, TN_BRIDGE_OUT, NULL); else tn_jw_raw(c->w, "[]", 2);
+    tn_jw_key(c->w, "services");
+    tn_jw_array_begin(c->w);
+    for (i = me ? 0 : c->b->nservice; i < c->b->nservice; i++)
+        tn_jw_string(c->w, c->b->services[i].name);
+    tn_jw_array_end(c->w);
+    return 1;
+}
+
+/* the server's node publishes every output topic and subscribes to every input one */
+static int get_publishers(const call *c)
+{
+    int pub = c->name[8] == 'p', i = named(c, "topic", 0);
+    tn_jw_key(c->w, pub ? "publishers" : "subscribers");
+    tn_jw_array_begin(c->w);
+    if (i >= 0 && (c->b->topics[i].flags & (pub ? TN_BRIDGE_OUT : TN_BRIDGE_IN)))
+        tn_jw_string(c->w, c->b->cfg.node_name);
+    tn_jw_array_end(c->w);
+    return 1;
+}
+
+static const struct rosapi_service {
+    const char *name, *type;
+    int (*run)(const call *c);
+} rosapi[] = {
+    {"/rosapi/topics", "rosapi/Topics", get_topics},
+    {"/rosapi/topic_type", "rosapi/TopicType", get_topic_type},
+    {"/rosapi/topics_for_type", "rosapi/TopicsForType", get_topics_for_type},
+    {"/rosapi/topics_and_raw_types", "rosapi/TopicsAndRawTypes", NULL}, /* a whole reply */
+    {"/rosapi/services", "rosapi/Services", get_services},
+    {"/rosapi/service_type", "rosapi/ServiceType", get_service_type},
+    {"/rosapi/get_time", "rosapi/GetTime", get_time},
+    {"/rosapi/get_param", "rosapi/GetParam", get_param},
+    {"/rosapi/get_param_names", "rosapi/GetParamNames", get_param_names},
+    {"/rosapi/has_param", "rosapi/HasParam", has_param},
+    {"/rosapi/set_param", "rosapi/SetParam", read_only},
+    {"/rosapi/delete_param", "rosapi/DeleteParam", read_only},
+    {"/rosapi/nodes", "rosapi/Nodes", get_nodes},
+    {"/rosapi/node_details", "rosapi/NodeDetails", get_node_details},
+    {"/rosapi/publishers", "rosapi/Publishers", get_publishers},
+    {"/rosapi/subscribers", "rosapi/Subscribers", get_publishers},
+};
+#define NROSAPI (sizeof rosapi / sizeof rosapi[0])
+
+void tni_rosapi_register(tn_bridge *b)
+{
+    size_t i;
+    for (i = 0; i < NROSAPI; i++)
+        tn_bridge_add_service(b, rosapi[i].name, rosapi[i].type, NULL);
+}
+
 int tni_rosapi_call(tn_bridge *b, const char *name, const tn_json *args, tn_jw *w, char *error,
                     size_t error_size, int *ok)
 {
-    char norm[TNI_NAME_MAX];
-    const char *s;
-    int i;
+    call c;
+    size_t i;
     if (strncmp(name, "/rosapi/", 8))
         return 0;
+    c.b = b, c.name = name, c.args = args, c.w = w, c.error = error, c.error_size = error_size;
+    for (i = 0; i < NROSAPI && strcmp(name, rosapi[i].name); i++)
+        ;
     *ok = 1;
-    if (!strcmp(name, "/rosapi/topics_and_raw_types")) {
+    if (i < NROSAPI && !rosapi[i].run) {
         topics_and_raw_types(b, w);
         return 1;
     }
     tn_jw_object_begin(w);
-    if (!strcmp(name, "/rosapi/topics")) {
-        tn_jw_key(w, "topics");
-        topic_list(b, w, 0, NULL);
-        tn_jw_key(w, "types");
-        tn_jw_array_begin(w);
-        for (i = 0; i < b->ntopic; i++)
-            tn_jw_string(w, b->topics[i].type);
-        tn_jw_array_end(w);
-    } else if (!strcmp(name, "/rosapi/topic_type")) {
-        s = arg_string(args, "topic");
-        i = s && !tni_name_normalize(s, norm, sizeof norm) ? tni_topic_find(b, norm) : -1;
-        tn_jw_key(w, "type");
-        tn_jw_string(w, i >= 0 ? b->topics[i].type : "");
-    } else if (!strcmp(name, "/rosapi/topics_for_type")) {
-        tn_jw_key(w, "topics");
-        s = arg_string(args, "type");
-        topic_list(b, w, 0, s ? s : "");
-    } else if (!strcmp(name, "/rosapi/services")) {
-        tn_jw_key(w, "services");
-        tn_jw_array_begin(w);
-        for (i = 0; i < b->nservice; i++)
-            tn_jw_string(w, b->services[i].name);
-        tn_jw_array_end(w);
-    } else if (!strcmp(name, "/rosapi/service_type")) {
-        s = arg_string(args, "service");
-        i = s && !tni_name_normalize(s, norm, sizeof norm) ? tni_service_find(b, norm) : -1;
-        tn_jw_key(w, "type");
-        tn_jw_string(w, i >= 0 ? b->services[i].type : "");
-    } else if (!strcmp(name, "/rosapi/get_time")) {
-        tn_msg m;
-        tn_msg_init(&m);
-        tn_msg_time(&m, NULL, b->sim_time);
-        tn_jw_key(w, "time");
-        tn_jw_raw(w, (const char *)m.json.out.data, m.json.out.len);
-        tn_msg_free(&m);
-    } else if (!strcmp(name, "/rosapi/get_param")) {
-        const tni_param *p = param_find(b, arg_string(args, "name"));
-        const char *dflt = arg_string(args, "default");
-        /* the value travels as JSON text inside a string */
-        tn_jw_key(w, "value");
-        tn_jw_string(w, p ? p->json : dflt && dflt[0] ? dflt : "null");
-        tn_jw_key(w, "successful");
-        tn_jw_bool(w, p != NULL);
-        tn_jw_key(w, "reason");
-        tn_jw_string(w, p ? "" : "parameter not set");
-    } else if (!strcmp(name, "/rosapi/get_param_names")) {
-        tn_jw_key(w, "names");
-        tn_jw_array_begin(w);
-        for (i = 0; i < b->nparam; i++)
-            tn_jw_string(w, b->params[i].name);
-        tn_jw_array_end(w);
-    } else if (!strcmp(name, "/rosapi/has_param")) {
-        tn_jw_key(w, "exists");
-        tn_jw_bool(w, param_find(b, arg_string(args, "name")) != NULL);
-    } else if (!strcmp(name, "/rosapi/set_param") || !strcmp(name, "/rosapi/delete_param")) {
-        *ok = 0;
-        snprintf(error, error_size, "parameters are read-only");
-    } else if (!strcmp(name, "/rosapi/nodes")) {
-        tn_jw_key(w, "nodes");
-        tn_jw_array_begin(w);
-        tn_jw_string(w, b->cfg.node_name);
-        tn_jw_array_end(w);
-    } else if (!strcmp(name, "/rosapi/node_details")) {
-        s = arg_string(args, "node");
-        i = s && !tni_name_normalize(s, norm, sizeof norm) &&
-            !tni_name_normalize(b->cfg.node_name, norm + 128, 128) && !strcmp(norm, norm + 128);
-        tn_jw_key(w, "subscribing");
-        if (i) topic_list(b, w, TN_BRIDGE_IN, NULL); else tn_jw_raw(w, "[]", 2);
-        tn_jw_key(w, "publishing");
-        if (i) topic_list(b, w, TN_BRIDGE_OUT, NULL); else tn_jw_raw(w, "[]", 2);
-        tn_jw_key(w, "services");
-        tn_jw_array_begin(w);
-        for (i = i ? 0 : b->nservice; i < b->nservice; i++)
-            tn_jw_string(w, b->services[i].name);
-        tn_jw_array_end(w);
-    } else if (!strcmp(name, "/rosapi/publishers") || !strcmp(name, "/rosapi/subscribers")) {
-        int pub = name[8] == 'p';
-        s = arg_string(args, "topic");
-        i = s && !tni_name_normalize(s, norm, sizeof norm) ? tni_topic_find(b, norm) : -1;
-        tn_jw_key(w, pub ? "publishers" : "subscribers");
-        tn_jw_array_begin(w);
-        if (i >= 0 && (b->topics[i].flags & (pub ? TN_BRIDGE_OUT : TN_BRIDGE_IN)))
-            tn_jw_string(w, b->cfg.node_name);
-        tn_jw_array_end(w);
-    } else {
+    if (i == NROSAPI) {
         *ok = 0;
         snprintf(error, error_size, "service not found");
+    } else {
+        *ok = rosapi[i].run(&c);
     }
     tn_jw_object_end(w);
     return 1;
