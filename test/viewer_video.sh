@@ -22,5 +22,21 @@ frames=$(echo "$info" | cut -d, -f4)
 "$V" --offscreen "$T/demo.csv" --video "$T/fall.gif" --size 160x120 >/dev/null || exit 1
 ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$T/fall.gif" | grep -q gif \
     || { echo "not a GIF"; exit 1; }
+# the video is atomic: a failing run leaves the previous file as it was, and no temporary
+cp "$T/fall.gif" "$T/before.gif"
+mkdir "$T/bin" && cat >"$T/bin/ffmpeg" <<'FAKE'
+#!/bin/sh
+# an ffmpeg that writes half a file where it is told to, then fails
+for last; do :; done
+cat >/dev/null; echo half >"$last"; exit 1
+FAKE
+chmod +x "$T/bin/ffmpeg"
+PATH="$T/bin:$PATH" "$V" --offscreen "$T/demo.csv" --video "$T/fall.gif" --size 160x120 2>"$T/err" \
+    && { echo "a failing ffmpeg was not noticed"; exit 1; }
+grep -q "fall.gif: error: ffmpeg failed" "$T/err" || { echo "unexpected error: $(cat "$T/err")"; exit 1; }
+cmp -s "$T/before.gif" "$T/fall.gif" || { echo "a failing run changed the previous video"; exit 1; }
+"$V" --offscreen "$T/demo.csv" --video "$T/no/such/dir/v.mp4" 2>"$T/err" && { echo "wrote into a missing folder"; exit 1; }
+grep -q "v.mp4: error: cannot create a file in its folder: No such file or directory" "$T/err" \
+    || { echo "unexpected error: $(cat "$T/err")"; exit 1; }
 ls "$T" | grep -q '\.tmp' && { echo "a temp file was left"; exit 1; }
 exit 0

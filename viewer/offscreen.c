@@ -49,7 +49,7 @@ static int dir_writable(const char *dir)
         return tnv_fail_at(dir, 0, "not a directory");
     }
     if (access(dir, W_OK) != 0)
-        return tnv_fail_at(dir, 0, "not writable");
+        return tnv_fail_at(dir, 0, "not writable: %s", strerror(errno));
     return 0;
 }
 

@@ -152,7 +152,7 @@ typedef struct tnv_image {
 } tnv_image;
 int tnv_image_alloc(tnv_image *img, int w, int h);
 void tnv_image_free(tnv_image *img);
-/* Writes img as an 8-bit RGB PNG with the renderer in text chunks, atomically (temp + rename). */
+/* Writes img as an 8-bit RGB PNG with the renderer in text chunks, atomically (tn_atomic_*). */
 int tnv_png_write(const char *path, const tnv_image *img);
 /* Reads a PNG (any 8/16-bit gray/RGB/palette, alpha dropped) and its renderer text chunks. */
 int tnv_png_read(const char *path, tnv_image *img);
