@@ -30,7 +30,7 @@ static const char usage[] =
     "  --ga FILE       GA parameters (YAML, docs/evolve.md); the options below override it\n"
     "  --pop N         population (default 30)\n"
     "  --gens N        generations after the initial one (default 500)\n"
-    "  --seed S        random seed, a non-negative integer (default 1)\n"
+    "  --seed S        random seed, an integer from 0 to 2^53 (default 1)\n"
     "  --threads N     evaluation threads, 0 = all cores (default 0); results never depend on it\n"
     "  -o DIR          output folder (created if missing; refused if it holds another run)\n"
     "  --resume        continue the run in DIR from its checkpoint, with the options it was\n"
