@@ -46,7 +46,7 @@ int tnt_node_fallen(const tnt_node *x);             /* the root below half its s
 tn_status tnt_node_reset(tnt_node *x, tn_error *err);
 /* One step under the commands and active pushes; -1 once the state is non-finite. */
 int tnt_node_step(tnt_node *x);
-/* Serves and steps until *stop is set; 0 then, -1 when the listening socket failed. */
+/* Serves and steps until *stop is set; 0 then, -1 (errno set) when poll(2) failed. */
 int tnt_node_run(tnt_node *x, volatile sig_atomic_t *stop);
 
 /* ---- bridge_topics.c ---- */

@@ -6,6 +6,7 @@
 #include "bridge_node.h"
 #include "opts.h"
 
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -146,7 +147,7 @@ int tnt_cmd_bridge(int argc, char **argv)
     signal(SIGTERM, on_signal);
     signal(SIGPIPE, SIG_IGN);
     if (tnt_node_run(&x, &stop_requested)) {
-        tnt_failf(PROG, NULL, "the listening socket failed");
+        tnt_failf(PROG, NULL, "waiting on the sockets failed: %s", strerror(errno));
         goto done;
     }
     fprintf(stderr, "%s: stopping\n", PROG);
