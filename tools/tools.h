@@ -37,8 +37,8 @@ void tnt_clean_path(const char *path, char *out, size_t size);
 
 /* Runs the scenario's episode under control c (from the settled start) into dir:
  * trajectory.csv, report.yaml (naming scenario and keyframe, which may be NULL) and, when bvh,
- * trajectory.bvh. *d and *end get the damage and why it ended. Prints the error (as prog) and returns
- * nonzero on failure, leaving no partial file. */
+ * trajectory.bvh. *d and *end get the damage and why it ended. Prints the error (as prog)
+ * and returns nonzero on failure, leaving no partial file. */
 int tnt_write_fall(const char *prog, const tn_scenario *sc, const tn_control *c,
                    const char *scenario, const char *keyframe, const char *dir, int bvh,
                    tn_state *s, tn_damage *d, tn_episode_end *end);

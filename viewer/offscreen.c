@@ -182,7 +182,8 @@ static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image
         return tnv_fail_at(o->video, 0, "path too long");
     }
     snprintf(cmd, sizeof cmd,
-             "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - %s -f %s %s",
+             "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - "
+             "%s -f %s %s",
              v->width, v->height, o->fps,
              gif ? "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'"
                  : "-pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2'",
