@@ -24,6 +24,9 @@ grep -q "^# column waist_y .. l_ankle_y: the 21 joint angles.*(rad)$" "$tmp/ok/t
 grep -q "^# column pelvis_x,pelvis_y,pelvis_z .. l_foot_z: .*(m)$" "$tmp/ok/trajectory.csv" || fail "no unit of the link positions"
 # the report names files by clean paths, and no peak time for a link that never touched
 grep -qx "body: models/humanoid.yaml" "$tmp/ok/report.yaml" || fail "body path: $(grep body: "$tmp/ok/report.yaml")"
+$T fall ./models/../models/scenarios/paper-push.yaml -o "$tmp/detour" > /dev/null || fail "fall by a detour"
+grep -qx "scenario: models/scenarios/paper-push.yaml" "$tmp/detour/report.yaml" || fail "scenario path not clean"
+grep -qx "# scenario: models/scenarios/paper-push.yaml" "$tmp/detour/trajectory.csv" || fail "header path not clean"
 grep -qx "# body: models/humanoid.yaml" "$tmp/ok/trajectory.csv" || fail "trajectory body path"
 awk '/^  [a-z_]+:$/{l=$1} /first_impact: null/{n[l]=1} /peak_time: null/{p[l]=1}
      END{for(k in n) if(!p[k]) exit 1; for(k in p) if(!n[k]) exit 1; exit length(n) ? 0 : 1}' \

@@ -32,14 +32,16 @@ static int write_report(const char *path, const tn_scenario *sc, const char *sce
                         const char *keyframe, tn_episode_end end, const tn_damage *d,
                         tn_error *err)
 {
-    char body[1100], ranges[1100];
+    char scen[1100], body[1100], ranges[1100], key[1100];
     tn_atomic_file f;
     if (tn_atomic_open(&f, path, err) != TN_OK)
         return -1;
+    tnt_clean_path(scenario, scen, sizeof scen);
     tnt_clean_path(sc->body_path, body, sizeof body);
     tnt_clean_path(sc->ranges_path, ranges, sizeof ranges);
+    tnt_clean_path(keyframe ? keyframe : "", key, sizeof key);
     fprintf(f.fp, "# tentou fall report\nscenario: %s\nbody: %s\nranges: %s\nkeyframe: %s\n",
-            scenario, body, ranges[0] ? ranges : "null", keyframe ? keyframe : "null");
+            scen, body, ranges[0] ? ranges : "null", key[0] ? key : "null");
     fprintf(f.fp, "end: %s\n", tnt_end_name(end));
     tn_damage_print_yaml(d, &sc->model, f.fp);
     return tn_atomic_commit(&f, err) == TN_OK ? 0 : -1;
@@ -79,7 +81,7 @@ int tnt_write_fall(const char *prog, const tn_scenario *sc, const tn_control *c,
     memset(&info, 0, sizeof info);
     tnt_clean_path(sc->body_path, info.body, sizeof info.body);
     tnt_clean_path(sc->ranges_path, info.ranges, sizeof info.ranges);
-    snprintf(info.scenario, sizeof info.scenario, "%s", scenario);
+    tnt_clean_path(scenario, info.scenario, sizeof info.scenario);
     memset(&rec, 0, sizeof rec);
     if (tn_trajectory_open(&rec.traj, &sc->model, traj_path, &info, &err) != TN_OK)
         return tnt_fail(prog, &err);
