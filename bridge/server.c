@@ -231,6 +231,15 @@ tn_bridge *tn_bridge_new(const tn_bridge_config *cfg, tn_error *err)
         free(b);
         return NULL;
     }
+    for (i = 0; i < b->cfg.nallow_origins; i++) {
+        const char *o = b->cfg.allow_origins ? b->cfg.allow_origins[i] : NULL;
+        if (!o || !tni_origin_allowed(o, strlen(o), &o, 1)) { /* an origin matches itself */
+            tn_error_set(err, TN_ERR_ARG, "", 0, 0,
+                         "bridge: allowed origin '%.200s' is not scheme://host[:port]", o ? o : "(null)");
+            free(b);
+            return NULL;
+        }
+    }
     b->nslot = b->cfg.max_clients + TNI_PENDING;
     b->clients = calloc((size_t)b->nslot, sizeof *b->clients);
     b->pollfds = calloc((size_t)b->nslot + 1, sizeof(struct pollfd));

@@ -11,7 +11,7 @@
 
 #include <cmocka.h>
 
-#include "../bridge/internal.h"
+#include "../bridge/internal.h" /* and tentou/bridge.h */
 
 static const char *const foxglove[] = {"https://app.foxglove.dev"};
 
@@ -109,6 +109,31 @@ static void test_handshake_uses_it(void **st)
     }
 }
 
+/* a configured entry that is not an origin is refused when the bridge is made, not ignored */
+static void test_bad_configured_origin(void **st)
+{
+    static const char *const bad[][1] = {{"https://app.foxglove.dev/"}, {"app.foxglove.dev"},
+                                          {"https://u@app.foxglove.dev"}, {"*"}};
+    static const char *const good[] = {"https://app.foxglove.dev", "http://[::1]:8080"};
+    tn_bridge_config cfg = tn_bridge_config_default();
+    tn_bridge *b;
+    tn_error err;
+    size_t i;
+    (void)st;
+    cfg.port = 0;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        cfg.allow_origins = bad[i];
+        cfg.nallow_origins = 1;
+        assert_null(tn_bridge_new(&cfg, &err));
+        assert_non_null(strstr(err.message, bad[i][0]));
+    }
+    cfg.allow_origins = good;
+    cfg.nallow_origins = 2;
+    b = tn_bridge_new(&cfg, &err);
+    assert_non_null(b);
+    tn_bridge_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -116,6 +141,7 @@ int main(void)
         cmocka_unit_test(test_configured_with_port),
         cmocka_unit_test(test_loopback),
         cmocka_unit_test(test_handshake_uses_it),
+        cmocka_unit_test(test_bad_configured_origin),
     };
     return cmocka_run_group_tests_name("bridge_origin", tests, NULL, NULL);
 }
