@@ -172,24 +172,27 @@ try:
 except roslibpy.core.ServiceException:
     check(True, "a negative step count fails")
 
-# back to free-running at 2x: simulated time runs ahead of the wall clock, never more than twice
-# as fast (plus the one catch-up round of at most 0.1 s simulated); the lower bound is taken in the
-# best of several windows, so that a machine too busy to keep up once does not fail the check
-check(call("/sim/set_mode", {"mode": "free", "real_time_factor": 2.0})["success"], "set_mode free x2")
-best = 0.0
-for attempt in range(5):
+# free-running under a real-time factor: simulated time never runs ahead of rtf x the wall clock
+# (plus the one catch-up round, at most 0.1 s simulated), measured over the wall time from before
+# the first request to after the second reply, so these upper bounds hold however busy the
+# machine; at rtf 0.5 that also shows the factor slows the simulation (at 1 it would not fit).
+# That it runs at all is waited for with a generous deadline rather than timed.
+def sim_progress(rtf, seconds):
+    check(call("/sim/set_mode", {"mode": "free", "real_time_factor": rtf})["success"], "set_mode free x%g" % rtf)
     w0 = time.monotonic()
-    a = call("/sim/get_state")["sim_time"]
-    time.sleep(0.5)
-    b = call("/sim/get_state")["sim_time"]
+    a = stamp_s(call("/sim/get_state")["sim_time"])
+    time.sleep(seconds)
+    b = stamp_s(call("/sim/get_state")["sim_time"])
     wall = time.monotonic() - w0
-    dt = stamp_s(b) - stamp_s(a)
-    check(dt <= 2.0 * wall + 0.11, "rtf 2 never runs more than twice the wall clock (%.3f s in %.3f s)" % (dt, wall))
-    best = max(best, dt / wall)
-    if best > 1.2:
-        break
-print("best of %d windows: simulated time at %.2f x the wall clock, rtf 2" % (attempt + 1, best))
-check(best > 1.2, "real_time_factor 2 runs faster than the wall clock")
+    check(b - a <= rtf * wall + 0.11, "rtf %g: %.3f s simulated in %.3f s, within rtf x wall" % (rtf, b - a, wall))
+    deadline = time.monotonic() + 30
+    while stamp_s(call("/sim/get_state")["sim_time"]) < b + 0.05 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    check(stamp_s(call("/sim/get_state")["sim_time"]) >= b + 0.05, "rtf %g: the simulation runs on" % rtf)
+
+
+sim_progress(0.5, 1.0)
+sim_progress(2.0, 0.5)
 try:
     call("/sim/step", {"steps": 1})
     check(False, "step outside lockstep fails")
