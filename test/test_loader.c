@@ -8,9 +8,12 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "tentou.h"
+#include "io/loader_yaml.h"
 
 #define DATA "test/data/"
 
@@ -290,6 +293,65 @@ static void test_good_models(void **unused)
     }
 }
 
+/* A mapping of n keys "kI: 0", one a line; the last key is "k0" again when dup is set. */
+static char *many_keys(int n, int dup, size_t *len)
+{
+    char *text = malloc((size_t)n * 16), *p = text;
+    int i;
+    assert_non_null(text);
+    for (i = 0; i < n; i++)
+        p += sprintf(p, "k%d: 0\n", dup && i == n - 1 ? 0 : i);
+    *len = (size_t)(p - text);
+    return text;
+}
+
+static double parse_seconds(const char *text, size_t len, tni_yfile *f, tn_error *err,
+                            tn_status *st)
+{
+    clock_t t0 = clock();
+    *st = tni_yaml_parse(f, "keys.yaml", text, len, err);
+    return (double)(clock() - t0) / CLOCKS_PER_SEC;
+}
+
+/* The duplicate-key check is linear: a mapping at the key cap parses in milliseconds (a scan of
+ * the earlier keys took seconds at this size), and a larger one is refused at the cap. CPU time
+ * is bounded generously (sanitizers, a loaded machine): the quadratic check needs ~10 s. */
+static void test_many_keys(void **unused)
+{
+    tni_yfile f;
+    tn_error err;
+    tn_status st;
+    size_t len;
+    char *text;
+    double s;
+    (void)unused;
+    text = many_keys(TNI_YAML_MAX_KEYS, 0, &len);
+    s = parse_seconds(text, len, &f, &err, &st);
+    assert_int_equal(st, TN_OK);
+    assert_int_equal(f.root->n, TNI_YAML_MAX_KEYS);
+    assert_string_equal(tni_yaml_get(f.root, "k65535")->text, "0");
+    tni_yaml_free(&f);
+    free(text);
+    assert_true(s < 1.5);
+
+    text = many_keys(TNI_YAML_MAX_KEYS, 1, &len);
+    s = parse_seconds(text, len, &f, &err, &st);
+    assert_int_equal(st, TN_ERR_PARSE);
+    assert_int_equal(err.line, TNI_YAML_MAX_KEYS);
+    assert_int_equal(err.column, 1);
+    assert_string_equal(err.message, "duplicate key 'k0' (first at line 1)");
+    free(text);
+    assert_true(s < 1.5);
+
+    text = many_keys(80000, 0, &len);
+    s = parse_seconds(text, len, &f, &err, &st);
+    assert_int_equal(st, TN_ERR_PARSE);
+    assert_int_equal(err.line, TNI_YAML_MAX_KEYS + 1);
+    assert_string_equal(err.message, "more than 65536 keys in one mapping (it starts at line 1)");
+    free(text);
+    assert_true(s < 1.5);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -298,6 +360,7 @@ int main(void)
         cmocka_unit_test(test_mini_values),
         cmocka_unit_test(test_apply_ranges),
         cmocka_unit_test(test_good_models),
+        cmocka_unit_test(test_many_keys),
     };
     return cmocka_run_group_tests_name("loader", tests, NULL, NULL);
 }

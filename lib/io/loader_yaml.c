@@ -154,13 +154,57 @@ static tn_status parse_sequence(yparse *y, tni_ynode *seq, int depth)
     }
 }
 
-static tn_status parse_mapping(yparse *y, tni_ynode *map, int depth)
+/* The keys of one mapping, as an open-addressing hash set of its members, so that the
+ * duplicate check costs O(1) per key instead of a scan of the earlier ones. */
+typedef struct keyset {
+    const tni_ynode **slot; /* members by hash of their key; NULL is empty */
+    size_t cap;             /* a power of two, at least twice the members */
+} keyset;
+
+static size_t key_hash(const char *s)
 {
-    tni_ynode *last = NULL, *child, *c;
+    size_t h = 2166136261u; /* FNV-1a */
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 16777619u;
+    return h;
+}
+
+/* The slot of key: holding the member that has it already, or empty (NULL) for a new one;
+ * grows the table first so that it stays at most half full */
+static const tni_ynode **keyset_find(keyset *ks, const char *key, int count, int *nomem)
+{
+    size_t i;
+    if ((size_t)count * 2 >= ks->cap) {
+        size_t ncap = ks->cap ? 2 * ks->cap : 16, j;
+        const tni_ynode **ns = calloc(ncap, sizeof *ns);
+        if (!ns) {
+            *nomem = 1;
+            return NULL;
+        }
+        for (j = 0; j < ks->cap; j++)
+            if (ks->slot[j]) {
+                for (i = key_hash(ks->slot[j]->key) & (ncap - 1); ns[i]; i = (i + 1) & (ncap - 1))
+                    ;
+                ns[i] = ks->slot[j];
+            }
+        free(ks->slot);
+        ks->slot = ns;
+        ks->cap = ncap;
+    }
+    for (i = key_hash(key) & (ks->cap - 1); ks->slot[i]; i = (i + 1) & (ks->cap - 1))
+        if (strcmp(ks->slot[i]->key, key) == 0)
+            break;
+    return &ks->slot[i];
+}
+
+static tn_status parse_members(yparse *y, tni_ynode *map, int depth, keyset *ks)
+{
+    tni_ynode *last = NULL, *child;
     tn_status st;
     for (;;) {
         const char *key;
-        int kline, kcol;
+        const tni_ynode **seen;
+        int kline, kcol, nomem = 0;
         if ((st = next_event(y)))
             return st;
         if (y->ev.type == YAML_MAPPING_END_EVENT)
@@ -174,13 +218,18 @@ static tn_status parse_mapping(yparse *y, tni_ynode *map, int depth)
             return st;
         kline = (int)y->ev.start_mark.line + 1;
         kcol = (int)y->ev.start_mark.column + 1;
+        if (map->n >= TNI_YAML_MAX_KEYS)
+            return tn_error_set(y->err, TN_ERR_PARSE, y->f->path, kline, kcol,
+                                "more than %d keys in one mapping (it starts at line %d)",
+                                TNI_YAML_MAX_KEYS, map->line);
         key = ystrdup(y->f, (const char *)y->ev.data.scalar.value, y->ev.data.scalar.length);
-        if (!key)
+        seen = key ? keyset_find(ks, key, map->n, &nomem) : NULL;
+        if (!key || nomem)
             return tn_error_set(y->err, TN_ERR_NOMEM, y->f->path, 0, 0, "out of memory");
-        for (c = map->child; c; c = c->next)
-            if (strcmp(c->key, key) == 0)
-                return tn_error_set(y->err, TN_ERR_PARSE, y->f->path, kline, kcol,
-                                    "duplicate key '%.60s' (first at line %d)", key, c->key_line);
+        if (*seen)
+            return tn_error_set(y->err, TN_ERR_PARSE, y->f->path, kline, kcol,
+                                "duplicate key '%.60s' (first at line %d)", key,
+                                (*seen)->key_line);
         if ((st = next_event(y)))
             return st;
         if ((st = parse_node(y, map, depth + 1, &child)))
@@ -188,8 +237,17 @@ static tn_status parse_mapping(yparse *y, tni_ynode *map, int depth)
         child->key = key;
         child->key_line = kline;
         child->key_column = kcol;
+        *seen = child;
         append(map, &last, child);
     }
+}
+
+static tn_status parse_mapping(yparse *y, tni_ynode *map, int depth)
+{
+    keyset ks = {NULL, 0};
+    tn_status st = parse_members(y, map, depth, &ks);
+    free(ks.slot);
+    return st;
 }
 
 /* Builds the node whose first event is the current one. */

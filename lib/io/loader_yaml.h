@@ -31,7 +31,8 @@
 
 #include "tentou/base.h"
 
-#define TNI_YAML_MAX_DEPTH 64 /* deepest nesting of collections accepted */
+#define TNI_YAML_MAX_DEPTH 64    /* deepest nesting of collections accepted */
+#define TNI_YAML_MAX_KEYS 65536  /* members of one mapping accepted (real files have tens) */
 
 typedef enum tni_ykind { TNI_YSCALAR = 1, TNI_YSEQ = 2, TNI_YMAP = 3 } tni_ykind;
 
@@ -61,8 +62,8 @@ typedef struct tni_yfile {
 /* ---- loading ---- */
 
 /* Reads and parses path into f. Errors: TN_ERR_IO (cannot open or read), TN_ERR_PARSE
- * (not YAML, empty, several documents, aliases, too deep), TN_ERR_NOMEM. On failure f holds
- * nothing and needs no tni_yaml_free (calling it is harmless). */
+ * (not YAML, empty, several documents, aliases, too deep, too many keys in a mapping),
+ * TN_ERR_NOMEM. On failure f holds nothing and needs no tni_yaml_free (calling it is harmless). */
 tn_status tni_yaml_load(tni_yfile *f, const char *path, tn_error *err);
 /* The same from a buffer of len bytes; name is the file name used in error reports. */
 tn_status tni_yaml_parse(tni_yfile *f, const char *name, const char *text, size_t len,
