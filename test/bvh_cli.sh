@@ -56,6 +56,13 @@ expect_error "names no body" "$dir/trajectory.csv" -o "$dir/keep.bvh"
 expect_error "expects" "$dir/trajectory.csv" --model models/humanoid.yaml -o "$dir/keep.bvh"
 # not a trajectory at all
 expect_error "not a tentou trajectory" models/humanoid.yaml -o "$dir/keep.bvh"
+# endless or huge input is refused at its bounds, not read into memory
+expect_error "line longer than 65535 bytes" /dev/zero -o "$dir/keep.bvh"
+{ head -n 4 "$traj"; head -c 70000 /dev/zero | tr '\0' 1; } >"$dir/longline.csv"
+expect_error "longline.csv:5: error: line longer" "$dir/longline.csv" -o "$dir/keep.bvh"
+truncate -s 300M "$dir/huge.csv" # sparse: costs no disk
+expect_error "larger than 268435456 bytes" "$dir/huge.csv" -o "$dir/keep.bvh"
+rm -f "$dir/huge.csv"
 # an unwritable place
 expect_error "cannot write" "$traj" -o "$dir/no/such/dir/x.bvh"
 

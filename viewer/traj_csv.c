@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LINE_MAX_LEN 65536
+#define LINE_MAX_LEN TN_TRAJECTORY_MAX_LINE /* the library reader's bounds */
 #define MAX_COLS (1 + TN_MAX_NQ + 3 * TN_MAX_LINKS)
 /* recorded link positions may differ from the model's by print rounding only (m) */
 #define LINK_TOLERANCE 1e-3
@@ -67,6 +67,7 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t)
     FILE *f;
     char *line, *field[MAX_COLS];
     int col_link[TN_MAX_LINKS], ncol = -1, lineno = 0, frame = 0, l, j, rc = -1;
+    long bytes = 0;
     tn_state *s;
     if (check_frames(path, m, t))
         return -1;
@@ -85,6 +86,11 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t)
         lineno++;
         if (!strchr(line, '\n') && !feof(f)) {
             tnv_fail_at(path, lineno, "line longer than %d bytes", LINE_MAX_LEN - 1);
+            goto done;
+        }
+        bytes += (long)strlen(line);
+        if (bytes > TN_TRAJECTORY_MAX_FILE) { /* the file grew since it was loaded */
+            tnv_fail("%s: larger than %ld bytes", path, TN_TRAJECTORY_MAX_FILE);
             goto done;
         }
         if (line[0] == '#' || line[0] == '\n' || line[0] == '\r')

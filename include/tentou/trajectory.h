@@ -12,6 +12,12 @@
 
 #include "dynamics.h"
 
+/* Bounds of a file the reader accepts: a line (its end of line included) and the whole file.
+ * The widest row of the largest model is about 6 kB; ten minutes at 1 kHz of the 21-DOF body
+ * is about 200 MB. */
+#define TN_TRAJECTORY_MAX_LINE 65536
+#define TN_TRAJECTORY_MAX_FILE (256L * 1024 * 1024)
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -51,7 +57,8 @@ tn_status tn_trajectory_commit(tn_trajectory_writer *w, tn_error *err);
 /* Discards an unfinished trajectory (the temp file is removed); safe on a closed writer. */
 void tn_trajectory_abort(tn_trajectory_writer *w);
 
-/* Reads the header's recorded paths without a model. */
+/* Reads the header's recorded paths without a model. A line or a file over the bounds above is
+ * refused (TN_ERR_PARSE) before it is read whole. */
 tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn_error *err);
 /* Loads a trajectory written for model m: the columns must match m's root and DOF names. */
 tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model *m, tn_error *err);

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static const char *const root_cols[7] = {"root_x", "root_y", "root_z", "root_qw",
                                          "root_qx", "root_qy", "root_qz"};
@@ -103,30 +104,82 @@ void tn_trajectory_abort(tn_trajectory_writer *w)
     }
 }
 
-/* Reads one line of any length into *buf (grown with realloc); returns its length or -1. */
-static long read_line(FILE *f, char **buf, size_t *cap)
+/* A trajectory being read: lines and the whole file are bounded, so that a file that is no
+ * trajectory (`/dev/zero`, a binary, a runaway writer) is refused instead of read into memory. */
+typedef struct reader {
+    FILE *f;
+    const char *path;
+    char *line;          /* the current line, NUL-terminated, without its end of line */
+    size_t cap;
+    long bytes;          /* read so far */
+    int lineno;
+} reader;
+
+static tn_status reader_open(reader *r, const char *path, tn_error *err)
+{
+    struct stat sb;
+    memset(r, 0, sizeof *r);
+    r->path = path;
+    if (!(r->f = fopen(path, "r")))
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
+                            strerror(errno));
+    if (fstat(fileno(r->f), &sb) == 0 && S_ISREG(sb.st_mode) &&
+        sb.st_size > TN_TRAJECTORY_MAX_FILE) {
+        fclose(r->f);
+        r->f = NULL;
+        return tn_error_set(err, TN_ERR_PARSE, path, 0, 0,
+                            "the trajectory is larger than %ld bytes", TN_TRAJECTORY_MAX_FILE);
+    }
+    return TN_OK;
+}
+
+static void reader_close(reader *r)
+{
+    if (r->f)
+        fclose(r->f);
+    free(r->line);
+    r->f = NULL;
+    r->line = NULL;
+}
+
+/* Reads the next line into r->line: TN_OK, TN_ERR_PARSE with *eof set at the end of the file,
+ * or an error (a line or the file over its bound, out of memory). */
+static tn_status read_line(reader *r, int *eof, tn_error *err)
 {
     size_t n = 0;
-    int c;
-    while ((c = fgetc(f)) != EOF) {
-        if (n + 2 > *cap) {
-            size_t nc = *cap ? 2 * *cap : 4096;
-            char *nb = realloc(*buf, nc);
-            if (!nb)
-                return -1;
-            *buf = nb;
-            *cap = nc;
-        }
+    int c = 0;
+    *eof = 0;
+    if (!r->line && !(r->line = malloc(r->cap = 4096)))
+        return tn_error_set(err, TN_ERR_NOMEM, r->path, 0, 0, "out of memory");
+    r->lineno++;
+    while ((c = fgetc(r->f)) != EOF) {
+        if (++r->bytes > TN_TRAJECTORY_MAX_FILE)
+            return tn_error_set(err, TN_ERR_PARSE, r->path, r->lineno, 0,
+                                "the trajectory is larger than %ld bytes",
+                                TN_TRAJECTORY_MAX_FILE);
         if (c == '\n')
             break;
-        (*buf)[n++] = (char)c;
+        if (n + 2 > r->cap) {
+            char *nb;
+            if (r->cap >= TN_TRAJECTORY_MAX_LINE)
+                return tn_error_set(err, TN_ERR_PARSE, r->path, r->lineno, 0,
+                                    "line longer than %d bytes: not a trajectory",
+                                    TN_TRAJECTORY_MAX_LINE - 1);
+            if (!(nb = realloc(r->line, 2 * r->cap)))
+                return tn_error_set(err, TN_ERR_NOMEM, r->path, r->lineno, 0, "out of memory");
+            r->line = nb;
+            r->cap *= 2;
+        }
+        r->line[n++] = (char)c;
     }
-    if (c == EOF && n == 0)
-        return -1;
-    if (n > 0 && (*buf)[n - 1] == '\r')
+    if (c == EOF && n == 0) {
+        *eof = 1;
+        return TN_ERR_PARSE;
+    }
+    if (n > 0 && r->line[n - 1] == '\r')
         n--;
-    (*buf)[n] = '\0';
-    return (long)n;
+    r->line[n] = '\0';
+    return TN_OK;
 }
 
 static void header_path(const char *line, const char *key, char *out, size_t size)
@@ -138,26 +191,24 @@ static void header_path(const char *line, const char *key, char *out, size_t siz
 
 tn_status tn_trajectory_read_info(const char *path, tn_trajectory_info *info, tn_error *err)
 {
-    FILE *f = fopen(path, "r");
-    char *line = NULL;
-    size_t cap = 0;
-    int lineno = 0, ok = 0;
+    reader r;
+    int ok = 0, eof;
+    tn_status st;
     memset(info, 0, sizeof *info);
-    if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
-                            strerror(errno));
-    while (read_line(f, &line, &cap) >= 0) {
-        lineno++;
-        if (line[0] != '#')
+    if ((st = reader_open(&r, path, err)) != TN_OK)
+        return st;
+    while ((st = read_line(&r, &eof, err)) == TN_OK) {
+        if (r.line[0] != '#')
             break;
-        if (strcmp(line, "# tentou trajectory 1") == 0)
+        if (strcmp(r.line, "# tentou trajectory 1") == 0)
             ok = 1;
-        header_path(line, "# body: ", info->body, sizeof info->body);
-        header_path(line, "# ranges: ", info->ranges, sizeof info->ranges);
-        header_path(line, "# scenario: ", info->scenario, sizeof info->scenario);
+        header_path(r.line, "# body: ", info->body, sizeof info->body);
+        header_path(r.line, "# ranges: ", info->ranges, sizeof info->ranges);
+        header_path(r.line, "# scenario: ", info->scenario, sizeof info->scenario);
     }
-    free(line);
-    fclose(f);
+    reader_close(&r);
+    if (st != TN_OK && !eof)
+        return st;
     if (!ok)
         return tn_error_set(err, TN_ERR_PARSE, path, 1, 1,
                             "not a tentou trajectory (expected '# tentou trajectory 1')");
@@ -196,23 +247,22 @@ static tn_status check_columns(char *line, const tn_model *m, const char *path, 
 
 tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model *m, tn_error *err)
 {
-    FILE *f;
-    char *line = NULL;
-    size_t cap = 0, rows_cap = 0;
-    int lineno = 0, header_done = 0;
+    reader r;
+    char *line;
+    size_t rows_cap = 0;
+    int lineno, header_done = 0, eof;
     tn_status st;
     memset(t, 0, sizeof *t);
     t->nq = m->nq;
     if ((st = tn_trajectory_read_info(path, &t->info, err)) != TN_OK)
         return st;
-    f = fopen(path, "r");
-    if (!f)
-        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the trajectory: %s",
-                            strerror(errno));
-    while (read_line(f, &line, &cap) >= 0) {
+    if ((st = reader_open(&r, path, err)) != TN_OK)
+        return st;
+    while ((st = read_line(&r, &eof, err)) == TN_OK) {
         char *p, *end;
         int i;
-        lineno++;
+        line = r.line;
+        lineno = r.lineno;
         if (line[0] == '#' || line[0] == '\0')
             continue;
         if (!header_done) {
@@ -255,16 +305,16 @@ tn_status tn_trajectory_load(tn_trajectory *t, const char *path, const tn_model 
         }
         t->nframe++;
     }
+    if (!eof)
+        goto fail;
     if (!header_done) {
-        st = tn_error_set(err, TN_ERR_PARSE, path, lineno, 0, "no header row");
+        st = tn_error_set(err, TN_ERR_PARSE, path, r.lineno - 1, 0, "no header row");
         goto fail;
     }
-    free(line);
-    fclose(f);
+    reader_close(&r);
     return TN_OK;
 fail:
-    free(line);
-    fclose(f);
+    reader_close(&r);
     tn_trajectory_free(t);
     return st;
 }
