@@ -208,6 +208,9 @@ int tni_http_handshake(const char *req, size_t n, const char *const *origins, in
             key = v;
             key_n = (size_t)(ve - v);
         } else if (NAME("Origin")) {
+            /* RFC 6454 section 7.3: at most one; with two, which one the check saw is unclear */
+            if (origin)
+                return refuse(400, resp, cap, why, wcap, "repeated Origin");
             origin = v;
             origin_n = (size_t)(ve - v);
         }

@@ -22,6 +22,7 @@ static const char *const rosapi[][2] = {
     {"/rosapi/node_details", "rosapi/NodeDetails"},
     {"/rosapi/publishers", "rosapi/Publishers"},
     {"/rosapi/subscribers", "rosapi/Subscribers"},
+    {"/rosapi/message_details", "rosapi/MessageDetails"},
 };
 
 void tni_rosapi_register(tn_bridge *b)
@@ -175,6 +176,12 @@ int tni_rosapi_call(tn_bridge *b, const char *name, const tn_json *args, tn_jw *
         for (i = i ? 0 : b->nservice; i < b->nservice; i++)
             tn_jw_string(w, b->services[i].name);
         tn_jw_array_end(w);
+    } else if (!strcmp(name, "/rosapi/message_details")) {
+        s = arg_string(args, "type");
+        if (!s || tni_message_details(w, s)) {
+            *ok = 0;
+            snprintf(error, error_size, "message_details: unknown type '%.200s'", s ? s : "");
+        }
     } else if (!strcmp(name, "/rosapi/publishers") || !strcmp(name, "/rosapi/subscribers")) {
         int pub = name[8] == 'p';
         s = arg_string(args, "topic");

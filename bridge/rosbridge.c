@@ -1,6 +1,7 @@
-/* The rosbridge v2 operations a client may send, one complete JSON text at a time. A bad
- * message is answered (a status frame if the client asked for them, a failed service_response
- * for a call) and never closes the connection. */
+/* The rosbridge v2 operations a client may send, one complete JSON text at a time (or in
+ * fragment ops). A bad message is answered (a status frame at the client's level, error by
+ * default as rosbridge does; a failed service_response for a call) and never closes the
+ * connection. */
 #include "server.h"
 
 #include <math.h>
@@ -47,7 +48,7 @@ void tni_rb_status(tn_bridge *b, tni_client *c, int level, const char *msg, cons
     send_reply(b, c, id);
 }
 
-/* a bad message: counted, and reported when the client asked for status frames */
+/* a bad message: counted, and reported at the client's level */
 static void bad(tn_bridge *b, tni_client *c, const tn_json *id, const char *fmt, const char *arg)
 {
     char msg[1024];
@@ -336,6 +337,71 @@ static void op_call_service(tn_bridge *b, tni_client *c, const tn_json *msg, con
     respond(b, c, svc, ok, &b->values, error, id);
 }
 
+#define MAX_FRAGMENTS 1024 /* fragments of one message */
+
+static void frag_drop(tni_client *c)
+{
+    c->frag.len = 0;
+    c->frag_id[0] = 0;
+    c->frag_next = c->frag_total = 0;
+}
+
+/* A message sent in pieces: {"op":"fragment","id":ID,"data":TEXT,"num":N,"total":T}. The pieces
+ * of one id arrive in order, num 0 first; the last completes the message, which is then handled
+ * as if it had come whole (itself no fragment). Bounded: T <= 1024, the text <= max_message. */
+static void op_fragment(tn_bridge *b, tni_client *c, const tn_json *msg, const tn_json *id)
+{
+    const tn_json *data = tn_json_get(msg, "data");
+    double num = -1, total = -1;
+    char idt[TNI_NAME_MAX];
+    if (c->in_fragment) {
+        bad(b, c, id, "fragment: a fragment inside a reassembled message%s", NULL);
+        return;
+    }
+    if (!id || !data || data->type != TN_JSON_STRING ||
+        !tn_json_number(tn_json_get(msg, "num"), &num) ||
+        !tn_json_number(tn_json_get(msg, "total"), &total) || num != (int)num ||
+        total != (int)total || !(total >= 1 && total <= MAX_FRAGMENTS) ||
+        !(num >= 0 && num < total)) {
+        bad(b, c, id, "fragment: needs 'id', a string 'data' and whole 'num' < 'total' <= 1024%s",
+            NULL);
+        return;
+    }
+    id_text(id, idt);
+    if (num == 0) {
+        frag_drop(c);
+        memcpy(c->frag_id, idt, sizeof idt);
+        c->frag_total = (int)total;
+    } else if (strcmp(idt, c->frag_id) || (int)num != c->frag_next || (int)total != c->frag_total) {
+        frag_drop(c);
+        bad(b, c, id, "fragment: out of order or of another message; the message is dropped%s",
+            NULL);
+        return;
+    }
+    if (c->frag.len + data->len > b->cfg.max_message) {
+        frag_drop(c);
+        bad(b, c, id, "fragment: the message is larger than the server's limit%s", NULL);
+        return;
+    }
+    tn_bytes_put(&c->frag, data->str, data->len);
+    c->frag_next = (int)num + 1;
+    if (c->frag.failed) {
+        tn_bytes_free(&c->frag);
+        frag_drop(c);
+        bad(b, c, id, "fragment: out of memory%s", NULL);
+        return;
+    }
+    if (c->frag_next == c->frag_total) {
+        tn_bytes whole = c->frag;
+        memset(&c->frag, 0, sizeof c->frag);
+        frag_drop(c);
+        c->in_fragment = 1;
+        tni_rb_message(b, c, (const char *)whole.data, whole.len);
+        c->in_fragment = 0;
+        tn_bytes_free(&whole);
+    }
+}
+
 void tni_rb_message(tn_bridge *b, tni_client *c, const char *text, size_t n)
 {
     tn_json_doc doc;
@@ -379,7 +445,9 @@ void tni_rb_message(tn_bridge *b, tni_client *c, const char *text, size_t n)
             bad(b, c, id, "set_level: level must be none, error, warning or info%s", NULL);
         else
             c->level = lv;
-    } else if (!strcmp(op, "auth"))
+    } else if (!strcmp(op, "fragment"))
+        op_fragment(b, c, doc.root, id);
+    else if (!strcmp(op, "auth"))
         ; /* loopback needs none; accepted and ignored */
     else
         bad(b, c, id, "unsupported op '%s'", op);

@@ -190,13 +190,14 @@ static void client_free(tn_bridge *b, tni_client *c)
     int i;
     if (c->state == TNI_C_FREE)
         return;
-    if (c->state == TNI_C_OPEN || c->state == TNI_C_CLOSING)
+    if (c->opened)
         b->stats.clients--;
     close(c->fd);
     for (i = 0; i < c->qcount; i++)
         tni_frame_unref(c->q[i].f);
     free(c->q);
     tn_bytes_free(&c->in);
+    tn_bytes_free(&c->frag);
     tni_ws_rx_free(&c->rx);
     memset(c, 0, sizeof *c);
     c->fd = -1;
@@ -204,12 +205,34 @@ static void client_free(tn_bridge *b, tni_client *c)
 
 /* ---- creation ---- */
 
+/* addr:port as a socket address (numeric only: a name would need a resolver); the family, or
+ * -1 when addr is neither an IPv4 nor an IPv6 address */
+static int bind_address(const char *addr, int port, struct sockaddr_storage *a, socklen_t *len)
+{
+    struct sockaddr_in *v4 = (struct sockaddr_in *)a;
+    struct sockaddr_in6 *v6 = (struct sockaddr_in6 *)a;
+    memset(a, 0, sizeof *a);
+    if (inet_pton(AF_INET, addr, &v4->sin_addr) == 1) {
+        v4->sin_family = AF_INET;
+        v4->sin_port = htons((unsigned short)port);
+        *len = sizeof *v4;
+        return AF_INET;
+    }
+    if (inet_pton(AF_INET6, addr, &v6->sin6_addr) == 1) {
+        v6->sin6_family = AF_INET6;
+        v6->sin6_port = htons((unsigned short)port);
+        *len = sizeof *v6;
+        return AF_INET6;
+    }
+    return -1;
+}
+
 tn_bridge *tn_bridge_new(const tn_bridge_config *cfg, tn_error *err)
 {
     tn_bridge *b;
-    struct sockaddr_in a;
-    socklen_t alen = sizeof a;
-    int one = 1, i;
+    struct sockaddr_storage a;
+    socklen_t alen;
+    int one = 1, i, family;
     tn_bridge_config d = tn_bridge_config_default();
 
     b = calloc(1, sizeof *b);
@@ -244,27 +267,27 @@ tn_bridge *tn_bridge_new(const tn_bridge_config *cfg, tn_error *err)
     tn_jw_init(&b->reply);
     tn_jw_init(&b->values);
 
-    memset(&a, 0, sizeof a);
-    a.sin_family = AF_INET;
-    a.sin_port = htons((unsigned short)b->cfg.port);
-    if (inet_pton(AF_INET, b->cfg.bind, &a.sin_addr) != 1) {
-        tn_error_set(err, TN_ERR_ARG, "", 0, 0, "bridge: '%s' is not an IPv4 address",
-                     b->cfg.bind);
+    if ((family = bind_address(b->cfg.bind, b->cfg.port, &a, &alen)) < 0) {
+        tn_error_set(err, TN_ERR_ARG, "", 0, 0,
+                     "bridge: '%s' is not a numeric IPv4 or IPv6 address", b->cfg.bind);
         b->lfd = -1;
         tn_bridge_free(b);
         return NULL;
     }
-    b->lfd = socket(AF_INET, SOCK_STREAM, 0);
+    b->lfd = socket(family, SOCK_STREAM, 0);
     if (b->lfd < 0 || setsockopt(b->lfd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one) ||
-        bind(b->lfd, (struct sockaddr *)&a, sizeof a) || listen(b->lfd, 16) ||
+        (family == AF_INET6 &&
+         setsockopt(b->lfd, IPPROTO_IPV6, IPV6_V6ONLY, &one, sizeof one)) ||
+        bind(b->lfd, (struct sockaddr *)&a, alen) || listen(b->lfd, 16) ||
         fcntl(b->lfd, F_SETFL, O_NONBLOCK) ||
         getsockname(b->lfd, (struct sockaddr *)&a, &alen)) {
-        tn_error_set(err, TN_ERR_IO, "", 0, 0, "bridge: cannot listen on %s:%d: %s",
+        tn_error_set(err, TN_ERR_IO, "", 0, 0, "bridge: cannot listen on %s port %d: %s",
                      b->cfg.bind, b->cfg.port, strerror(errno));
         tn_bridge_free(b);
         return NULL;
     }
-    b->port = ntohs(a.sin_port);
+    b->port = ntohs(family == AF_INET6 ? ((struct sockaddr_in6 *)&a)->sin6_port
+                                       : ((struct sockaddr_in *)&a)->sin_port);
     tni_rosapi_register(b);
     return b;
 }
@@ -318,13 +341,45 @@ void tn_bridge_set_time(tn_bridge *b, double t) { b->sim_time = t; }
 
 /* ---- I/O ---- */
 
+/* clients holding an open-client slot: open, or closing after they were open */
 static int open_clients(const tn_bridge *b)
 {
     int i, n = 0;
     for (i = 0; i < b->nslot; i++)
-        n += b->clients[i].state == TNI_C_OPEN;
+        n += b->clients[i].opened;
     return n;
 }
+
+/* 1 if pending client a leaves before b: refused ones (their answer is queued) first, then the
+ * older */
+static int leaves_first(const tni_client *a, const tni_client *b)
+{
+    int ra = a->state == TNI_C_CLOSING, rb = b->state == TNI_C_CLOSING;
+    return ra != rb ? ra : a->t_open < b->t_open;
+}
+
+/* Keeps the handshake pool under TNI_PENDING before a new connection joins it. */
+static void make_pending_room(tn_bridge *b)
+{
+    int i, n = 0, first = -1;
+    for (i = 0; i < b->nslot; i++) {
+        const tni_client *c = &b->clients[i];
+        if (c->state == TNI_C_FREE || c->opened)
+            continue;
+        n++;
+        if (first < 0 || leaves_first(c, &b->clients[first]))
+            first = i;
+    }
+    if (n < TNI_PENDING)
+        return;
+    if (b->clients[first].state == TNI_C_HANDSHAKE) {
+        b->stats.rejected++;
+        tni_log(b, "handshake dropped: %d pending, it was the oldest", n);
+    }
+    client_free(b, &b->clients[first]);
+}
+
+static void readable(tn_bridge *b, tni_client *c);
 
 static void accept_all(tn_bridge *b)
 {
@@ -334,6 +389,7 @@ static void accept_all(tn_bridge *b)
         tni_client *c = NULL;
         if (fd < 0)
             return;
+        make_pending_room(b);
         for (i = 0; i < b->nslot; i++)
             if (b->clients[i].state == TNI_C_FREE) {
                 c = &b->clients[i];
@@ -356,6 +412,7 @@ static void accept_all(tn_bridge *b)
         memset(c, 0, sizeof *c);
         c->fd = fd;
         c->state = TNI_C_HANDSHAKE;
+        c->level = TNI_LEVEL_ERROR; /* rosbridge's default: errors are reported unasked */
         c->t_open = c->t_alive = tni_now();
         c->rx.max_message = b->cfg.max_message;
         c->q = calloc((size_t)b->cfg.max_queue_frames + Q_SPARE, sizeof *c->q);
@@ -363,7 +420,11 @@ static void accept_all(tn_bridge *b)
             close(fd);
             memset(c, 0, sizeof *c);
             c->fd = -1;
+            continue;
         }
+        /* a real client's request is usually here already: answer it before later accepts
+         * in this round can push it out of the handshake pool */
+        readable(b, c);
     }
 }
 
@@ -407,6 +468,7 @@ static void handshake(tn_bridge *b, tni_client *c)
     b->stats.accepted++;
     b->stats.clients++;
     c->state = TNI_C_OPEN;
+    c->opened = 1;
     memmove(c->in.data, c->in.data + head, c->in.len - head);
     c->in.len -= head;
 }

@@ -10,7 +10,9 @@
 #define TNI_MAX_SERVICES 64
 #define TNI_MAX_PARAMS 16
 #define TNI_MAX_SUBS 64        /* subscriptions per client */
-#define TNI_PENDING 4          /* handshake slots beyond max_clients */
+#define TNI_PENDING 16         /* handshake slots, apart from the max_clients open ones: when
+                                  all are taken the oldest handshake makes room for the new one,
+                                  so half-open sockets cannot lock real clients out */
 
 enum { TNI_C_FREE = 0, TNI_C_HANDSHAKE, TNI_C_OPEN, TNI_C_CLOSING };
 enum { TNI_COMP_NONE = 0, TNI_COMP_CBOR, TNI_COMP_CBOR_RAW };
@@ -42,6 +44,7 @@ typedef struct tni_sub {
 
 typedef struct tni_client {
     int state;
+    int opened;                   /* 1 once the handshake succeeded: holds an open-client slot */
     int fd;
     double t_open;                /* accept time */
     double t_alive;               /* last input */
@@ -53,7 +56,11 @@ typedef struct tni_client {
     int qcount;
     size_t qbytes;
     size_t head_off;              /* bytes of q[0] already written */
-    int level;                    /* set_level */
+    int level;                    /* set_level; error until the client sets another */
+    tn_bytes frag;                /* a message arriving in fragment ops, reassembled in order */
+    char frag_id[TNI_NAME_MAX];   /* its id's JSON text */
+    int frag_next, frag_total;    /* the fragment expected next, and how many make it */
+    int in_fragment;              /* 1 while a reassembled message is being handled */
     tni_sub subs[TNI_MAX_SUBS];
     int nsub;
 } tni_client;
@@ -129,6 +136,9 @@ void tni_rb_status(tn_bridge *b, tni_client *c, int level, const char *msg, cons
 /* rosapi.c: 1 if name is a rosapi service (then values or error are filled), else 0 */
 int tni_rosapi_call(tn_bridge *b, const char *name, const tn_json *args, tn_jw *values,
                     char *error, size_t error_size, int *ok);
+/* msgdef.c: the "typedefs" member of a message_details reply for type; -1 (nothing written)
+ * when the type is unknown */
+int tni_message_details(tn_jw *w, const char *type);
 /* rosapi.c: registers the rosapi services in b->services */
 void tni_rosapi_register(tn_bridge *b);
 

@@ -197,11 +197,20 @@ static int teardown(void **st)
     return 0;
 }
 
+static int contains(const unsigned char *h, size_t n, const char *needle)
+{
+    size_t k = strlen(needle), i;
+    for (i = 0; i + k <= n; i++)
+        if (!memcmp(h + i, needle, k))
+            return 1;
+    return 0;
+}
+
 static void test_publish_and_services(void **st)
 {
     fixture *fx = *st;
     static unsigned char buf[65536];
-    int op[32], k, fd = open_client(fx);
+    int op[32], k, i, fd = open_client(fx);
     size_t off[32], len[32], n;
     tn_msg m;
     char *text;
@@ -265,15 +274,25 @@ static void test_publish_and_services(void **st)
     assert_memory_equal(buf + off[0], "{\"op\":\"publish\",\"topic\":\"/clock\",\"msg\":{\"clock\":{\"secs\":0,\"nsecs\":10000000}}}", len[0]);
     assert_memory_equal(buf + off[1], "{\"op\":\"service_response\",\"service\":\"sim/step\",\"result\":true,\"values\":{\"step\":10},\"id\":\"st\"}", len[1]);
 
-    /* garbage, an unknown op, and a bad command: no reply without set_level, then status */
+    /* garbage, an unknown op, and a bad command: an error status each, unasked (as rosbridge
+     * does); after set_level none, silence */
     send_text(fd, "{not json");
     send_text(fd, "{\"op\":\"frobnicate\"}");
     send_text(fd, "{\"op\":\"publish\",\"topic\":\"joint_command\",\"msg\":{\"position\":[\"a\"]}}");
     send_text(fd, "{\"op\":\"publish\",\"topic\":\"joint_command\",\"msg\":{\"position\":[0.25]}}");
-    n = pump(fx, fd, buf, sizeof buf, 1, 50);
-    assert_int_equal(n, 0);
+    n = pump(fx, fd, buf, sizeof buf - 1, 150, 300);
+    k = split(buf, n, op, off, len, 32);
+    assert_int_equal(k, 3);
+    for (i = 0; i < k; i++)
+        assert_memory_equal(buf + off[i], "{\"op\":\"status\",\"level\":\"error\",\"msg\":", 36);
+    assert_true(contains(buf + off[1], len[1], "unsupported op 'frobnicate'"));
+    assert_true(contains(buf + off[2], len[2], "bad command"));
     assert_int_equal(fx->published, 1);
     assert_true(fx->last_cmd == 0.25);
+    send_text(fd, "{\"op\":\"set_level\",\"level\":\"none\"}");
+    send_text(fd, "{\"op\":\"frobnicate\"}");
+    n = pump(fx, fd, buf, sizeof buf, 1, 50);
+    assert_int_equal(n, 0);
     send_text(fd, "{\"op\":\"set_level\",\"level\":\"error\"}");
     send_text(fd, "{\"op\":\"subscribe\",\"id\":\"q\",\"topic\":\"/nope\"}");
     n = pump(fx, fd, buf, sizeof buf - 1, 40, 300);
@@ -298,15 +317,6 @@ static void test_publish_and_services(void **st)
     assert_memory_equal(buf + off[0], "{\"op\":\"publish\",\"topic\":\"/robot_description\",\"msg\":{\"data\":\"<robot name=\\\"x\\\"/>\"}}", len[0]);
     close(fd);
     pump(fx, -1, buf, sizeof buf, 1, 5);
-}
-
-static int contains(const unsigned char *h, size_t n, const char *needle)
-{
-    size_t k = strlen(needle), i;
-    for (i = 0; i + k <= n; i++)
-        if (!memcmp(h + i, needle, k))
-            return 1;
-    return 0;
 }
 
 /* a client that reads nothing while 40 states are queued: 16 frames at most stay, the newest
@@ -348,11 +358,182 @@ static void test_slow_client(void **st)
     close(fd);
 }
 
+/* a slowloris of 64 sockets, each sending a head that never ends and reconnecting whenever the
+ * server drops it: a normal client still connects at once, and only 16 handshakes are ever
+ * held. Bounded: 64 sockets, 200 rounds of at most 8 reconnections and 1 ms of polling. */
+static void test_slowloris(void **st)
+{
+    fixture *fx = *st;
+    static const char part[] = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ";
+    unsigned char buf[4096];
+    int slow[64], i, round, fd, reconnects = 0;
+    size_t n;
+    tn_bridge_stats s0, s1;
+    tn_bridge_stats_get(fx->b, &s0);
+    for (i = 0; i < 64; i++) {
+        slow[i] = dial(tn_bridge_port(fx->b));
+        assert_int_equal(send(slow[i], part, sizeof part - 1, 0), (ssize_t)(sizeof part - 1));
+        tn_bridge_poll(fx->b, 0); /* accepted at once: the listen backlog never fills */
+    }
+    fd = open_client(fx); /* while the 64 keep trickling below */
+    for (round = 0; round < 200; round++) {
+        int back = 0;
+        for (i = 0; i < 64; i++) {
+            struct pollfd p;
+            p.fd = slow[i];
+            p.events = POLLIN;
+            if (back < 8 && poll(&p, 1, 0) == 1 &&
+                recv(slow[i], buf, sizeof buf, MSG_DONTWAIT) <= 0) {
+                /* dropped by the server: come back, as an attacker would */
+                close(slow[i]);
+                slow[i] = dial(tn_bridge_port(fx->b));
+                send(slow[i], part, sizeof part - 1, MSG_NOSIGNAL);
+                tn_bridge_poll(fx->b, 0);
+                reconnects++;
+                back++;
+            } else {
+                send(slow[i], "a", 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+            }
+        }
+        tn_bridge_poll(fx->b, 1);
+    }
+    assert_true(reconnects >= 48); /* the pool kept 16 of them, dropping the oldest */
+    /* the open client works throughout: a service call is answered */
+    send_text(fd, "{\"op\":\"call_service\",\"id\":7,\"service\":\"/rosapi/nodes\"}");
+    n = pump(fx, fd, buf, sizeof buf - 1, 20, 300);
+    buf[n] = 0;
+    assert_true(contains(buf, n, "\"nodes\":[\"/tentou_sim\"]"));
+    /* and a second normal client connects in the middle of it */
+    close(open_client(fx));
+    tn_bridge_stats_get(fx->b, &s1);
+    assert_int_equal(s1.accepted - s0.accepted, 2);
+    assert_int_equal(s1.clients, s0.clients + 1);
+    for (i = 0; i < 64; i++)
+        close(slow[i]);
+    close(fd);
+    pump(fx, -1, buf, sizeof buf, 1, 20);
+}
+
+/* the fragment op: pieces in order make the message; out of order, one is refused */
+static void test_fragments(void **st)
+{
+    fixture *fx = *st;
+    unsigned char buf[8192];
+    int op[8], k, fd = open_client(fx);
+    size_t off[8], len[8], n;
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f1\",\"num\":0,\"total\":3,"
+                  "\"data\":\"{\\\"op\\\":\\\"call_service\\\",\"}");
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f1\",\"num\":1,\"total\":3,"
+                  "\"data\":\"\\\"service\\\":\\\"/rosapi/nodes\\\",\"}");
+    n = pump(fx, fd, buf, sizeof buf, 1, 30);
+    assert_int_equal(n, 0); /* nothing until the last piece */
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f1\",\"num\":2,\"total\":3,"
+                  "\"data\":\"\\\"id\\\":\\\"whole\\\"}\"}");
+    n = pump(fx, fd, buf, sizeof buf - 1, 200, 300);
+    k = split(buf, n, op, off, len, 8);
+    assert_int_equal(k, 1);
+    assert_memory_equal(buf + off[0], "{\"op\":\"service_response\",\"service\":\"/rosapi/nodes\","
+                        "\"result\":true,\"values\":{\"nodes\":[\"/tentou_sim\"]},\"id\":\"whole\"}",
+                        len[0]);
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f2\",\"num\":0,\"total\":2,\"data\":\"{\"}");
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f3\",\"num\":1,\"total\":2,\"data\":\"}\"}");
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f4\",\"num\":0,\"total\":2000,\"data\":\"{\"}");
+    n = pump(fx, fd, buf, sizeof buf - 1, 200, 300);
+    k = split(buf, n, op, off, len, 8);
+    assert_int_equal(k, 2);
+    assert_true(contains(buf + off[0], len[0], "fragment: out of order"));
+    assert_true(contains(buf + off[1], len[1], "<= 1024"));
+    close(fd);
+    pump(fx, -1, buf, sizeof buf, 1, 5);
+}
+
+/* rosapi/message_details: the typedefs of a type and of what it contains, as rosapi gives them */
+static void test_message_details(void **st)
+{
+    fixture *fx = *st;
+    unsigned char buf[16384];
+    int op[8], k, fd = open_client(fx);
+    size_t off[8], len[8], n;
+    send_text(fd, "{\"op\":\"call_service\",\"service\":\"/rosapi/message_details\","
+                  "\"args\":{\"type\":\"rosgraph_msgs/Log\"}}");
+    n = pump(fx, fd, buf, sizeof buf - 1, 900, 300);
+    k = split(buf, n, op, off, len, 8);
+    assert_int_equal(k, 1);
+    assert_true(contains(buf + off[0], len[0],
+        "{\"type\":\"rosgraph_msgs/Log\",\"fieldnames\":[\"header\",\"level\",\"name\",\"msg\","
+        "\"file\",\"function\",\"line\",\"topics\"],\"fieldtypes\":[\"std_msgs/Header\",\"byte\","
+        "\"string\",\"string\",\"string\",\"string\",\"uint32\",\"string\"],\"fieldarraylen\":"
+        "[-1,-1,-1,-1,-1,-1,-1,0],\"examples\":[\"{}\",\"0\",\"\",\"\",\"\",\"\",\"0\",\"[]\"],"
+        "\"constnames\":[\"DEBUG\",\"INFO\",\"WARN\",\"ERROR\",\"FATAL\"],\"constvalues\":[\"1\","
+        "\"2\",\"4\",\"8\",\"16\"]}"));
+    assert_true(contains(buf + off[0], len[0],
+        "{\"type\":\"std_msgs/Header\",\"fieldnames\":[\"seq\",\"stamp\",\"frame_id\"],"
+        "\"fieldtypes\":[\"uint32\",\"time\",\"string\"]"));
+    assert_true(contains(buf + off[0], len[0],
+        "{\"type\":\"time\",\"fieldnames\":[\"secs\",\"nsecs\"],\"fieldtypes\":[\"int32\",\"int32\"]"));
+    send_text(fd, "{\"op\":\"call_service\",\"service\":\"rosapi/message_details\","
+                  "\"args\":{\"type\":\"no_msgs/Such\"}}");
+    n = pump(fx, fd, buf, sizeof buf - 1, 60, 300);
+    k = split(buf, n, op, off, len, 8);
+    assert_int_equal(k, 1);
+    assert_true(contains(buf + off[0], len[0], "\"result\":false"));
+    close(fd);
+    pump(fx, -1, buf, sizeof buf, 1, 5);
+}
+
+/* --bind ::1: an IPv6 loopback server takes a client over IPv6; a name is refused */
+static void test_ipv6(void **st)
+{
+    tn_bridge_config cfg = tn_bridge_config_default();
+    tn_error err;
+    tn_bridge *b;
+    struct sockaddr_in6 a;
+    const char *req = "GET / HTTP/1.1\r\nHost: [::1]\r\nUpgrade: websocket\r\n"
+                      "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                      "Sec-WebSocket-Version: 13\r\nOrigin: http://[::1]:8080\r\n\r\n";
+    char buf[512];
+    int fd, t;
+    size_t got = 0;
+    (void)st;
+    cfg.port = 0;
+    cfg.bind = "localhost";
+    assert_null(tn_bridge_new(&cfg, &err));
+    assert_non_null(strstr(err.message, "not a numeric IPv4 or IPv6 address"));
+    cfg.bind = "::1";
+    b = tn_bridge_new(&cfg, &err);
+    if (!b && strstr(err.message, "Cannot assign")) {
+        skip(); /* a kernel without IPv6 */
+    }
+    assert_non_null(b);
+    fd = socket(AF_INET6, SOCK_STREAM, 0);
+    memset(&a, 0, sizeof a);
+    a.sin6_family = AF_INET6;
+    a.sin6_port = htons((unsigned short)tn_bridge_port(b));
+    a.sin6_addr = in6addr_loopback;
+    assert_int_equal(connect(fd, (struct sockaddr *)&a, sizeof a), 0);
+    assert_int_equal(send(fd, req, strlen(req), 0), (ssize_t)strlen(req));
+    for (t = 0; t < 500 && !strstr(buf, "\r\n\r\n"); t++) {
+        ssize_t r;
+        tn_bridge_poll(b, 1);
+        r = recv(fd, buf + got, sizeof buf - 1 - got, MSG_DONTWAIT);
+        if (r > 0)
+            got += (size_t)r;
+        buf[got] = 0;
+    }
+    assert_non_null(strstr(buf, "101 Switching Protocols"));
+    close(fd);
+    tn_bridge_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_publish_and_services),
         cmocka_unit_test(test_slow_client),
+        cmocka_unit_test(test_slowloris),
+        cmocka_unit_test(test_fragments),
+        cmocka_unit_test(test_message_details),
+        cmocka_unit_test(test_ipv6),
     };
     return cmocka_run_group_tests_name("bridge_server", tests, setup, teardown);
 }

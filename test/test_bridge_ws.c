@@ -244,12 +244,26 @@ static void test_header(void **st)
     assert_int_equal(h[7] << 16 | h[8] << 8 | h[9], 70000);
 }
 
+/* two Origin headers: 400, whichever of them is allowed (with one, the check would see only one) */
+static void test_two_origins(void **st)
+{
+    char resp[1024], why[256];
+    const char *req = "GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                      "Sec-WebSocket-Key: AAAAAAAAAAAAAAAAAAAAAA==\r\nSec-WebSocket-Version: 13\r\n"
+                      "Origin: http://evil.example\r\norigin: http://localhost\r\n\r\n";
+    (void)st;
+    assert_int_equal(tni_http_handshake(req, strlen(req), no_origins, 0, resp, sizeof resp, why,
+                                        sizeof why), 400);
+    assert_string_equal(why, "repeated Origin");
+    assert_non_null(strstr(resp, "HTTP/1.1 400 "));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_handshake), cmocka_unit_test(test_origin),
         cmocka_unit_test(test_head_length), cmocka_unit_test(test_frames),
-        cmocka_unit_test(test_header),
+        cmocka_unit_test(test_header), cmocka_unit_test(test_two_origins),
     };
     return cmocka_run_group_tests_name("bridge_ws", tests, NULL, NULL);
 }

@@ -18,8 +18,9 @@ static const char usage[] =
     "  control); anything else is a body file.\n"
     "  --ranges FILE        joint-range table\n"
     "  --port N             TCP port (default 9090; 0 picks a free one, printed at start)\n"
-    "  --bind ADDR          IPv4 address (default 127.0.0.1; anything else is reachable by\n"
-    "                       other machines: there is no authentication)\n"
+    "  --bind ADDR          IPv4 or IPv6 address (default 127.0.0.1; ::1 is loopback too;\n"
+    "                       anything else is reachable by other machines: there is no\n"
+    "                       authentication)\n"
     "  --lockstep           start paused: the simulation advances only in /sim/step\n"
     "  --rate HZ            state publish rate when free-running (default 100, max 1000)\n"
     "  --rtf X              real-time factor when free-running (default 1)\n"
@@ -136,10 +137,11 @@ int tnt_cmd_bridge(int argc, char **argv)
     rc = 1;
     if (load(&x, pos[0], ranges) || serve(&x, &cfg))
         goto done;
-    if (strcmp(cfg.bind, "127.0.0.1"))
+    if (strcmp(cfg.bind, "127.0.0.1") && strcmp(cfg.bind, "::1"))
         fprintf(stderr, "%s: warning: bound to %s, reachable from other machines without "
                         "authentication\n", PROG, cfg.bind);
-    printf("%s: listening on ws://%s:%d (%s, %d DOFs, %s)\n", PROG, cfg.bind,
+    printf("%s: listening on ws://%s%s%s:%d (%s, %d DOFs, %s)\n", PROG,
+           strchr(cfg.bind, ':') ? "[" : "", cfg.bind, strchr(cfg.bind, ':') ? "]" : "",
            tn_bridge_port(x.b), x.model.name, x.model.ndof, x.lockstep ? "lockstep" : "free");
     fflush(stdout);
     signal(SIGINT, on_signal);

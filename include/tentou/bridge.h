@@ -166,7 +166,7 @@ typedef int (*tn_bridge_service_fn)(void *user, const char *service, const tn_js
 typedef void (*tn_bridge_log_fn)(void *user, const char *line);
 
 typedef struct tn_bridge_config {
-    const char *bind;             /* IPv4 address to bind; default "127.0.0.1" */
+    const char *bind;             /* numeric IPv4 or IPv6 address to bind; default "127.0.0.1" */
     int port;                     /* TCP port; 0 picks a free one (see tn_bridge_port) */
     int max_clients;              /* open WebSocket clients; default 8, more get 503 */
     size_t max_message;           /* bytes of one incoming message; default 1 MiB (1009) */

@@ -43,6 +43,10 @@ async function main() {
   check(services.includes("/sim/step"), "getServices");
   const type = await new Promise((res, rej) => ros.getTopicType("joint_states", res, rej));
   check(type === "sensor_msgs/JointState", "getTopicType");
+  const defs = await new Promise((res, rej) => ros.getMessageDetails("tf2_msgs/TFMessage", res, rej));
+  const tf = ros.decodeTypeDefs(defs);
+  check(tf.transforms[0].header.stamp === "time" && tf.transforms[0].transform.rotation.w === "float64" &&
+        tf.transforms[0].child_frame_id === "string", "getMessageDetails, decoded by decodeTypeDefs");
   const nodes = await new Promise((res, rej) => ros.getNodes(res, rej));
   check(nodes.includes("/tentou_sim"), "getNodes");
   const urdf = await new Promise((res) => new ROSLIB.Param({ ros, name: "robot_description" }).get(res));

@@ -35,6 +35,11 @@ i = raw["topics"].index("/joint_states")
 check(raw["types"][i] == "sensor_msgs/JointState" and "float64[] position" in raw["typedefs_full_text"][i]
       and "MSG: std_msgs/Header" in raw["typedefs_full_text"][i], "rosapi/topics_and_raw_types with full definitions")
 check(call("/rosapi/nodes")["nodes"] == ["/tentou_sim"], "rosapi/nodes")
+defs = {d["type"]: d for d in ros.get_message_details("sensor_msgs/JointState")["typedefs"]}
+check(defs["sensor_msgs/JointState"]["fieldnames"] == ["header", "name", "position", "velocity", "effort"]
+      and defs["sensor_msgs/JointState"]["fieldarraylen"] == [-1, 0, 0, 0, 0]
+      and defs["std_msgs/Header"]["fieldtypes"] == ["uint32", "time", "string"] and "time" in defs,
+      "get_message_details: JointState, Header and time")
 det = call("/rosapi/node_details", {"node": "/tentou_sim"})
 check("/joint_command" in det["subscribing"] and "/joint_states" in det["publishing"] and "/sim/reset" in det["services"],
       "rosapi/node_details")
