@@ -59,7 +59,8 @@ PROGRAM := $(B)/bin/tentou
 VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 
-.PHONY: all test check bench install uninstall clean demo paper sensitivity layering
+.PHONY: all test check bench install uninstall clean demo paper sensitivity layering fuzz \
+        fuzz-replay
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
 # the library's layers point down only (scripts/layering.sh says how)
@@ -132,6 +133,40 @@ $(B)/test/test_opts: $(B)/obj/tools/opts.o
 test: all $(TESTS)
 	$(Q)B=$(B) SAN=$(SAN) sh test/run.sh $(TESTS)
 
+# fuzzing (fuzz/README.md): `make fuzz` builds a libFuzzer target per parser into build-fuzz/
+# with clang (FUZZ_CC), ASan and UBSan, from the sources directly, and lays out their seed
+# corpora; `make fuzz-replay` builds the same targets with $(CC) and fuzz/driver.c into
+# $(B)/fuzz/, to replay corpora (under the sanitizers with SAN=1)
+FUZZ_CC    ?= clang
+FUZZ_NAMES := $(patsubst fuzz/fuzz_%.c,%,$(sort $(wildcard fuzz/fuzz_*.c)))
+FZ         := build-fuzz
+FUZZ_FLAGS := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_OBJ   := $(patsubst %.c,$(FZ)/obj/%.o,$(LIB_SRC) $(BRIDGE_SRC) viewer/traj_csv.c fuzz/file.c)
+
+$(FZ)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  FUZZ-CC $<")
+	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(YAML_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FZ)/libfuzzed.a: $(FUZZ_OBJ)
+	$(Q)rm -f $@ && ar rcs $@ $^
+
+$(FZ)/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz.h $(FZ)/libfuzzed.a
+	@$(if $(Q),echo "  FUZZ-LD $@")
+	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer -o $@ $< $(FZ)/libfuzzed.a $(LIBS)
+
+fuzz: $(FUZZ_NAMES:%=$(FZ)/fuzz_%)
+	$(Q)sh fuzz/corpus.sh $(FZ) $(FZ)/corpus
+
+$(B)/fuzz/fuzz_%: fuzz/fuzz_%.c fuzz/driver.c fuzz/file.c fuzz/fuzz.h $(STATIC) $(BRIDGE) \
+                  $(B)/obj/viewer/traj_csv.o
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< fuzz/driver.c fuzz/file.c \
+	   $(if $(filter trajectory,$*),$(B)/obj/viewer/traj_csv.o) $(BRIDGE) $(STATIC) $(LIBS)
+
+fuzz-replay: $(FUZZ_NAMES:%=$(B)/fuzz/fuzz_%)
+	$(Q)sh fuzz/corpus.sh $(B)/fuzz $(B)/fuzz/corpus
+
 # the README's test command: installs what the suite needs, then runs it
 check:
 	$(Q)sh scripts/setup.sh
@@ -180,6 +215,6 @@ uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/tentou $(DESTDIR)$(BINDIR)/tentou-view
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-fuzz
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)

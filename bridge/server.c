@@ -381,51 +381,71 @@ static void make_pending_room(tn_bridge *b)
 
 static void readable(tn_bridge *b, tni_client *c);
 
+/* a connected socket in a free slot, in the handshake state; NULL (fd closed) when none */
+static tni_client *client_start(tn_bridge *b, int fd)
+{
+    int i, one = 1;
+    tni_client *c = NULL;
+    for (i = 0; i < b->nslot && !c; i++)
+        if (b->clients[i].state == TNI_C_FREE)
+            c = &b->clients[i];
+    if (!c) {
+        /* every slot busy: refuse at once, best effort */
+        char resp[256];
+        size_t n = tni_http_refusal(503, resp, sizeof resp);
+        if (send(fd, resp, n, MSG_NOSIGNAL | MSG_DONTWAIT) < 0) {
+            /* nothing to do: the peer gets a reset */
+        }
+        close(fd);
+        b->stats.rejected++;
+        tni_log(b, "connection refused: no free slot");
+        return NULL;
+    }
+    fcntl(fd, F_SETFL, O_NONBLOCK);
+    setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); /* fails harmlessly off TCP */
+    memset(c, 0, sizeof *c);
+    c->fd = fd;
+    c->state = TNI_C_HANDSHAKE;
+    c->level = TNI_LEVEL_ERROR; /* rosbridge's default: errors are reported unasked */
+    c->t_open = c->t_alive = tni_now();
+    c->rx.max_message = b->cfg.max_message;
+    c->q = calloc((size_t)b->cfg.max_queue_frames + Q_SPARE, sizeof *c->q);
+    if (!c->q) {
+        close(fd);
+        memset(c, 0, sizeof *c);
+        c->fd = -1;
+        return NULL;
+    }
+    return c;
+}
+
 static void accept_all(tn_bridge *b)
 {
     int k;
     for (k = 0; k < 64; k++) {
-        int fd = accept(b->lfd, NULL, NULL), i, one = 1;
-        tni_client *c = NULL;
+        int fd = accept(b->lfd, NULL, NULL);
+        tni_client *c;
         if (fd < 0)
             return;
         make_pending_room(b);
-        for (i = 0; i < b->nslot; i++)
-            if (b->clients[i].state == TNI_C_FREE) {
-                c = &b->clients[i];
-                break;
-            }
-        if (!c) {
-            /* every slot busy (handshakes included): refuse at once, best effort */
-            char resp[256];
-            size_t n = tni_http_refusal(503, resp, sizeof resp);
-            if (send(fd, resp, n, MSG_NOSIGNAL | MSG_DONTWAIT) < 0) {
-                /* nothing to do: the peer gets a reset */
-            }
-            close(fd);
-            b->stats.rejected++;
-            tni_log(b, "connection refused: no free slot");
-            continue;
-        }
-        fcntl(fd, F_SETFL, O_NONBLOCK);
-        setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-        memset(c, 0, sizeof *c);
-        c->fd = fd;
-        c->state = TNI_C_HANDSHAKE;
-        c->level = TNI_LEVEL_ERROR; /* rosbridge's default: errors are reported unasked */
-        c->t_open = c->t_alive = tni_now();
-        c->rx.max_message = b->cfg.max_message;
-        c->q = calloc((size_t)b->cfg.max_queue_frames + Q_SPARE, sizeof *c->q);
-        if (!c->q) {
-            close(fd);
-            memset(c, 0, sizeof *c);
-            c->fd = -1;
-            continue;
-        }
         /* a real client's request is usually here already: answer it before later accepts
          * in this round can push it out of the handshake pool */
-        readable(b, c);
+        if ((c = client_start(b, fd)))
+            readable(b, c);
     }
+}
+
+tni_client *tni_adopt(tn_bridge *b, int fd, int open)
+{
+    tni_client *c;
+    make_pending_room(b);
+    if (!(c = client_start(b, fd)) || !open)
+        return c;
+    b->stats.accepted++;
+    b->stats.clients++;
+    c->state = TNI_C_OPEN;
+    c->opened = 1;
+    return c;
 }
 
 /* the handshake once the head is complete: 101, or a refusal and a close after it is sent */

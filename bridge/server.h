@@ -129,6 +129,11 @@ tni_frame *tni_publish_frame(const char *spelling, int compression, const tn_byt
                              const tn_bytes *cbor, const tn_bytes *raw, double stamp,
                              int reliable);
 
+/* Takes a connected socket as a client, as if accepted (its handshake still to come), or already
+ * open when open is set (then the slot counts as a client's even past max_clients); NULL (fd
+ * closed) when no slot is free. For programs that connect clients themselves, and the fuzz
+ * targets (socketpairs). */
+tni_client *tni_adopt(tn_bridge *b, int fd, int open);
 /* rosbridge.c: one complete text message from c */
 void tni_rb_message(tn_bridge *b, tni_client *c, const char *text, size_t n);
 /* rosbridge.c: a status frame to c if its level admits it */
