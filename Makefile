@@ -102,8 +102,12 @@ $(PROGRAM): $(TOOL_OBJ) $(BRIDGE) $(STATIC)
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(TOOL_OBJ) $(BRIDGE) $(STATIC) $(LIBS)
 
-VIEW_PKGS := osmesa glfw3 libpng
-$(B)/obj/viewer/%.o: CFLAGS_EXTRA = $(shell pkg-config --cflags $(VIEW_PKGS) 2>/dev/null)
+# the viewer renders offscreen through OSMesa where it is installed, and through EGL always
+HAVE_OSMESA := $(shell pkg-config --exists osmesa 2>/dev/null && echo 1)
+VIEW_PKGS := $(if $(HAVE_OSMESA),osmesa) egl glfw3 libpng
+VIEW_OBJ := $(if $(HAVE_OSMESA),$(VIEW_OBJ),$(filter-out %/backend_osmesa.o,$(VIEW_OBJ)))
+$(B)/obj/viewer/%.o: CFLAGS_EXTRA = $(shell pkg-config --cflags $(VIEW_PKGS) 2>/dev/null) \
+                                    $(if $(HAVE_OSMESA),-DTNV_HAVE_OSMESA)
 $(B)/bin/tentou-view: $(VIEW_OBJ) $(B)/obj/tools/opts.o $(STATIC)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  LD      $@")

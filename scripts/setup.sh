@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 
 DEBS="build-essential pkg-config libyaml-dev libcmocka-dev libosmesa6-dev libglfw3-dev \
 libgl-dev libpng-dev xvfb xauth gnuplot-nox ffmpeg python3-venv python3-pip nodejs npm \
-openmpi-bin libopenmpi-dev clang libclang-rt-dev"
+openmpi-bin libopenmpi-dev clang libclang-rt-dev \
+libegl-dev libegl-mesa0 libgl1-mesa-dri"
 PIPS="numpy pin mujoco bvhio roslibpy scipy pytest"   # pin is Pinocchio (module pinocchio)
 failed=""
 

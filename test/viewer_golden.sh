@@ -1,7 +1,7 @@
 #!/bin/sh
 # tentou-view --check against the golden images in test/golden/ (160x120, OSMesa, llvmpipe):
 # three moments of the built-in demo fall, exact when the renderer matches the one recorded in
-# each golden. Then the check itself must fail on a wrong frame and write actual + diff images.
+# each golden, through the default back end and through EGL. Then the check itself must fail on a wrong frame and write actual + diff images.
 # Regenerate the goldens with:  sh test/viewer_golden.sh --update
 B=${B:-build}
 V=$B/bin/tentou-view
@@ -29,6 +29,9 @@ for t in 0.00 0.70 1.20; do
     fi
     if [ ! -f "$g" ]; then echo "missing golden $g"; fail=1; continue; fi
     "$V" "$T/demo.csv" --check "$g" --time $t || { echo "golden mismatch: $g"; fail=1; }
+    # the EGL back end on the same llvmpipe: the same pixels, exactly
+    "$V" "$T/demo.csv" --check "$g" --time $t --backend egl ||
+        { echo "golden mismatch through EGL: $g"; fail=1; }
 done
 [ "$1" = --update ] && exit $fail
 

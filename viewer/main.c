@@ -16,7 +16,7 @@ static const char usage[] =
     "  tentou-view --offscreen TRAJECTORY.csv -o DIR [--size 640x480] [--fps 30]\n"
     "  tentou-view --offscreen TRAJECTORY.csv --filmstrip OUT.png --every MS\n"
     "  tentou-view --offscreen TRAJECTORY.csv --video OUT.mp4|OUT.gif [--fps 30]\n"
-    "  tentou-view TRAJECTORY.csv --snapshot OUT.png [--time T] [--backend osmesa|glfw]\n"
+    "  tentou-view TRAJECTORY.csv --snapshot OUT.png [--time T] [--backend B]\n"
     "  tentou-view TRAJECTORY.csv --check GOLDEN.png [--time T] [--tolerance N]\n"
     "  tentou-view --dof-sheet OUT.png [--model BODY.yaml] [--ranges R.yaml] [--size 240x240]\n"
     "  tentou-view --demo-trajectory OUT.csv\n"
@@ -25,6 +25,8 @@ static const char usage[] =
     "  --model BODY       body file instead of the header's '# body:' (" TNV_DEMO_MODEL
     ": built-in)\n"
     "  --time T           the frame shown by --snapshot and --check (s, default 0)\n"
+    "  --backend B        osmesa, egl (offscreen) or glfw (a hidden window); default\n"
+    "                     OSMesa where built in, else EGL\n"
     "  --tolerance N      pixels --check lets differ when the golden was drawn by\n"
     "                     another renderer (default 1% of the image; same renderer: 0)\n"
     "  --no-forces        no contact-force arrows     --peaks  colour links by peak force\n"

@@ -12,14 +12,37 @@
 
 #define PI 3.14159265358979323846
 
+/* The offscreen back end asked for, or by default OSMesa where it was built in and works, else
+ * EGL (Mesa 25.1 and later ship no OSMesa); glfw draws into a hidden window. */
 static int open_context(tnv_context *c, const char *backend, int w, int h)
 {
-    const tnv_backend *b = &tnv_backend_osmesa;
+    const tnv_backend *b = NULL;
     memset(c, 0, sizeof *c);
-    if (backend && !strcmp(backend, "glfw"))
+    if (!backend) {
+#ifdef TNV_HAVE_OSMESA
+        if (tnv_backend_osmesa.create(c, w, h, "tentou-view") == 0)
+            return 0;
+        fprintf(stderr, "tentou-view: trying EGL instead of OSMesa\n");
+        memset(c, 0, sizeof *c);
+#endif
+        return tnv_backend_egl.create(c, w, h, "tentou-view");
+    }
+    if (!strcmp(backend, "glfw"))
         b = &tnv_backend_glfw;
-    else if (backend && strcmp(backend, "osmesa"))
-        return tnv_fail("unknown back end '%s' (osmesa or glfw)", backend);
+    else if (!strcmp(backend, "egl"))
+        b = &tnv_backend_egl;
+#ifdef TNV_HAVE_OSMESA
+    else if (!strcmp(backend, "osmesa"))
+        b = &tnv_backend_osmesa;
+#endif
+    if (!b)
+        return tnv_fail("unknown back end '%s' (%segl or glfw)", backend,
+#ifdef TNV_HAVE_OSMESA
+                        "osmesa, "
+#else
+                        "this build has no OSMesa; "
+#endif
+        );
     return b->create(c, w, h, "tentou-view");
 }
 
@@ -223,7 +246,7 @@ static int run_check(const tnv_options *o, tnv_image *actual)
     tnv_image golden, diff;
     char apath[4096], dpath[4096];
     long ndiff = 0, npix, allowed;
-    int same_gl, i, rc = 0;
+    int same_gl, slack, i, rc = 0;
     if (tnv_png_read(o->check, &golden))
         return -1;
     if (golden.width != actual->width || golden.height != actual->height) {
@@ -235,7 +258,11 @@ static int run_check(const tnv_options *o, tnv_image *actual)
     }
     npix = (long)golden.width * golden.height;
     same_gl = !strcmp(golden.renderer, actual->renderer) && !strcmp(golden.version, actual->version);
-    /* the same rasterizer gives the same pixels; another one may round a few edges apart */
+    /* The same rasterizer gives the same pixels. Another one (Mesa's softpipe against
+     * llvmpipe) rounds shaded colours one step apart almost everywhere and moves a few edge
+     * pixels: there a pixel differs when a channel is off by more than one step, and 1% of
+     * them (or --tolerance) may. */
+    slack = same_gl ? 0 : 1;
     allowed = same_gl ? 0 : o->tolerance >= 0 ? o->tolerance : npix / 100;
     if (tnv_image_alloc(&diff, golden.width, golden.height)) {
         tnv_image_free(&golden);
@@ -244,7 +271,7 @@ static int run_check(const tnv_options *o, tnv_image *actual)
     for (i = 0; i < npix; i++) {
         const unsigned char *g = golden.rgb + 3 * i, *a = actual->rgb + 3 * i;
         unsigned char *d = diff.rgb + 3 * i;
-        if (g[0] != a[0] || g[1] != a[1] || g[2] != a[2]) {
+        if (abs(g[0] - a[0]) > slack || abs(g[1] - a[1]) > slack || abs(g[2] - a[2]) > slack) {
             ndiff++;
             d[0] = 255;
             d[1] = 0;
@@ -355,7 +382,7 @@ static int run_dof_sheet(const tnv_options *o)
         }
         free(times);
     }
-    if (open_context(&ctx, "osmesa", w, h))
+    if (open_context(&ctx, NULL, w, h))
         goto out_movie;
     if (tnv_image_alloc(&tile, w, h) || tnv_image_alloc(&sheet, cols * w, rows * h))
         goto out;
@@ -460,7 +487,7 @@ int tnv_run_offscreen(const tnv_options *o)
     }
     if (setup(o, &mv, &v, w, h))
         return 1;
-    if (open_context(&ctx, (o->check || o->snapshot) ? o->backend : "osmesa", w, h)) {
+    if (open_context(&ctx, o->backend, w, h)) {
         tnv_movie_free(&mv);
         return 1;
     }

@@ -134,7 +134,8 @@ struct tnv_context {
     int width, height;
     void *impl;                                 /* the back end's own data */
 };
-extern const tnv_backend tnv_backend_osmesa;
+extern const tnv_backend tnv_backend_osmesa; /* built where OSMesa is (TNV_HAVE_OSMESA) */
+extern const tnv_backend tnv_backend_egl;    /* EGL surfaceless + pbuffer */
 extern const tnv_backend tnv_backend_glfw;
 /* Reads the current framebuffer into rgb (w x h x 3, top row first); call before present. */
 void tnv_read_rgb(int w, int h, unsigned char *rgb);
@@ -168,7 +169,7 @@ typedef struct tnv_options {
     const char *check;                          /* --check GOLDEN.png */
     const char *snapshot;                       /* --snapshot OUT.png */
     const char *dof_sheet;                      /* --dof-sheet OUT.png */
-    const char *backend;                        /* "osmesa" or "glfw" for --snapshot */
+    const char *backend;                        /* --backend osmesa|egl|glfw; NULL: the default */
     int width, height;                          /* --size */
     double fps;                                 /* --fps */
     double every_ms;                            /* --every */
