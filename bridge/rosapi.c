@@ -219,6 +219,18 @@ static int get_publishers(const call *c)
     return 1;
 }
 
+/* a message type's fields, as roslibpy's get_message_details and roslibjs's getMessageDetails
+ * ask for them */
+static int get_message_details(const call *c)
+{
+    const char *s = arg_string(c->args, "type");
+    if (!s || tni_message_details(c->w, s)) {
+        snprintf(c->error, c->error_size, "message_details: unknown type '%.200s'", s ? s : "");
+        return 0;
+    }
+    return 1;
+}
+
 static const struct rosapi_service {
     const char *name, *type;
     int (*run)(const call *c);
@@ -239,6 +251,7 @@ static const struct rosapi_service {
     {"/rosapi/node_details", "rosapi/NodeDetails", get_node_details},
     {"/rosapi/publishers", "rosapi/Publishers", get_publishers},
     {"/rosapi/subscribers", "rosapi/Subscribers", get_publishers},
+    {"/rosapi/message_details", "rosapi/MessageDetails", get_message_details},
 };
 #define NROSAPI (sizeof rosapi / sizeof rosapi[0])
 
