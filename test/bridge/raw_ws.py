@@ -241,8 +241,15 @@ check(h.startswith("HTTP/1.1 101 "), "a slot freed by a vanished client (no clos
 c.close()
 for c in held:
     c.close()
-# the server is still healthy
-s, h, _ = upgrade()
+# the server is still healthy, once it has seen the closed clients go (within a deadline)
+deadline = time.time() + 5.0
+while True:
+    s, h, _ = upgrade()
+    if h.startswith("HTTP/1.1 101 ") or time.time() > deadline:
+        break
+    s.close()
+    time.sleep(0.05)
+check(h.startswith("HTTP/1.1 101 "), "the closed clients' slots are free again")
 check(call(s, "/rosapi/topics")["result"], "the server still answers")
 s.close()
 print("raw RFC 6455: %d checks passed" % checks.passed)
