@@ -147,7 +147,8 @@ FUZZ_CC    ?= clang
 FUZZ_NAMES := $(patsubst fuzz/fuzz_%.c,%,$(sort $(wildcard fuzz/fuzz_*.c)))
 FZ         := build-fuzz
 FUZZ_FLAGS := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
-FUZZ_OBJ   := $(patsubst %.c,$(FZ)/obj/%.o,$(LIB_SRC) $(BRIDGE_SRC) viewer/traj_csv.c fuzz/file.c)
+FUZZ_VIEW  := viewer/traj_csv.c viewer/gl.c
+FUZZ_OBJ   := $(patsubst %.c,$(FZ)/obj/%.o,$(LIB_SRC) $(BRIDGE_SRC) $(FUZZ_VIEW) fuzz/file.c)
 
 $(FZ)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -159,16 +160,17 @@ $(FZ)/libfuzzed.a: $(FUZZ_OBJ)
 
 $(FZ)/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz.h $(FZ)/libfuzzed.a
 	@$(if $(Q),echo "  FUZZ-LD $@")
-	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer -o $@ $< $(FZ)/libfuzzed.a $(LIBS)
+	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer -o $@ $< $(FZ)/libfuzzed.a $(LIBS) \
+	   $(if $(filter trajectory,$*),-lGL)
 
 fuzz: $(FUZZ_NAMES:%=$(FZ)/fuzz_%)
 	$(Q)sh fuzz/corpus.sh $(FZ) $(FZ)/corpus
 
 $(B)/fuzz/fuzz_%: fuzz/fuzz_%.c fuzz/driver.c fuzz/file.c fuzz/fuzz.h $(STATIC) $(BRIDGE) \
-                  $(B)/obj/viewer/traj_csv.o
+                  $(FUZZ_VIEW:%.c=$(B)/obj/%.o)
 	@mkdir -p $(dir $@)
 	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< fuzz/driver.c fuzz/file.c \
-	   $(if $(filter trajectory,$*),$(B)/obj/viewer/traj_csv.o) $(BRIDGE) $(STATIC) $(LIBS)
+	   $(if $(filter trajectory,$*),$(FUZZ_VIEW:%.c=$(B)/obj/%.o) -lGL) $(BRIDGE) $(STATIC) $(LIBS)
 
 fuzz-replay: $(FUZZ_NAMES:%=$(B)/fuzz/fuzz_%)
 	$(Q)sh fuzz/corpus.sh $(B)/fuzz $(B)/fuzz/corpus

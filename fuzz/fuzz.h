@@ -10,9 +10,9 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 
-/* A scratch folder (in /dev/shm when there is one) laid out like models/ (humanoid.yaml and ranges/ linked to the project's, a
- * scenarios/ folder), so that a scenario's relative paths resolve; made once, removed at exit.
- * Run the targets from the project's top folder. */
+/* A scratch folder (in /dev/shm when there is one) laid out like models/ (humanoid.yaml and
+ * ranges/ linked to the project's, a scenarios/ folder), so that a scenario's relative paths
+ * resolve; made once, removed at exit. Run the targets from the project's top folder. */
 const char *tnf_workdir(void);
 /* Writes the input to WORKDIR/name (e.g. "scenarios/input.yaml") for loaders that read paths;
  * returns the path, or NULL (the input is then skipped) when it cannot be written. */

@@ -5,6 +5,7 @@
 #include "tentou.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 static tn_ga *ga;
 
@@ -23,11 +24,18 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     static const double lo[3] = {-1, -1, 0.1}, hi[3] = {1, 1, 10};
     static const unsigned char logs[3] = {0, 0, 1};
-    tn_ga_problem pr = {3, lo, hi, logs, sphere, NULL, NULL, 0x7e47f022u};
+    tn_ga_problem pr;
     tn_ga_params p;
     const char *seed = getenv("TN_FUZZ_SEED");
     (void)argc;
     (void)argv;
+    memset(&pr, 0, sizeof pr);
+    pr.ngene = 3;
+    pr.lo = lo;
+    pr.hi = hi;
+    pr.log_scale = logs;
+    pr.fitness = sphere;
+    pr.fingerprint = 0x7e47f022u;
     tn_ga_params_default(&p);
     p.population = 8;
     p.elites = 1;

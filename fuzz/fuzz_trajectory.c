@@ -1,5 +1,6 @@
 /* Trajectory CSV: the library's reader (lib/io/trajectory.c), then, for what it accepts, the
- * viewer's second pass (viewer/traj_csv.c: finite values, time order, link positions). */
+ * viewer's second pass (viewer/traj_csv.c: finite values, time order, link positions; its
+ * messages come from viewer/gl.c). */
 #include "fuzz.h"
 
 #include "tentou.h"
@@ -8,13 +9,6 @@
 #include <stdlib.h>
 
 static tn_model body;
-
-/* the viewer's error printer, quiet here: the fuzzer's output is for the fuzzer */
-int tnv_fail(const char *fmt, ...)
-{
-    (void)fmt;
-    return -1;
-}
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
