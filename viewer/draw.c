@@ -13,6 +13,10 @@
 
 #define TILE 0.5 /* floor checker edge (m) */
 
+/* the colours of the centre of mass and of the floor-force arrows (the legend names them) */
+static const float com_rgb[3] = {0.10f, 0.55f, 0.25f};
+static const float arrow_rgb[3] = {0.95f, 0.55f, 0.05f};
+
 /* light direction toward the light, world axes (not normalized) */
 static const double light_dir[3] = {0.35, 0.45, 1.0};
 
@@ -196,7 +200,7 @@ static void draw_com(const tn_scene *sc)
 {
     const double *c = sc->com, r = 0.035;
     double h = sc->floor_height + 0.003;
-    glColor3f(0.10f, 0.55f, 0.25f);
+    glColor3fv(com_rgb);
     glBegin(GL_LINES); /* a plumb line and a cross on the floor under the centre of mass */
     glVertex3d(c[0], c[1], c[2]);
     glVertex3d(c[0], c[1], h);
@@ -223,7 +227,7 @@ static void draw_com(const tn_scene *sc)
 static void draw_arrows(const tn_scene *sc, double scale)
 {
     int i;
-    glColor3f(0.95f, 0.55f, 0.05f);
+    glColor3fv(arrow_rgb);
     glLineWidth(2.0f);
     for (i = 0; i < sc->ncontact; i++) {
         const tn_scene_contact *c = &sc->contact[i];
@@ -275,6 +279,87 @@ static void panel(int x0, int y0, int x1, int y1)
     glDisable(GL_BLEND);
 }
 
+/* The colours the library gives links: each side's, and the peak-force ramp's (from the library
+ * itself, so that the legend cannot drift from the drawing). */
+static void link_colors(float left[3], float right[3], float mid[3], float ramp[3][3])
+{
+    static tn_model m;
+    static tn_scene sc;
+    static const double value[3] = {0, 0.5, 1};
+    int i;
+    snprintf(m.link_name[0], TN_NAME_MAX, "l_");
+    snprintf(m.link_name[1], TN_NAME_MAX, "r_");
+    snprintf(m.link_name[2], TN_NAME_MAX, "m");
+    tn_scene_link_color(&m, 0, left);
+    tn_scene_link_color(&m, 1, right);
+    tn_scene_link_color(&m, 2, mid);
+    sc.nbox = 3;
+    for (i = 0; i < 3; i++)
+        sc.box[i].link = i;
+    tn_scene_color_by_value(&sc, value, 1);
+    for (i = 0; i < 3; i++)
+        memcpy(ramp[i], sc.box[i].color, sizeof ramp[i]);
+}
+
+/* One legend row: a swatch (or an arrow, or a ramp of three) and its words. */
+static void legend_row(const float *rgb, int n, int arrow, const char *text, int x, int y, int s)
+{
+    int sw = (TNV_GLYPH_HEIGHT + 1) * s, k;
+    for (k = 0; k < n; k++) {
+        glColor3fv(rgb + 3 * k);
+        if (arrow) {
+            glLineWidth(2.0f);
+            glBegin(GL_LINES);
+            glVertex2i(x, y + sw / 2);
+            glVertex2i(x + sw * 2 - 3 * s, y + sw / 2);
+            glEnd();
+            glLineWidth(1.0f);
+            glBegin(GL_TRIANGLES);
+            glVertex2i(x + sw * 2, y + sw / 2);
+            glVertex2i(x + sw * 2 - 4 * s, y + sw / 2 + 3 * s);
+            glVertex2i(x + sw * 2 - 4 * s, y + sw / 2 - 3 * s);
+            glEnd();
+        } else {
+            glRecti(x + k * sw * 2 / n, y, x + (k + 1) * sw * 2 / n, y + sw);
+        }
+    }
+    glColor3f(1, 1, 1);
+    tnv_draw_text(text, x + sw * 2 + 3 * s, y + s, s);
+}
+
+/* The key to the colours and arrows, top right: in the band the cameras keep clear of the
+ * body. At most TNV_LEGEND_ROWS rows. */
+static void draw_legend(const tnv_view *v)
+{
+    float left[3], right[3], mid[3], ramp[3][3];
+    const char *rows[5];
+    const float *rgb[5];
+    int n = 0, counts[5], arrow[5], s = v->text_scale, lh = (TNV_GLYPH_HEIGHT + 3) * s;
+    int pad = 2 * s, base, w = 0, i, x;
+    link_colors(left, right, mid, ramp);
+#define ROW(c, k, a, t) (rgb[n] = (c), counts[n] = (k), arrow[n] = (a), rows[n++] = (t))
+    if (v->legend == 2) {
+        ROW(ramp[0], 3, 0, "peak floor force: none .. highest");
+    } else {
+        ROW(left, 1, 0, "left side");
+        ROW(right, 1, 0, "right side");
+        ROW(mid, 1, 0, "trunk, head");
+    }
+    if (v->forces)
+        ROW(arrow_rgb, 1, 1, "floor force (1 mm per N)");
+    ROW(com_rgb, 1, 0, "centre of mass");
+#undef ROW
+    for (i = 0; i < n; i++)
+        if (tnv_text_width(rows[i], s) > w)
+            w = tnv_text_width(rows[i], s);
+    w += 2 * (TNV_GLYPH_HEIGHT + 1) * s + 3 * s;
+    x = v->width - w - pad;
+    base = v->height - n * lh - 2 * pad;
+    panel(x - pad, base, v->width, v->height);
+    for (i = 0; i < n; i++)
+        legend_row(rgb[i], counts[i], arrow[i], rows[i], x, base + pad + (n - 1 - i) * lh, s);
+}
+
 static void draw_overlay(const tnv_view *v)
 {
     int s = v->text_scale, lh = (TNV_GLYPH_HEIGHT + 3) * s, pad = 2 * s, i, w;
@@ -296,16 +381,20 @@ static void draw_overlay(const tnv_view *v)
             tnv_draw_text(v->caption[i], pad, v->height - pad - (i + 1) * lh + 2 * s, s);
     }
     if (v->nhelp > 0 && v->help) {
-        int base = v->timeline >= 0 ? 6 * s + 2 * pad : 0;
+        /* top right, beside the caption: the band the camera keeps clear of the body */
+        int x;
         w = 0;
         for (i = 0; i < v->nhelp; i++)
             if (tnv_text_width(v->help[i], s) > w)
                 w = tnv_text_width(v->help[i], s);
-        panel(0, base, w + 2 * pad, base + v->nhelp * lh + 2 * pad);
+        x = v->width - w - 2 * pad;
+        panel(x, v->height - v->nhelp * lh - 2 * pad, v->width, v->height);
         glColor3f(1.0f, 0.95f, 0.7f);
         for (i = 0; i < v->nhelp; i++)
-            tnv_draw_text(v->help[i], pad, base + pad + (v->nhelp - 1 - i) * lh + 2 * s, s);
+            tnv_draw_text(v->help[i], x + pad, v->height - pad - (i + 1) * lh + 2 * s, s);
     }
+    if (v->legend)
+        draw_legend(v);
     if (v->timeline >= 0) {
         /* a scrub bar along the bottom edge */
         int h = 6 * s, x1 = v->width - pad, xp;

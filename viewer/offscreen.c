@@ -54,8 +54,10 @@ static int setup(const tnv_options *o, tnv_movie *mv, tnv_view *v, int w, int h)
     v->forces = o->forces;
     if (o->filmstrip)
         v->text_scale = w >= 300 ? 2 : 1;
+    /* the top band: four caption lines, or the colour key beside them (not in snapshots) */
     if (tnv_movie_camera(mv, (double)w / h, o->azimuth, o->elevation,
-                         tnv_caption_reserve(v, 4), &v->cam)) {
+                         tnv_caption_reserve(v, o->check || o->snapshot ? 4 : TNV_LEGEND_ROWS),
+                         &v->cam)) {
         tnv_movie_free(mv);
         return -1;
     }
@@ -122,6 +124,7 @@ static int run_filmstrip(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_i
             memmove(v->caption[0], v->caption[1], sizeof v->caption[0] * 3);
             snprintf(v->caption[3], TNV_CAPTION_LEN, "t = %.2f s", mv->time[f]);
         }
+        v->legend = k == n - 1 ? (o->peaks ? 2 : 1) : 0; /* the key, once, in the last pose */
         if (tnv_render(mv, f, v, o->peaks, tile)) {
             tnv_image_free(&strip);
             return -1;
@@ -391,11 +394,11 @@ static int run_dof_sheet(const tnv_options *o)
     tnv_view_init(&v, w, h);
     v.forces = 0;
     v.text_scale = w >= 400 ? 2 : 1;
-    /* front-right view: sagittal and frontal motions both show */
+    /* front-right and front-left views: sagittal and frontal motions both show */
     if (tnv_movie_camera(&mv, (double)w / h, -0.9, 0.25, tnv_caption_reserve(&v, 3), &v.cam))
         goto out;
-    /* the zero pose from the tile's camera and its mirror image (a DOF hidden behind the body
-     * on one side shows on the other), to prove each DOF moves something visible */
+    /* the zero pose from both views (a DOF hidden behind the body on one side shows on the
+     * other), to prove each DOF moves something visible and to pick each tile's view */
     cam[0] = v.cam;
     if (tnv_movie_camera(&mv, (double)w / h, 0.9, 0.25, tnv_caption_reserve(&v, 3), &cam[1]) ||
         tnv_movie_scene(&mv, 0, sc) || tnv_image_alloc(&ref, w, h * 2))
@@ -409,21 +412,27 @@ static int run_dof_sheet(const tnv_options *o)
     v.cam = cam[0];
     for (j = 0; j < m.ndof; j++) {
         int l = m.dof_link[j], col = j % cols, row = j / cols;
-        long moved = 0, p;
+        long moved = -1, p;
+        int best = 0;
         if (tnv_movie_scene(&mv, j + 1, sc))
             goto out;
-        /* drawn plain first: only the motion may differ from the zero pose */
+        /* drawn plain first: only the motion may differ from the zero pose. The tile takes the
+         * view where it changes most, so a left arm is seen from the left, not behind the
+         * trunk */
         v.ncaption = 0;
-        for (b = 1; b >= 0; b--) {
+        for (b = 0; b < 2; b++) {
             long n = 0;
             v.cam = cam[b];
             tnv_draw(sc, &v);
             tnv_read_rgb(w, h, tile.rgb);
             for (p = 0; p < (long)w * h * 3; p++)
                 n += tile.rgb[p] != ref.rgb[(size_t)b * w * h * 3 + (size_t)p];
-            if (n > moved)
+            if (n > moved) {
                 moved = n;
+                best = b;
+            }
         }
+        v.cam = cam[best];
         if (moved < 6 + (long)w * h / 2000) {
             tnv_fail("DOF '%s' at +20 deg changes %ld pixel values: it moves nothing visible",
                      m.dof_name[j], moved);
@@ -500,6 +509,8 @@ int tnv_run_offscreen(const tnv_options *o)
     }
     if (tnv_image_alloc(&img, w, h))
         goto out_ctx;
+    /* frames and videos carry the key to the colours; snapshots (the goldens) only the scene */
+    v.legend = o->check || o->snapshot ? 0 : o->peaks ? 2 : 1;
     if (o->check || o->snapshot) {
         f = tnv_movie_frame_at(&mv, o->time);
         tnv_caption_frame(&mv, f, &v);

@@ -97,7 +97,9 @@ struct tnv_view {
     int text_scale;                             /* font pixel size (1, 2, ...) */
     int ncaption;                               /* caption lines, top left */
     char caption[TNV_MAX_CAPTION][TNV_CAPTION_LEN];
-    int nhelp;                                  /* help lines, bottom left (0 = none) */
+    int nhelp;                                  /* help lines, top right (0 = none) */
+    int legend;                                 /* key to the colours, top right: 0 none,
+                                                   1 the sides', 2 the peak-force ramp */
     const char *const *help;
     double timeline;                            /* played fraction 0..1, < 0: no timeline */
 };
@@ -110,6 +112,7 @@ void tnv_view_caption(tnv_view *v, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+#define TNV_LEGEND_ROWS 5 /* rows of the colour key, for the band a camera keeps free */
 /* The image fraction a caption of n lines takes at the top of view v. */
 double tnv_caption_reserve(const tnv_view *v, int n);
 /* Draws sc into the current GL context with fixed-function OpenGL 1.x. */

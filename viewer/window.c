@@ -9,13 +9,17 @@
 
 #include <GLFW/glfw3.h>
 
+/* short lines: the help shares the top band with the caption, clear of the body */
 static const char *const help_lines[] = {
-    "space play/pause   left/right step   home/end",
-    "up/down speed x2 /2   drag bar: scrub",
-    "mouse: left orbit, right pan, wheel zoom",
-    "f follow pelvis   c force arrows   s shadow",
-    "p colour by peak force   r reset view",
-    "h hide help   q quit",
+    "space    play/pause",
+    "<- ->    step  home/end",
+    "up/down  speed x2, /2",
+    "drag bar to scrub",
+    "mouse    orbit pan zoom",
+    "f follow  c arrows",
+    "s shadow  p peak colour",
+    "r reset view   q quit",
+    "h  colour key / help",
 };
 #define NHELP ((int)(sizeof help_lines / sizeof help_lines[0]))
 
@@ -170,8 +174,10 @@ int tnv_run_window(const tnv_options *o)
     }
     tnv_view_init(&a->v, ctx.width, ctx.height);
     a->v.forces = o->forces;
+    /* the top band holds the caption (5 lines) and, beside it, the help or the colour key
+     * (h switches): the body stays below both */
     if (tnv_movie_camera(&a->mv, (double)ctx.width / ctx.height, o->azimuth, o->elevation,
-                         tnv_caption_reserve(&a->v, 5), &a->v.cam)) {
+                         tnv_caption_reserve(&a->v, NHELP), &a->v.cam)) {
         ctx.ops->destroy(&ctx);
         tnv_movie_free(&a->mv);
         free(a);
@@ -219,6 +225,7 @@ int tnv_run_window(const tnv_options *o)
                          a->speed, a->follow ? "  follow" : "", a->peaks ? "  peak colours" : "");
         a->v.help = help_lines;
         a->v.nhelp = a->help ? NHELP : 0;
+        a->v.legend = a->help ? 0 : a->peaks ? 2 : 1;
         a->v.timeline = span > 0 ? (a->t - t_first(a)) / span : 1;
         if (tnv_render(&a->mv, f, &a->v, a->peaks, NULL))
             break;
