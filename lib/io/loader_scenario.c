@@ -218,22 +218,76 @@ static tn_status check_kind(const tni_yfile *f, const tni_ynode *r, tn_error *er
     return TN_OK;
 }
 
+/* The body and range table (ranges_path, when given, overrides the scenario's), read into the
+ * model, which the rest of the file then completes. */
+static tn_status load_model(const tni_yfile *f, const tni_ynode *r, const char *ranges_path,
+                            tn_scenario *sc, tn_error *err)
+{
+    const tni_ynode *v;
+    const char *text;
+    tn_status st;
+    if ((st = tni_yaml_key_string(f, r, "body", 1, &text, err)))
+        return st;
+    resolve(sc->path, text, sc->body_path, sizeof sc->body_path);
+    if (ranges_path)
+        snprintf(sc->ranges_path, sizeof sc->ranges_path, "%s", ranges_path);
+    else if ((v = tni_yaml_get(r, "ranges"))) {
+        if ((st = tni_yaml_string(f, v, &text, err)))
+            return st;
+        resolve(sc->path, text, sc->ranges_path, sizeof sc->ranges_path);
+    }
+    return tni_model_read(&sc->model, sc->body_path, sc->ranges_path[0] ? sc->ranges_path : NULL,
+                          err);
+}
+
+/* How the episode runs: its length, the step, the integrator, gravity, the record rate and
+ * the floor. */
+static tn_status read_run(const tni_yfile *f, const tni_ynode *r, tn_scenario *sc, tn_error *err)
+{
+    static const char *const integrators[] = {"rk4", "semi-implicit", NULL};
+    tn_options *o = &sc->model.opt;
+    const tni_ynode *v;
+    int integ = TN_RK4;
+    tn_status st;
+    if ((st = tni_yaml_key_positive(f, r, "duration", 1, &sc->duration, err)) ||
+        (st = tni_yaml_key_positive(f, r, "timestep", 0, &o->timestep, err)) ||
+        (st = tni_yaml_key_enum(f, r, "integrator", 0, integrators, &integ, err)) ||
+        (st = tni_yaml_key_vec3(f, r, "gravity", 0, o->gravity, err)) ||
+        (st = tni_yaml_key_positive(f, r, "record_rate", 0, &sc->record_rate, err)))
+        return st;
+    o->integrator = integ;
+    if ((v = tni_yaml_get(r, "floor")) && (st = read_floor(f, v, o, err)))
+        return st;
+    return TN_OK;
+}
+
+/* The early stop: every link slower than speed for time after the pushes. */
+static tn_status read_rest(const tni_yfile *f, const tni_ynode *n, tn_scenario *sc,
+                           tn_error *err)
+{
+    static const char *const keys[] = {"speed", "time", NULL};
+    tn_status st;
+    if ((st = tni_yaml_map(f, n, keys, err)) ||
+        (st = tni_yaml_key_positive(f, n, "speed", 1, &sc->rest_speed, err)) ||
+        (st = tni_yaml_key_nonnegative(f, n, "time", 1, &sc->rest_time, err)))
+        return st;
+    return TN_OK;
+}
+
 tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
                            tn_error *err)
 {
     static const char *const keys[] = {"body", "ranges", "duration", "timestep", "integrator",
                                        "gravity", "floor", "push", "reaction", "stance",
                                        "damage", "record_rate", "rest", NULL};
-    static const char *const integrators[] = {"rk4", "semi-implicit", NULL};
     tni_yfile f;
     const tni_ynode *r, *v;
-    const char *text;
     tn_status st;
-    double rest_speed = 0.05, rest_time = 0.0;
 
     memset(sc, 0, sizeof *sc);
     sc->head_link = sc->feet[0] = sc->feet[1] = sc->balance_dofs[0] = sc->balance_dofs[1] = -1;
     sc->record_rate = 100.0;
+    sc->rest_speed = 0.05;
     sc->com_ahead = 0.03;
     sc->reflex_kp_range[0] = 10.0;
     sc->reflex_kp_range[1] = 1000.0;
@@ -242,50 +296,13 @@ tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges
         return st;
     r = f.root;
     if ((st = check_kind(&f, r, err)) || (st = tni_yaml_map(&f, r, keys, err)) ||
-        (st = tni_yaml_key_string(&f, r, "body", 1, &text, err)))
-        goto done;
-    resolve(path, text, sc->body_path, sizeof sc->body_path);
-    if (ranges_path)
-        snprintf(sc->ranges_path, sizeof sc->ranges_path, "%s", ranges_path);
-    else if ((v = tni_yaml_get(r, "ranges"))) {
-        if ((st = tni_yaml_string(&f, v, &text, err)))
-            goto done;
-        resolve(path, text, sc->ranges_path, sizeof sc->ranges_path);
-    }
-    if ((st = tni_model_read(&sc->model, sc->body_path,
-                             sc->ranges_path[0] ? sc->ranges_path : NULL, err)))
-        goto done;
-    {
-        tn_options *o = &sc->model.opt;
-        int integ = TN_RK4;
-        if ((st = tni_yaml_key_positive(&f, r, "duration", 1, &sc->duration, err)) ||
-            (st = tni_yaml_key_positive(&f, r, "timestep", 0, &o->timestep, err)) ||
-            (st = tni_yaml_key_enum(&f, r, "integrator", 0, integrators, &integ, err)) ||
-            (st = tni_yaml_key_vec3(&f, r, "gravity", 0, o->gravity, err)) ||
-            (st = tni_yaml_key_positive(&f, r, "record_rate", 0, &sc->record_rate, err)))
-            goto done;
-        o->integrator = integ;
-        if ((v = tni_yaml_get(r, "floor")) && (st = read_floor(&f, v, o, err)))
-            goto done;
-    }
-    if ((v = tni_yaml_get(r, "push")) && (st = read_pushes(&f, v, sc, err)))
-        goto done;
-    if ((st = tni_yaml_need(&f, r, "reaction", &v, err)) || (st = read_reaction(&f, v, sc, err)))
-        goto done;
-    if ((v = tni_yaml_get(r, "stance")) && (st = read_stance(&f, v, sc, err)))
-        goto done;
-    if ((v = tni_yaml_get(r, "damage")) && (st = read_damage(&f, v, sc, err)))
-        goto done;
-    if ((v = tni_yaml_get(r, "rest"))) {
-        static const char *const rkeys[] = {"speed", "time", NULL};
-        if ((st = tni_yaml_map(&f, v, rkeys, err)) ||
-            (st = tni_yaml_key_positive(&f, v, "speed", 1, &rest_speed, err)) ||
-            (st = tni_yaml_key_nonnegative(&f, v, "time", 1, &rest_time, err)))
-            goto done;
-    }
-    sc->rest_speed = rest_speed;
-    sc->rest_time = rest_time;
-    if ((st = tni_model_finish(&sc->model, sc->body_path, err)))
+        (st = load_model(&f, r, ranges_path, sc, err)) || (st = read_run(&f, r, sc, err)) ||
+        ((v = tni_yaml_get(r, "push")) && (st = read_pushes(&f, v, sc, err))) ||
+        (st = tni_yaml_need(&f, r, "reaction", &v, err)) || (st = read_reaction(&f, v, sc, err)) ||
+        ((v = tni_yaml_get(r, "stance")) && (st = read_stance(&f, v, sc, err))) ||
+        ((v = tni_yaml_get(r, "damage")) && (st = read_damage(&f, v, sc, err))) ||
+        ((v = tni_yaml_get(r, "rest")) && (st = read_rest(&f, v, sc, err))) ||
+        (st = tni_model_finish(&sc->model, sc->body_path, err)))
         goto done;
     /* the stance is the range table's until tn_scenario_prepare balances it */
     memcpy(sc->start_dof, sc->model.dof_start, sizeof sc->start_dof);
