@@ -13,6 +13,8 @@
 #include "tentou/loader.h"
 #include "tentou/dynamics.h"
 #include "tentou/damage.h"
+#include "tentou/imu.h"
+#include "tentou/labels.h"
 #include "tentou/scenario.h"
 #include "tentou/trajectory.h"
 #include "tentou/urdf.h"

@@ -6,13 +6,14 @@
 #   sim     scenario preparation, stance, episodes, damage, report, scene
 #   evolve  the generic GA, its checkpoint, the worker pool, random streams, the fitness
 #   io      the YAML loaders (the only users of libyaml), trajectory, BVH, URDF
+#   study   studies: a design of many falls, each prepared, run, labelled and written
 # A file includes headers of its own folder by name and of a lower folder as "layer/name.h";
 # it never includes a higher folder. Nothing in lib/ or include/ includes GL, windowing, image
 # or socket headers, nor tools/, viewer/ or bridge/.
 # usage: scripts/layering.sh [ROOT]   (ROOT holds lib/ and include/; default: the current folder)
 set -eu
 root=${1:-.}
-layers="base engine sim evolve io"
+layers="base engine sim evolve io study"
 
 rank() {
     i=0

@@ -21,6 +21,19 @@ extern "C" {
 TN_API tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
                                tn_error *err);
 
+/* A subject to scale a body file to: stature (m) and body mass (kg) replace the file's when
+ * positive (0 keeps the file's); sex is 0 male, 1 female, -1 the file's. The segment fractions
+ * (de Leva 1996 in models/humanoid.yaml) stay those of the file. */
+typedef struct tn_body_size {
+    double stature;
+    double mass;
+    int sex;
+} tn_body_size;
+
+/* tn_model_load for another subject: size (NULL: the file's) scales the same body file. */
+tn_status tn_model_load_sized(tn_model *m, const char *body_path, const char *ranges_path,
+                              const tn_body_size *size, tn_error *err);
+
 /* Applies the range table ranges_path to the finished model m: every DOF's [min, max] and
  * start angle (degrees in the file). The table must name exactly the DOFs of m, each start
  * inside its range. On failure m is unchanged and err (may be NULL) says why. */

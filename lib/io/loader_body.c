@@ -44,6 +44,7 @@ typedef struct body {
     tn_model *m;
     int sex;
     double H, M;                          /* stature (m), body mass (kg) */
+    const tn_body_size *size;             /* the subject replacing the file's, or NULL */
     double damage_weight;                 /* default w_i */
     dof_params def;
     double seg_end[TN_MAX_LINKS][3];      /* far end of each link's segment (m, link frame) */
@@ -378,6 +379,14 @@ static tn_status read_body(body *b, const tni_ynode *root)
         (st = tni_yaml_key_enum(f, root, "sex", 1, sex_names, &b->sex, b->err)) ||
         (st = tni_yaml_key_bool(f, root, "floating", 0, &floating, b->err)))
         return st;
+    if (b->size) { /* the same segment fractions, scaled to another subject */
+        if (b->size->stature > 0)
+            b->H = b->size->stature;
+        if (b->size->mass > 0)
+            b->M = b->size->mass;
+        if (b->size->sex >= 0)
+            b->sex = b->size->sex;
+    }
     b->damage_weight = 1.0;
     if ((n = tni_yaml_get(root, "defaults"))) {
         if ((st = tni_yaml_map(f, n, default_keys, b->err)) ||
@@ -399,8 +408,9 @@ static tn_status read_body(body *b, const tni_ynode *root)
     return TN_OK;
 }
 
-tn_status tni_model_read(tn_model *m, const char *body_path, const char *ranges_path,
-                         tn_error *err)
+/* the body file read for subject size (NULL: the file's), the range table applied */
+static tn_status read_sized(tn_model *m, const char *body_path, const char *ranges_path,
+                            const tn_body_size *size, tn_error *err)
 {
     tni_yfile f;
     tn_status st;
@@ -414,7 +424,14 @@ tn_status tni_model_read(tn_model *m, const char *body_path, const char *ranges_
         ctx.f = &f;
         ctx.err = err;
         ctx.m = m;
-        st = read_body(&ctx, f.root);
+        ctx.size = size;
+        if (size && (!(size->stature >= 0 && size->stature < 3.0) ||
+                     !(size->mass >= 0 && size->mass < 500.0) || size->sex < -1 || size->sex > 1))
+            st = tn_error_set(err, TN_ERR_ARG, body_path, 0, 0,
+                              "body size out of range: stature %g m (0 < H < 3), mass %g kg "
+                              "(0 < M < 500), sex %d", size->stature, size->mass, size->sex);
+        else
+            st = read_body(&ctx, f.root);
     }
     tni_yaml_free(&f);
     if (!st && ranges_path)
@@ -438,9 +455,21 @@ tn_status tni_model_finish(tn_model *m, const char *body_path, tn_error *err)
     return st;
 }
 
+tn_status tni_model_read(tn_model *m, const char *body_path, const char *ranges_path,
+                         tn_error *err)
+{
+    return read_sized(m, body_path, ranges_path, NULL, err);
+}
+
 tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_path,
                         tn_error *err)
 {
-    tn_status st = tni_model_read(m, body_path, ranges_path, err);
+    return tn_model_load_sized(m, body_path, ranges_path, NULL, err);
+}
+
+tn_status tn_model_load_sized(tn_model *m, const char *body_path, const char *ranges_path,
+                              const tn_body_size *size, tn_error *err)
+{
+    tn_status st = read_sized(m, body_path, ranges_path, size, err);
     return st ? st : tni_model_finish(m, body_path, err);
 }
