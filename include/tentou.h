@@ -23,5 +23,6 @@
 #include "tentou/ga.h"
 #include "tentou/fitness.h"
 #include "tentou/scene.h"
+#include "tentou/study.h"
 
 #endif

@@ -9,6 +9,7 @@
 static const tnt_command commands[] = {
     {"fall", tnt_cmd_fall, "simulate one fall: trajectory and damage report"},
     {"evolve", tnt_cmd_evolve, "evolve the reflex that minimises the damage of a fall (GA)"},
+    {"sweep", tnt_cmd_sweep, "run a study of many falls into a labelled dataset (CSV, IMU)"},
     {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
     {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},

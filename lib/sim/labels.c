@@ -59,6 +59,8 @@ void tn_labels_compute(tn_labels *lab, const tn_model *m, const tn_damage *d,
     az = atan2(dy, dx) * 180.0 / TNI_PI;
     if (az < 0.0)
         az += 360.0;
+    if (az >= 360.0) /* a tiny negative angle rounds up to 360 */
+        az -= 360.0;
     lab->direction_deg = az;
     if (lab->com_travel < 0.05)
         lab->direction = TN_FALL_NONE;

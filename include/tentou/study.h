@@ -1,0 +1,147 @@
+/* tentou: studies -- many falls over a design of variables, each labelled, written as a
+ * dataset. Schema of a study file: docs/study-format.md.
+ *
+ * A study names a base scenario and the variables to vary (push magnitude, direction, link,
+ * height and duration; the range table; stature, mass and sex; the reflex; reaction onset;
+ * floor stiffness, damping and friction), each given as a list, a range with a step, or a
+ * distribution, and a design that turns them into falls: the full grid, or N random or Latin
+ * hypercube samples from a seed. tn_study_load reads the file (lib/io), tn_study_falls gives
+ * every fall's values, tn_sweep_run runs them all into a folder (lib/study). */
+#ifndef TENTOU_STUDY_H
+#define TENTOU_STUDY_H
+
+#include <stdint.h>
+
+#include "imu.h"
+#include "loader.h"
+#include "scenario.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The variables a study can vary, in the dataset's column order. */
+typedef enum tn_study_var_id {
+    TN_VAR_GROUP = 0,      /* range table (age group): text, a file */
+    TN_VAR_SEX,            /* text: male or female */
+    TN_VAR_STATURE,        /* m */
+    TN_VAR_MASS,           /* kg */
+    TN_VAR_PUSH_LINK,      /* text: a link name */
+    TN_VAR_PUSH_MAGNITUDE, /* N */
+    TN_VAR_PUSH_AZIMUTH,   /* deg: the force's direction, counterclockwise from forward, seen
+                            * from above (0 pushes forward, 90 to the left, 180 backward) */
+    TN_VAR_PUSH_HEIGHT,    /* m: the push point's height in the pushed link's frame */
+    TN_VAR_PUSH_DURATION,  /* s */
+    TN_VAR_REFLEX,         /* text: none, random, a keyframe file or an evolution folder */
+    TN_VAR_ONSET,          /* s: reaction onset */
+    TN_VAR_FLOOR_STIFFNESS,/* N/m per box corner */
+    TN_VAR_FLOOR_DAMPING,  /* N s/m per box corner */
+    TN_VAR_FLOOR_FRICTION, /* Coulomb coefficient */
+    TN_VAR_COUNT
+} tn_study_var_id;
+
+typedef enum tn_study_design { TN_DESIGN_GRID = 0, TN_DESIGN_RANDOM, TN_DESIGN_LHS } tn_study_design;
+
+/* How one variable's values are given. */
+typedef enum tn_value_form {
+    TN_FORM_BASE = 0, /* not named: the base scenario's value */
+    TN_FORM_LEVELS,   /* a constant, a list or a range with a step: the levels */
+    TN_FORM_UNIFORM,  /* uniform on [a, b] */
+    TN_FORM_NORMAL    /* normal of mean a and standard deviation b, truncated to [lo, hi] */
+} tn_value_form;
+
+#define TN_STUDY_MAX_LEVELS 1024  /* levels of one variable */
+#define TN_STUDY_MAX_TEXT 64      /* text levels of the whole study */
+#define TN_STUDY_MAX_FALLS 1000000L
+#define TN_PATH_MAX 512
+
+typedef struct tn_study_var {
+    tn_value_form form;
+    int nlevel;
+    double level[TN_STUDY_MAX_LEVELS]; /* numbers, or for a text variable indices into text */
+    double a, b, lo, hi;
+} tn_study_var;
+
+/* The reflex of a text level: what its string meant. */
+typedef enum tn_reflex_kind { TN_REFLEX_NONE = 0, TN_REFLEX_RANDOM, TN_REFLEX_KEYFRAME } tn_reflex_kind;
+
+/* Per-fall extra outputs. */
+enum { TN_OUT_TRAJECTORY = 1, TN_OUT_REPORT = 2, TN_OUT_BVH = 4 };
+
+typedef struct tn_imu_noise {
+    double accel_sd, gyro_sd;           /* white noise per sample (m/s^2, rad/s) */
+    double accel_bias_sd, gyro_bias_sd; /* a constant bias per fall and axis (m/s^2, rad/s) */
+    uint64_t seed;                      /* the noise's own seed */
+} tn_imu_noise;
+
+typedef struct tn_study {
+    char path[TN_PATH_MAX];          /* the study file */
+    char scenario_path[TN_PATH_MAX]; /* the base scenario, resolved */
+    tn_scenario base;                /* the base scenario, loaded */
+    tn_body_size base_size;          /* its body file's subject */
+    tn_study_design design;
+    long samples;                    /* random and lhs: the falls; grid: the product of levels */
+    uint64_t seed;
+    double duration;                 /* longest fall (s), the base scenario's unless set */
+    int outputs;                     /* TN_OUT_* per fall */
+    tn_study_var var[TN_VAR_COUNT];
+    int order[TN_VAR_COUNT];         /* the named variables in file order (the grid's slowest
+                                      * first), nvar of them */
+    int nvar;
+    int ntext;
+    char text[TN_STUDY_MAX_TEXT][TN_PATH_MAX]; /* text levels: names, resolved paths */
+    char text_label[TN_STUDY_MAX_TEXT][64];    /* their short form in the dataset */
+    tn_reflex_kind reflex_kind[TN_STUDY_MAX_TEXT]; /* for reflex levels */
+    tn_control reflex[TN_STUDY_MAX_TEXT];      /* for keyframe levels: kp and target loaded */
+    int has_imu;
+    tn_imu_config imu;
+    tn_imu_noise noise;
+    double hip_threshold;            /* N, default TN_FEMUR_FRACTURE_FORCE */
+    double wrist_threshold;          /* N, default TN_RADIUS_FRACTURE_FORCE */
+} tn_study;
+
+/* One fall's values: a number per variable (for a text variable the text index). */
+typedef struct tn_fall_values {
+    double v[TN_VAR_COUNT];
+} tn_fall_values;
+
+/* Loads and checks a study file (file:line:col errors) and its base scenario. st is large;
+ * allocate it (tn_study_new). */
+tn_status tn_study_load(tn_study *st, const char *path, tn_error *err);
+tn_study *tn_study_new(void);       /* zeroed, or NULL */
+void tn_study_free(tn_study *st);   /* st may be NULL */
+
+/* The values of every fall, st->samples of them (malloc'ed, free with free()), or NULL when
+ * out of memory. Fall i's values depend on the seed and i only. Grid: the first variable in
+ * the file varies slowest. Random: each value drawn on its own. Latin hypercube: each
+ * variable's range cut into samples strata of equal probability, each stratum used once. */
+tn_fall_values *tn_study_falls(const tn_study *st);
+/* A variable's column name in the dataset ("push_azimuth", ...), and whether it is text. */
+const char *tn_study_var_name(tn_study_var_id id);
+int tn_study_var_is_text(tn_study_var_id id);
+
+/* ---- running a study (lib/study) ---- */
+typedef struct tn_sweep_progress {
+    long done;      /* falls finished, those of an earlier run included */
+    long total;
+    long resumed;   /* finished by an earlier run */
+    long failed;    /* finished with a non-finite simulation (their row says so) */
+    double seconds; /* wall time of this run */
+} tn_sweep_progress;
+
+/* Called after every batch of falls; nonzero stops the sweep at that batch (resumable). */
+typedef int (*tn_sweep_callback)(const tn_sweep_progress *p, void *user);
+
+/* Runs every fall of st into dir (created if missing) with threads workers: dir/falls.csv
+ * and dir/falls.schema.json at the end, dir/imu/NNNNNN.csv per fall when the study has an
+ * IMU, dir/falls/NNNNNN/ per fall for the extra outputs. Each finished fall's row is kept in
+ * dir/rows/ as it ends, so that resume (nonzero) continues a stopped or killed sweep of the
+ * same study file; the table is the same bytes for any thread count and any interruptions.
+ * Returns TN_OK also when cb stopped it (*stopped = 1). */
+tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
+                       tn_sweep_callback cb, void *user, int *stopped, tn_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,46 @@
+/* Internal declarations of the study layer (lib/study): one fall, the dataset's columns. */
+#ifndef TENTOU_SWEEP_H
+#define TENTOU_SWEEP_H
+
+#include <stdio.h>
+
+#include "tentou/labels.h"
+#include "tentou/study.h"
+
+/* A worker's prepared scenario, kept while consecutive falls share its body, group and floor. */
+typedef struct tnl_variant {
+    int valid;
+    double key[7];   /* group, sex, stature, mass, floor stiffness, damping, friction */
+    tn_scenario sc;  /* prepared: balanced and settled */
+} tnl_variant;
+
+/* What one fall gave. */
+typedef struct tnl_fall {
+    tn_status status;     /* TN_OK, or TN_ERR_NONFINITE when the simulation blew up */
+    tn_episode_end end;
+    double time;          /* simulated (s) */
+    double push_start;    /* s */
+    double stature, mass; /* the subject simulated */
+    tn_damage damage;
+    tn_labels labels;
+    tn_imu imu;           /* the samples, noise included (st->has_imu) */
+    long nframe;          /* trajectory frames kept (TN_OUT_TRAJECTORY | TN_OUT_BVH) */
+} tnl_fall;
+
+/* Runs fall i of st with values fv, reusing var when it matches, writing its IMU CSV and
+ * extra outputs under dir (its row is the caller's). err says why on a failure other than a
+ * non-finite simulation (which is a result, in f->status). */
+tn_status tnl_fall_run(const tn_study *st, long i, const tn_fall_values *fv, const char *dir,
+                       tnl_variant *var, tn_state *s, tnl_fall *f, tn_error *err);
+
+/* The dataset: header comments and the header row, one row, and the schema (JSON). */
+void tnl_dataset_header(FILE *out, const tn_study *st);
+void tnl_dataset_row(FILE *out, const tn_study *st, long i, const tn_fall_values *fv,
+                     const tnl_fall *f);
+void tnl_dataset_schema(FILE *out, const tn_study *st);
+
+/* "dir/sub/NNNNNN.ext" */
+void tnl_fall_path(char *out, size_t size, const char *dir, const char *sub, long i,
+                   const char *ext);
+
+#endif

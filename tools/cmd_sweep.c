@@ -1,0 +1,123 @@
+/* tentou sweep STUDY -o DIR [--threads N] [--resume]
+ * Runs every fall of a study into a dataset: DIR/falls.csv and its schema, per-fall IMU and
+ * extra files. Resumable: a killed or interrupted sweep continues with --resume. */
+#include "opts.h"
+#include "progress.h"
+#include "tools.h"
+
+#include <signal.h>
+#include <stdio.h>
+#include <unistd.h>
+
+static const char usage[] =
+    "usage: tentou sweep STUDY -o DIR [--threads N] [--resume]\n"
+    "  Runs every fall of the study file (docs/study-format.md) and writes the dataset:\n"
+    "  DIR/falls.csv (one row per fall: the variables and the labels, units in its header\n"
+    "  comments), DIR/falls.schema.json, DIR/imu/NNNNNN.csv per fall when the study has an\n"
+    "  IMU, DIR/falls/NNNNNN/ when it asks for trajectories, reports or BVH.\n"
+    "  -o, --output DIR  output folder (created if missing)\n"
+    "  --threads N       worker threads, 0 = every core (default 0); results never depend on it\n"
+    "  --resume          continue the sweep of DIR (same study file): finished falls are kept\n"
+    "  Ctrl-C stops after the falls being run; --resume continues.\n";
+
+static volatile sig_atomic_t stop_flag;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_flag = 1;
+}
+
+typedef struct display {
+    FILE *out;
+    int tty;
+    double next;  /* seconds of the next line (tty: redraw) */
+} display;
+
+/* a bar with falls/s and the ETA on a terminal; otherwise a plain line every 10 s */
+static int show(const tn_sweep_progress *p, void *user)
+{
+    display *d = user;
+    long ran = p->done - p->resumed, left = p->total - p->done;
+    double rate = p->seconds > 0 ? (double)ran / p->seconds : 0.0;
+    int last = p->done == p->total, fill, i;
+    char eta[32], bar[25];
+    if (!last && p->seconds < d->next)
+        return stop_flag;
+    d->next = p->seconds + (d->tty ? 0.1 : 10.0);
+    tnt_format_duration(rate > 0 ? (double)left / rate : -1.0, eta, sizeof eta);
+    if (d->tty) {
+        fill = p->total > 0 ? (int)(24L * p->done / p->total) : 24;
+        for (i = 0; i < 24; i++)
+            bar[i] = i < fill ? '#' : '.';
+        bar[24] = '\0';
+        fprintf(d->out, "\r[%s] %ld/%ld falls  %.1f falls/s  ETA %s\033[K", bar, p->done,
+                p->total, rate, eta);
+    } else {
+        fprintf(d->out, "sweep: %ld/%ld falls, %.1f falls/s, ETA %s\n", p->done, p->total, rate,
+                eta);
+    }
+    fflush(d->out);
+    return stop_flag;
+}
+
+int tnt_cmd_sweep(int argc, char **argv)
+{
+    const char *dir = NULL, *pos[1];
+    long threads = 0;
+    int resume = 0, npos, stopped = 0, rc;
+    const tnt_opt opts[] = {
+        {"output", 'o', TNT_OPT_STRING, &dir, 0, 0, NULL},
+        {"threads", 0, TNT_OPT_INT, &threads, 0, 256, NULL},
+        {"resume", 0, TNT_OPT_FLAG, &resume, 0, 0, NULL},
+        {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
+    };
+    tn_study *st;
+    tn_error err;
+    display d;
+    tn_status e;
+    struct sigaction sa;
+
+    rc = tnt_opts_parse("tentou sweep", usage, opts, argc, argv, pos, 1, &npos);
+    if (rc != TNT_OPTS_OK)
+        return rc == TNT_OPTS_HELP ? 0 : 2;
+    if (!npos)
+        return tnt_opts_error("tentou sweep", "needs a STUDY file");
+    if (!dir)
+        return tnt_opts_error("tentou sweep", "needs an output folder: -o DIR");
+    if (threads == 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = n > 0 ? (n > 256 ? 256 : n) : 1;
+    }
+    if (!(st = tn_study_new())) {
+        fprintf(stderr, "tentou: out of memory\n");
+        return 1;
+    }
+    tn_error_clear(&err);
+    if (tn_study_load(st, pos[0], &err) != TN_OK) {
+        tn_study_free(st);
+        return tnt_fail(&err);
+    }
+    d.out = stderr;
+    d.tty = isatty(fileno(stderr));
+    d.next = 0;
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    e = tn_sweep_run(st, dir, (int)threads, resume, show, &d, &stopped, &err);
+    if (d.tty)
+        fputc('\n', stderr);
+    if (e != TN_OK) {
+        tn_study_free(st);
+        return tnt_fail(&err);
+    }
+    if (stopped)
+        fprintf(stderr, "sweep: stopped; 'tentou sweep %s -o %s --resume' continues\n", pos[0],
+                dir);
+    else
+        printf("sweep: %ld falls -> %s/falls.csv\n", st->samples, dir);
+    tn_study_free(st);
+    return stopped ? 130 : 0;
+}
