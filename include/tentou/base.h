@@ -64,6 +64,9 @@ typedef struct tn_atomic_file {
     FILE *fp;        /* write the contents here */
     char path[4096]; /* the target */
     char temp[4096]; /* the temporary beside it, renamed over the target by commit */
+    int no_sync;     /* set after open to skip the fsyncs: still whole-or-nothing for readers
+                      * and when the process is killed, not across a power cut (for the many
+                      * small files of a sweep, which checks them on resume) */
 } tn_atomic_file;
 
 /* Opens a temporary file beside path for writing (f->fp). */

@@ -56,7 +56,7 @@ tn_status tn_atomic_commit(tn_atomic_file *f, tn_error *err)
     int bad, e, dfd;
     if (!f->fp)
         return tn_error_set(err, TN_ERR_ARG, f->path, 0, 0, "the output is not open");
-    bad = ferror(f->fp) || fflush(f->fp) != 0 || fsync(fileno(f->fp)) != 0;
+    bad = ferror(f->fp) || fflush(f->fp) != 0 || (!f->no_sync && fsync(fileno(f->fp)) != 0);
     e = errno;
     bad |= fclose(f->fp) != 0;
     f->fp = NULL;
@@ -67,6 +67,8 @@ tn_status tn_atomic_commit(tn_atomic_file *f, tn_error *err)
         return tn_error_set(err, TN_ERR_IO, f->path, 0, 0, "cannot write: %s",
                             e ? strerror(e) : "write error");
     }
+    if (f->no_sync)
+        return TN_OK;
     /* make the rename durable; a failure here loses nothing already written */
     folder_of(f->path, dir, sizeof dir);
     dfd = open(dir, O_RDONLY);

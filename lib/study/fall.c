@@ -195,6 +195,7 @@ static tn_status write_imu(const tn_study *st, long i, const char *dir, const tn
     tnl_fall_path(path, sizeof path, dir, "imu", i, ".csv");
     if ((e = tn_atomic_open(&af, path, err)))
         return e;
+    af.no_sync = 1; /* rewritten on resume unless its row, written after it, is whole */
     tn_imu_print_csv(imu, af.fp);
     return tn_atomic_commit(&af, err);
 }

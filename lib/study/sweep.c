@@ -46,10 +46,25 @@ static tn_status make_dir(const char *path, tn_error *err)
     return TN_OK;
 }
 
-static int exists(const char *path)
+/* a finished fall's row: one whole line starting with its index (a power cut after an
+ * unsynced commit can leave an empty or cut file, which is redone) */
+static int row_done(const char *path, long i)
 {
-    struct stat sb;
-    return stat(path, &sb) == 0;
+    char buf[32];
+    FILE *f = fopen(path, "rb");
+    int ok = 0, c = 0, last = 0;
+    size_t n;
+    if (!f)
+        return 0;
+    n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = '\0';
+    if (n > 0 && strtol(buf, NULL, 10) == i && strchr(buf, ',')) {
+        while ((c = fgetc(f)) != EOF)
+            last = c;
+        ok = (last ? last : buf[n - 1]) == '\n';
+    }
+    fclose(f);
+    return ok;
 }
 
 /* reads a whole file (at most 64 MiB) into a malloc'ed buffer */
@@ -96,6 +111,7 @@ static tn_status write_row(const sweep *sw, long i, const tnl_fall *f, tn_error 
     tnl_fall_path(path, sizeof path, sw->dir, "rows", i, ".csv");
     if ((e = tn_atomic_open(&af, path, err)))
         return e;
+    af.no_sync = 1; /* a row lost to a power cut is found and redone on resume */
     tnl_dataset_row(af.fp, sw->st, i, &sw->fv[i], f);
     return tn_atomic_commit(&af, err);
 }
@@ -264,7 +280,7 @@ tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int res
     for (i = 0; i < st->samples; i++) { /* the falls without a row yet */
         char row[TN_PATH_MAX + 32];
         tnl_fall_path(row, sizeof row, dir, "rows", i, ".csv");
-        if (!exists(row))
+        if (!row_done(row, i))
             todo[n++] = i;
     }
     memset(&pg, 0, sizeof pg);
