@@ -58,5 +58,16 @@ sed 's/700, 1000/700, 900/' "$S" >"test/data/study/.changed-$$.yaml"
 rm -f "test/data/study/.changed-$$.yaml"
 grep -q "differs from the one" "$dir/e2" || { cat "$dir/e2"; fail "no reason for the changed study"; }
 
+# a study that changes nothing is the scenario's own fall: the same D and HIC15 as tentou fall
+printf 'scenario: ../../../models/scenarios/paper-push.yaml\ndesign: grid\nvariables:\n  onset: 0\n' \
+    >"test/data/study/.base-$$.yaml"
+"$T" sweep "test/data/study/.base-$$.yaml" -o "$dir/d" >/dev/null 2>&1 || fail "the one-fall study failed"
+rm -f "test/data/study/.base-$$.yaml"
+"$T" fall models/scenarios/paper-push.yaml -o "$dir/f" >/dev/null || fail "tentou fall failed"
+want=$(sed -n 's/^damage: \([0-9.e+-]*\).*/\1/p' "$dir/f/report.yaml")
+got=$(grep -v '^#' "$dir/d/falls.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "damage") c = i } NR == 2 { print $c }')
+awk -v a="$want" -v b="$got" 'BEGIN { exit !(a > 0 && (a - b) < 1e-6 * a && (b - a) < 1e-6 * a) }' ||
+    fail "the study's fall has D = $got, tentou fall D = $want"
+
 [ "$fails" -eq 0 ] || exit 1
 echo "sweep: identical on 1 and 2 threads and after kill + resume"

@@ -69,6 +69,7 @@ static void at_rest_reads_g_up(void **ctx)
     int k, i;
     (void)ctx;
     check(tn_scenario_load(&sc, SCENARIO, "models/ranges/adult-30-50.yaml", &err), &err);
+    check(tn_scenario_prepare(&sc, &err), &err);
     humanoid_sites(&sc.model, &c, 100);
     check(tn_imu_init(&imu, &sc.model, &c, 0.5, &err), &err);
     s = tn_state_new(&sc.model);

@@ -91,8 +91,8 @@ typedef struct tn_study {
     int ntext;
     char text[TN_STUDY_MAX_TEXT][TN_PATH_MAX]; /* text levels: names, resolved paths */
     char text_label[TN_STUDY_MAX_TEXT][64];    /* their short form in the dataset */
-    tn_reflex_kind reflex_kind[TN_STUDY_MAX_TEXT]; /* for reflex levels */
-    tn_control reflex[TN_STUDY_MAX_TEXT];      /* for keyframe levels: kp and target loaded */
+    tn_reflex_kind reflex_kind[TN_STUDY_MAX_TEXT]; /* for reflex levels (a keyframe's text
+                                                    * is its file) */
     int has_imu;
     tn_imu_config imu;
     tn_imu_noise noise;

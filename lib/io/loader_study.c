@@ -113,13 +113,15 @@ static tn_status add_text(loader *L, const tni_ynode *n, tn_study_var_id id, con
         tn_status e;
         resolve(L->f->path, s, t, TN_PATH_MAX);
         short_name(t, st->text_label[k], sizeof st->text_label[k]);
-        if (stat(t, &sb) == 0 && S_ISDIR(sb.st_mode)) /* an evolution folder: its best */
+        if (stat(t, &sb) == 0 && S_ISDIR(sb.st_mode)) { /* an evolution folder: its best */
             snprintf(file, sizeof file, "%s/best.yaml", t);
-        else
-            snprintf(file, sizeof file, "%s", t);
-        st->reflex[k] = st->base.control;
-        if ((e = tn_keyframe_load(&st->reflex[k], &st->base.model, file, L->err)))
-            return e;
+            copy_cut(t, TN_PATH_MAX, file, strlen(file));
+        }
+        { /* loaded once here to check it; each fall loads it over its own stance */
+            tn_control scratch = st->base.control;
+            if ((e = tn_keyframe_load(&scratch, &st->base.model, t, L->err)))
+                return e;
+        }
         st->reflex_kind[k] = TN_REFLEX_KEYFRAME;
     } else {
         copy_cut(t, TN_PATH_MAX, s, strlen(s));

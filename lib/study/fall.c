@@ -19,20 +19,6 @@ void tnl_fall_path(char *out, size_t size, const char *dir, const char *sub, lon
     snprintf(out, size, "%s/%s/%06ld%s", dir, sub, i, ext);
 }
 
-/* Balances the stance over the feet and settles it on the floor. */
-static tn_status prepare_stance(tn_scenario *sc, tn_error *err)
-{
-    tn_status e;
-    int j;
-    for (j = 0; j < sc->model.ndof; j++)
-        sc->control.target[j] = sc->model.dof_start[j];
-    if ((e = tn_scenario_balance(sc, err)))
-        return e;
-    for (j = 0; j < sc->model.ndof; j++)
-        sc->control.target[j] = sc->model.dof_start[j];
-    return tn_scenario_settle(sc, err);
-}
-
 /* the scenario of the fall's group, subject and floor: the base scenario with the body file
  * scaled to the subject, the group's range table and the floor, balanced and settled */
 static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, tnl_variant *var,
@@ -69,7 +55,11 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
     sc->model.opt.floor_stiffness = key[4];
     sc->model.opt.floor_damping = key[5];
     sc->model.opt.floor_friction = key[6];
-    if ((e = tn_model_finish(&sc->model, err)) || (e = prepare_stance(sc, err)))
+    /* the stance is the new range table's, balanced and settled for this body and floor */
+    memcpy(sc->start_dof, sc->model.dof_start, sizeof sc->start_dof);
+    memcpy(sc->control.stand_target, sc->start_dof, sizeof sc->start_dof);
+    memcpy(sc->control.target, sc->start_dof, sizeof sc->start_dof);
+    if ((e = tn_scenario_prepare(sc, err)))
         return e;
     memcpy(var->key, key, sizeof key);
     var->valid = 1;
@@ -77,15 +67,20 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
 }
 
 /* the push of the fall: the base scenario's first push with the fall's link, force, point
- * (on the link's box, on the side the push comes from, at the fall's height) and duration */
+ * and duration. On the base push's link the point is the base point turned about the link's
+ * box centre (its vertical axis) by the change of azimuth, so that the base azimuth gives the
+ * base push exactly; on another link it is on the box's side the push comes from. Both lie on
+ * the force's horizontal line through the box, so the moment does not depend on the choice. */
 static void set_push(const tn_study *st, const tn_fall_values *fv, tn_scenario *sc)
 {
     const tn_model *m = &sc->model;
+    const tn_push *base = &st->base.push[0];
     tn_push *p = &sc->push[0];
     double az = fv->v[TN_VAR_PUSH_AZIMUTH] * DEG, mag = fv->v[TN_VAR_PUSH_MAGNITUDE];
-    double dx = cos(az), dy = sin(az), hx, hy, t;
+    double dx = cos(az), dy = sin(az);
     int l = tn_model_link_index(m, st->text[(int)fv->v[TN_VAR_PUSH_LINK]]);
-    if (sc->npush == 0) {
+    const double *c = m->link_box_center[l];
+    if (st->base.npush == 0) {
         sc->npush = 1;
         p->start = 0.0;
     }
@@ -94,28 +89,32 @@ static void set_push(const tn_study *st, const tn_fall_values *fv, tn_scenario *
     p->force[1] = mag * dy;
     p->force[2] = 0.0;
     p->duration = fv->v[TN_VAR_PUSH_DURATION];
-    /* from the box centre against the force's direction, out to the box's side */
-    hx = 0.5 * m->link_box_size[l][0];
-    hy = 0.5 * m->link_box_size[l][1];
-    t = fabs(dx) * hy > fabs(dy) * hx ? hx / fabs(dx) : hy / fabs(dy);
-    if (!(hx > 0 && hy > 0))
-        t = 0.0;
-    p->point[0] = m->link_box_center[l][0] - t * dx;
-    p->point[1] = m->link_box_center[l][1] - t * dy;
+    if (st->base.npush > 0 && l == base->link) {
+        double turn = az - atan2(base->force[1], base->force[0]);
+        double ct = cos(turn), sn = sin(turn);
+        double rx = base->point[0] - c[0], ry = base->point[1] - c[1];
+        p->point[0] = c[0] + ct * rx - sn * ry;
+        p->point[1] = c[1] + sn * rx + ct * ry;
+    } else { /* from the box centre against the force, out to the box's side */
+        double hx = 0.5 * m->link_box_size[l][0], hy = 0.5 * m->link_box_size[l][1], t = 0.0;
+        if (hx > 0 && hy > 0)
+            t = fabs(dx) * hy > fabs(dy) * hx ? hx / fabs(dx) : hy / fabs(dy);
+        p->point[0] = c[0] - t * dx;
+        p->point[1] = c[1] - t * dy;
+    }
     p->point[2] = fv->v[TN_VAR_PUSH_HEIGHT];
 }
 
 /* the fall's reflex: none (the scenario's), a keyframe, or random within the ranges */
-static void set_reflex(const tn_study *st, long i, const tn_fall_values *fv,
-                       const tn_scenario *sc, tn_control *c)
+static tn_status set_reflex(const tn_study *st, long i, const tn_fall_values *fv,
+                            const tn_scenario *sc, tn_control *c, tn_error *err)
 {
     int k = (int)fv->v[TN_VAR_REFLEX], j;
     *c = sc->control;
     c->onset = fv->v[TN_VAR_ONSET];
-    if (st->reflex_kind[k] == TN_REFLEX_KEYFRAME) {
-        memcpy(c->kp, st->reflex[k].kp, sizeof c->kp);
-        memcpy(c->target, st->reflex[k].target, sizeof c->target);
-    } else if (st->reflex_kind[k] == TN_REFLEX_RANDOM) {
+    if (st->reflex_kind[k] == TN_REFLEX_KEYFRAME) /* over the prepared stance's targets */
+        return tn_keyframe_load(c, &sc->model, st->text[k], err);
+    if (st->reflex_kind[k] == TN_REFLEX_RANDOM) {
         /* as the evolution's genome: kp log-uniform in the scenario's kp_range, the target
          * uniform in the DOF's range */
         tn_rng r = tn_rng_stream(st->seed, (uint64_t)i, 0x5ef1e000u);
@@ -126,6 +125,7 @@ static void set_reflex(const tn_study *st, long i, const tn_fall_values *fv,
             c->target[j] = range[0] + (range[1] - range[0]) * tn_rng_uniform(&r);
         }
     }
+    return TN_OK;
 }
 
 /* a standard normal draw (Box-Muller) */
@@ -297,7 +297,8 @@ tn_status tnl_fall_run(const tn_study *st, long i, const tn_fall_values *fv, con
     sc->duration = st->duration;
     sc->record_rate = st->base.record_rate;
     set_push(st, fv, sc);
-    set_reflex(st, i, fv, sc, &control);
+    if ((e = set_reflex(st, i, fv, sc, &control, err)))
+        return e;
     f->push_start = sc->push[0].start;
     f->stature = sc->model.stature;
     f->mass = sc->model.total_mass;
