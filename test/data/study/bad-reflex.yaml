@@ -1,0 +1,4 @@
+scenario: ../../../models/scenarios/paper-push.yaml
+design: grid
+variables:
+  reflex: [none, nowhere.yaml]

@@ -1,0 +1,5 @@
+scenario: ../../../models/scenarios/paper-push.yaml
+design: grid
+variables:
+  push:
+    force: [1]
