@@ -59,7 +59,7 @@ PROGRAM := $(B)/bin/tentou
 VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 
-.PHONY: all test check bench install uninstall clean demo paper sensitivity layering fuzz \
+.PHONY: all test check bench install uninstall clean demo paper sensitivity study layering fuzz \
         fuzz-replay
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
@@ -205,6 +205,12 @@ sensitivity:
 	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory all
 	$(Q)B=$(B) sh scripts/sensitivity.sh $(ARGS)
+
+# the example study (scripts/study.sh): 360 labelled falls with IMU, out/study/report.md
+study:
+	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory all
+	$(Q)B=$(B) sh scripts/study.sh $(ARGS)
 
 install: all
 	install -d $(DESTDIR)$(INCDIR)/tentou $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PKGDIR)

@@ -54,6 +54,7 @@ typedef enum tn_value_form {
 #define TN_STUDY_MAX_TEXT 64      /* text levels of the whole study */
 #define TN_STUDY_MAX_FALLS 1000000L
 #define TN_PATH_MAX 512
+#define TN_STUDY_MAX_KEEP 256      /* falls named for the extra outputs */
 
 typedef struct tn_study_var {
     tn_value_form form;
@@ -65,7 +66,7 @@ typedef struct tn_study_var {
 /* The reflex of a text level: what its string meant. */
 typedef enum tn_reflex_kind { TN_REFLEX_NONE = 0, TN_REFLEX_RANDOM, TN_REFLEX_KEYFRAME } tn_reflex_kind;
 
-/* Per-fall extra outputs. */
+/* Per-fall extra outputs (see tn_study_outputs). */
 enum { TN_OUT_TRAJECTORY = 1, TN_OUT_REPORT = 2, TN_OUT_BVH = 4 };
 
 typedef struct tn_imu_noise {
@@ -83,7 +84,9 @@ typedef struct tn_study {
     long samples;                    /* random and lhs: the falls; grid: the product of levels */
     uint64_t seed;
     double duration;                 /* longest fall (s), the base scenario's unless set */
-    int outputs;                     /* TN_OUT_* per fall */
+    int outputs;                     /* TN_OUT_* per fall ... */
+    int nkeep;                       /* ... for the falls in keep, or every fall when 0 */
+    long keep[TN_STUDY_MAX_KEEP];
     tn_study_var var[TN_VAR_COUNT];
     int order[TN_VAR_COUNT];         /* the named variables in file order (the grid's slowest
                                       * first), nvar of them */
@@ -104,6 +107,9 @@ typedef struct tn_study {
 typedef struct tn_fall_values {
     double v[TN_VAR_COUNT];
 } tn_fall_values;
+
+/* The TN_OUT_* extra outputs of fall i. */
+int tn_study_outputs(const tn_study *st, long i);
 
 /* Loads and checks a study file (file:line:col errors) and its base scenario. st is large;
  * allocate it (tn_study_new). */

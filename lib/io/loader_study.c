@@ -45,6 +45,17 @@ int tn_study_var_is_text(tn_study_var_id id)
     return id >= 0 && id < TN_VAR_COUNT && tni_study_vars[id].text;
 }
 
+int tn_study_outputs(const tn_study *st, long i)
+{
+    int k;
+    if (st->nkeep == 0)
+        return st->outputs;
+    for (k = 0; k < st->nkeep; k++)
+        if (st->keep[k] == i)
+            return st->outputs;
+    return 0;
+}
+
 tn_study *tn_study_new(void)
 {
     return calloc(1, sizeof(tn_study));
@@ -381,11 +392,35 @@ static tn_status read_imu(loader *L, const tni_ynode *n)
     return TN_OK;
 }
 
+/* outputs: a list of files for every fall, or {files: [...], falls: [indices]} */
 static tn_status read_outputs(loader *L, const tni_ynode *n)
 {
     static const char *const names[] = {"trajectory", "report", "bvh", NULL};
+    static const char *const keys[] = {"files", "falls", NULL};
     const tni_ynode *c;
     tn_status e;
+    if (n->kind == TNI_YMAP) {
+        const tni_ynode *falls;
+        if ((e = tni_yaml_map(L->f, n, keys, L->err)) ||
+            (e = tni_yaml_need(L->f, n, "files", &c, L->err)) || (e = read_outputs(L, c)))
+            return e;
+        if ((falls = tni_yaml_get(n, "falls"))) {
+            if ((e = tni_yaml_seq(L->f, falls, L->err)))
+                return e;
+            if (falls->n > TN_STUDY_MAX_KEEP)
+                return tni_yaml_error(L->f, falls, L->err, "at most %d falls", TN_STUDY_MAX_KEEP);
+            for (c = falls->child; c; c = c->next) {
+                long i;
+                if ((e = tni_yaml_integer(L->f, c, &i, L->err)))
+                    return e;
+                if (i < 0 || i >= L->st->samples)
+                    return tni_yaml_error(L->f, c, L->err, "fall %ld is not in [0, %ld]", i,
+                                          L->st->samples - 1);
+                L->st->keep[L->st->nkeep++] = i;
+            }
+        }
+        return TN_OK;
+    }
     if ((e = tni_yaml_seq(L->f, n, L->err)))
         return e;
     for (c = n->child; c; c = c->next) {

@@ -224,6 +224,7 @@ static tn_status run_episode(const tn_study *st, long i, const char *dir, tn_sce
     recorder rec;
     double h = sc->model.opt.timestep;
     tn_status e = TN_OK;
+    int outputs = tn_study_outputs(st, i);
     memset(&rec, 0, sizeof rec);
     rec.st = st;
     rec.f = f;
@@ -231,10 +232,10 @@ static tn_status run_episode(const tn_study *st, long i, const char *dir, tn_sce
     if (rec.every < 1)
         rec.every = 1;
     snprintf(fdir, sizeof fdir, "%s/falls/%06ld", dir, i);
-    if (st->outputs && mkdir(fdir, 0777) != 0 && errno != EEXIST)
+    if (outputs && mkdir(fdir, 0777) != 0 && errno != EEXIST)
         return tn_error_set(err, TN_ERR_IO, fdir, 0, 0, "cannot create the folder: %s",
                             strerror(errno));
-    if (st->outputs & TN_OUT_TRAJECTORY) {
+    if (outputs & TN_OUT_TRAJECTORY) {
         tn_trajectory_info info;
         memset(&info, 0, sizeof info);
         snprintf(info.body, sizeof info.body, "%s", sc->body_path);
@@ -245,7 +246,7 @@ static tn_status run_episode(const tn_study *st, long i, const char *dir, tn_sce
             return e;
         rec.traj = &traj;
     }
-    if (st->outputs & TN_OUT_BVH) {
+    if (outputs & TN_OUT_BVH) {
         rec.max_frames = (long)(sc->duration / ((double)rec.every * h)) + 2;
         if (!(rec.q = malloc(sizeof(double) * (size_t)rec.max_frames * (size_t)sc->model.nq))) {
             e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
@@ -265,7 +266,7 @@ static tn_status run_episode(const tn_study *st, long i, const char *dir, tn_sce
     if (rec.traj && (e = tn_trajectory_commit(&traj, err)))
         goto out;
     rec.traj = NULL;
-    if (st->outputs & TN_OUT_REPORT) {
+    if (outputs & TN_OUT_REPORT) {
         snprintf(path, sizeof path, "%s/report.yaml", fdir);
         if ((e = write_report(path, sc, f, err)))
             goto out;
