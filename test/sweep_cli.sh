@@ -69,5 +69,13 @@ got=$(grep -v '^#' "$dir/d/falls.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; 
 awk -v a="$want" -v b="$got" 'BEGIN { exit !(a > 0 && (a - b) < 1e-6 * a && (b - a) < 1e-6 * a) }' ||
     fail "the study's fall has D = $got, tentou fall D = $want"
 
+# a body the scenario's step cannot integrate (a 40 kg, 1.45 m female: a too light hand for the
+# floor) is a row of its own, status unstable, not a failed sweep
+printf 'scenario: ../../../models/scenarios/paper-push.yaml\ndesign: grid\nvariables:\n  body: {sex: female, stature: 1.45, mass: 40}\n' \
+    >"test/data/study/.light-$$.yaml"
+"$T" sweep "test/data/study/.light-$$.yaml" -o "$dir/l" >/dev/null 2>&1 || fail "the light body failed the sweep"
+rm -f "test/data/study/.light-$$.yaml"
+grep -q '^0,unstable,' "$dir/l/falls.csv" || fail "the light body's row is not marked unstable"
+
 [ "$fails" -eq 0 ] || exit 1
 echo "sweep: identical on 1 and 2 threads and after kill + resume"

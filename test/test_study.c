@@ -106,6 +106,9 @@ static void lhs_uses_every_stratum_once(void **ctx)
         assert_true(k >= 0 && k < 20);
         mseen[k]++;
         level[(int)(fv[i].v[TN_VAR_PUSH_AZIMUTH] / 90)]++;
+        /* what the study does not vary is the scenario's, in every design */
+        assert_true(fv[i].v[TN_VAR_ONSET] == 0.0 && fv[i].v[TN_VAR_FLOOR_STIFFNESS] == 5e4);
+        assert_string_equal(st->text[(int)fv[i].v[TN_VAR_SEX]], "male");
     }
     for (i = 0; i < 20; i++) {
         assert_int_equal(seen[i], 1);

@@ -497,6 +497,7 @@ static tn_status base_values(loader *L, const tni_ynode *at)
             st->ntext++;
             base[id] = k;
         }
+        v->form = TN_FORM_LEVELS;
         v->nlevel = 1;
         v->level[0] = base[id];
     }

@@ -16,7 +16,9 @@ typedef struct column {
 /* the columns before the variables */
 static const column head_cols[] = {
     {"fall", "", K_INT, "index of the fall in the design, from 0"},
-    {"status", "", K_TEXT, "ok, or nonfinite when the simulation blew up (labels then empty)"},
+    {"status", "", K_TEXT, "ok; nonfinite: the simulation blew up; unstable: the step cannot "
+                           "integrate the scenario's gains or floor on this body; unbalanced: no "
+                           "stance over the feet for this body (labels empty unless ok)"},
     {"end", "", K_TEXT, "why the fall ended: rest (the body came to rest) or duration"},
 };
 
@@ -158,7 +160,8 @@ void tnl_dataset_row(FILE *out, const tn_study *st, long i, const tn_fall_values
     const tn_damage *d = &f->damage;
     int id, l, ok = f->status == TN_OK;
     fprintf(out, "%ld", i);
-    text(out, ok ? "ok" : "nonfinite");
+    text(out, ok ? "ok" : f->status == TN_ERR_NONFINITE ? "nonfinite"
+                        : f->status == TN_ERR_MODEL ? "unbalanced" : "unstable");
     text(out, f->end == TN_END_REST ? "rest" : "duration");
     for (id = 0; id < TN_VAR_COUNT; id++) {
         if (id == TN_VAR_STATURE)

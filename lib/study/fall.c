@@ -38,7 +38,7 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
     key[5] = fv->v[TN_VAR_FLOOR_DAMPING];
     key[6] = fv->v[TN_VAR_FLOOR_FRICTION];
     if (var->valid && !memcmp(key, var->key, sizeof key))
-        return TN_OK;
+        return var->status;
     var->valid = 0;
     *sc = *base;
     size.stature = key[2];
@@ -59,11 +59,14 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
     memcpy(sc->start_dof, sc->model.dof_start, sizeof sc->start_dof);
     memcpy(sc->control.stand_target, sc->start_dof, sizeof sc->start_dof);
     memcpy(sc->control.target, sc->start_dof, sizeof sc->start_dof);
-    if ((e = tn_scenario_prepare(sc, err)))
+    e = tn_scenario_prepare(sc, err);
+    if (e && e != TN_ERR_SCHEMA && e != TN_ERR_NONFINITE && e != TN_ERR_MODEL)
         return e;
+    /* a body or floor the scenario cannot stand on is a result of the study, kept as such */
     memcpy(var->key, key, sizeof key);
     var->valid = 1;
-    return TN_OK;
+    var->status = e;
+    return e;
 }
 
 /* the push of the fall: the base scenario's first push with the fall's link, force, point
@@ -293,8 +296,14 @@ tn_status tnl_fall_run(const tn_study *st, long i, const tn_fall_values *fv, con
     double com0[3], com1[3];
     tn_status e;
     memset(f, 0, sizeof *f);
-    if ((e = prepare_variant(st, fv, var, err)))
-        return e;
+    f->stature = fv->v[TN_VAR_STATURE];
+    f->mass = fv->v[TN_VAR_MASS];
+    if ((e = prepare_variant(st, fv, var, err))) {
+        if (e != TN_ERR_SCHEMA && e != TN_ERR_NONFINITE && e != TN_ERR_MODEL)
+            return e;
+        f->status = e; /* its row says so, its labels are empty */
+        return TN_OK;
+    }
     sc->duration = st->duration;
     sc->record_rate = st->base.record_rate;
     set_push(st, fv, sc);

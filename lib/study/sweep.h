@@ -10,13 +10,16 @@
 /* A worker's prepared scenario, kept while consecutive falls share its body, group and floor. */
 typedef struct tnl_variant {
     int valid;
+    tn_status status; /* TN_OK, or why tn_scenario_prepare refused this variant */
     double key[7];   /* group, sex, stature, mass, floor stiffness, damping, friction */
     tn_scenario sc;  /* prepared: balanced and settled */
 } tnl_variant;
 
 /* What one fall gave. */
 typedef struct tnl_fall {
-    tn_status status;     /* TN_OK, or TN_ERR_NONFINITE when the simulation blew up */
+    tn_status status;     /* TN_OK; TN_ERR_NONFINITE: the simulation blew up; TN_ERR_SCHEMA:
+                           * the step cannot integrate the gains or floor for this body;
+                           * TN_ERR_MODEL: no balanced stance for this body */
     tn_episode_end end;
     double time;          /* simulated (s) */
     double push_start;    /* s */
