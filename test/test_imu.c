@@ -243,7 +243,8 @@ static void gyro_integrates_to_orientation(void **ctx)
     tumble_start(&m, s);
     sensor_rot(&c, 0, s, R);
     for (j = 0; j < 3; j++) /* the start's rate, from the state */
-        prev[j] = R[j] * s->link_vel[0][3] + R[3 + j] * s->link_vel[0][4] + R[6 + j] * s->link_vel[0][5];
+        prev[j] = R[j] * s->link_vel[0][3] + R[3 + j] * s->link_vel[0][4] +
+                  R[6 + j] * s->link_vel[0][5];
     tn_imu_record(&imu, &m, s);
     for (k = 0; k < 2000; k++) {
         assert_int_equal(tn_step(&m, NULL, s), TN_OK);

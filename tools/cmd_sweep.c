@@ -20,6 +20,8 @@ static const char usage[] =
     "  --resume          continue the sweep of DIR (same study file): finished falls are kept\n"
     "  Ctrl-C stops after the falls being run; --resume continues.\n";
 
+#define PROG "tentou sweep"
+
 static volatile sig_atomic_t stop_flag;
 
 static void on_signal(int sig)
@@ -78,25 +80,24 @@ int tnt_cmd_sweep(int argc, char **argv)
     tn_status e;
     struct sigaction sa;
 
-    rc = tnt_opts_parse("tentou sweep", usage, opts, argc, argv, pos, 1, &npos);
+    rc = tnt_opts_parse(PROG, usage, opts, argc, argv, pos, 1, &npos);
     if (rc != TNT_OPTS_OK)
         return rc == TNT_OPTS_HELP ? 0 : 2;
     if (!npos)
-        return tnt_opts_error("tentou sweep", "needs a STUDY file");
+        return tnt_opts_error(PROG, "needs a STUDY file");
     if (!dir)
-        return tnt_opts_error("tentou sweep", "needs an output folder: -o DIR");
+        return tnt_opts_error(PROG, "needs an output folder: -o DIR");
     if (threads == 0) {
         long n = sysconf(_SC_NPROCESSORS_ONLN);
         threads = n > 0 ? (n > 256 ? 256 : n) : 1;
     }
     if (!(st = tn_study_new())) {
-        fprintf(stderr, "tentou: out of memory\n");
-        return 1;
+        return tnt_failf(PROG, NULL, "out of memory");
     }
     tn_error_clear(&err);
     if (tn_study_load(st, pos[0], &err) != TN_OK) {
         tn_study_free(st);
-        return tnt_fail(&err);
+        return tnt_fail(PROG, &err);
     }
     d.out = stderr;
     d.tty = isatty(fileno(stderr));
@@ -111,7 +112,7 @@ int tnt_cmd_sweep(int argc, char **argv)
         fputc('\n', stderr);
     if (e != TN_OK) {
         tn_study_free(st);
-        return tnt_fail(&err);
+        return tnt_fail(PROG, &err);
     }
     if (stopped)
         fprintf(stderr, "sweep: stopped; 'tentou sweep %s -o %s --resume' continues\n", pos[0],

@@ -52,24 +52,21 @@ typedef struct tn_imu {
 
 /* Rotation matrix (row-major) of mounting angles roll, pitch, yaw (rad) about the link's x, y,
  * z: R = Rz(yaw) Ry(pitch) Rx(roll), the sensor axes as columns. */
-void tn_imu_mounting(double roll, double pitch, double yaw, double rot[9]);
+TN_API void tn_imu_mounting(double roll, double pitch, double yaw, double rot[9]);
 
 /* Allocates room for duration seconds of samples (the only allocation) and checks the sites
  * against m and the rate against the step. Free with tn_imu_free. */
-tn_status tn_imu_init(tn_imu *imu, const tn_model *m, const tn_imu_config *cfg, double duration,
-                      tn_error *err);
-void tn_imu_free(tn_imu *imu);
+TN_API tn_status tn_imu_init(tn_imu *imu, const tn_model *m, const tn_imu_config *cfg,
+                             double duration, tn_error *err);
+TN_API void tn_imu_free(tn_imu *imu);
 /* Records the state s: call once for the start state and after every tn_step (it needs the
  * step's kinematics). Never allocates; samples past max_samples are dropped. */
-void tn_imu_record(tn_imu *imu, const tn_model *m, const tn_state *s);
-/* Sample k's channel c of site i. */
-static inline double *tn_imu_at(const tn_imu *imu, long k, int i)
-{
-    return imu->sample + ((size_t)k * (size_t)imu->cfg.nsite + (size_t)i) * TN_IMU_CHANNELS;
-}
+TN_API void tn_imu_record(tn_imu *imu, const tn_model *m, const tn_state *s);
+/* Sample k of site i: its TN_IMU_CHANNELS values. */
+TN_API double *tn_imu_at(const tn_imu *imu, long k, int i);
 /* Writes the samples as CSV: '#' comment lines with units, a header row, one row per sample
  * (time, then per site ax ay az gx gy gz). */
-void tn_imu_print_csv(const tn_imu *imu, FILE *f);
+TN_API void tn_imu_print_csv(const tn_imu *imu, FILE *f);
 
 #ifdef __cplusplus
 }

@@ -63,15 +63,15 @@ typedef struct tn_labels {
 } tn_labels;
 
 /* The label links of m, looked up by name. */
-void tn_label_links_find(const tn_model *m, tn_label_links *ll);
+TN_API void tn_label_links_find(const tn_model *m, tn_label_links *ll);
 /* P(AIS >= 3) for a HIC (Prasad and Mertz 1985): 0 for hic <= 0. */
-double tn_hic_ais3(double hic);
+TN_API double tn_hic_ais3(double hic);
 /* The labels of one fall: d its damage record, com_start and com_end the whole-body centre
  * of mass (world) at the start and at the end. */
-void tn_labels_compute(tn_labels *lab, const tn_model *m, const tn_damage *d,
+TN_API void tn_labels_compute(tn_labels *lab, const tn_model *m, const tn_damage *d,
                        const tn_label_links *ll, const double com_start[3],
                        const double com_end[3]);
-const char *tn_fall_direction_name(tn_fall_direction d); /* "forward", ..., "none" */
+TN_API const char *tn_fall_direction_name(tn_fall_direction d); /* "forward", ..., "none" */
 
 #ifdef __cplusplus
 }

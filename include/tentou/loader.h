@@ -31,8 +31,9 @@ typedef struct tn_body_size {
 } tn_body_size;
 
 /* tn_model_load for another subject: size (NULL: the file's) scales the same body file. */
-tn_status tn_model_load_sized(tn_model *m, const char *body_path, const char *ranges_path,
-                              const tn_body_size *size, tn_error *err);
+TN_API tn_status tn_model_load_sized(tn_model *m, const char *body_path,
+                                     const char *ranges_path, const tn_body_size *size,
+                                     tn_error *err);
 
 /* Applies the range table ranges_path to the finished model m: every DOF's [min, max] and
  * start angle (degrees in the file). The table must name exactly the DOFs of m, each start

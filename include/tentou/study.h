@@ -40,7 +40,11 @@ typedef enum tn_study_var_id {
     TN_VAR_COUNT
 } tn_study_var_id;
 
-typedef enum tn_study_design { TN_DESIGN_GRID = 0, TN_DESIGN_RANDOM, TN_DESIGN_LHS } tn_study_design;
+typedef enum tn_study_design {
+    TN_DESIGN_GRID = 0,
+    TN_DESIGN_RANDOM,
+    TN_DESIGN_LHS
+} tn_study_design;
 
 /* How one variable's values are given. */
 typedef enum tn_value_form {
@@ -64,7 +68,11 @@ typedef struct tn_study_var {
 } tn_study_var;
 
 /* The reflex of a text level: what its string meant. */
-typedef enum tn_reflex_kind { TN_REFLEX_NONE = 0, TN_REFLEX_RANDOM, TN_REFLEX_KEYFRAME } tn_reflex_kind;
+typedef enum tn_reflex_kind {
+    TN_REFLEX_NONE = 0,
+    TN_REFLEX_RANDOM,
+    TN_REFLEX_KEYFRAME
+} tn_reflex_kind;
 
 /* Per-fall extra outputs (see tn_study_outputs). */
 enum { TN_OUT_TRAJECTORY = 1, TN_OUT_REPORT = 2, TN_OUT_BVH = 4 };
@@ -109,22 +117,22 @@ typedef struct tn_fall_values {
 } tn_fall_values;
 
 /* The TN_OUT_* extra outputs of fall i. */
-int tn_study_outputs(const tn_study *st, long i);
+TN_API int tn_study_outputs(const tn_study *st, long i);
 
 /* Loads and checks a study file (file:line:col errors) and its base scenario. st is large;
  * allocate it (tn_study_new). */
-tn_status tn_study_load(tn_study *st, const char *path, tn_error *err);
-tn_study *tn_study_new(void);       /* zeroed, or NULL */
-void tn_study_free(tn_study *st);   /* st may be NULL */
+TN_API tn_status tn_study_load(tn_study *st, const char *path, tn_error *err);
+TN_API tn_study *tn_study_new(void);       /* zeroed, or NULL */
+TN_API void tn_study_free(tn_study *st);   /* st may be NULL */
 
 /* The values of every fall, st->samples of them (malloc'ed, free with free()), or NULL when
  * out of memory. Fall i's values depend on the seed and i only. Grid: the first variable in
  * the file varies slowest. Random: each value drawn on its own. Latin hypercube: each
  * variable's range cut into samples strata of equal probability, each stratum used once. */
-tn_fall_values *tn_study_falls(const tn_study *st);
+TN_API tn_fall_values *tn_study_falls(const tn_study *st);
 /* A variable's column name in the dataset ("push_azimuth", ...), and whether it is text. */
-const char *tn_study_var_name(tn_study_var_id id);
-int tn_study_var_is_text(tn_study_var_id id);
+TN_API const char *tn_study_var_name(tn_study_var_id id);
+TN_API int tn_study_var_is_text(tn_study_var_id id);
 
 /* ---- running a study (lib/study) ---- */
 typedef struct tn_sweep_progress {
@@ -144,7 +152,7 @@ typedef int (*tn_sweep_callback)(const tn_sweep_progress *p, void *user);
  * dir/rows/ as it ends, so that resume (nonzero) continues a stopped or killed sweep of the
  * same study file; the table is the same bytes for any thread count and any interruptions.
  * Returns TN_OK also when cb stopped it (*stopped = 1). */
-tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
+TN_API tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
                        tn_sweep_callback cb, void *user, int *stopped, tn_error *err);
 
 #ifdef __cplusplus

@@ -255,8 +255,9 @@ static tn_status read_distribution(loader *L, const tni_ynode *n, tn_study_var_i
         if ((e = tni_yaml_vector(L->f, w, 2, r, L->err)))
             return e;
         if (!(r[0] < r[1]) || r[0] < info->min || r[1] > info->max)
-            return tni_yaml_error(L->f, w, L->err, "within [lo, hi] needs lo < hi inside [%g, %g] %s",
-                                  info->min, info->max, info->unit);
+            return tni_yaml_error(L->f, w, L->err,
+                                  "within [lo, hi] needs lo < hi inside [%g, %g] %s", info->min,
+                                  info->max, info->unit);
         v->lo = r[0];
         v->hi = r[1];
     }

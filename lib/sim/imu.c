@@ -41,6 +41,11 @@ tn_status tn_imu_init(tn_imu *imu, const tn_model *m, const tn_imu_config *cfg, 
     return TN_OK;
 }
 
+double *tn_imu_at(const tn_imu *imu, long k, int i)
+{
+    return imu->sample + ((size_t)k * (size_t)imu->cfg.nsite + (size_t)i) * TN_IMU_CHANNELS;
+}
+
 void tn_imu_free(tn_imu *imu)
 {
     free(imu->sample);

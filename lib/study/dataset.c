@@ -124,7 +124,9 @@ void tnl_dataset_header(FILE *out, const tn_study *st)
     fprintf(out, "# design: %s, %ld falls, seed %llu; hip threshold %g N, wrist threshold %g N; "
                  "floor forces depend on the floor's stiffness and damping (columns "
                  "floor_stiffness, floor_damping)\n",
-            st->design == TN_DESIGN_GRID ? "grid" : st->design == TN_DESIGN_RANDOM ? "random" : "lhs",
+            st->design == TN_DESIGN_GRID     ? "grid"
+            : st->design == TN_DESIGN_RANDOM ? "random"
+                                             : "lhs",
             st->samples, (unsigned long long)st->seed, st->hip_threshold, st->wrist_threshold);
     fprintf(out, "# columns (unit in parentheses), also in falls.schema.json:\n");
     each_column(out, st, emit_comment);

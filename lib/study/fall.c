@@ -182,7 +182,8 @@ static int on_step(const tn_model *m, const tn_state *s, void *user)
             return 1;
         }
         if (r->q && r->f->nframe < r->max_frames)
-            memcpy(r->q + (size_t)r->f->nframe * (size_t)m->nq, s->q, sizeof(double) * (size_t)m->nq);
+            memcpy(r->q + (size_t)r->f->nframe * (size_t)m->nq, s->q,
+                   sizeof(double) * (size_t)m->nq);
         r->f->nframe++;
     }
     return 0;

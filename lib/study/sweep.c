@@ -220,11 +220,11 @@ static tn_status make_dirs(const tn_study *st, const char *dir, tn_error *err)
 }
 
 /* runs the falls in todo (n of them) in batches; progress after each */
-static tn_status run_batches(sweep *sw, tni_pool *pool, const long *todo, long n,
+static tn_status run_batches(sweep *sw, tni_pool *pool, int threads, const long *todo, long n,
                              tn_sweep_progress *pg, tn_sweep_callback cb, void *user,
                              int *stopped, tn_error *err)
 {
-    int threads = tni_pool_threads(pool), k;
+    int k;
     long batch = 4L * threads, at;
     double t0 = now();
     for (at = 0; at < n; at += batch) {
@@ -295,7 +295,7 @@ tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int res
     sw.w = w;
     if (cb && n == 0)
         cb(&pg, user);
-    if ((e = run_batches(&sw, pool, todo, n, &pg, cb, user, stopped, err)) || *stopped)
+    if ((e = run_batches(&sw, pool, threads, todo, n, &pg, cb, user, stopped, err)) || *stopped)
         goto out;
     e = assemble(st, dir, err);
 out:
