@@ -36,6 +36,8 @@ PKGS_LIB := yaml-0.1
 YAML_CFLAGS := $(shell pkg-config --cflags $(PKGS_LIB) 2>/dev/null)
 YAML_LIBS := $(shell pkg-config --libs $(PKGS_LIB) 2>/dev/null || echo -lyaml)
 LIBS := $(YAML_LIBS) -lpthread -lm
+ZIP_CFLAGS := $(shell pkg-config --cflags libzip 2>/dev/null)
+ZIP_LIBS := $(shell pkg-config --libs libzip 2>/dev/null || echo -lzip)
 
 LIB_SRC    := $(sort $(wildcard lib/*/*.c))
 BRIDGE_SRC := $(sort $(wildcard bridge/*.c))
@@ -43,6 +45,7 @@ TOOL_SRC   := $(sort $(wildcard tools/*.c))
 VIEW_SRC   := $(sort $(wildcard viewer/*.c))
 TEST_SRC   := $(sort $(wildcard test/test_*.c))
 BENCH_SRC  := $(sort $(wildcard bench/*.c))
+FMU_SRC    := $(sort $(wildcard fmu/*.c))
 
 LIB_OBJ    := $(LIB_SRC:%.c=$(B)/obj/%.o)
 PIC_OBJ    := $(LIB_SRC:%.c=$(B)/pic/%.o)
@@ -51,6 +54,7 @@ TOOL_OBJ   := $(TOOL_SRC:%.c=$(B)/obj/%.o)
 VIEW_OBJ   := $(VIEW_SRC:%.c=$(B)/obj/%.o)
 TESTS      := $(TEST_SRC:test/%.c=$(B)/test/%)
 BENCHES    := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
+FMU_OBJ    := $(FMU_SRC:%.c=$(B)/pic/%.o)
 
 STATIC  := $(B)/lib/libtentou.a
 SHARED  := $(B)/lib/libtentou.so.$(VERSION)
@@ -58,6 +62,7 @@ BRIDGE  := $(B)/lib/libtentou-bridge.a
 PROGRAM := $(B)/bin/tentou
 VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
+FMU_SO  := $(B)/lib/tentou-fmu.so
 
 .PHONY: all test check bench install uninstall clean demo paper sensitivity layering fuzz \
         fuzz-replay
@@ -99,10 +104,24 @@ ifeq ($(MPI),1)
 $(TOOL_OBJ) $(PROGRAM): CC = $(MPICC)
 $(TOOL_OBJ): CFLAGS_EXTRA += -DTN_MPI
 endif
-$(PROGRAM): $(TOOL_OBJ) $(BRIDGE) $(STATIC)
+
+# tentou fmu packs the FMU's library of this build: fmu/*.c and the library, exporting only
+# the FMI functions, carried inside the program (tools/fmu_binary.S)
+$(FMU_SO): $(FMU_OBJ) $(PIC_OBJ) fmu/exports.map
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(TOOL_OBJ) $(BRIDGE) $(STATIC) $(LIBS)
+	$(Q)$(CC) -shared -Wl,--version-script=fmu/exports.map $(LDSAN) $(LDFLAGS) -o $@ $(FMU_OBJ) $(PIC_OBJ) $(LIBS)
+
+$(B)/obj/tools/fmu_binary.o: tools/fmu_binary.S $(FMU_SO)
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) -DTNT_FMU_SO='"$(FMU_SO)"' -c $< -o $@
+
+$(B)/obj/tools/cmd_fmu.o: CFLAGS_EXTRA += $(ZIP_CFLAGS)
+
+$(PROGRAM): $(TOOL_OBJ) $(B)/obj/tools/fmu_binary.o $(B)/obj/fmu/sim.o $(BRIDGE) $(STATIC)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(LDSAN) $(LDFLAGS) -o $@ $(TOOL_OBJ) $(B)/obj/tools/fmu_binary.o $(B)/obj/fmu/sim.o $(BRIDGE) $(STATIC) $(ZIP_LIBS) $(LIBS)
 
 # the viewer renders offscreen through OSMesa where it is installed, and through EGL always
 HAVE_OSMESA := $(shell pkg-config --exists osmesa 2>/dev/null && echo 1)

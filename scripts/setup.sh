@@ -11,8 +11,11 @@ cd "$(dirname "$0")/.."
 DEBS="build-essential pkg-config libyaml-dev libcmocka-dev libosmesa6-dev libglfw3-dev \
 libgl-dev libpng-dev xvfb xauth gnuplot-nox ffmpeg python3-venv python3-pip nodejs npm \
 openmpi-bin libopenmpi-dev clang libclang-rt-dev \
-libegl-dev libegl-mesa0 libgl1-mesa-dri"
+libegl-dev libegl-mesa0 libgl1-mesa-dri libzip-dev"
 PIPS="numpy pin mujoco bvhio roslibpy scipy pytest"   # pin is Pinocchio (module pinocchio)
+# the Python package (test/python.sh): setuptools and wheel build it, Gymnasium for tentou.gym,
+# FMPy simulates the FMU of tentou fmu, matplotlib draws the example's plot
+PIPS="$PIPS setuptools wheel gymnasium fmpy matplotlib"
 failed=""
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "ok installed"; }

@@ -11,6 +11,7 @@ static const tnt_command commands[] = {
     {"evolve", tnt_cmd_evolve, "evolve the reflex that minimises the damage of a fall (GA)"},
     {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
+    {"fmu", tnt_cmd_fmu, "pack a scenario's fall as an FMI 2.0 co-simulation FMU"},
     {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},
     {"version", tnt_cmd_version, "print the version"},
 };

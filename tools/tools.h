@@ -18,6 +18,7 @@ int tnt_cmd_urdf(int argc, char **argv);
 int tnt_cmd_bvh(int argc, char **argv);
 int tnt_cmd_bridge(int argc, char **argv);
 int tnt_cmd_evolve(int argc, char **argv);
+int tnt_cmd_fmu(int argc, char **argv);
 
 /* One error format for every command, GCC's with the command in front:
  * "tentou fall: file:line:col: error: message" (prog is "tentou fall"). Both return 1. */

@@ -210,13 +210,14 @@ static void scenario_dealloc(PyObject *self)
 
 static PyObject *scenario_load(PyObject *cls, PyObject *args, PyObject *kw)
 {
-    static char *names[] = {"path", "ranges", NULL};
+    static char *names[] = {"path", "ranges", "prepare", NULL};
     const char *path, *ranges = NULL;
+    int prepare = 1;
     tnp_scenario *o;
     tn_error err;
     tn_status st;
     (void)cls;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|z", names, &path, &ranges))
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|zp", names, &path, &ranges, &prepare))
         return NULL;
     if (!(o = PyObject_New(tnp_scenario, &tnp_scenario_type)))
         return NULL;
@@ -227,6 +228,8 @@ static PyObject *scenario_load(PyObject *cls, PyObject *args, PyObject *kw)
     tn_error_clear(&err);
     Py_BEGIN_ALLOW_THREADS
     st = tn_scenario_load(o->sc, path, ranges, &err);
+    if (st == TN_OK && prepare)
+        st = tn_scenario_prepare(o->sc, &err);
     Py_END_ALLOW_THREADS
     if (st != TN_OK) {
         Py_DECREF(o);
@@ -331,9 +334,25 @@ static PyObject *scenario_start(PyObject *self, PyObject *arg)
     Py_RETURN_NONE;
 }
 
+static PyObject *scenario_prepare(PyObject *self, PyObject *noarg)
+{
+    tnp_scenario *o = (tnp_scenario *)self;
+    tn_error err;
+    tn_status st;
+    (void)noarg;
+    tn_error_clear(&err);
+    Py_BEGIN_ALLOW_THREADS
+    st = tn_scenario_prepare(o->sc, &err);
+    Py_END_ALLOW_THREADS
+    if (st != TN_OK)
+        return tnp_raise(&err);
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef scenario_methods[] = {
     {"load", (PyCFunction)(void (*)(void))scenario_load, METH_VARARGS | METH_KEYWORDS | METH_CLASS,
-     "load(path, ranges=None): a scenario, its range table optionally replaced"},
+     "load(path, ranges=None, prepare=True): a scenario, its range table optionally replaced"},
+    {"prepare", scenario_prepare, METH_NOARGS, "balances, checks and settles the stance"},
     {"start", scenario_start, METH_O, "start(state): the scenario's settled start, time 0"},
     {NULL, NULL, 0, NULL},
 };
@@ -344,7 +363,7 @@ PyTypeObject tnp_scenario_type = {
     .tp_basicsize = sizeof(tnp_scenario),
     .tp_dealloc = scenario_dealloc,
     .tp_flags = Py_TPFLAGS_DEFAULT,
-    .tp_doc = "A loaded and prepared scenario (tn_scenario).",
+    .tp_doc = "A loaded scenario (tn_scenario), prepared unless asked not to be.",
     .tp_methods = scenario_methods,
     .tp_getset = scenario_getset,
 };

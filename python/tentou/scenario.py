@@ -17,7 +17,7 @@ END_NAMES = {0: "duration", 1: "rest", 2: "stopped"}
 
 class Scenario:
     """A loaded scenario: body, range table, floor, step, pushes, reaction, damage weights and
-    stopping rule (docs/scenario-format.md), with its stance balanced and settled."""
+    stopping rule (docs/scenario-format.md); once prepared, its stance balanced and settled."""
 
     def __init__(self, core: _core.Scenario) -> None:
         self._core = core
@@ -25,12 +25,20 @@ class Scenario:
         """the scenario's model (body + ranges + options)"""
 
     @classmethod
-    def load(cls, path: PathLike, ranges: Optional[PathLike] = None) -> "Scenario":
-        """Loads the scenario at ``path``; ``ranges`` replaces its range table.
+    def load(cls, path: PathLike, ranges: Optional[PathLike] = None,
+             prepare: bool = True) -> "Scenario":
+        """Loads the scenario at ``path``; ``ranges`` replaces its range table. Unless
+        ``prepare`` is False the stance is then prepared (:meth:`prepare`), as the commands do.
 
         Raises a :class:`tentou.Error` subclass whose str() is 'file:line:col: error: ...'."""
         return cls(_core.Scenario.load(os.fspath(path),
-                                       None if ranges is None else os.fspath(ranges)))
+                                       None if ranges is None else os.fspath(ranges), prepare))
+
+    def prepare(self) -> None:
+        """Balances the stance over the feet, checks that the step can integrate every gain and
+        the floor, and settles the stance at rest on the floor (tn_scenario_prepare). Do it
+        before reading the scenario's control or starting a state; again gives the same start."""
+        self._core.prepare()
 
     @property
     def path(self) -> str:
