@@ -95,8 +95,9 @@ static void body_run(tnp_batch *b, int i, long nsub)
 
 typedef struct job {
     tnp_batch *b;
-    int first, last; /* bodies [first, last) */
+    int first, last;          /* bodies [first, last) */
     long nsub;
+    const unsigned char *skip; /* bodies to leave as they are, or NULL */
 } job;
 
 static void *run_job(void *arg)
@@ -104,12 +105,13 @@ static void *run_job(void *arg)
     job *jb = arg;
     int i;
     for (i = jb->first; i < jb->last; i++)
-        body_run(jb->b, i, jb->nsub);
+        if (!jb->skip || !jb->skip[i])
+            body_run(jb->b, i, jb->nsub);
     return NULL;
 }
 
-/* steps every body; threads beyond the first are started for this call */
-static void batch_run(tnp_batch *b, long nsub)
+/* steps every body but the skipped; threads beyond the first are started for this call */
+static void batch_run(tnp_batch *b, long nsub, const unsigned char *skip)
 {
     job jobs[64];
     pthread_t tid[64];
@@ -123,6 +125,7 @@ static void batch_run(tnp_batch *b, long nsub)
         jobs[t].first = (int)((long)b->n * t / nt);
         jobs[t].last = (int)((long)b->n * (t + 1) / nt);
         jobs[t].nsub = nsub;
+        jobs[t].skip = skip;
         started[t] = t > 0 && pthread_create(&tid[t], NULL, run_job, &jobs[t]) == 0;
     }
     run_job(&jobs[0]);
@@ -242,18 +245,32 @@ static PyObject *batch_reset(PyObject *self, PyObject *args)
     Py_RETURN_NONE;
 }
 
-/* step(nsub): up to nsub physics steps of every running body */
-static PyObject *batch_step(PyObject *self, PyObject *arg)
+/* step(nsub, skip=None): up to nsub physics steps of every running body not in skip (n bytes,
+ * non-zero: leave that body as it is) */
+static PyObject *batch_step(PyObject *self, PyObject *args)
 {
     tnp_batch *b = (tnp_batch *)self;
-    long nsub = PyLong_AsLong(arg);
-    if (nsub == -1 && PyErr_Occurred())
+    PyObject *skip = Py_None;
+    Py_buffer view;
+    long nsub;
+    if (!PyArg_ParseTuple(args, "l|O", &nsub, &skip))
         return NULL;
     if (nsub < 1)
         return PyErr_Format(PyExc_ValueError, "nsub must be >= 1");
+    view.buf = NULL;
+    if (skip != Py_None) {
+        if (PyObject_GetBuffer(skip, &view, PyBUF_C_CONTIGUOUS) < 0)
+            return NULL;
+        if (view.len != b->n) {
+            PyBuffer_Release(&view);
+            return PyErr_Format(PyExc_ValueError, "skip needs %d bytes", b->n);
+        }
+    }
     Py_BEGIN_ALLOW_THREADS
-    batch_run(b, nsub);
+    batch_run(b, nsub, view.buf);
     Py_END_ALLOW_THREADS
+    if (skip != Py_None)
+        PyBuffer_Release(&view);
     Py_RETURN_NONE;
 }
 
@@ -357,7 +374,8 @@ static PyGetSetDef batch_getset[] = {
 
 static PyMethodDef batch_methods[] = {
     {"reset", batch_reset, METH_VARARGS, "reset(i, push_scale=1.0): body i at the start"},
-    {"step", batch_step, METH_O, "step(nsub): up to nsub physics steps of every running body"},
+    {"step", batch_step, METH_VARARGS,
+     "step(nsub, skip=None): up to nsub physics steps of every running body not skipped"},
     {"observe", batch_observe, METH_O, "observe(out): observations into an (n, 2 ndof + 13) array"},
     {"array", batch_array, METH_O, "target, kp, kv (writable), damage, time, status (read-only)"},
     {"state", batch_state, METH_VARARGS, "state(i): a copy of body i's state"},
