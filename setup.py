@@ -38,7 +38,7 @@ def pkg_config(flag, package, fallback):
 COMMON = ["-std=c99", "-O3", "-g", "-Wall", "-Wextra", "-ffp-contract=off",
           "-D_POSIX_C_SOURCE=200809L"]
 LIB_FLAGS = COMMON + ["-pedantic"] + pkg_config("--cflags", "yaml-0.1", [])
-SAN_FLAGS = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer",
+SAN_FLAGS = ["-O1", "-fsanitize=address,undefined", "-fno-omit-frame-pointer",
              "-fno-sanitize-recover=all"] if SANITIZE else []
 LIB_SOURCES = sorted(glob.glob("lib/*/*.c"))
 BINDING_SOURCES = sorted(glob.glob("python/src/*.c"))

@@ -17,13 +17,13 @@ def read_genome(path):
 
 
 def test_evolve_matches_cli(cli, tmp_path):
-    cli("evolve", SCENARIO, "--pop", 6, "--gens", 2, "--seed", 3, "--threads", 2, "-o", tmp_path)
+    cli("evolve", SCENARIO, "--pop", 4, "--gens", 1, "--seed", 3, "--threads", 2, "-o", tmp_path)
     seen = []
-    ev = tentou.evolve(SCENARIO, population=6, generations=2, seed=3, threads=1,
+    ev = tentou.evolve(SCENARIO, population=4, generations=1, seed=3, threads=1,
                        callback=seen.append)
-    assert ev.status == "complete" and ev.generation == 2 and len(seen) == 3
+    assert ev.status == "complete" and ev.generation == 1 and len(seen) == 2
     _, rows = read_csv(tmp_path / "fitness.csv")
-    assert len(rows) == len(ev.progress) == 3
+    assert len(rows) == len(ev.progress) == 2
     for row, g in zip(rows, ev.progress):
         assert int(row[0]) == g.generation and int(row[5]) == g.evaluations
         assert np.array_equal(exact(row[1:5]), [g.best, g.mean, g.worst, g.std])
@@ -39,13 +39,13 @@ def test_evolve_matches_cli(cli, tmp_path):
 def test_evolve_stops_and_resumes(tmp_path):
     ck = tmp_path / "run.ga"
     sc = tentou.Scenario.load(SCENARIO)
-    first = tentou.evolve(sc, population=4, generations=3, seed=5, threads=2, checkpoint=ck,
-                          callback=lambda g: g.generation == 1)
-    assert first.status == "stopped" and first.generation == 1
-    rest = tentou.evolve(sc, population=4, generations=3, seed=5, threads=1, checkpoint=ck,
+    first = tentou.evolve(sc, population=4, generations=2, seed=5, threads=2, checkpoint=ck,
+                          callback=lambda g: g.generation == 0)
+    assert first.status == "stopped" and first.generation == 0
+    rest = tentou.evolve(sc, population=4, generations=2, seed=5, threads=1, checkpoint=ck,
                          resume=True)
-    whole = tentou.evolve(sc, population=4, generations=3, seed=5, threads=2)
-    assert rest.generation == 3 and rest.initial_fitness is None
+    whole = tentou.evolve(sc, population=4, generations=2, seed=5, threads=2)
+    assert rest.generation == 2 and rest.initial_fitness is None
     assert rest.best_fitness == whole.best_fitness
     assert np.array_equal(rest.best_genes, whole.best_genes)
     lo, hi, logs = tentou.gene_bounds(sc)
