@@ -23,6 +23,7 @@ static const char usage[] =
     "  --ranges FILE     joint-range table replacing the scenario's\n"
     "  -o, --output FILE the FMU to write\n";
 
+#define PROG "tentou fmu"
 #define FIXED_DATE 315532800 /* 1980-01-01, the first date a zip entry can carry */
 #define MAX_ENTRIES 6
 
@@ -200,21 +201,19 @@ int tnt_cmd_fmu(int argc, char **argv)
     };
     tnf_sim *x;
     tn_error err;
-    int npos, rc = tnt_opts_parse("tentou fmu", usage, opts, argc, argv, pos, 1, &npos);
+    int npos, rc = tnt_opts_parse(PROG, usage, opts, argc, argv, pos, 1, &npos);
     if (rc != TNT_OPTS_OK)
         return rc == TNT_OPTS_HELP ? 0 : 2;
     if (!npos)
-        return tnt_opts_error("tentou fmu", "needs a SCENARIO file");
+        return tnt_opts_error(PROG, "needs a SCENARIO file");
     if (!out)
-        return tnt_opts_error("tentou fmu", "needs the FMU to write: -o FILE.fmu");
+        return tnt_opts_error(PROG, "needs the FMU to write: -o FILE.fmu");
     scenario = pos[0];
-    if (!(x = malloc(sizeof *x))) {
-        fprintf(stderr, "tentou: out of memory\n");
-        return 1;
-    }
+    if (!(x = malloc(sizeof *x)))
+        return tnt_failf(PROG, NULL, "out of memory");
     tn_error_clear(&err);
     rc = tnf_sim_init(x, scenario, ranges, &err) != TN_OK || pack(x, scenario, out, &err) != 0
-             ? tnt_fail(&err) : 0;
+             ? tnt_fail(PROG, &err) : 0;
     if (!rc)
         printf("fmu: %s (FMI 2.0 co-simulation, %d variables) from %s\n", out, x->nvar, scenario);
     tnf_sim_free(x);

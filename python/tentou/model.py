@@ -311,7 +311,8 @@ class Damage:
         speed = self.array("link_impact_speed")
         out["links"] = {
             name: {"weight": float(weight[i]), "peak_force": float(peak[i]),
-                   "peak_time": float(peak_time[i]), "impulse": float(impulse[i]),
+                   "peak_time": None if first[i] < 0 else float(peak_time[i]),
+                   "impulse": float(impulse[i]),
                    "first_impact": None if first[i] < 0 else float(first[i]),
                    "impact_speed": float(speed[i])}
             for i, name in enumerate(m.link_names)}

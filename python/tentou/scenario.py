@@ -111,7 +111,9 @@ class Scenario:
             self._core, None if control is None else control._core)
         m = self.model
         d = Damage(m, _core_obj=damage)
-        report = {"scenario": self.path, "body": self.body_path, "ranges": self.ranges_path,
+        ranges = self.ranges_path
+        report = {"scenario": self.path, "body": os.path.normpath(self.body_path),
+                  "ranges": None if ranges is None else os.path.normpath(ranges),
                   "keyframe": None if keyframe is None else os.fspath(keyframe),
                   "end": END_NAMES[end]}
         report.update(d.to_dict())

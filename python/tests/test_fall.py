@@ -18,13 +18,15 @@ def test_fall_matches_cli(cli, tmp_path, ranges):
     assert header["end"] == fall.end == fall.report["end"]
     r = fall.report
     assert g9(r["damage"]) == body.split()[1]
-    assert r["ranges"] == fall.report["ranges"] and r["body"] == header["body"]
+    assert r["body"] == header["body"] and r["ranges"] == header["ranges"]
     for name, link in r["links"].items():                # every number of the dict, as printed
         block = body.split(f"\n  {name}:\n", 1)[1]
         assert f"peak_force: {g9(link['peak_force'])} " in block
         assert f"impulse: {g9(link['impulse'])} " in block
         first = "null" if link["first_impact"] is None else g9(link["first_impact"])
         assert f"first_impact: {first} " in block
+        peak = "null" if link["peak_time"] is None else g9(link["peak_time"])
+        assert f"peak_time: {peak} " in block
     assert f"hic15: {g9(r['head']['hic15'])}\n" in body
 
     cols, rows = read_csv(tmp_path / "trajectory.csv")
