@@ -2,7 +2,9 @@
 library's own sources (lib/), so that `pip install .` needs nothing but a C compiler and
 libyaml. The library's files are compiled with the flags the Makefile gives them (C99,
 pedantic, no FP contraction), the binding's with the same minus -pedantic (Python.h is not
-pedantic C99). Objects are compiled in parallel and reused while newer than their sources.
+pedantic C99); everything with hidden visibility, so the module exports its init function only.
+Objects are compiled in parallel and reused while newer than their sources, the headers and
+this file.
 
 Environment: TENTOU_SANITIZE=1 builds with AddressSanitizer and UndefinedBehaviorSanitizer;
 TENTOU_BUILD_DIR (default build/python) is where the objects and the built module go."""
@@ -35,7 +37,7 @@ def pkg_config(flag, package, fallback):
         return fallback
 
 
-COMMON = ["-std=c99", "-O3", "-g", "-Wall", "-Wextra", "-ffp-contract=off",
+COMMON = ["-std=c99", "-O3", "-g", "-Wall", "-Wextra", "-ffp-contract=off", "-fvisibility=hidden",
           "-D_POSIX_C_SOURCE=200809L"]
 LIB_FLAGS = COMMON + ["-pedantic"] + pkg_config("--cflags", "yaml-0.1", [])
 SAN_FLAGS = ["-O1", "-fsanitize=address,undefined", "-fno-omit-frame-pointer",
@@ -52,7 +54,8 @@ class BuildExt(build_ext):
     def build_extension(self, ext):
         cc = self.compiler
         temp = os.path.join(BUILD, "obj-san" if SANITIZE else "obj")
-        newest_header = max(os.path.getmtime(h) for h in HEADERS)
+        # an object is stale when its source, any header or these flags (this file) changed
+        newest_header = max(os.path.getmtime(h) for h in HEADERS + [__file__])
 
         def compile_one(job):
             source, flags = job

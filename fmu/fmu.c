@@ -130,12 +130,15 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     } else if (tnf_sim_init(&f->x, scenario, ranges[0] ? ranges : NULL, &err) != TN_OK) {
         tn_error_format(&err, msg, sizeof msg);
         say(f, fmi2Error, "%s", msg);
-    } else if (tnf_sim_guid(&f->x, guid, sizeof guid), !fmuGUID || strcmp(guid, fmuGUID)) {
-        say(f, fmi2Error, "the resources give the scenario %s, not the model description's %s "
-            "(an FMU made by another build of tentou?)", guid, fmuGUID ? fmuGUID : "(none)");
     } else {
-        f->mode = MODE_INSTANTIATED;
-        return f;
+        tnf_sim_guid(&f->x, guid, sizeof guid);
+        if (fmuGUID && !strcmp(guid, fmuGUID)) {
+            f->mode = MODE_INSTANTIATED;
+            return f;
+        }
+        say(f, fmi2Error, "the resources give the scenario %s, not the model description's %s "
+            "(changed resources, or an FMU made by another build of tentou?)", guid,
+            fmuGUID ? fmuGUID : "(none)");
     }
     tnf_sim_free(&f->x);
     free(f);

@@ -86,3 +86,21 @@ def test_control_views_and_keyframe_roundtrip(scenario, tmp_path):
     d = scenario.control.load_keyframe(tmp_path / "k.yaml")
     assert np.allclose(d.kp, 123.0)
     assert np.allclose(d.target, scenario.model.dof_start, atol=1e-9)
+
+
+def test_bodies_ranges_and_preparation():
+    from conftest import ADULT, ROOT
+    body = tentou.Model.load(ROOT / "models" / "humanoid.yaml")
+    elderly = tentou.Model.load(ROOT / "models" / "humanoid.yaml",
+                                ROOT / "models" / "ranges" / "elderly-65-85.yaml")
+    adult = elderly.with_ranges(ADULT)
+    knee = body.dof("r_knee_y")
+    assert body.nq == 28 and body.nv == 27 and body.ndof == 21 and body.nlink == 15
+    assert not np.array_equal(elderly.dof_range[knee], adult.dof_range[knee])
+    assert body.total_mass == pytest.approx(body.link_mass.sum())
+    raw = tentou.Scenario.load(SCENARIO, prepare=False)
+    ready = tentou.Scenario.load(SCENARIO)
+    assert raw.fingerprint != ready.fingerprint
+    raw.prepare()
+    assert raw.fingerprint == ready.fingerprint
+    assert np.array_equal(raw.start().q, ready.start().q)
