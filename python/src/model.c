@@ -37,7 +37,7 @@ static void model_dealloc(PyObject *self)
     if (o->owner)
         Py_DECREF(o->owner);
     else
-        free(o->m);
+        tn_model_free(o->m);
     Py_TYPE(self)->tp_free(self);
 }
 
@@ -55,7 +55,7 @@ static PyObject *model_own(tn_model *m)
 {
     tnp_model *o = PyObject_New(tnp_model, &tnp_model_type);
     if (!o) {
-        free(m);
+        tn_model_free(m);
         return NULL;
     }
     o->m = m;
@@ -73,14 +73,14 @@ static PyObject *model_load(PyObject *cls, PyObject *args, PyObject *kw)
     (void)cls;
     if (!PyArg_ParseTupleAndKeywords(args, kw, "s|z", names, &body, &ranges))
         return NULL;
-    if (!(m = malloc(sizeof *m)))
-        return PyErr_NoMemory();
     tn_error_clear(&err);
+    if (tn_model_new(&m, "", 1, &err) != TN_OK)
+        return tnp_raise(&err);
     Py_BEGIN_ALLOW_THREADS
     st = tn_model_load(m, body, ranges, &err);
     Py_END_ALLOW_THREADS
     if (st != TN_OK) {
-        free(m);
+        tn_model_free(m);
         return tnp_raise(&err);
     }
     return model_own(m);
@@ -93,12 +93,12 @@ static PyObject *model_with_ranges(PyObject *self, PyObject *arg)
     tn_error err;
     if (!path)
         return NULL;
-    if (!(m = malloc(sizeof *m)))
-        return PyErr_NoMemory();
-    *m = *((tnp_model *)self)->m;
     tn_error_clear(&err);
+    if (tn_model_new(&m, "", 1, &err) != TN_OK)
+        return tnp_raise(&err);
+    *m = *((tnp_model *)self)->m;
     if (tn_model_apply_ranges(m, path, &err) != TN_OK) {
-        free(m);
+        tn_model_free(m);
         return tnp_raise(&err);
     }
     return model_own(m);
@@ -204,7 +204,7 @@ PyTypeObject tnp_model_type = {
 
 static void scenario_dealloc(PyObject *self)
 {
-    free(((tnp_scenario *)self)->sc);
+    tn_scenario_free(((tnp_scenario *)self)->sc);
     Py_TYPE(self)->tp_free(self);
 }
 
@@ -221,11 +221,11 @@ static PyObject *scenario_load(PyObject *cls, PyObject *args, PyObject *kw)
         return NULL;
     if (!(o = PyObject_New(tnp_scenario, &tnp_scenario_type)))
         return NULL;
-    if (!(o->sc = malloc(sizeof *o->sc))) {
-        Py_DECREF(o);
-        return PyErr_NoMemory();
-    }
     tn_error_clear(&err);
+    if (tn_scenario_new(&o->sc, &err) != TN_OK) {
+        Py_DECREF(o);
+        return tnp_raise(&err);
+    }
     Py_BEGIN_ALLOW_THREADS
     st = tn_scenario_load(o->sc, path, ranges, &err);
     if (st == TN_OK && prepare)

@@ -376,6 +376,7 @@ static PyObject *damage_new(PyTypeObject *type, PyObject *args, PyObject *kw)
     int head = -1;
     tnp_damage *o;
     tnp_model *model;
+    tn_error err;
     if (!PyArg_ParseTupleAndKeywords(args, kw, "O|i", names, &mo, &head) || !(model = model_arg(mo)))
         return NULL;
     if (head < -1 || head >= model->m->nlink)
@@ -383,18 +384,18 @@ static PyObject *damage_new(PyTypeObject *type, PyObject *args, PyObject *kw)
     if (!(o = (tnp_damage *)type->tp_alloc(type, 0)))
         return NULL;
     o->model = (tnp_model *)Py_NewRef(mo);
-    if (!(o->d = malloc(sizeof *o->d))) {
+    tn_error_clear(&err);
+    if (tn_damage_new(&o->d, model->m, head, &err) != TN_OK) {
         Py_DECREF(o);
-        return PyErr_NoMemory();
+        return tnp_raise(&err);
     }
-    tn_damage_init(o->d, model->m, head);
     return (PyObject *)o;
 }
 
 static void damage_dealloc(PyObject *self)
 {
     tnp_damage *o = (tnp_damage *)self;
-    free(o->d);
+    tn_damage_free(o->d);
     Py_XDECREF(o->model);
     Py_TYPE(self)->tp_free(self);
 }
