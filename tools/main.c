@@ -12,6 +12,7 @@ static const tnt_command commands[] = {
     {"sweep", tnt_cmd_sweep, "run a study of many falls into a labelled dataset (CSV, IMU)"},
     {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
+    {"fmu", tnt_cmd_fmu, "pack a scenario's fall as an FMI 2.0 co-simulation FMU"},
     {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},
     {"version", tnt_cmd_version, "print the version"},
 };
@@ -69,7 +70,7 @@ static const char *closest(const char *name)
 /* the commands that share their work over MPI ranks; the others run on one */
 static int runs_on_ranks(const char *name)
 {
-    return !strcmp(name, "evolve") || !strcmp(name, "sweep");
+    return !strcmp(name, "evolve");
 }
 
 static int run(int argc, char **argv)
@@ -91,7 +92,7 @@ static int run(int argc, char **argv)
             if (tnt_mpi_size() > 1 && !runs_on_ranks(argv[1])) {
                 if (tnt_mpi_leader())
                     fprintf(stderr, "tentou %s: error: runs on one MPI rank, not %d (only "
-                                    "evolve and sweep share their work over ranks)\n",
+                                    "evolve shares its work over ranks)\n",
                             argv[1], tnt_mpi_size());
                 return 2;
             }
