@@ -658,18 +658,19 @@ int tn_bridge_poll(tn_bridge *b, int timeout_ms)
     rc = poll(p, (nfds_t)n, timeout_ms < 0 ? 0 : timeout_ms);
     if (rc < 0)
         return errno == EINTR ? 0 : -1;
-    if (p[0].revents & POLLIN)
-        accept_all(b);
     for (i = 0; i < b->nslot; i++) {
         tni_client *c = &b->clients[i];
         short re = p[i + 1].revents;
         if (c->state == TNI_C_FREE || p[i + 1].fd != c->fd)
-            continue; /* a slot filled by accept_all in this round */
+            continue;
         if (re & (POLLIN | POLLHUP | POLLERR))
             readable(b, c);
         if (c->state != TNI_C_FREE && c->qcount)
             flush(b, c);
     }
+    /* new connections last: a client that left in this round has freed its slot by now */
+    if (p[0].revents & POLLIN)
+        accept_all(b);
     now = tni_now();
     for (i = 0; i < b->nslot; i++)
         if (b->clients[i].state != TNI_C_FREE)
