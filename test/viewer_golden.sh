@@ -29,8 +29,10 @@ for t in 0.00 0.70 1.20; do
     fi
     if [ ! -f "$g" ]; then echo "missing golden $g"; fail=1; continue; fi
     "$V" "$T/demo.csv" --check "$g" --time $t || { echo "golden mismatch: $g"; fail=1; }
-    # the EGL back end on the same llvmpipe: the same pixels, exactly
-    "$V" "$T/demo.csv" --check "$g" --time $t --backend egl ||
+    # the EGL back end on the same llvmpipe: the same pixels, exactly. Mesa's EGL driver is
+    # unloaded before exit, so LeakSanitizer cannot tell its blocks from ours ("unknown
+    # module"): leak checking is off for these runs, on for the OSMesa ones
+    LSAN_OPTIONS=detect_leaks=0 "$V" "$T/demo.csv" --check "$g" --time $t --backend egl ||
         { echo "golden mismatch through EGL: $g"; fail=1; }
 done
 [ "$1" = --update ] && exit $fail

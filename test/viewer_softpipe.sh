@@ -14,7 +14,10 @@ export GALLIUM_DRIVER=softpipe
 "$V" --demo-trajectory "$T/demo.csv" >/dev/null || exit 1
 fail=0
 for be in default egl; do
-    opt=""; [ $be = egl ] && opt="--backend egl"
+    opt=""
+    # Mesa's EGL driver is unloaded before exit: LeakSanitizer would see its blocks as an
+    # unknown module's, so leak checking is off for the EGL runs (on for OSMesa)
+    [ $be = egl ] && opt="--backend egl" && export LSAN_OPTIONS=detect_leaks=0
     for t in 0.00 0.70 1.20; do
         cp "$G/demo_fall_t$t.png" "$T/g.png"
         if "$V" "$T/demo.csv" --check "$T/g.png" --time $t $opt >"$T/log" 2>&1 &&
