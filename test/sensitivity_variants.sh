@@ -10,6 +10,13 @@ base=models/scenarios/paper-push.yaml
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
+# under the sanitizers a fall costs ten times as much: there, three variants fall and the
+# study runs two variants (the file checks stay whole)
+if [ "${SAN:-0}" = 1 ]; then
+    falling="onset-150ms kv-half weights-head" studied="stance-shared init-stance"
+else
+    falling=all studied="baseline push-low stance-shared init-stance"
+fi
 
 printf 'keyframe:\n  r_hip_y: {kp: 300, target: 60}\n  l_hip_y: {kp: 300, target: 60}\n' > "$tmp/k.yaml"
 $T fall $base --keyframe "$tmp/k.yaml" -o "$tmp/base" > "$tmp/base.out" || fail "the baseline fall failed"
@@ -23,10 +30,11 @@ for v in models/scenarios/sensitivity/*.yaml; do
     changed=$(diff "$base" "$tmp/$name.yaml" | grep -c '^>')
     [ "$changed" -ge 1 ] && [ "$changed" -le 4 ] ||
         fail "$v differs from $base in $changed lines (1 to 4 expected)"
+    n=$((n + 1))
+    [ "$falling" = all ] || echo " $falling " | grep -q " $name " || continue
     $T fall "$v" --keyframe "$tmp/k.yaml" -o "$tmp/$name" > /dev/null || fail "$v does not fall"
     d=$(sed -n 's/^damage: \([0-9.]*\).*/\1/p' "$tmp/$name/report.yaml")
     [ -n "$d" ] && [ "$d" != "$d0" ] || fail "$v: damage $d, the same as the baseline's ($d0)"
-    n=$((n + 1))
 done
 [ "$n" -ge 10 ] || fail "only $n variants"
 
@@ -38,18 +46,18 @@ x=models/ranges/adult-30-50-elderly-stance.yaml
     fail "$x: start angles differ from $e"
 
 # the study's runner and report, tiny: the baseline and two variants, 2 seeds x 2 generations
-for v in baseline push-low stance-shared init-stance; do
+for v in $studied; do
     sh scripts/sensitivity.sh --seeds 2 --gens 2 --pop 6 --jobs 2 --only $v -o "$tmp/study" \
         > "$tmp/study-$v.out" 2>&1 || { tail -5 "$tmp/study-$v.out"; fail "sensitivity.sh --only $v"; }
 done
 rows=$(grep -c '^| \*\*' "$tmp/study/sensitivity.md")
-[ "$rows" -eq 4 ] || fail "sensitivity.md has $rows rows, expected 4"
+[ "$rows" -eq "$(echo $studied | wc -w)" ] || fail "sensitivity.md has $rows rows, expected $(echo $studied | wc -w)"
 grep -q 'init_spread: 0.1}' "$tmp/study/init-stance/runs/adult-30-50/seed1/summary.yaml" ||
     fail "init-stance did not run with the near-stance GA file"
 grep -q 'adult-30-50-elderly-stance,' "$tmp/study/stance-shared/data/runs.csv" ||
     fail "stance-shared did not run the adults from the elderly stance"
-grep -q '^| \*\*push-low\*\*: the push 10 cm lower' "$tmp/study/sensitivity.md" ||
-    fail "sensitivity.md does not describe push-low"
+grep -q '^| \*\*init-stance\*\*: the initial population near the stance' "$tmp/study/sensitivity.md" ||
+    fail "sensitivity.md does not describe init-stance"
 grep -Eq '\| (holds|flips|fails|not shown)[^|]*\|$' "$tmp/study/sensitivity.md" || fail "no verdict"
 sh scripts/sensitivity.sh --only nope -o "$tmp/study" > "$tmp/nope.out" 2>&1 && fail "--only nope accepted"
 grep -q "no variant 'nope'" "$tmp/nope.out" || fail "no message for --only nope"
