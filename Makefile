@@ -15,6 +15,13 @@ SOMAJOR := $(firstword $(subst ., ,$(VERSION)))
 # flags the build needs, kept apart from the user's CFLAGS
 REQ_CFLAGS := -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L \
               -Iinclude -Ilib -MMD -MP
+# The floating-point contract, placed after the user's CFLAGS so that no flag can undo it: a
+# result is the same whatever the compiler, its flags or the processor. No contraction of
+# a * b + c into a fused multiply-add, no fast-math, and for GCC no auto-vectorizer (GCC 12's
+# SLP pass fuses c*a - s*b, s*a + c*b pairs into fmaddsub even under -ffp-contract=off). The
+# engine's vector lanes are written as vectors and do not need the vectorizer.
+CC_IS_CLANG := $(shell $(CC) --version 2>/dev/null | grep -q clang && echo 1)
+FP_CFLAGS := -ffp-contract=off -fno-fast-math $(if $(CC_IS_CLANG),,-fno-tree-vectorize)
 ifeq ($(SAN),1)
 B := build-san
 REQ_CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -80,11 +87,11 @@ $(B)/obj/lib/%.o $(B)/pic/lib/%.o $(B)/obj/bridge/%.o: REQ_CFLAGS += -fvisibilit
 $(B)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $<")
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) -c $< -o $@
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) $(FP_CFLAGS) -c $< -o $@
 
 $(B)/pic/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) -fPIC -c $< -o $@
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) $(FP_CFLAGS) -fPIC -c $< -o $@
 
 $(STATIC): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
@@ -148,7 +155,7 @@ $(PCFILE): include/tentou.h Makefile
 $(B)/test/%: test/%.c $(STATIC) $(BRIDGE)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  TEST-CC $<")
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< $(TEST_OBJ) $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(FP_CFLAGS) $(LDSAN) -o $@ $< $(TEST_OBJ) $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
 	   $(if $(findstring test_alloc,$@),-Wl$(,)--wrap=malloc$(,)--wrap=calloc$(,)--wrap=realloc$(,)--wrap=free)
 , := ,
 # the option parser's test links the programs' parser itself
@@ -207,7 +214,7 @@ demo:
 
 $(B)/bench/%: bench/%.c $(STATIC)
 	@mkdir -p $(dir $@)
-	$(Q)$(CC) $(REQ_CFLAGS) -O3 -march=native $(CFLAGS) $(LDSAN) -o $@ $< $(STATIC) $(LIBS)
+	$(Q)$(CC) $(REQ_CFLAGS) -O3 -march=native $(CFLAGS) $(FP_CFLAGS) $(LDSAN) -o $@ $< $(STATIC) $(LIBS)
 
 bench: all $(BENCHES)
 	$(Q)B=$(B) sh bench/run.sh $(BENCHES)

@@ -78,9 +78,11 @@ void tn_fitness_free(tn_fitness *f)
         for (w = 0; w < f->workers; w++)
             tn_state_free(f->state[w]);
     free(f->state);
+#if TNI_LANES
     if (f->lanes)
         for (w = 0; w < f->workers; w++)
             tni_lanes_free(f->lanes[w]);
+#endif
     free(f->lanes);
     free(f->damage);
     free(f->control);
@@ -131,11 +133,13 @@ tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers, t
             tn_fitness_free(f);
             return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
         }
+#if TNI_LANES
         for (w = 0; w < workers; w++)
             if (!(f->lanes[w] = tni_lanes_new())) {
                 tn_fitness_free(f);
                 return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
             }
+#endif
     }
     *out = f;
     return TN_OK;
@@ -186,6 +190,7 @@ int tni_lanes_supported(const tn_scenario *sc)
 
 /* ---- many genomes at once: side by side in the lanes when they can run the scenario ---- */
 
+#if TNI_LANES
 typedef struct genome_list {
     const double *genes;
     int n, ngene, next;
@@ -216,16 +221,20 @@ static void queue_put(void *user, int ticket, double damage)
     tn_ga_queue_put(user, ticket, damage);
 }
 
+#endif
+
 void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out, int worker)
 {
     int i;
     if (!f || worker < 0 || worker >= f->workers) { /* as tn_fitness_eval: the worst */
         for (i = 0; i < n; i++)
             out[i] = INFINITY;
+#if TNI_LANES
     } else if (f->lanes) {
         genome_list list = {genes, n, f->ngene, 0, out};
         tnl_source src = {list_take, list_put, &list};
         tni_lanes_run(f->sc, f->lanes[worker], &src);
+#endif
     } else {
         for (i = 0; i < n; i++)
             out[i] = tn_fitness_eval(genes + (size_t)i * f->ngene, f->ngene, f, worker);
@@ -240,13 +249,18 @@ int tn_fitness_lanes(const tn_fitness *f)
 static void fitness_many(tn_ga_queue *q, void *user, int worker)
 {
     tn_fitness *f = user;
-    tnl_source src = {queue_take, queue_put, q};
     double genes[2 * TN_MAX_DOFS];
     int ticket;
+#if TNI_LANES
+    tnl_source src = {queue_take, queue_put, q};
     if (worker >= 0 && worker < f->workers) {
         tni_lanes_run(f->sc, f->lanes[worker], &src);
         return;
     }
+#else
+    (void)f;
+    (void)worker;
+#endif
     while ((ticket = tn_ga_queue_take(q, genes)) >= 0) /* a worker f has no scratch for */
         tn_ga_queue_put(q, ticket, INFINITY);
 }
