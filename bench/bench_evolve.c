@@ -1,5 +1,6 @@
-/* Evolution benchmark: falling-fitness evaluations per second, one by one and side by side in
- * SIMD lanes, on 1 and 2 threads; then the paper's whole experiment run for real.
+/* Evolution benchmark: falling-fitness evaluations per second per core, side by side in 8
+ * lanes (AVX-512), in 4 (AVX2) and one by one, as far as the processor has them, and the
+ * widest on 2 threads; then the paper's whole experiment run for real.
  *
  *   bench_evolve [--quick] [SCENARIO [RANGES RANGES]]
  *
@@ -31,7 +32,7 @@ static double now_s(void)
     return 1e-9 * now_ns();
 }
 
-/* seconds of a GA run of pop x gens on `threads` workers, lanes on or off */
+/* seconds of a GA run of pop x gens on `threads` workers, at most `lanes` side by side */
 static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int lanes,
                      long *evals, double *best)
 {
@@ -48,9 +49,11 @@ static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int 
     p.threads = threads;
     if (tn_fitness_new(&f, sc, threads, &err) != TN_OK)
         return -1.0;
+    if (tn_fitness_use_lanes(f, lanes, &err) != TN_OK) {
+        tn_fitness_free(f);
+        return -1.0;
+    }
     tn_fitness_problem(f, &p, &pb);
-    if (!lanes)
-        pb.fitness_many = NULL;
     if (tn_ga_new(&ga, &pb, &p, &err) == TN_OK) {
         t0 = now_s();
         if (tn_ga_run(ga, NULL, &err) == TN_OK) {
@@ -74,7 +77,7 @@ typedef struct group_run {
 static void *full_run(void *arg)
 {
     group_run *g = arg;
-    g->seconds = run_ga(g->sc, 30, 500, 1, 1, &g->evals, &g->best);
+    g->seconds = run_ga(g->sc, 30, 500, 1, 8, &g->evals, &g->best);
     return NULL;
 }
 
@@ -89,12 +92,11 @@ int main(int argc, char **argv)
     static tn_scenario sc[2];
     const char *scenario = "models/scenarios/paper-push.yaml";
     const char *ranges[2] = {"models/ranges/elderly-65-85.yaml", "models/ranges/adult-30-50.yaml"};
-    static const char *name[4] = {"one by one, 1 thread", "one by one, 2 threads",
-                                  "lanes, 1 thread", "lanes, 2 threads"};
+    static const int most[4] = {8, 4, 1, 8}, threads[4] = {1, 1, 1, 2};
     double secs[4][ROUNDS], rate[4], t0;
     tn_error err;
     char buf[600];
-    int i, r, c, quick = 0, npos = 0, lanes;
+    int i, r, c, quick = 0, npos = 0, width[4];
     long evals = 0;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
@@ -113,22 +115,24 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench_evolve: %s\n", buf);
             return 1;
         }
-    {
+    for (c = 0; c < 4; c++) { /* the width each configuration gets on this processor */
         tn_fitness *f;
-        if (tn_fitness_new(&f, &sc[0], 1, &err) != TN_OK)
+        if (tn_fitness_new(&f, &sc[0], 1, &err) != TN_OK ||
+            tn_fitness_use_lanes(f, most[c], &err) != TN_OK)
             return 1;
-        lanes = tn_fitness_lanes(f);
+        width[c] = tn_fitness_lanes(f);
+        if (c == 0)
+            printf("evolve: %s, %s (GA evaluations: %s)\n", scenario, ranges[0],
+                   tn_fitness_path(f));
         tn_fitness_free(f);
     }
-    printf("evolve: %s, %s (lanes: %d side by side%s)\n", scenario, ranges[0], lanes,
-           lanes > 1 ? "" : ", not on this processor");
     for (r = 0; r < ROUNDS; r++)
         for (c = 0; c < 4; c++) {
-            if (c >= 2 && lanes < 2) {
-                secs[c][r] = secs[c - 2][r];
+            if (c > 0 && c < 3 && width[c] == width[c - 1]) {
+                secs[c][r] = secs[c - 1][r]; /* not on this processor: the same path again */
                 continue;
             }
-            secs[c][r] = run_ga(&sc[0], 30, 1, 1 + c % 2, c >= 2, &evals, NULL);
+            secs[c][r] = run_ga(&sc[0], 30, 1, threads[c], most[c], &evals, NULL);
             if (!(secs[c][r] > 0.0)) {
                 fprintf(stderr, "bench_evolve: the GA failed\n");
                 return 1;
@@ -136,13 +140,16 @@ int main(int argc, char **argv)
         }
     for (c = 0; c < 4; c++) {
         rate[c] = (double)evals / median3(secs[c]);
-        printf("evolve: %-38s %8.2f eval/s  (median of %d x %ld evaluations)\n", name[c],
-               rate[c], ROUNDS, evals);
+        snprintf(buf, sizeof buf, "%d side by side, %d thread%s%s", width[c], threads[c],
+                 threads[c] > 1 ? "s" : "", c > 0 && c < 3 && width[c] == width[c - 1] ?
+                 " (again)" : "");
+        printf("evolve: %-38s %8.2f eval/s  (median of %d x %ld evaluations)\n", buf, rate[c],
+               ROUNDS, evals);
     }
-    printf("evolve: %-38s %8.2f x\n", "lanes / one by one, 1 thread", rate[2] / rate[0]);
-    printf("evolve: %-38s %8.2f x\n", "lanes / one by one, 2 threads", rate[3] / rate[1]);
-    printf("evolve: %-38s %8.2f x  (%ld online cores)\n", "scaling 2 / 1 threads, lanes",
-           rate[3] / rate[2], sysconf(_SC_NPROCESSORS_ONLN));
+    printf("evolve: %-38s %8.2f x\n", "8 lanes / one by one, per core", rate[0] / rate[2]);
+    printf("evolve: %-38s %8.2f x\n", "4 lanes / one by one, per core", rate[1] / rate[2]);
+    printf("evolve: %-38s %8.2f x  (%ld online cores)\n", "scaling 2 / 1 threads, widest",
+           rate[3] / rate[0], sysconf(_SC_NPROCESSORS_ONLN));
     if (quick)
         return 0;
     {

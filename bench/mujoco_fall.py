@@ -1,7 +1,9 @@
 """MuJoCo stepping the same body as bench_fall: the humanoid's URDF (box collision geometry),
 a free root, a floor plane, RK4 at the same timestep, from tentou's settled stance, with the
-paper's push applied for 0.1 s. Prints MuJoCo's median microseconds per step (mj_step in a
-Python loop, minus the measured cost of the loop on an empty model) and tentou's ratio.
+paper's push applied for 0.1 s. Timed fairly: the steps run in MuJoCo's own C loop
+(mujoco.rollout, one thread, the push as a per-step applied force), and only the floor
+collides with the body (no link-link pairs, as tentou), so both do the same work. Prints
+MuJoCo's median nanoseconds per step and tentou's ratio.
 
 Reads $TN_BENCH_DIR/fall.urdf and fall.txt, written by bench_fall. Prints "skipped" rows when
 mujoco or numpy is missing."""
@@ -43,9 +45,13 @@ def main():
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_RK4
     body = spec.worldbody.first_body()
     body.add_freejoint()
+    # floor-only contacts: the body's geoms collide with what has conaffinity 1, the floor alone
+    for g in spec.geoms:
+        g.contype, g.conaffinity = 1, 0
     floor = spec.worldbody.add_geom()
     floor.type = mujoco.mjtGeom.mjGEOM_PLANE
     floor.size = [10, 10, 0.1]
+    floor.contype, floor.conaffinity = 0, 1
     model = spec.compile()
     data = mujoco.MjData(model)
 
@@ -58,32 +64,30 @@ def main():
             data.qpos[model.jnt_qposadr[j.id]] = q
         mujoco.mj_forward(model, data)
 
+    from mujoco import rollout
     torso = model.body("torso").id
+    spec_full = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    spec_push = mujoco.mjtState.mjSTATE_XFRC_APPLIED
+    reset()
+    start = np.zeros(mujoco.mj_stateSize(model, spec_full))
+    mujoco.mj_getState(model, data, start, spec_full)
+    push = np.zeros((1, STEPS, model.nbody, 6))
+    push[0, :100, torso, 0] = -1000.0  # the paper's push on the torso for 0.1 s
+    push = push.reshape(1, STEPS, -1)
     times = []
     for _ in range(REPS):
-        reset()
         t0 = time.perf_counter_ns()
-        for i in range(STEPS):
-            data.xfrc_applied[torso, 0] = -1000.0 if i < 100 else 0.0
-            mujoco.mj_step(model, data)
+        state, _ = rollout.rollout(model, data, start[None, :], push, control_spec=spec_push)
         times.append((time.perf_counter_ns() - t0) / STEPS)
-    # the cost of the Python loop itself, on an empty model
-    empty = mujoco.MjModel.from_xml_string("<mujoco/>")
-    edata = mujoco.MjData(empty)
-    overhead = []
-    for _ in range(REPS):
-        t0 = time.perf_counter_ns()
-        for i in range(STEPS):
-            edata.xfrc_applied[0, 0] = -1000.0 if i < 100 else 0.0
-            mujoco.mj_step(empty, edata)
-        overhead.append((time.perf_counter_ns() - t0) / STEPS)
-    mj = statistics.median(times) - statistics.median(overhead)
+    mujoco.mj_setState(model, data, state[0, -1], spec_full)
+    mujoco.mj_forward(model, data)
+    mj = statistics.median(times)
     print("  mujoco %s, nq %d nv %d, %d contacts at the end" % (mujoco.__version__, model.nq, model.nv, data.ncon))
-    print("  MuJoCo RK4 step            %9.1f ns   (%.1f per call minus %.1f loop cost)"
-          % (mj, statistics.median(times), statistics.median(overhead)))
+    print("  MuJoCo RK4 step            %9.1f ns   (mujoco.rollout: a C loop, floor-only contacts)"
+          % mj)
     tn = values["step_ns"]
     print("  tentou RK4 step, contacts  %9.1f ns   (bench_fall)" % tn)
-    print("  tentou / MuJoCo               %6.2f      (target <= 0.1)" % (tn / mj))
+    print("  tentou / MuJoCo               %6.2f      (target <= 0.08)" % (tn / mj))
     return 0
 
 

@@ -1,7 +1,7 @@
-/* Tests of the lanes (lib/engine/lanes*.c, lib/sim/lanes_episode.c): several falls stepped
- * side by side in SIMD lanes give,
- * genome by genome, the bit-identical damage of the scalar path (tn_fitness_eval), whatever
- * their neighbours, the number of genomes, a lane that blows up, or the GA that asks. */
+/* Tests of the lanes (lib/sim/lanes*.c on lib/engine/stage_*.h): several falls stepped side
+ * by side in SIMD lanes give, genome by genome, the bit-identical damage of the one-by-one
+ * path (tn_fitness_eval), whatever their neighbours, the number of genomes, a lane that blows
+ * up, or the GA that asks -- at every width the processor has (8 with AVX-512, 4 with AVX2). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -54,57 +54,74 @@ static void random_genomes(const tn_scenario *sc, uint64_t seed, int n, double *
         }
 }
 
-/* the lanes must be there on a processor that has them (x86-64 with AVX2, GCC) */
-static tn_fitness *evaluator(const tn_scenario *sc)
+/* the widths this processor has: the lanes must be there where it has the instructions */
+static int widths(int *w)
+{
+    int n = 0;
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
+    if (__builtin_cpu_supports("avx512f"))
+        w[n++] = 8;
+    if (__builtin_cpu_supports("avx2"))
+        w[n++] = 4;
+#endif
+    w[n++] = 1;
+    return n;
+}
+
+static tn_fitness *evaluator(const tn_scenario *sc, int width)
 {
     tn_fitness *f;
     assert_int_equal(tn_fitness_new(&f, sc, 1, NULL), TN_OK);
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-    if (__builtin_cpu_supports("avx2"))
-        assert_int_equal(tn_fitness_lanes(f), 4);
-#endif
+    assert_int_equal(tn_fitness_use_lanes(f, width, NULL), TN_OK);
+    assert_int_equal(tn_fitness_lanes(f), width);
     return f;
 }
 
-/* lanes against the scalar path, genome by genome, bit for bit; returns the infinite ones */
+/* lanes against the one-by-one path, genome by genome, bit for bit, at every width; returns
+ * the infinite ones */
 static int compare(const tn_scenario *sc, uint64_t seed, int n)
 {
     static double g[MAXG * 2 * TN_MAX_DOFS];
     double many[MAXG], one[MAXG];
-    tn_fitness *f = evaluator(sc);
-    int i, ng = tn_fitness_ngene(sc), blown = 0;
+    int i, ng = tn_fitness_ngene(sc), blown = 0, w[3], nw = widths(w), k;
     assert_true(n <= MAXG);
     random_genomes(sc, seed, n, g);
-    tn_fitness_eval_many(f, g, n, many, 0);
-    for (i = 0; i < n; i++) {
-        one[i] = tn_fitness_eval(g + i * ng, ng, f, 0);
-        if (memcmp(&one[i], &many[i], sizeof one[i]) != 0)
-            fail_msg("genome %d of %d: lanes D %.17g, scalar D %.17g", i, n, many[i], one[i]);
-        blown += isinf(one[i]) != 0;
+    for (k = 0; k < nw; k++) {
+        tn_fitness *f = evaluator(sc, w[k]);
+        tn_fitness_eval_many(f, g, n, many, 0);
+        for (i = 0, blown = 0; i < n; i++) {
+            one[i] = tn_fitness_eval(g + i * ng, ng, f, 0);
+            if (memcmp(&one[i], &many[i], sizeof one[i]) != 0)
+                fail_msg("genome %d of %d, %d lanes: D %.17g, one by one %.17g", i, n, w[k],
+                         many[i], one[i]);
+            blown += isinf(one[i]) != 0;
+        }
+        tn_fitness_free(f);
     }
-    tn_fitness_free(f);
     return blown;
 }
 
-/* 13 genomes of each group: refills, and idle lanes at the end (13 = 3 * 4 + 1) */
+/* 13 genomes of each group: refills, and idle lanes at the end (13 = 3 * 4 + 1 = 8 + 5) */
 static void match_scalar(void **ctx)
 {
     static double g[13 * 2 * TN_MAX_DOFS];
     double d[13];
     tn_fitness *f;
-    int i, distinct = 0;
+    int i, distinct = 0, w[3];
     (void)ctx;
     assert_int_equal(compare(&elderly, 11, 13), 0);
     assert_int_equal(compare(&adult, 12, 13), 0);
     /* real, different falls: every D is a sum of floor force peaks of over 1 kN */
-    f = evaluator(&elderly);
+    widths(w);
+    f = evaluator(&elderly, w[0]); /* the widest */
     random_genomes(&elderly, 11, 13, g);
     tn_fitness_eval_many(f, g, 13, d, 0);
     for (i = 0; i < 13; i++) {
         assert_true(d[i] > 1000.0 && isfinite(d[i]));
         distinct += i > 0 && d[i] != d[i - 1];
     }
-    printf("    13 falls, D from %.1f to %.1f, identical to the scalar path\n", d[0], d[12]);
+    printf("    13 falls, D from %.1f to %.1f, identical to the one-by-one path (%s)\n", d[0],
+           d[12], tn_fitness_path(f));
     assert_int_equal(distinct, 12);
     tn_fitness_free(f);
 }
@@ -113,8 +130,11 @@ static void match_scalar(void **ctx)
 static void any_count(void **ctx)
 {
     double none = -1.0;
-    tn_fitness *f = evaluator(&elderly);
+    int w[3];
+    tn_fitness *f;
     (void)ctx;
+    widths(w);
+    f = evaluator(&elderly, w[0]);
     tn_fitness_eval_many(f, NULL, 0, &none, 0);
     assert_true(none == -1.0);
     tn_fitness_eval_many(f, NULL, 1, &none, 1); /* no such worker: the worst, not a crash */

@@ -416,6 +416,8 @@ int tnt_cmd_evolve(int argc, char **argv)
     r.params = &params;
     if (!tnt_mpi_all(open_run(&r, &o, &resumed) == 0))
         goto out;
+    fprintf(stderr, "evolve: %d worker%s, each evaluating %s\n", worker_count(&params),
+            worker_count(&params) > 1 ? "s" : "", tn_fitness_path(fit));
     status = run_generations(&r, o.dir);
     if (r.csv)
         fclose(r.csv);

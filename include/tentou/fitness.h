@@ -52,8 +52,15 @@ TN_API double tn_fitness_eval(const double *genes, int ngene, void *user, int wo
  * tn_fitness_lanes), else one by one. Each out[i] is bit-identical to tn_fitness_eval's. */
 TN_API void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out,
                                  int worker);
-/* How many episodes f runs side by side: the lane width, or 1 without lanes. */
+/* How many episodes f runs side by side: the lane width (8 with AVX-512, 4 with AVX2, chosen
+ * from the processor), or 1 without lanes. */
 TN_API int tn_fitness_lanes(const tn_fitness *f);
+/* The same in words, for a program to say which path runs: "8 lanes (AVX-512)",
+ * "4 lanes (AVX2)" or "one by one". */
+TN_API const char *tn_fitness_path(const tn_fitness *f);
+/* Runs at most `most` episodes side by side from now on (1: one by one; the widest the
+ * processor has otherwise, not above most): to compare the paths. Results do not change. */
+TN_API tn_status tn_fitness_use_lanes(tn_fitness *f, int most, tn_error *err);
 /* Runs the genome's episode once more on caller-owned s and d (either from the worker-free
  * path, for writing out a best fall), with frames through frame (may be NULL). */
 TN_API tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,

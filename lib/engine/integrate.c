@@ -1,41 +1,14 @@
 /* Fixed-step integrators: RK4 (the paper's) and semi-implicit Euler. */
 #include "internal.h"
 #include "spatial.h"
-
-/* q's rate for velocity v, the root's rotation R (root to world) given */
-static void q_rate(const tn_model *m, const double *q, const double *v, const double R[9],
-                   double *qdot)
-{
-    int j, rq = 0, rv = 0;
-    if (m->floating) {
-        const double *u = q + 3, *w = v + 3;
-        tni_mat_vec(R, v, qdot);
-        /* quat' = 1/2 quat (x) (0, w), w in the body frame */
-        qdot[3] = 0.5 * (-u[1] * w[0] - u[2] * w[1] - u[3] * w[2]);
-        qdot[4] = 0.5 * (u[0] * w[0] + u[2] * w[2] - u[3] * w[1]);
-        qdot[5] = 0.5 * (u[0] * w[1] + u[3] * w[0] - u[1] * w[2]);
-        qdot[6] = 0.5 * (u[0] * w[2] + u[1] * w[1] - u[2] * w[0]);
-        rq = 7;
-        rv = 6;
-    }
-    for (j = 0; j < m->ndof; j++)
-        qdot[rq + j] = v[rv + j];
-}
+#include "stages1.h"
 
 void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot)
 {
     double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     if (m->floating)
         tni_quat_to_mat(q + 3, R);
-    q_rate(m, q, v, R, qdot);
-}
-
-static void normalize_quat(const tn_model *m, double *q)
-{
-    if (m->floating) {
-        double n = sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]);
-        q[3] /= n; q[4] /= n; q[5] /= n; q[6] /= n;
-    }
+    tw_q_rate(m, q, v, R, qdot);
 }
 
 void tn_integrate_q(const tn_model *m, const double *q, const double *v, double dt,
@@ -59,7 +32,7 @@ void tn_integrate_q(const tn_model *m, const double *q, const double *v, double 
         q_out[4] = u[0] * e[1] + u[1] * e[0] + u[2] * e[3] - u[3] * e[2];
         q_out[5] = u[0] * e[2] - u[1] * e[3] + u[2] * e[0] + u[3] * e[1];
         q_out[6] = u[0] * e[3] + u[1] * e[2] - u[2] * e[1] + u[3] * e[0];
-        normalize_quat(m, q_out);
+        tw_normalize_quat(m, q_out);
         rq = 7;
         rv = 6;
     }
@@ -76,17 +49,15 @@ static void kinematics_cached(const tn_model *m, tn_state *s)
     tn_kinematics(m, s);
 }
 
-/* One evaluation of the dynamics at s->q, s->v: forces, then ABA into s->qacc. */
-static void evaluate(const tn_model *m, const tn_input *in, tn_state *s, int first)
+/* the control's gains and targets of input in, if it has a control */
+static const double *gains(const tn_input *in)
 {
-    if (first)
-        kinematics_cached(m, s);
-    else
-        tni_kinematics_bodies(m, s); /* stages need no per-link outputs */
-    if (tni_forces(m, in, s))
-        tni_aba_prepared(m, s, s->qfrc, (const double(*)[6])s->xfrc, s->qacc);
-    else
-        tni_aba_prepared(m, s, s->qfrc, NULL, s->qacc);
+    return in && in->control ? in->control->kp : NULL;
+}
+
+static const double *targets(const tn_input *in)
+{
+    return in && in->control ? in->control->target : NULL;
 }
 
 static int all_finite(const double *x, int n)
@@ -98,43 +69,12 @@ static int all_finite(const double *x, int n)
     return 1;
 }
 
-static void step_rk4(const tn_model *m, const tn_input *in, tn_state *s)
-{
-    static const double stage_dt[4] = {0.0, 0.5, 0.5, 1.0}, weight[4] = {1, 2, 2, 1};
-    double h = m->opt.timestep, *q0 = s->work.q0, *v0 = s->work.v0;
-    /* the stage's v rate is s->qacc itself, which stays until the next stage's evaluation */
-    double *kq = s->work.kq, *kv = s->qacc, *sq = s->work.sq, *sv = s->work.sv;
-    double t0 = s->time;
-    int nq = m->nq, nv = m->nv, st, i;
-    for (st = 0; st < 4; st++) {
-        double a = stage_dt[st] * h, w = weight[st];
-        if (st > 0) {
-            for (i = 0; i < nq; i++)
-                s->q[i] = q0[i] + a * kq[i];
-            for (i = 0; i < nv; i++)
-                s->v[i] = v0[i] + a * kv[i];
-        }
-        s->time = t0 + a; /* forces that depend on time see the stage's time */
-        evaluate(m, in, s, st == 0);
-        q_rate(m, s->q, s->v, s->work.R[0], kq); /* the stage's kinematics has R */
-        for (i = 0; i < nq; i++)
-            sq[i] = st ? sq[i] + w * kq[i] : kq[i];
-        for (i = 0; i < nv; i++)
-            sv[i] = st ? sv[i] + w * kv[i] : kv[i];
-    }
-    for (i = 0; i < nq; i++)
-        s->q[i] = q0[i] + h / 6.0 * sq[i];
-    for (i = 0; i < nv; i++)
-        s->v[i] = v0[i] + h / 6.0 * sv[i];
-    normalize_quat(m, s->q);
-    s->time = t0;
-}
-
 static void step_semi_implicit(const tn_model *m, const tn_input *in, tn_state *s)
 {
     double h = m->opt.timestep;
     int i;
-    evaluate(m, in, s, 1);
+    kinematics_cached(m, s);
+    tw_evaluate(m, in, s, gains(in), targets(in));
     for (i = 0; i < m->nv; i++)
         s->v[i] += h * s->qacc[i];
     tn_integrate_q(m, s->q, s->v, h, s->q);
@@ -148,8 +88,10 @@ tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
     memcpy(s->work.v0, s->v, sizeof(double) * (size_t)m->nv);
     if (m->opt.integrator == TN_SEMI_IMPLICIT)
         step_semi_implicit(m, in, s);
-    else
-        step_rk4(m, in, s);
+    else {
+        kinematics_cached(m, s);
+        tw_rk4(m, in, s, gains(in), targets(in));
+    }
     if (!all_finite(s->q, m->nq) || !all_finite(s->v, m->nv)) {
         memcpy(s->q, s->work.q0, sizeof(double) * (size_t)m->nq);
         memcpy(s->v, s->work.v0, sizeof(double) * (size_t)m->nv);

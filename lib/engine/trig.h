@@ -1,5 +1,5 @@
 /* Sine and cosine of a joint angle, computed by our own short formula rather than libm's, so
- * that the SIMD lanes (lanes.h, tnl_sincos) can evaluate exactly the same operations four at a
+ * that the SIMD lanes (width.h, tw_sincos) can evaluate exactly the same operations 4 or 8 at a
  * time: the scalar and lane paths then agree bit for bit, and neither pays for a libm call per
  * joint per stage.
  *

@@ -1,7 +1,7 @@
 /* The falling fitness (tentou/fitness.h): genome <-> reflex control, per-worker episodes, and
  * the fingerprint that ties a GA checkpoint to its scenario. */
 #include "tentou/fitness.h"
-#include "engine/lanes.h"
+#include "sim/lanes.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -14,7 +14,8 @@ struct tn_fitness {
     tn_state **state;       /* (workers) */
     tn_damage *damage;      /* (workers) */
     tn_control *control;    /* (workers): the scenario's control, kp/target rewritten per call */
-    tnl_state **lanes;      /* (workers) lane states when the lanes can run sc, else NULL */
+    int width;              /* episodes side by side: 8, 4 (the lanes) or 1 (one by one) */
+    void **lanes;           /* (workers) lane states when width > 1, else NULL */
     double lo[2 * TN_MAX_DOFS], hi[2 * TN_MAX_DOFS];
     unsigned char logs[2 * TN_MAX_DOFS];
     double center[2 * TN_MAX_DOFS]; /* the stance's genome: the scenario's kp and targets */
@@ -69,6 +70,38 @@ void tn_fitness_genes(const tn_scenario *sc, const tn_control *c, double *genes)
     }
 }
 
+static void free_lanes(tn_fitness *f)
+{
+    int w;
+    if (f->lanes)
+        for (w = 0; w < f->workers; w++)
+            tni_lanes_free(f->lanes[w]);
+    free(f->lanes);
+    f->lanes = NULL;
+    f->width = 1;
+}
+
+tn_status tn_fitness_use_lanes(tn_fitness *f, int most, tn_error *err)
+{
+    int w;
+    if (!f)
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "fitness: none");
+    free_lanes(f);
+    f->width = tni_lanes_width(f->sc, most);
+    if (f->width == 1)
+        return TN_OK;
+    if (!(f->lanes = calloc((size_t)f->workers, sizeof *f->lanes))) {
+        f->width = 1;
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+    }
+    for (w = 0; w < f->workers; w++)
+        if (!(f->lanes[w] = tni_lanes_new(f->width))) {
+            free_lanes(f);
+            return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
+        }
+    return TN_OK;
+}
+
 void tn_fitness_free(tn_fitness *f)
 {
     int w;
@@ -78,12 +111,7 @@ void tn_fitness_free(tn_fitness *f)
         for (w = 0; w < f->workers; w++)
             tn_state_free(f->state[w]);
     free(f->state);
-#if TNI_LANES
-    if (f->lanes)
-        for (w = 0; w < f->workers; w++)
-            tni_lanes_free(f->lanes[w]);
-#endif
-    free(f->lanes);
+    free_lanes(f);
     free(f->damage);
     free(f->control);
     free(f);
@@ -128,18 +156,10 @@ tn_status tn_fitness_new(tn_fitness **out, const tn_scenario *sc, int workers, t
         }
         f->control[w] = sc->control;
     }
-    if (tni_lanes_supported(sc)) {
-        if (!(f->lanes = calloc((size_t)workers, sizeof *f->lanes))) {
-            tn_fitness_free(f);
-            return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
-        }
-#if TNI_LANES
-        for (w = 0; w < workers; w++)
-            if (!(f->lanes[w] = tni_lanes_new())) {
-                tn_fitness_free(f);
-                return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
-            }
-#endif
+    f->width = 1;
+    if ((st = tn_fitness_use_lanes(f, 8, err)) != TN_OK) {
+        tn_fitness_free(f);
+        return st;
     }
     *out = f;
     return TN_OK;
@@ -176,21 +196,8 @@ double tn_fitness_eval(const double *genes, int ngene, void *user, int worker)
     return d->damage;
 }
 
-int tni_lanes_supported(const tn_scenario *sc)
-{
-#if TNI_LANES
-    const tn_model *m = &sc->model;
-    return __builtin_cpu_supports("avx2") && sc->settled && m->floating &&
-           m->opt.integrator == TN_RK4;
-#else
-    (void)sc;
-    return 0;
-#endif
-}
-
 /* ---- many genomes at once: side by side in the lanes when they can run the scenario ---- */
 
-#if TNI_LANES
 typedef struct genome_list {
     const double *genes;
     int n, ngene, next;
@@ -221,20 +228,16 @@ static void queue_put(void *user, int ticket, double damage)
     tn_ga_queue_put(user, ticket, damage);
 }
 
-#endif
-
 void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out, int worker)
 {
     int i;
     if (!f || worker < 0 || worker >= f->workers) { /* as tn_fitness_eval: the worst */
         for (i = 0; i < n; i++)
             out[i] = INFINITY;
-#if TNI_LANES
-    } else if (f->lanes) {
+    } else if (f->width > 1) {
         genome_list list = {genes, n, f->ngene, 0, out};
         tnl_source src = {list_take, list_put, &list};
-        tni_lanes_run(f->sc, f->lanes[worker], &src);
-#endif
+        tni_lanes_run(f->width, f->sc, f->lanes[worker], &src);
     } else {
         for (i = 0; i < n; i++)
             out[i] = tn_fitness_eval(genes + (size_t)i * f->ngene, f->ngene, f, worker);
@@ -243,7 +246,12 @@ void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out
 
 int tn_fitness_lanes(const tn_fitness *f)
 {
-    return f && f->lanes ? TNI_LANES_WIDTH : 1;
+    return f ? f->width : 1;
+}
+
+const char *tn_fitness_path(const tn_fitness *f)
+{
+    return tni_lanes_name(tn_fitness_lanes(f));
 }
 
 static void fitness_many(tn_ga_queue *q, void *user, int worker)
@@ -251,16 +259,11 @@ static void fitness_many(tn_ga_queue *q, void *user, int worker)
     tn_fitness *f = user;
     double genes[2 * TN_MAX_DOFS];
     int ticket;
-#if TNI_LANES
     tnl_source src = {queue_take, queue_put, q};
     if (worker >= 0 && worker < f->workers) {
-        tni_lanes_run(f->sc, f->lanes[worker], &src);
+        tni_lanes_run(f->width, f->sc, f->lanes[worker], &src);
         return;
     }
-#else
-    (void)f;
-    (void)worker;
-#endif
     while ((ticket = tn_ga_queue_take(q, genes)) >= 0) /* a worker f has no scratch for */
         tn_ga_queue_put(q, ticket, INFINITY);
 }
@@ -281,7 +284,7 @@ void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga_proble
     pb->log_scale = f->logs;
     pb->init_center = f->center;
     pb->fitness = tn_fitness_eval;
-    pb->fitness_many = f->lanes ? fitness_many : NULL;
+    pb->fitness_many = f->width > 1 ? fitness_many : NULL;
     pb->user = (void *)f;
     pb->fingerprint = tn_fitness_fingerprint(f->sc, p);
 }

@@ -2,23 +2,7 @@
 #include "tentou/scenario.h"
 #include "engine/internal.h"
 #include "sim.h"
-#include "engine/spatial.h"
-
-/* the fastest point speed of any link origin or CoM (m/s): a cheap "still moving" test */
-static double max_link_speed(const tn_model *m, const tn_state *s)
-{
-    double top = 0.0;
-    int l;
-    for (l = 0; l < m->nlink; l++) {
-        double c[3], v[3], sp;
-        tn_point_world(m, s, l, m->link_com[l], c);
-        tn_point_velocity(m, s, l, c, v);
-        sp = tni_dot(v, v);
-        if (sp > top)
-            top = sp;
-    }
-    return sqrt(top);
-}
+#include "engine/stages1.h"
 
 double tni_quiet_from(const tn_scenario *sc, double onset)
 {
@@ -61,7 +45,7 @@ tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s
         }
         /* at rest: every link slow for rest_time, once the pushes and the reaction began */
         if (sc->rest_time > 0 && s->time > quiet_from) {
-            still = max_link_speed(m, s) < sc->rest_speed ? still + h : 0.0;
+            still = tw_max_link_speed(m, s) < sc->rest_speed ? still + h : 0.0;
             if (still >= sc->rest_time)
                 why = TN_END_REST;
         }

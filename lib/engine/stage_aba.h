@@ -1,0 +1,195 @@
+/* Stage: forward dynamics by the articulated-body algorithm (Featherstone, "Rigid Body
+ * Dynamics Algorithms" 2008, table 7.1), written once for every width (width.h) on the
+ * kinematics of stage_kinematics.h. TW_STATE as there. Root generalized coordinates are
+ * [linear; angular], spatial vectors [angular; linear]. */
+#ifndef TENTOU_STAGE_ABA_H
+#define TENTOU_STAGE_ABA_H
+
+#include "tentou/model.h"
+#include "stage_spatial.h"
+
+/* Link forces (world force, world torque about the link origin) in body coordinates. A link
+ * whose six numbers are all zero -- most links, most of the time -- is skipped and gets +0. */
+TW_INLINE void tw_external_forces(const tn_model *m, TW_STATE *s, const tw (*xfrc)[6])
+{
+    int l, i, b;
+    for (b = 0; b < m->nbody; b++)
+        for (i = 0; i < 6; i++)
+            s->work.fext[b][i] = tw_all(0.0);
+    if (!xfrc)
+        return;
+    for (l = 0; l < m->nlink; l++) {
+        const tw *f = xfrc[l];
+        tw t[6], zero = tw_all(0.0);
+        tw_mask none = TW_EQ(f[0], zero) & TW_EQ(f[1], zero) & TW_EQ(f[2], zero) &
+                       TW_EQ(f[3], zero) & TW_EQ(f[4], zero) & TW_EQ(f[5], zero);
+        if (!tw_any(tw_not(none)))
+            continue;
+        b = m->link_body[l];
+        tw_mat_t_vec(s->work.R[b], f + 3, t);
+        tw_mat_t_vec(s->work.R[b], f, t + 3);
+        for (i = 0; i < 6; i++)
+            s->work.fext[b][i] = tw_sel(none, zero, t[i]);
+    }
+}
+
+/* Solves the 6x6 SPD system I x = b (I as inertia blocks) by Cholesky. */
+TW_INLINE void tw_solve_root(const tw I[21], const tw b[6], tw x[6])
+{
+    tw M[36], L[36], y[6], Au[9], Cu[9];
+    const tw *B = I + 6;
+    int i, j, k;
+    tw_sym_unpack(I, Au);
+    tw_sym_unpack(I + 15, Cu);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            M[6 * i + j] = Au[3 * i + j];
+            M[6 * i + 3 + j] = B[3 * i + j];
+            M[6 * (3 + i) + j] = B[3 * j + i];
+            M[6 * (3 + i) + 3 + j] = Cu[3 * i + j];
+        }
+    for (i = 0; i < 6; i++)
+        for (j = 0; j <= i; j++) {
+            tw sum = M[6 * i + j];
+            for (k = 0; k < j; k++)
+                sum -= L[6 * i + k] * L[6 * j + k];
+            L[6 * i + j] = i == j ? tw_sqrt(sum) : sum / L[6 * j + j];
+        }
+    for (i = 0; i < 6; i++) {
+        tw sum = b[i];
+        for (k = 0; k < i; k++)
+            sum -= L[6 * i + k] * y[k];
+        y[i] = sum / L[6 * i + i];
+    }
+    for (i = 5; i >= 0; i--) {
+        tw sum = y[i];
+        for (k = i + 1; k < 6; k++)
+            sum -= L[6 * k + i] * x[k];
+        x[i] = sum / L[6 * i + i];
+    }
+}
+
+/* pass 2 for body b about axis k: its articulated inertia and bias force into its parent's */
+TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw tau)
+{
+    static const int col[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed (a, b) */
+    int p = m->body_parent[b], i;
+    tw *IA = s->work.IA[b], *pA = s->work.pA[b], *U = s->work.U[b];
+    tw *A = IA, *B = IA + 6, *C = IA + 15;
+    tw pa[6], Ic[6], w[6], fp[6], r[3], D, u, inv;
+    /* U = IA S with S = e_k on the angular side: A's column k over B's row k */
+    U[0] = A[col[k][0]]; U[1] = A[col[k][1]]; U[2] = A[col[k][2]];
+    U[3] = B[3 * k]; U[4] = B[3 * k + 1]; U[5] = B[3 * k + 2];
+    D = U[k];
+    u = m->body_sign[b] * tau - pA[k];
+    s->work.D[b] = D;
+    s->work.u[b] = u;
+    inv = 1.0 / D;
+    for (i = 0; i < 6; i++)
+        w[i] = U[i] * inv;
+    /* Ia = IA - U U^T / D, in place: IA is not needed again */
+    A[0] -= U[0] * w[0]; A[1] -= U[1] * w[1]; A[2] -= U[2] * w[2];
+    A[3] -= U[0] * w[1]; A[4] -= U[0] * w[2]; A[5] -= U[1] * w[2];
+    C[0] -= U[3] * w[3]; C[1] -= U[4] * w[4]; C[2] -= U[5] * w[5];
+    C[3] -= U[3] * w[4]; C[4] -= U[3] * w[5]; C[5] -= U[4] * w[5];
+    B[0] -= U[0] * w[3]; B[1] -= U[0] * w[4]; B[2] -= U[0] * w[5];
+    B[3] -= U[1] * w[3]; B[4] -= U[1] * w[4]; B[5] -= U[1] * w[5];
+    B[6] -= U[2] * w[3]; B[7] -= U[2] * w[4]; B[8] -= U[2] * w[5];
+    /* pa = pA + Ia c + U u / D */
+    tw_inertia_mul(IA, s->work.c[b], Ic);
+    for (i = 0; i < 6; i++)
+        pa[i] = pA[i] + Ic[i] + w[i] * u;
+    tw_all3(m->body_offset[b], r);
+    tw_inertia_to_parent_add(k, s->work.cs[b][0], s->work.cs[b][1], r, m->body_shifted[b], IA,
+                             s->work.IA[p]);
+    tw_force_to_parent(k, s->work.cs[b][0], s->work.cs[b][1], r, pa, fp);
+    for (i = 0; i < 6; i++)
+        s->work.pA[p][i] += fp[i];
+}
+
+/* pass 3 for body b about axis k: its acceleration and its DOF's qdd */
+TW_INLINE void tw_accelerate(int k, const tn_model *m, TW_STATE *s, int b, tw *qacc)
+{
+    int p = m->body_parent[b], i;
+    tw *a = s->work.acc[b], qdd, r[3];
+    const tw *U = s->work.U[b];
+    tw_all3(m->body_offset[b], r);
+    tw_motion_to_child(k, s->work.cs[b][0], s->work.cs[b][1], r, s->work.acc[p], a);
+    for (i = 0; i < 6; i++)
+        a[i] += s->work.c[b][i];
+    qdd = (s->work.u[b] - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] +
+                           U[4] * a[4] + U[5] * a[5])) / s->work.D[b];
+    a[k] += qdd;
+    *qacc = m->body_sign[b] * qdd;
+}
+
+/* qacc from the generalized forces tau (nv, may be NULL) and link forces xfrc (may be NULL),
+ * on the kinematics already computed for the same q, v. Gravity is the root frame's
+ * acceleration: a uniform field moves every body alike, so the passes run gravity-free and
+ * the root's acceleration is shifted by g (in root axes). */
+static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const tw (*xfrc)[6],
+                          tw *qacc)
+{
+    int rv = m->floating ? 6 : 0, b, i;
+    tw a0[6];
+
+    tw_external_forces(m, s, xfrc);
+    /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext (massless bodies inside a
+     * joint start empty) */
+    for (b = 0; b < m->nbody; b++) {
+        tw *IA = s->work.IA[b], *pA = s->work.pA[b];
+        if (m->body_mass[b] > 0.0) {
+            tw Iv[6], vf[6];
+            for (i = 0; i < 21; i++)
+                IA[i] = tw_all(m->body_inertia[b][i]);
+            tw_inertia_mul(IA, s->work.vel[b], Iv);
+            tw_force_cross(s->work.vel[b], Iv, vf);
+            for (i = 0; i < 6; i++)
+                pA[i] = vf[i] - s->work.fext[b][i];
+        } else {
+            for (i = 0; i < 21; i++)
+                IA[i] = tw_all(0.0);
+            for (i = 0; i < 6; i++)
+                pA[i] = -s->work.fext[b][i];
+        }
+    }
+    /* pass 2: articulated inertias, leaves to root */
+    for (b = m->nbody - 1; b >= 1; b--)
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_articulate, m, s, b,
+                         tau ? tau[rv + b - 1] : tw_all(0.0));
+    /* the root: free (solve IA a = -pA + tau's root part as a spatial force) or fixed
+     * (accelerating against gravity) */
+    if (m->floating) {
+        tw rhs[6];
+        for (i = 0; i < 6; i++)
+            rhs[i] = -s->work.pA[0][i];
+        if (tau) {
+            rhs[0] += tau[3]; rhs[1] += tau[4]; rhs[2] += tau[5];
+            rhs[3] += tau[0]; rhs[4] += tau[1]; rhs[5] += tau[2];
+        }
+        tw_solve_root(s->work.IA[0], rhs, a0);
+    } else {
+        a0[0] = a0[1] = a0[2] = tw_all(0.0);
+        a0[3] = tw_all(-m->opt.gravity[0]);
+        a0[4] = tw_all(-m->opt.gravity[1]);
+        a0[5] = tw_all(-m->opt.gravity[2]);
+    }
+    for (i = 0; i < 6; i++)
+        s->work.acc[0][i] = a0[i];
+    /* pass 3: accelerations, root to leaves */
+    for (b = 1; b < m->nbody; b++)
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_accelerate, m, s, b, &qacc[rv + b - 1]);
+    if (m->floating) {
+        /* the root's acceleration plus gravity [0; R0^T g], reordered to [linear; angular] */
+        tw g[6];
+        g[0] = g[1] = g[2] = tw_all(0.0);
+        tw_all3(m->opt.gravity, g + 3);
+        tw_mat_t_vec(s->work.R[0], g + 3, g + 3);
+        for (i = 0; i < 6; i++)
+            a0[i] += g[i];
+        qacc[0] = a0[3]; qacc[1] = a0[4]; qacc[2] = a0[5];
+        qacc[3] = a0[0]; qacc[4] = a0[1]; qacc[5] = a0[2];
+    }
+}
+
+#endif

@@ -1,0 +1,274 @@
+/* Stage: the forces of one evaluation, written once for every width (width.h): joint passive
+ * torques (the paper's 3.4, 3.5), PD control toward a keyframe (4.1), floor contact at the box
+ * corners (3.6), the caller's torques and point forces, pushes. TW_STATE as in
+ * stage_kinematics.h; the body scratch must be current.
+ *
+ * Floor contact: box corners below the floor get a one-sided spring-damper normal force and
+ * Coulomb friction. Friction sticks through a tangential spring to an anchor on the floor, so
+ * a resting foot holds still instead of creeping; past mu * normal the anchor slides. Anchors
+ * change only between steps (tw_contact_commit), never inside RK4 stages. No link-link
+ * contact: the paper's choice. */
+#ifndef TENTOU_STAGE_FORCES_H
+#define TENTOU_STAGE_FORCES_H
+
+#include "tentou/dynamics.h"
+#include "stage_kinematics.h"
+
+/* Joint friction inside the range, a restoring spring-damper past a limit; root entries 0. */
+static inline void tw_passive(const tn_model *m, const tw *q, const tw *v, tw *tau)
+{
+    int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
+    for (j = 0; j < rv; j++)
+        tau[j] = tw_all(0.0);
+    for (j = 0; j < m->ndof; j++) {
+        tw qj = q[rq + j], qd = v[rv + j], t = -m->dof_damping[j] * qd;
+        tw lo = tw_all(m->dof_range[j][0]), hi = tw_all(m->dof_range[j][1]);
+        tw_mask below = TW_LT(qj, lo), above = TW_GT(qj, hi) & tw_not(below);
+        if (tw_any(below | above)) {
+            tw t_lo = t + (m->dof_limit_stiffness[j] * (lo - qj) - m->dof_limit_damping[j] * qd);
+            tw t_hi = t + (m->dof_limit_stiffness[j] * (hi - qj) - m->dof_limit_damping[j] * qd);
+            t = tw_sel(below, t_lo, tw_sel(above, t_hi, t));
+        }
+        tau[rv + j] = t;
+    }
+}
+
+/* PD torques of control c at time t toward targets with gains kp (a state's own: the genome's
+ * part of the control), or the standing hold before the onset; bounded by the torque limit.
+ * Root entries 0. */
+static inline void tw_control(const tn_model *m, const tn_control *c, const tw *q, const tw *v,
+                              tw t, const tw *kp, const tw *target, tw *tau)
+{
+    int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
+    tw_mask react = TW_GE(t, tw_all(c->onset));
+    for (j = 0; j < rv; j++)
+        tau[j] = tw_all(0.0);
+    for (j = 0; j < m->ndof; j++) {
+        tw qj = q[rq + j], qd = v[rv + j], f, lim = tw_all(m->dof_torque_limit[j]);
+        tw reflex = kp[j] * (target[j] - qj) + c->kv[j] * (tw_all(c->target_vel[j]) - qd);
+        tw hold = c->stand_kp[j] * (c->stand_target[j] - qj) - c->stand_kv[j] * qd;
+        f = tw_sel(react, reflex, hold);
+        if (m->dof_torque_limit[j] > 0)
+            f = tw_sel(TW_GT(f, lim), lim, tw_sel(TW_LT(f, -lim), -lim, f));
+        tau[rv + j] = f;
+    }
+}
+
+/* a force f at world point p on link l (where mask is set): into xfrc as force and torque
+ * about the link origin */
+TW_INLINE void tw_point_force(const tn_model *m, TW_STATE *s, int l, const tw p[3],
+                              const tw f[3], tw_mask mask)
+{
+    const tw *origin = s->work.p[m->link_body[l]];
+    tw d[3], t[3];
+    d[0] = p[0] - origin[0];
+    d[1] = p[1] - origin[1];
+    d[2] = p[2] - origin[2];
+    tw_cross(d, f, t);
+    TW_ADD_WHERE(mask, s->xfrc[l][0], f[0]);
+    TW_ADD_WHERE(mask, s->xfrc[l][1], f[1]);
+    TW_ADD_WHERE(mask, s->xfrc[l][2], f[2]);
+    TW_ADD_WHERE(mask, s->xfrc[l][3], t[0]);
+    TW_ADD_WHERE(mask, s->xfrc[l][4], t[1]);
+    TW_ADD_WHERE(mask, s->xfrc[l][5], t[2]);
+}
+
+/* Link l's box in world: its centre, its three half edges (axis[a] along the box's axis a);
+ * returns the height of its lowest corner. */
+TW_INLINE tw tw_box_in_world(const tn_model *m, const TW_STATE *s, int l, tw centre[3],
+                             tw axis[3][3])
+{
+    const tw *R = s->work.R[m->link_body[l]], *origin = s->work.p[m->link_body[l]];
+    int a;
+    tw_all3(m->link_box_center[l], centre);
+    tw_mat_vec(R, centre, centre);
+    for (a = 0; a < 3; a++) {
+        double h = 0.5 * m->link_box_size[l][a];
+        centre[a] += origin[a];
+        axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
+    }
+    return centre[2] - tw_fabs(axis[0][2]) - tw_fabs(axis[1][2]) - tw_fabs(axis[2][2]);
+}
+
+/* the floor force at corner k of link l's box (centre, axis), given its anchor state */
+TW_INLINE void tw_corner_force(const tn_model *m, TW_STATE *s, int l, int k, const tw p[3],
+                               tw_mask *pushing, tw f[3])
+{
+    const tn_options *o = &m->opt;
+    tw local[3], v[3], depth, fn, fx, fy, ft, cap, slide[2];
+    tw_mask touch, stuck = s->contact_stuck[l][k];
+    int a;
+    depth = o->floor_height - p[2];
+    touch = tw_not(TW_LE(depth, tw_all(0.0)));
+    f[0] = f[1] = f[2] = tw_all(0.0);
+    *pushing = touch;
+    if (!tw_any(touch))
+        return;
+    for (a = 0; a < 3; a++) /* bit a of k picks the -/+ half of the box's axis a */
+        local[a] = tw_all(m->link_box_center[l][a] +
+                          ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a]);
+    tw_link_point_velocity(m, s, l, local, v);
+    fn = o->floor_stiffness * depth - o->floor_damping * v[2];
+    *pushing = touch & tw_not(TW_LE(fn, tw_all(0.0))); /* the floor never pulls */
+    if (!tw_any(*pushing))
+        return;
+    /* stuck: the spring to the anchor, saturating at mu fn */
+    fx = -o->floor_stiffness * (p[0] - s->contact_anchor[l][k][0]) - o->floor_damping * v[0];
+    fy = -o->floor_stiffness * (p[1] - s->contact_anchor[l][k][1]) - o->floor_damping * v[1];
+    slide[0] = slide[1] = tw_all(0.0);
+    if (tw_any(*pushing & stuck)) {
+        tw_mask capped;
+        ft = tw_sqrt(fx * fx + fy * fy);
+        cap = o->floor_friction * fn;
+        capped = TW_GT(ft, cap);
+        if (tw_any(capped)) {
+            fx = tw_sel(capped, fx * (cap / ft), fx);
+            fy = tw_sel(capped, fy * (cap / ft), fy);
+        }
+    }
+    /* first touch: regularized Coulomb until the anchor is set (at the step's end) */
+    if (tw_any(*pushing & tw_not(stuck))) {
+        tw vt = tw_sqrt(v[0] * v[0] + v[1] * v[1]), slip = tw_all(o->floor_slip);
+        tw g = o->floor_friction * fn / tw_sel(TW_GT(vt, slip), vt, slip);
+        slide[0] = -g * v[0];
+        slide[1] = -g * v[1];
+    }
+    f[0] = tw_sel(*pushing, tw_sel(stuck, fx, slide[0]), tw_all(0.0));
+    f[1] = tw_sel(*pushing, tw_sel(stuck, fy, slide[1]), tw_all(0.0));
+    f[2] = tw_sel(*pushing, fn, tw_all(0.0));
+}
+
+/* Floor forces at every box corner below the floor: contact_pos, contact_force and
+ * link_floor_force of s, and with `apply` into xfrc as well. Returns the number of corners
+ * pushing (with several lanes: of corners pushing in some lane). */
+static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
+{
+    int l, k, a, i, touching = 0;
+    if (!m->opt.floor_enabled)
+        return 0;
+    for (l = 0; l < m->nlink; l++) {
+        tw centre[3], axis[3][3], *total = s->link_floor_force[l];
+        total[0] = total[1] = total[2] = tw_all(0.0);
+        for (k = 0; k < TN_BOX_CORNERS; k++)
+            for (i = 0; i < 3; i++)
+                s->contact_force[l][k][i] = tw_all(0.0);
+        if (m->link_box_size[l][0] <= 0)
+            continue;
+        if (!tw_any(tw_not(TW_GE(tw_box_in_world(m, s, l, centre, axis),
+                                 tw_all(m->opt.floor_height)))))
+            continue;
+        for (k = 0; k < TN_BOX_CORNERS; k++) {
+            tw *p = s->contact_pos[l][k], f[3];
+            tw_mask pushing;
+            /* corner k: bit a picks the -/+ half edge along the box's axis a */
+            p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
+            for (a = 0; a < 3; a++) {
+                double sg = (k >> a) & 1 ? 1.0 : -1.0;
+                p[0] += sg * axis[a][0];
+                p[1] += sg * axis[a][1];
+                p[2] += sg * axis[a][2];
+            }
+            tw_corner_force(m, s, l, k, p, &pushing, f);
+            if (!tw_any(pushing))
+                continue;
+            for (i = 0; i < 3; i++) {
+                s->contact_force[l][k][i] = f[i];
+                TW_ADD_WHERE(pushing, total[i], f[i]);
+            }
+            if (apply)
+                tw_point_force(m, s, l, p, f, pushing);
+            touching++;
+        }
+    }
+    return touching;
+}
+
+/* Moves the friction anchors after a completed step, from the floor forces at its end. */
+static inline void tw_contact_commit(const tn_model *m, TW_STATE *s)
+{
+    const tn_options *o = &m->opt;
+    int l, k;
+    if (!o->floor_enabled)
+        return;
+    for (l = 0; l < m->nlink; l++)
+        for (k = 0; k < TN_BOX_CORNERS; k++) {
+            const tw *p = s->contact_pos[l][k];
+            tw fz = s->contact_force[l][k][2], *a = s->contact_anchor[l][k], dx, dy, d, cap;
+            tw_mask off = TW_LE(fz, tw_all(0.0)), was = s->contact_stuck[l][k], move;
+            if (!tw_any(tw_not(off) | was))
+                continue;
+            dx = p[0] - a[0];
+            dy = p[1] - a[1];
+            d = tw_sqrt(dx * dx + dy * dy);
+            cap = o->floor_friction * fz / o->floor_stiffness;
+            move = tw_not(off) & was & TW_GT(d, cap);
+            /* lifted off: the next touch starts afresh; a new touch anchors where it is; a
+             * sliding one drags its anchor so that the spring alone carries mu fn */
+            a[0] = tw_sel(tw_not(off) & tw_not(was), p[0], tw_sel(move, p[0] - dx * cap / d, a[0]));
+            a[1] = tw_sel(tw_not(off) & tw_not(was), p[1], tw_sel(move, p[1] - dy * cap / d, a[1]));
+            s->contact_stuck[l][k] = tw_not(off);
+        }
+}
+
+/* Every force of one evaluation into s->qfrc and s->xfrc, for input in (may be NULL) with the
+ * control's gains kp and targets given apart (a lane's own). Returns 0 when no link force was
+ * applied (xfrc is then all zero). */
+static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, const tw *kp,
+                            const tw *target)
+{
+    int i, j, nv = m->nv, linked;
+    for (i = 0; i < m->nlink; i++)
+        for (j = 0; j < 6; j++)
+            s->xfrc[i][j] = tw_all(0.0);
+    tw_passive(m, s->q, s->v, s->qfrc_passive);
+    for (i = 0; i < nv; i++)
+        s->qfrc[i] = s->qfrc_passive[i];
+    linked = tw_contact(m, s, 1) > 0;
+    if (!in)
+        return linked;
+    for (i = 0; i < nv; i++)
+        s->qfrc[i] += in->tau[i];
+    for (i = 0; i < in->nforce && i < TN_MAX_LINK_FORCES; i++) {
+        const tn_link_force *lf = &in->force[i];
+        tw p[3], f[3];
+        if (lf->link < 0 || lf->link >= m->nlink)
+            continue;
+        tw_all3(lf->point, p);
+        tw_all3(lf->force, f);
+        tw_point_force(m, s, lf->link, p, f, tw_not(TW_NONE));
+        linked = 1;
+    }
+    for (i = 0; i < in->npush && i < TN_MAX_PUSHES; i++) {
+        /* on or off for a whole step, by its start time, with a half-step tolerance so that
+         * float rounding of the clock cannot drop a step */
+        const tn_push *p = &in->push[i];
+        double h = m->opt.timestep;
+        tw t = s->work.step_start, w[3], f[3];
+        const tw *R, *origin;
+        tw_mask on;
+        if (p->link < 0 || p->link >= m->nlink)
+            continue;
+        on = tw_not(TW_LT(t, tw_all(p->start - 0.5 * h)) |
+                    TW_GE(t, tw_all(p->start + p->duration - 0.5 * h)));
+        if (!tw_any(on))
+            continue;
+        R = s->work.R[m->link_body[p->link]];
+        origin = s->work.p[m->link_body[p->link]];
+        tw_all3(p->point, w);
+        tw_mat_vec(R, w, w);
+        w[0] = origin[0] + w[0];
+        w[1] = origin[1] + w[1];
+        w[2] = origin[2] + w[2];
+        tw_all3(p->force, f);
+        tw_point_force(m, s, p->link, w, f, on);
+        linked = 1;
+    }
+    if (in->control) {
+        tw_control(m, in->control, s->q, s->v, s->time, kp, target, s->qfrc_control);
+        for (i = 0; i < nv; i++)
+            s->qfrc[i] += s->qfrc_control[i];
+    }
+    return linked;
+}
+
+#endif

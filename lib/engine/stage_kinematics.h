@@ -1,0 +1,114 @@
+/* Stage: forward kinematics of the bodies (Featherstone 4.2, revolute), written once for every
+ * width (width.h). The includer defines TW_STATE, the state type of its width: tn_state for
+ * one state, the lanes' state for several; both have the fields used here (q, v, work.*). */
+#ifndef TENTOU_STAGE_KINEMATICS_H
+#define TENTOU_STAGE_KINEMATICS_H
+
+#include "tentou/model.h"
+#include "stage_spatial.h"
+
+/* body b, rotating about its own axis k (a constant here) by its DOF's angle */
+TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, int rq, int rv)
+{
+    int p = m->body_parent[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
+    tw th = m->body_sign[b] * s->q[rq + b - 1], qd = m->body_sign[b] * s->v[rv + b - 1];
+    tw c, sn, *vel = s->work.vel[b], *cc = s->work.c[b], *R = s->work.R[b];
+    const tw *Rp = s->work.R[p];
+    tw_sincos(th, &sn, &c);
+    s->work.cs[b][0] = c;
+    s->work.cs[b][1] = sn;
+    /* R = Rp Rk(th): columns i and j turn, column k stays */
+    for (a = 0; a < 3; a++) {
+        R[3 * a + k] = Rp[3 * a + k];
+        R[3 * a + i] = c * Rp[3 * a + i] + sn * Rp[3 * a + j];
+        R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
+    }
+    if (m->body_shifted[b]) {
+        tw r[3], rw[3];
+        tw_all3(m->body_offset[b], r);
+        tw_mat_vec(Rp, r, rw);
+        s->work.p[b][0] = s->work.p[p][0] + rw[0];
+        s->work.p[b][1] = s->work.p[p][1] + rw[1];
+        s->work.p[b][2] = s->work.p[p][2] + rw[2];
+        tw_motion_to_child(k, c, sn, r, s->work.vel[p], vel);
+    } else {
+        s->work.p[b][0] = s->work.p[p][0];
+        s->work.p[b][1] = s->work.p[p][1];
+        s->work.p[b][2] = s->work.p[p][2];
+        tw_rot_axis(k, c, -sn, s->work.vel[p], vel);
+        tw_rot_axis(k, c, -sn, s->work.vel[p] + 3, vel + 3);
+    }
+    vel[k] += qd;
+    /* c = vel x S qd, S = e_k (angular): w x (qd e_k) has w_j qd at i and -w_i qd at j */
+    cc[k] = cc[3 + k] = tw_all(0.0);
+    cc[i] = vel[j] * qd;
+    cc[j] = -vel[i] * qd;
+    cc[3 + i] = vel[3 + j] * qd;
+    cc[3 + j] = -vel[3 + i] * qd;
+}
+
+/* The per-body scratch (cs, R, p, vel, c) from q and v. */
+static inline void tw_kinematics_bodies(const tn_model *m, TW_STATE *s)
+{
+    const tw *q = s->q, *v = s->v;
+    int b, i;
+    /* the root: free (position + quaternion, body-frame velocity) or fixed at the origin */
+    if (m->floating) {
+        tw_quat_to_mat(q + 3, s->work.R[0]);
+        s->work.p[0][0] = q[0]; s->work.p[0][1] = q[1]; s->work.p[0][2] = q[2];
+        s->work.vel[0][0] = v[3]; s->work.vel[0][1] = v[4]; s->work.vel[0][2] = v[5];
+        s->work.vel[0][3] = v[0]; s->work.vel[0][4] = v[1]; s->work.vel[0][5] = v[2];
+    } else {
+        for (i = 0; i < 9; i++)
+            s->work.R[0][i] = tw_all(i % 4 == 0 ? 1.0 : 0.0);
+        for (i = 0; i < 3; i++)
+            s->work.p[0][i] = tw_all(0.0);
+        for (i = 0; i < 6; i++)
+            s->work.vel[0][i] = tw_all(0.0);
+    }
+    for (i = 0; i < 6; i++)
+        s->work.c[0][i] = tw_all(0.0);
+    for (b = 1; b < m->nbody; b++)
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_body_kinematics, m, s, b, m->floating ? 7 : 0,
+                         m->floating ? 6 : 0);
+}
+
+/* The world velocity of a point given in link l's frame (local), from the body scratch. */
+TW_INLINE void tw_link_point_velocity(const tn_model *m, const TW_STATE *s, int l,
+                                      const tw local[3], tw v[3])
+{
+    int b = m->link_body[l];
+    const tw *vel = s->work.vel[b];
+    tw vb[3];
+    /* body-frame velocity of the point: v_origin + w x local, then to world */
+    tw_cross(vel, local, vb);
+    vb[0] += vel[3]; vb[1] += vel[4]; vb[2] += vel[5];
+    tw_mat_vec(s->work.R[b], vb, v);
+}
+
+/* The fastest speed of any link's centre of mass (m/s), from the body scratch: the
+ * episode's "still moving" test. As tn_point_world then tn_point_velocity would compute it
+ * from the link outputs of tn_kinematics (the link's pose is its body's). */
+static inline tw tw_max_link_speed(const tn_model *m, const TW_STATE *s)
+{
+    tw top = tw_all(0.0);
+    int l;
+    for (l = 0; l < m->nlink; l++) {
+        int b = m->link_body[l];
+        const tw *R = s->work.R[b], *p = s->work.p[b], *vel = s->work.vel[b];
+        tw c[3], d[3], lin[3], ang[3], t[3], v[3], sp;
+        tw_all3(m->link_com[l], t);
+        tw_mat_vec(R, t, t);
+        c[0] = p[0] + t[0]; c[1] = p[1] + t[1]; c[2] = p[2] + t[2];
+        tw_mat_vec(R, vel + 3, lin);
+        tw_mat_vec(R, vel, ang);
+        d[0] = c[0] - p[0]; d[1] = c[1] - p[1]; d[2] = c[2] - p[2];
+        tw_cross(ang, d, t);
+        v[0] = lin[0] + t[0]; v[1] = lin[1] + t[1]; v[2] = lin[2] + t[2];
+        sp = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        top = tw_sel(TW_GT(sp, top), sp, top);
+    }
+    return tw_sqrt(top);
+}
+
+#endif

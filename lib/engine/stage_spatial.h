@@ -1,0 +1,202 @@
+/* The spatial algebra of the stages, in the numbers of one width (width.h): the operations of
+ * spatial.h that a step needs, written once for every width. Conventions as spatial.h:
+ * spatial vectors [angular; linear], inertia blocks {A, B, C} packed in 21 numbers, a revolute
+ * body's transform E rotating by -angle about its axis k (cosine c, sine s). */
+#ifndef TENTOU_STAGE_SPATIAL_H
+#define TENTOU_STAGE_SPATIAL_H
+
+#include "width.h"
+
+TW_INLINE void tw_cross(const tw a[3], const tw b[3], tw out[3])
+{
+    tw x = a[1] * b[2] - a[2] * b[1];
+    tw y = a[2] * b[0] - a[0] * b[2];
+    tw z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+TW_INLINE void tw_mat_vec(const tw M[9], const tw v[3], tw out[3])
+{
+    tw x = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
+    tw y = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
+    tw z = M[6] * v[0] + M[7] * v[1] + M[8] * v[2];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+TW_INLINE void tw_mat_t_vec(const tw M[9], const tw v[3], tw out[3])
+{
+    tw x = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
+    tw y = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
+    tw z = M[2] * v[0] + M[5] * v[1] + M[8] * v[2];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+/* Rotation matrix of a quaternion (w, x, y, z), normalized first. */
+TW_INLINE void tw_quat_to_mat(const tw q[4], tw R[9])
+{
+    tw n = tw_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    tw w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
+    R[0] = 1 - 2 * (y * y + z * z); R[1] = 2 * (x * y - w * z);     R[2] = 2 * (x * z + w * y);
+    R[3] = 2 * (x * y + w * z);     R[4] = 1 - 2 * (x * x + z * z); R[5] = 2 * (y * z - w * x);
+    R[6] = 2 * (x * z - w * y);     R[7] = 2 * (y * z + w * x);     R[8] = 1 - 2 * (x * x + y * y);
+}
+
+/* packed symmetric S times v */
+TW_INLINE void tw_sym_vec(const tw S[6], const tw v[3], tw out[3])
+{
+    tw x = S[0] * v[0] + S[3] * v[1] + S[4] * v[2];
+    tw y = S[3] * v[0] + S[1] * v[1] + S[5] * v[2];
+    tw z = S[4] * v[0] + S[5] * v[1] + S[2] * v[2];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+TW_INLINE void tw_sym_unpack(const tw S[6], tw M[9])
+{
+    M[0] = S[0]; M[1] = S[3]; M[2] = S[4];
+    M[3] = S[3]; M[4] = S[1]; M[5] = S[5];
+    M[6] = S[4]; M[7] = S[5]; M[8] = S[2];
+}
+
+/* out = I [w; v] for inertia blocks I */
+TW_INLINE void tw_inertia_mul(const tw I[21], const tw m[6], tw out[6])
+{
+    const tw *A = I, *B = I + 6, *C = I + 15;
+    tw a[3], b[3], c[3], d[3];
+    tw_sym_vec(A, m, a);
+    tw_mat_vec(B, m + 3, b);
+    tw_mat_t_vec(B, m, c);
+    tw_sym_vec(C, m + 3, d);
+    out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
+    out[3] = c[0] + d[0]; out[4] = c[1] + d[1]; out[5] = c[2] + d[2];
+}
+
+/* force cross product: out = m x* f */
+TW_INLINE void tw_force_cross(const tw m[6], const tw f[6], tw out[6])
+{
+    tw a[3], b[3], c[3];
+    tw_cross(m, f, a);
+    tw_cross(m + 3, f + 3, b);
+    tw_cross(m, f + 3, c);
+    out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
+    out[3] = c[0]; out[4] = c[1]; out[5] = c[2];
+}
+
+/* ---- the transforms of a revolute body about axis k (k a constant where they are used) ---- */
+
+/* rotation of v by +angle about axis k */
+TW_INLINE void tw_rot_axis(int k, tw c, tw s, const tw v[3], tw out[3])
+{
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    tw vi = v[i], vj = v[j];
+    out[k] = v[k];
+    out[i] = c * vi - s * vj;
+    out[j] = s * vi + c * vj;
+}
+
+/* motion, parent -> child: [E w; E (v - r x w)] */
+TW_INLINE void tw_motion_to_child(int k, tw c, tw s, const tw r[3], const tw m[6], tw out[6])
+{
+    tw t[3];
+    tw_cross(r, m, t);
+    t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
+    tw_rot_axis(k, c, -s, m, out);
+    tw_rot_axis(k, c, -s, t, out + 3);
+}
+
+/* force, child -> parent: [E^T n + r x E^T f; E^T f] */
+TW_INLINE void tw_force_to_parent(int k, tw c, tw s, const tw r[3], const tw f[6], tw out[6])
+{
+    tw n[3], g[3], t[3];
+    tw_rot_axis(k, c, s, f, n);
+    tw_rot_axis(k, c, s, f + 3, g);
+    tw_cross(r, g, t);
+    out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
+    out[3] = g[0]; out[4] = g[1]; out[5] = g[2];
+}
+
+/* M <- R M R^T for R the rotation by +angle about axis k (M full 3x3, in place) */
+TW_INLINE void tw_sandwich(int k, tw c, tw s, tw M[9])
+{
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    tw ii = M[3 * i + i], ij = M[3 * i + j], ji = M[3 * j + i], jj = M[3 * j + j];
+    tw ik = M[3 * i + k], jk = M[3 * j + k], ki = M[3 * k + i], kj = M[3 * k + j];
+    tw cc = c * c, ss = s * s, cs = c * s;
+    M[3 * i + i] = cc * ii - cs * (ij + ji) + ss * jj;
+    M[3 * i + j] = cs * (ii - jj) + cc * ij - ss * ji;
+    M[3 * j + i] = cs * (ii - jj) + cc * ji - ss * ij;
+    M[3 * j + j] = ss * ii + cs * (ij + ji) + cc * jj;
+    M[3 * i + k] = c * ik - s * jk;
+    M[3 * j + k] = s * ik + c * jk;
+    M[3 * k + i] = c * ki - s * kj;
+    M[3 * k + j] = s * ki + c * kj;
+}
+
+/* the same for a packed symmetric matrix, directly on its six entries */
+TW_INLINE void tw_sandwich_sym(int k, tw c, tw s, tw S[6])
+{
+    static const int pair[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed index of (a, b) */
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    int ii = pair[i][i], jj = pair[j][j], ij = pair[i][j], ik = pair[i][k], jk = pair[j][k];
+    tw Sii = S[ii], Sjj = S[jj], Sij = S[ij], Sik = S[ik], Sjk = S[jk];
+    tw cc = c * c, ss = s * s, cs2 = 2.0 * c * s;
+    S[ii] = cc * Sii - cs2 * Sij + ss * Sjj;
+    S[jj] = ss * Sii + cs2 * Sij + cc * Sjj;
+    S[ij] = 0.5 * cs2 * (Sii - Sjj) + (cc - ss) * Sij;
+    S[ik] = c * Sik - s * Sjk;
+    S[jk] = s * Sik + c * Sjk;
+}
+
+/* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
+ * the body sits at its parent's origin, as every DOF after a joint's first does) */
+TW_INLINE void tw_inertia_to_parent_add(int k, tw c, tw s, const tw r[3], int shifted,
+                                        const tw I[21], tw out[21])
+{
+    tw A[6], B[9], C[6];
+    int a, b;
+    memcpy(A, I, sizeof A);
+    memcpy(B, I + 6, sizeof B);
+    memcpy(C, I + 15, sizeof C);
+    tw_sandwich_sym(k, c, s, A);
+    tw_sandwich(k, c, s, B);
+    tw_sandwich_sym(k, c, s, C);
+    if (shifted) {
+        /* A'' = A - B rx + rx B^T - rx C rx, B'' = B + rx C; row a of (B rx) is B_a x r */
+        tw Cf[9], rxC[9], BrX[9], Af[9];
+        tw_sym_unpack(C, Cf);
+        for (b = 0; b < 3; b++) { /* column b of rx C is r x C[:,b] */
+            tw col[3], t[3];
+            col[0] = Cf[b]; col[1] = Cf[3 + b]; col[2] = Cf[6 + b];
+            tw_cross(r, col, t);
+            rxC[b] = t[0]; rxC[3 + b] = t[1]; rxC[6 + b] = t[2];
+        }
+        for (a = 0; a < 3; a++)
+            tw_cross(B + 3 * a, r, BrX + 3 * a);
+        /* rx C rx: row a of (rxC) rx is rxC_a x r; rx B^T = -(B rx)^T */
+        tw_sym_unpack(A, Af);
+        for (a = 0; a < 3; a++) {
+            tw t[3];
+            tw_cross(rxC + 3 * a, r, t);
+            for (b = 0; b < 3; b++)
+                Af[3 * a + b] += -BrX[3 * a + b] - BrX[3 * b + a] - t[b];
+        }
+        A[0] = Af[0]; A[1] = Af[4]; A[2] = Af[8]; A[3] = Af[1]; A[4] = Af[2]; A[5] = Af[5];
+        for (a = 0; a < 9; a++)
+            B[a] += rxC[a];
+    }
+    for (a = 0; a < 6; a++) {
+        out[a] += A[a];
+        out[15 + a] += C[a];
+    }
+    for (a = 0; a < 9; a++)
+        out[6 + a] += B[a];
+}
+
+/* each axis its own copy of f, so that the index arithmetic folds away */
+#define TW_AXIS_DISPATCH(k, f, ...)                                                             \
+    do {                                                                                        \
+        if ((k) == 0) f(0, __VA_ARGS__);                                                        \
+        else if ((k) == 1) f(1, __VA_ARGS__);                                                   \
+        else f(2, __VA_ARGS__);                                                                 \
+    } while (0)
+
+#endif

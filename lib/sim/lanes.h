@@ -1,0 +1,44 @@
+/* Lanes: several episodes of one scenario stepped side by side, one per SIMD lane -- what the
+ * GA's evaluations run on (lib/evolve/fitness.c). 8 lanes with AVX-512 (lanes8.c), 4 with
+ * AVX2 (lanes4.c), chosen at run time from the processor; elsewhere the one-by-one path runs.
+ * Each lane's damage is bit-identical to tn_episode_run's for the same genome. */
+#ifndef TENTOU_LANES_H
+#define TENTOU_LANES_H
+
+#include <stddef.h>
+
+#include "tentou/scenario.h"
+
+/* x86 builds compile lanes4.c and lanes8.c for their instructions (the Makefile) */
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
+#define TNI_LANES_X86 1
+#else
+#define TNI_LANES_X86 0
+#endif
+
+/* Where a lane's genomes come from and its damages go (the GA's queue, through fitness.c). */
+typedef struct tnl_source {
+    int (*take)(void *user, double *genes); /* next genome into genes: its ticket, -1 if none */
+    void (*put)(void *user, int ticket, double damage); /* +inf when the episode failed */
+    void *user;
+} tnl_source;
+
+/* The widest lanes that can run scenario sc on this processor, at most `most`: 8, 4, or 1
+ * (none: rk4, a floating root and a settled start are needed, and the instructions). */
+int tni_lanes_width(const tn_scenario *sc, int most);
+/* What runs at that width, in words ("8 lanes (AVX-512)", "one by one"). */
+const char *tni_lanes_name(int width);
+/* A lane state of that width (4 or 8), aligned for its vectors; NULL when out of memory. */
+void *tni_lanes_new(int width);
+void tni_lanes_free(void *s);
+/* Runs the episode of every genome src gives, `width` at a time on state s, refilling a lane
+ * as soon as its episode ends. */
+void tni_lanes_run(int width, const tn_scenario *sc, void *s, const tnl_source *src);
+
+/* the two widths (lanes4.c, lanes8.c): the size of their state, their run */
+size_t tni_lanes4_size(void);
+void tni_lanes4_run(const tn_scenario *sc, void *s, const tnl_source *src);
+size_t tni_lanes8_size(void);
+void tni_lanes8_run(const tn_scenario *sc, void *s, const tnl_source *src);
+
+#endif
