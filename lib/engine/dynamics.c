@@ -96,10 +96,13 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
     tn_kinematics(m, s);
     for (b = 0; b < m->nbody; b++)
         tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], Ic[b]);
-    for (b = m->nbody - 1; b >= 1; b--)
+    for (b = m->nbody - 1; b >= 1; b--) {
+        double I[21]; /* turned on the way: Ic[b] is needed again below */
+        memcpy(I, Ic[b], sizeof I);
         TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, s->work.cs[b][0],
-                         s->work.cs[b][1], m->body_offset[b], m->body_shifted[b], Ic[b],
+                         s->work.cs[b][1], m->body_offset[b], m->body_shifted[b], I,
                          Ic[m->body_parent[b]]);
+    }
     memset(M, 0, sizeof(double) * (size_t)nv * (size_t)nv);
 
     for (b = 1; b < m->nbody; b++) {

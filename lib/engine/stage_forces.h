@@ -149,14 +149,14 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
     for (l = 0; l < m->nlink; l++) {
         tw centre[3], axis[3][3], *total = s->link_floor_force[l];
         total[0] = total[1] = total[2] = tw_all(0.0);
-        for (k = 0; k < TN_BOX_CORNERS; k++)
-            for (i = 0; i < 3; i++)
-                s->contact_force[l][k][i] = tw_all(0.0);
-        if (m->link_box_size[l][0] <= 0)
+        if (m->link_box_size[l][0] <= 0 ||
+            !tw_any(tw_not(TW_GE(tw_box_in_world(m, s, l, centre, axis),
+                                 tw_all(m->opt.floor_height))))) {
+            for (k = 0; k < TN_BOX_CORNERS; k++) /* no corner of it near the floor */
+                for (i = 0; i < 3; i++)
+                    s->contact_force[l][k][i] = tw_all(0.0);
             continue;
-        if (!tw_any(tw_not(TW_GE(tw_box_in_world(m, s, l, centre, axis),
-                                 tw_all(m->opt.floor_height)))))
-            continue;
+        }
         for (k = 0; k < TN_BOX_CORNERS; k++) {
             tw *p = s->contact_pos[l][k], f[3];
             tw_mask pushing;
@@ -168,13 +168,13 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
                 p[1] += sg * axis[a][1];
                 p[2] += sg * axis[a][2];
             }
-            tw_corner_force(m, s, l, k, p, &pushing, f);
+            tw_corner_force(m, s, l, k, p, &pushing, f); /* 0 where not pushing */
+            for (i = 0; i < 3; i++)
+                s->contact_force[l][k][i] = f[i];
             if (!tw_any(pushing))
                 continue;
-            for (i = 0; i < 3; i++) {
-                s->contact_force[l][k][i] = f[i];
+            for (i = 0; i < 3; i++)
                 TW_ADD_WHERE(pushing, total[i], f[i]);
-            }
             if (apply)
                 tw_point_force(m, s, l, p, f, pushing);
             touching++;

@@ -147,15 +147,13 @@ TW_INLINE void tw_sandwich_sym(int k, tw c, tw s, tw S[6])
 }
 
 /* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
- * the body sits at its parent's origin, as every DOF after a joint's first does) */
-TW_INLINE void tw_inertia_to_parent_add(int k, tw c, tw s, const tw r[3], int shifted,
-                                        const tw I[21], tw out[21])
+ * the body sits at its parent's origin, as every DOF after a joint's first does). I is turned
+ * in place on the way (ABA needs it no more; CRBA passes a copy). */
+TW_INLINE void tw_inertia_to_parent_add(int k, tw c, tw s, const tw r[3], int shifted, tw I[21],
+                                        tw out[21])
 {
-    tw A[6], B[9], C[6];
+    tw *A = I, *B = I + 6, *C = I + 15;
     int a, b;
-    memcpy(A, I, sizeof A);
-    memcpy(B, I + 6, sizeof B);
-    memcpy(C, I + 15, sizeof C);
     tw_sandwich_sym(k, c, s, A);
     tw_sandwich(k, c, s, B);
     tw_sandwich_sym(k, c, s, C);

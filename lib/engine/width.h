@@ -58,19 +58,14 @@ typedef long long tw_mask __attribute__((vector_size(TNI_W * sizeof(long long)))
 #define TW_EQ(a, b) ((tw_mask)((a) == (b)))
 #define TW_NONE ((tw_mask){0})
 
-TW_INLINE tw tw_all(double x)
-{
-    return x - (tw){0}; /* x in every lane (x - +0 is x, -0 included) */
-}
+#if TNI_W == 4
+TW_INLINE tw tw_all(double x) { return (tw)_mm256_set1_pd(x); }
+TW_INLINE int tw_any(tw_mask m) { return _mm256_movemask_pd((__m256d)m) != 0; }
+#else
+TW_INLINE tw tw_all(double x) { return (tw)_mm512_set1_pd(x); }
+TW_INLINE int tw_any(tw_mask m) { return _mm512_test_epi64_mask((__m512i)m, (__m512i)m) != 0; }
+#endif
 TW_INLINE tw_mask tw_not(tw_mask m) { return ~m; }
-TW_INLINE int tw_any(tw_mask m)
-{
-    long long any = 0;
-    int i;
-    for (i = 0; i < TNI_W; i++)
-        any |= m[i];
-    return any != 0;
-}
 TW_INLINE tw tw_sel(tw_mask m, tw yes, tw no)
 {
     return (tw)(((tw_mask)yes & m) | ((tw_mask)no & ~m));
