@@ -231,6 +231,49 @@ static void pendulum_period(void **ctx)
     tn_state_free(s);
 }
 
+/* A prismatic DOF: a slide tilted by a hinge carries its mass along its own axis. On a slide
+ * along Z (sign -1) after a hinge about Y at angle a, a point mass m at rest falls along the
+ * slide at qdd = g cos a (the hinge's own acceleration is across the slide), RNEA holds it
+ * with tau = -m g cos a, its mass-matrix entry is m and it sits at (-d sin a, 0, -d cos a);
+ * an unknown joint type is an error. */
+static void prismatic_slide(void **ctx)
+{
+    static tn_model m;
+    tn_state *s;
+    tn_error err;
+    double mass = 3.0, I[6] = {0.01, 0.01, 0.01, 0, 0, 0}, zero[3] = {0, 0, 0}, a = 0.6;
+    double qacc[TN_MAX_NV], tau[TN_MAX_NV], M[4], g = 9.81;
+    (void)ctx;
+    tn_model_init(&m, "slide", 0);
+    tn_model_add_link(&m, "base", -1, NULL, zero, 1.0, zero, I, NULL);
+    tn_model_add_link(&m, "carriage", 0, "rail", zero, mass, zero, I, NULL);
+    assert_int_equal(tn_model_add_dof(&m, "tilt", TN_AXIS_Y, 1.0, "tilt", NULL), 0);
+    assert_int_equal(tn_model_add_joint_dof(&m, "slide", TN_JOINT_PRISMATIC, TN_AXIS_Z, -1.0,
+                                            "slide", NULL), 1);
+    assert_int_equal(tn_model_add_joint_dof(&m, "bad", (tn_joint_type)7, TN_AXIS_X, 1.0, "x",
+                                            &err), -1);
+    assert_non_null(strstr(err.message, "unknown joint type 7"));
+    assert_int_equal(tn_model_finish(&m, NULL), TN_OK);
+    assert_int_equal(m.body_type[2], TN_JOINT_PRISMATIC);
+    s = tn_state_new(&m);
+    s->q[0] = a;
+    s->q[1] = 0.2; /* 0.2 m along -Z of the tilted frame */
+    tn_aba(&m, s, NULL, NULL, qacc);
+    assert_true(fabs(qacc[1] - g * cos(a)) < 1e-12);
+    tn_rnea(&m, s, (double[2]){0, 0}, NULL, tau);
+    assert_true(fabs(tau[1] + mass * g * cos(a)) < 1e-12);
+    tn_crba(&m, s, M);
+    assert_true(fabs(M[3] - mass) < 1e-12); /* the slide's own inertia is its mass */
+    assert_true(fabs(M[1]) < 1e-12);        /* along the slide, no coupling to the turn */
+    {
+        tn_kinematics(&m, s);
+        /* the carriage 0.2 m along the tilted -Z axis */
+        assert_true(fabs(s->link_pos[1][0] + 0.2 * sin(a)) < 1e-15);
+        assert_true(fabs(s->link_pos[1][2] + 0.2 * cos(a)) < 1e-15);
+    }
+    tn_state_free(s);
+}
+
 /* A free body's centre of mass follows the parabola p0 + v0 t + g t^2 / 2, whatever it spins. */
 static void free_body_parabola(void **ctx)
 {
@@ -401,6 +444,7 @@ int main(void)
         cmocka_unit_test(gravity_tumbling_conserves_energy),
         cmocka_unit_test(pendulum_period),
         cmocka_unit_test(free_body_parabola),
+        cmocka_unit_test(prismatic_slide),
         cmocka_unit_test(ball_equals_three_hinges),
         cmocka_unit_test(bit_identical_runs),
         cmocka_unit_test(nonfinite_is_reported),

@@ -43,6 +43,8 @@ static const bad_case bad_cases[] = {
      "anchors are not supported"},
     {"bad-axis.yaml", NULL, TN_ERR_SCHEMA, 16, 29,
      "expected one of X, Y, Z for 'axis'"},
+    {"bad-joint-type.yaml", NULL, TN_ERR_SCHEMA, 16, 29,
+     "expected one of revolute, prismatic for 'type'"},
     {"bad-com.yaml", NULL, TN_ERR_SCHEMA, 13, 59,
      "expected a number from 0 to 1 for 'com'"},
     {"bad-comments-only.yaml", NULL, TN_ERR_PARSE, 1, 1,

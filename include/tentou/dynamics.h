@@ -93,6 +93,7 @@ typedef struct tn_state {
     /* scratch of the algorithms (private: layout may change) */
     struct {
         double cs[TN_MAX_BODIES][2];    /* cosine and sine of the body's joint angle */
+        double r[TN_MAX_BODIES][3];     /* body origin in the parent frame */
         double R[TN_MAX_BODIES][9];     /* body-to-world rotation */
         double p[TN_MAX_BODIES][3];     /* body origin in world */
         double vel[TN_MAX_BODIES][6];   /* spatial velocity [w; v], body coordinates */

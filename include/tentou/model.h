@@ -1,8 +1,9 @@
 /* tentou: the model -- everything a simulation reads and never changes.
  *
  * A model is a tree of links rooted at link 0. Each other link hangs from its parent by one
- * joint of 1 to 3 rotational DOFs about the link's own X, Y or Z axis, composed in the order
- * they were added (the first is nearest the parent). At q = 0 every link frame is parallel to
+ * joint of 1 to 3 DOFs, each turning about (revolute) or sliding along (prismatic) the link's
+ * own X, Y or Z axis, composed in the order they were added (the first is nearest the
+ * parent). At q = 0 every link frame is parallel to
  * the root frame; a joint's centre is the child's frame origin. The generalized coordinate of
  * a DOF is its anatomical angle: the joint rotates by dof_sign * q about dof_axis, so a range
  * table written in anatomical signs maps onto q directly.
@@ -20,6 +21,9 @@ extern "C" {
 #endif
 
 typedef enum tn_axis { TN_AXIS_X = 0, TN_AXIS_Y = 1, TN_AXIS_Z = 2 } tn_axis;
+/* How a DOF moves its link: turning about its axis by dof_sign * q (rad), or sliding along it
+ * by dof_sign * q (m). Any other value is an error (tn_model_finish). */
+typedef enum tn_joint_type { TN_JOINT_REVOLUTE = 0, TN_JOINT_PRISMATIC = 1 } tn_joint_type;
 typedef enum tn_integrator { TN_RK4 = 0, TN_SEMI_IMPLICIT = 1 } tn_integrator;
 
 /* Simulation options: how a step advances, and the floor it may hit. */
@@ -66,6 +70,7 @@ typedef struct tn_model {
     char dof_name[TN_MAX_DOFS][TN_NAME_MAX];    /* unique, e.g. "r_knee_y" */
     char dof_motion[TN_MAX_DOFS][TN_NAME_MAX];  /* anatomical meaning of +q, e.g. "flexion" */
     int dof_link[TN_MAX_DOFS];                  /* link whose joint this DOF belongs to */
+    int dof_type[TN_MAX_DOFS];                  /* tn_joint_type: revolute or prismatic */
     int dof_axis[TN_MAX_DOFS];                  /* tn_axis in the link frame */
     double dof_sign[TN_MAX_DOFS];               /* +1 or -1: rotation = dof_sign * q about dof_axis */
     double dof_range[TN_MAX_DOFS][2];           /* movable range [min, max] of q (rad) */
@@ -78,10 +83,12 @@ typedef struct tn_model {
     /* internal bodies (nbody), derived by tn_model_finish; body 0 is the root */
     int body_parent[TN_MAX_BODIES];             /* parent body, -1 for the root; parent < child */
     int body_link[TN_MAX_BODIES];               /* link the body belongs to */
+    int body_type[TN_MAX_BODIES];               /* tn_joint_type of its DOF */
     int body_axis[TN_MAX_BODIES];               /* tn_axis of its DOF (unused for the root) */
     double body_sign[TN_MAX_BODIES];            /* its dof_sign */
     double body_offset[TN_MAX_BODIES][3];       /* origin in the parent body frame at q = 0 (m) */
-    int body_shifted[TN_MAX_BODIES];            /* 1 when body_offset is not zero */
+    int body_shifted[TN_MAX_BODIES];            /* 1 when its origin may be off its parent's
+                                                 * (body_offset not zero, or prismatic) */
     double body_mass[TN_MAX_BODIES];            /* mass (kg); 0 for bodies inside a joint */
     double body_h[TN_MAX_BODIES][3];            /* first moment m * c (kg m) */
     double body_I[TN_MAX_BODIES][6];            /* rotational inertia about the body origin */
@@ -100,9 +107,14 @@ TN_API tn_options tn_options_default(void);
 TN_API int tn_model_add_link(tn_model *m, const char *name, int parent, const char *joint,
                              const double offset[3], double mass, const double com[3],
                              const double inertia[6], tn_error *err);
-/* Appends a DOF to the joint of the most recently added link. Returns its index or -1. */
+/* Appends a revolute DOF to the joint of the most recently added link. Returns its index or
+ * -1. */
 TN_API int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
                             const char *motion, tn_error *err);
+/* The same for a DOF of any type (revolute or prismatic); a prismatic DOF's range defaults
+ * to [-1, 1] m. */
+TN_API int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type,
+                                  tn_axis axis, double sign, const char *motion, tn_error *err);
 /* Validates m and derives the internal bodies and totals; call it once after building. */
 TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
 

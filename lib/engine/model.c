@@ -105,6 +105,12 @@ int tn_model_add_link(tn_model *m, const char *name, int parent, const char *joi
 int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
                      const char *motion, tn_error *err)
 {
+    return tn_model_add_joint_dof(m, name, TN_JOINT_REVOLUTE, axis, sign, motion, err);
+}
+
+int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn_axis axis,
+                           double sign, const char *motion, tn_error *err)
+{
     int l = m->nlink - 1, j = m->ndof;
     if (!name_ok(name, err, "DOF"))
         return -1;
@@ -126,8 +132,15 @@ int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
                      name);
         return -1;
     }
-    if (m->link_dof_num[l] > 0 && m->dof_axis[j - 1] == (int)axis) {
-        /* two coaxial hinges at one point make the mass matrix singular */
+    if ((int)type != TN_JOINT_REVOLUTE && (int)type != TN_JOINT_PRISMATIC) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' has an unknown joint type %d "
+                     "(revolute %d or prismatic %d)", name, (int)type, TN_JOINT_REVOLUTE,
+                     TN_JOINT_PRISMATIC);
+        return -1;
+    }
+    if (m->link_dof_num[l] > 0 && m->dof_axis[j - 1] == (int)axis &&
+        m->dof_type[j - 1] == (int)type) {
+        /* two coaxial hinges (or slides) at one point make the mass matrix singular */
         tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' repeats the axis of the DOF before it",
                      name);
         return -1;
@@ -139,10 +152,11 @@ int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
     snprintf(m->dof_name[j], TN_NAME_MAX, "%s", name);
     snprintf(m->dof_motion[j], TN_NAME_MAX, "%s", motion ? motion : "");
     m->dof_link[j] = l;
+    m->dof_type[j] = (int)type;
     m->dof_axis[j] = (int)axis;
     m->dof_sign[j] = sign;
-    m->dof_range[j][0] = -TNI_PI;
-    m->dof_range[j][1] = TNI_PI;
+    m->dof_range[j][0] = type == TN_JOINT_PRISMATIC ? -1.0 : -TNI_PI;
+    m->dof_range[j][1] = type == TN_JOINT_PRISMATIC ? 1.0 : TNI_PI;
     m->dof_start[j] = 0.0;
     m->link_dof_num[l]++;
     m->ndof++;
@@ -180,6 +194,10 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
         m->total_mass += m->link_mass[l];
     }
     for (j = 0; j < m->ndof; j++) {
+        if (m->dof_type[j] != TN_JOINT_REVOLUTE && m->dof_type[j] != TN_JOINT_PRISMATIC)
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' has an unknown joint "
+                                "type %d (revolute %d or prismatic %d)", m->dof_name[j],
+                                m->dof_type[j], TN_JOINT_REVOLUTE, TN_JOINT_PRISMATIC);
         if (!(m->dof_range[j][0] <= m->dof_range[j][1]))
             return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' has min > max",
                                 m->dof_name[j]);
@@ -210,12 +228,14 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             j = b - 1;
             m->body_parent[b] = k == 0 ? m->link_body[m->link_parent[l]] : b - 1;
             m->body_link[b] = l;
+            m->body_type[b] = m->dof_type[j];
             m->body_axis[b] = m->dof_axis[j];
             m->body_sign[b] = m->dof_sign[j];
             if (k == 0)
                 memcpy(m->body_offset[b], m->link_offset[l], sizeof m->body_offset[b]);
             m->body_shifted[b] = m->body_offset[b][0] != 0.0 || m->body_offset[b][1] != 0.0 ||
-                                 m->body_offset[b][2] != 0.0;
+                                 m->body_offset[b][2] != 0.0 ||
+                                 m->dof_type[j] == TN_JOINT_PRISMATIC;
         }
         m->link_body[l] = first + n - 1;
     }

@@ -6,7 +6,7 @@
 #define TENTOU_STAGE_ABA_H
 
 #include "tentou/model.h"
-#include "stage_spatial.h"
+#include "stage_kinematics.h"
 
 /* Link forces (world force, world torque about the link origin) in body coordinates. A link
  * whose six numbers are all zero -- most links, most of the time -- is skipped and gets +0. */
@@ -76,12 +76,18 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     int p = m->body_parent[b], i;
     tw *IA = s->work.IA[b], *pA = s->work.pA[b], *U = s->work.U[b];
     tw *A = IA, *B = IA + 6, *C = IA + 15;
-    tw pa[6], Ic[6], w[6], fp[6], r[3], D, u, inv;
-    /* U = IA S with S = e_k on the angular side: A's column k over B's row k */
-    U[0] = A[col[k][0]]; U[1] = A[col[k][1]]; U[2] = A[col[k][2]];
-    U[3] = B[3 * k]; U[4] = B[3 * k + 1]; U[5] = B[3 * k + 2];
-    D = U[k];
-    u = m->body_sign[b] * tau - pA[k];
+    const tw *r = s->work.r[b];
+    tw pa[6], Ic[6], w[6], fp[6], D, u, inv;
+    int sd = tw_subspace(m, b);
+    if (sd == k) { /* U = IA S, S = e_k angular: A's column k over B's row k */
+        U[0] = A[col[k][0]]; U[1] = A[col[k][1]]; U[2] = A[col[k][2]];
+        U[3] = B[3 * k]; U[4] = B[3 * k + 1]; U[5] = B[3 * k + 2];
+    } else { /* S = e_k linear: B's column k over C's column k */
+        U[0] = B[k]; U[1] = B[3 + k]; U[2] = B[6 + k];
+        U[3] = C[col[k][0]]; U[4] = C[col[k][1]]; U[5] = C[col[k][2]];
+    }
+    D = U[sd];
+    u = m->body_sign[b] * tau - pA[sd];
     s->work.D[b] = D;
     s->work.u[b] = u;
     inv = 1.0 / D;
@@ -99,7 +105,6 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     tw_inertia_mul(IA, s->work.c[b], Ic);
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
-    tw_all3(m->body_offset[b], r);
     tw_inertia_to_parent_add(k, s->work.cs[b][0], s->work.cs[b][1], r, m->body_shifted[b], IA,
                              s->work.IA[p]);
     tw_force_to_parent(k, s->work.cs[b][0], s->work.cs[b][1], r, pa, fp);
@@ -111,15 +116,14 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
 TW_INLINE void tw_accelerate(int k, const tn_model *m, TW_STATE *s, int b, tw *qacc)
 {
     int p = m->body_parent[b], i;
-    tw *a = s->work.acc[b], qdd, r[3];
-    const tw *U = s->work.U[b];
-    tw_all3(m->body_offset[b], r);
+    tw *a = s->work.acc[b], qdd;
+    const tw *U = s->work.U[b], *r = s->work.r[b];
     tw_motion_to_child(k, s->work.cs[b][0], s->work.cs[b][1], r, s->work.acc[p], a);
     for (i = 0; i < 6; i++)
         a[i] += s->work.c[b][i];
     qdd = (s->work.u[b] - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] +
                            U[4] * a[4] + U[5] * a[5])) / s->work.D[b];
-    a[k] += qdd;
+    a[tw_subspace(m, b)] += qdd;
     *qacc = m->body_sign[b] * qdd;
 }
 

@@ -7,16 +7,39 @@
 #include "tentou/model.h"
 #include "stage_spatial.h"
 
-/* body b, rotating about its own axis k (a constant here) by its DOF's angle */
+/* The joint's motion subspace S of body b: the index of its unit vector in [angular;
+ * linear] -- e_k for a turn about axis k, e_{3+k} for a slide along it. Kinematics, ABA, RNEA
+ * and CRBA all ask this (with tw_jcalc, the joint routine of Featherstone 4.4 / RBDL's jcalc). */
+TW_INLINE int tw_subspace(const tn_model *m, int b)
+{
+    return m->body_axis[b] + (m->body_type[b] == TN_JOINT_PRISMATIC ? 3 : 0);
+}
+
+/* The joint routine: body b's transform from its parent for coordinate x = sign q about or
+ * along axis k -- the cosine and sine of its turn (1, 0 for a slide) into work.cs, its origin
+ * in the parent frame into work.r (body_offset, plus x along k for a slide). */
+TW_INLINE void tw_jcalc(int k, const tn_model *m, TW_STATE *s, int b, tw x)
+{
+    tw_all3(m->body_offset[b], s->work.r[b]);
+    if (m->body_type[b] == TN_JOINT_PRISMATIC) {
+        s->work.cs[b][0] = tw_all(1.0);
+        s->work.cs[b][1] = tw_all(0.0);
+        s->work.r[b][k] += x;
+    } else {
+        tw_sincos(x, &s->work.cs[b][1], &s->work.cs[b][0]);
+    }
+}
+
+/* body b, turning about or sliding along its own axis k (a constant here) by its DOF */
 TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, int rq, int rv)
 {
     int p = m->body_parent[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
-    tw th = m->body_sign[b] * s->q[rq + b - 1], qd = m->body_sign[b] * s->v[rv + b - 1];
+    tw qd = m->body_sign[b] * s->v[rv + b - 1];
     tw c, sn, *vel = s->work.vel[b], *cc = s->work.c[b], *R = s->work.R[b];
     const tw *Rp = s->work.R[p];
-    tw_sincos(th, &sn, &c);
-    s->work.cs[b][0] = c;
-    s->work.cs[b][1] = sn;
+    tw_jcalc(k, m, s, b, m->body_sign[b] * s->q[rq + b - 1]);
+    c = s->work.cs[b][0];
+    sn = s->work.cs[b][1];
     /* R = Rp Rk(th): columns i and j turn, column k stays */
     for (a = 0; a < 3; a++) {
         R[3 * a + k] = Rp[3 * a + k];
@@ -24,8 +47,8 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
         R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
     }
     if (m->body_shifted[b]) {
-        tw r[3], rw[3];
-        tw_all3(m->body_offset[b], r);
+        const tw *r = s->work.r[b];
+        tw rw[3];
         tw_mat_vec(Rp, r, rw);
         s->work.p[b][0] = s->work.p[p][0] + rw[0];
         s->work.p[b][1] = s->work.p[p][1] + rw[1];
@@ -37,6 +60,14 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
         s->work.p[b][2] = s->work.p[p][2];
         tw_rot_axis(k, c, -sn, s->work.vel[p], vel);
         tw_rot_axis(k, c, -sn, s->work.vel[p] + 3, vel + 3);
+    }
+    if (m->body_type[b] == TN_JOINT_PRISMATIC) {
+        /* c = vel x S qd, S = e_k linear: [0; w x qd e_k] */
+        vel[3 + k] += qd;
+        cc[0] = cc[1] = cc[2] = cc[3 + k] = tw_all(0.0);
+        cc[3 + i] = vel[j] * qd;
+        cc[3 + j] = -vel[i] * qd;
+        return;
     }
     vel[k] += qd;
     /* c = vel x S qd, S = e_k (angular): w x (qd e_k) has w_j qd at i and -w_i qd at j */

@@ -263,6 +263,11 @@ static tn_status write_bvh(const char *path, const tn_model *m, frame_fn frame, 
     long k;
     if (m->nlink < 1 || m->nbody != 1 + m->ndof)
         return tn_error_set(err, TN_ERR_MODEL, path, 0, 0, "the model is empty or not finished");
+    for (k = 0; k < m->ndof; k++)
+        if (m->dof_type[k] != TN_JOINT_REVOLUTE) /* BVH joints below the root only turn */
+            return tn_error_set(err, TN_ERR_MODEL, path, 0, 0, "DOF '%s' is not revolute: a BVH "
+                                "joint below the root has rotation channels only",
+                                m->dof_name[k]);
     if (nframe < 1 || nframe > MAX_FRAMES)
         return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "%ld frames (expected 1 to %ld)",
                             nframe, MAX_FRAMES);

@@ -28,7 +28,8 @@ static const char *const link_keys[] = {"name", "parent", "joint", "attach", "of
 static const char *const segment_keys[] = {"direction", "start", "proximal", "length",
                                            "mass", "com", "gyration", "sagittal", NULL};
 static const char *const box_keys[] = {"center", "size", NULL};
-static const char *const dof_keys[] = {"name", "axis", "sign", "motion", "range", "start",
+static const char *const joint_type_names[] = {"revolute", "prismatic", NULL};
+static const char *const dof_keys[] = {"name", "type", "axis", "sign", "motion", "range", "start",
                                        "damping", "limit_stiffness", "limit_damping",
                                        "torque_limit", NULL};
 static const char *const sexed_keys[] = {"male", "female", NULL};
@@ -216,8 +217,8 @@ static tn_status read_dof(body *b, const tni_ynode *d)
     tn_model *m = b->m;
     const tni_ynode *n;
     char name[TN_NAME_MAX], motion[TN_NAME_MAX];
-    double sign, range[2], start = 0.0;
-    int axis, j, k;
+    double sign, range[2], start = 0.0, unit;
+    int type = TN_JOINT_REVOLUTE, axis, j, k;
     dof_params p = b->def;
     tn_status st;
 
@@ -228,7 +229,8 @@ static tn_status read_dof(body *b, const tni_ynode *d)
     if ((j = tn_model_dof_index(m, name)) >= 0)
         return tni_yaml_error(b->f, n, b->err, "DOF '%s' is defined twice (first at line %d)",
                               name, b->dof_node[j]->line);
-    if ((st = tni_yaml_key_enum(b->f, d, "axis", 1, axis_names, &axis, b->err)) ||
+    if ((st = tni_yaml_key_enum(b->f, d, "type", 0, joint_type_names, &type, b->err)) ||
+        (st = tni_yaml_key_enum(b->f, d, "axis", 1, axis_names, &axis, b->err)) ||
         (st = tni_yaml_key_number(b->f, d, "sign", 1, &sign, b->err)))
         return st;
     if (sign != 1.0 && sign != -1.0)
@@ -237,12 +239,14 @@ static tn_status read_dof(body *b, const tni_ynode *d)
     if ((st = tni_yaml_key_name(b->f, d, "motion", 1, motion, sizeof motion, b->err)) ||
         (st = read_dof_params(b, d, &p)))
         return st;
-    if ((j = tn_model_add_dof(m, name, (tn_axis)axis, sign, motion, b->err)) < 0)
+    if ((j = tn_model_add_joint_dof(m, name, (tn_joint_type)type, (tn_axis)axis, sign, motion,
+                                    b->err)) < 0)
         return at_node(b, d, b->err ? b->err->code : TN_ERR_MODEL);
     b->dof_node[j] = n;
 
-    range[0] = m->dof_range[j][0] / DEG;
-    range[1] = m->dof_range[j][1] / DEG;
+    unit = type == TN_JOINT_PRISMATIC ? 1.0 : DEG; /* range and start in m, or in degrees */
+    range[0] = m->dof_range[j][0] / unit;
+    range[1] = m->dof_range[j][1] / unit;
     if ((n = tni_yaml_get(d, "range"))) {
         if ((st = tni_yaml_vector(b->f, n, 2, range, b->err)))
             return st;
@@ -257,8 +261,8 @@ static tn_status read_dof(body *b, const tni_ynode *d)
                               b->err, "start %g is outside the range [%g, %g]", start,
                               range[0], range[1]);
     for (k = 0; k < 2; k++)
-        m->dof_range[j][k] = range[k] * DEG;
-    m->dof_start[j] = start * DEG;
+        m->dof_range[j][k] = range[k] * unit;
+    m->dof_start[j] = start * unit;
     m->dof_damping[j] = p.damping;
     m->dof_limit_stiffness[j] = p.limit_stiffness;
     m->dof_limit_damping[j] = p.limit_damping;

@@ -1,4 +1,5 @@
-/* URDF writer: a model as links, revolute joints and massless links between the DOFs of a joint. */
+/* URDF writer: a model as links, revolute and prismatic joints and massless links between the
+ * DOFs of a joint. */
 #include "tentou/urdf.h"
 
 #include <errno.h>
@@ -113,7 +114,8 @@ static void out_joint(sink *s, const tn_model *m, int l, int j)
     axis[m->dof_axis[j]] = m->dof_sign[j];
     out(s, "  <joint name=\"");
     out_name(s, m->dof_name[j]);
-    out(s, "\" type=\"revolute\">\n    <parent link=\"");
+    out(s, "\" type=\"%s\">\n    <parent link=\"",
+        m->dof_type[j] == TN_JOINT_PRISMATIC ? "prismatic" : "revolute");
     if (first)
         out_name(s, m->link_name[m->link_parent[l]]);
     else

@@ -22,7 +22,7 @@ typedef struct tnl_state {
     tw link_floor_force[TN_MAX_LINKS][3];
     tw qfrc_passive[TN_MAX_NV], qfrc_control[TN_MAX_NV];
     struct {
-        tw cs[TN_MAX_BODIES][2], R[TN_MAX_BODIES][9], p[TN_MAX_BODIES][3];
+        tw cs[TN_MAX_BODIES][2], r[TN_MAX_BODIES][3], R[TN_MAX_BODIES][9], p[TN_MAX_BODIES][3];
         tw vel[TN_MAX_BODIES][6], c[TN_MAX_BODIES][6];
         tw IA[TN_MAX_BODIES][21], pA[TN_MAX_BODIES][6], U[TN_MAX_BODIES][6];
         tw D[TN_MAX_BODIES], u[TN_MAX_BODIES], acc[TN_MAX_BODIES][6], fext[TN_MAX_BODIES][6];
