@@ -329,6 +329,8 @@ static uint64_t hash_model(uint64_t h, const tn_model *m, const double *stance)
     for (l = 0; l < m->ndof; l++) {
         h = hash_string(h, m->dof_name[l]);
         H(m->dof_link[l]);
+        if (m->dof_type[l] != TN_JOINT_REVOLUTE) /* revolute: the fingerprints of before */
+            H(m->dof_type[l]);
         H(m->dof_axis[l]);
         H(m->dof_sign[l]);
         HN(m->dof_range[l], 2);
