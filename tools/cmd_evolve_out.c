@@ -9,7 +9,6 @@
 #include <sys/stat.h>
 
 #define GENOME_MAGIC "# tentou genome 1"
-#define DEG (180.0 / 3.14159265358979323846) /* degrees per radian */
 
 void tnt_evolve_paths_init(tnt_evolve_paths *p, const char *dir)
 {
@@ -183,9 +182,10 @@ static void put_fall(FILE *f, const char *name, const tn_scenario *sc, const tn_
     fprintf(f, "  end_time: %.9g   # s\n", d->time);
     fprintf(f, "  final_root: [%.6g, %.6g, %.6g]   # pelvis position at the end (m)\n", s->q[0],
             s->q[1], s->q[2]);
-    fprintf(f, "  final_pose:   # DOF angles at the end (degrees)\n");
+    fprintf(f, "  final_pose:   # DOF angles at the end (degrees; m for a prismatic DOF)\n");
     for (j = 0; j < m->ndof; j++)
-        fprintf(f, "    %s: %.4f\n", m->dof_name[j], s->q[7 * m->floating + j] * DEG);
+        fprintf(f, "    %s: %.4f\n", m->dof_name[j],
+                s->q[7 * m->floating + j] / tn_model_dof_unit(m, j));
     fprintf(f, "  links:   # weight, peak vertical force (N), first impact (s), speed (m/s)\n");
     for (l = 0; l < m->nlink; l++) {
         fprintf(f, "    %s: {weight: %.9g, peak_force: %.9g, first_impact: ", m->link_name[l],

@@ -118,6 +118,10 @@ TN_API int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type t
 /* Validates m and derives the internal bodies and totals; call it once after building. */
 TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
 
+/* What one unit of DOF dof's value in a file is in the model's units: pi / 180 for a
+ * revolute DOF (files give angles in degrees, the model radians), 1 for a prismatic one
+ * (metres in both). */
+TN_API double tn_model_dof_unit(const tn_model *m, int dof);
 TN_API int tn_model_link_index(const tn_model *m, const char *name); /* -1 when absent */
 TN_API int tn_model_dof_index(const tn_model *m, const char *name);  /* -1 when absent */
 /* Writes the start pose (root at rest at the origin, DOFs at dof_start) into q (nq). */

@@ -255,6 +255,11 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
     return TN_OK;
 }
 
+double tn_model_dof_unit(const tn_model *m, int dof)
+{
+    return m->dof_type[dof] == TN_JOINT_PRISMATIC ? 1.0 : TNI_PI / 180.0;
+}
+
 int tn_model_link_index(const tn_model *m, const char *name)
 {
     int i;

@@ -9,7 +9,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#define DEG (TNI_PI / 180.0)
 
 enum { SEX_MALE = 0, SEX_FEMALE = 1 };
 static const char *const sex_names[] = {"male", "female", NULL};
@@ -244,7 +243,7 @@ static tn_status read_dof(body *b, const tni_ynode *d)
         return at_node(b, d, b->err ? b->err->code : TN_ERR_MODEL);
     b->dof_node[j] = n;
 
-    unit = type == TN_JOINT_PRISMATIC ? 1.0 : DEG; /* range and start in m, or in degrees */
+    unit = tn_model_dof_unit(m, j); /* range and start in degrees, or in m */
     range[0] = m->dof_range[j][0] / unit;
     range[1] = m->dof_range[j][1] / unit;
     if ((n = tni_yaml_get(d, "range"))) {

@@ -5,7 +5,6 @@
 
 #include <string.h>
 
-#define DEG (TNI_PI / 180.0)
 
 static const char *const table_keys[] = {"name", "description", "dofs", NULL};
 static const char *const entry_keys[] = {"min", "max", "start", NULL};
@@ -43,9 +42,9 @@ static tn_status read_table(const tn_model *m, const tni_yfile *f, double (*rang
         if (s < lo || s > hi)
             return tni_yaml_error(f, n, err, "start %g is outside the range [%g, %g] of '%s'",
                                   s, lo, hi, e->key);
-        range[j][0] = lo * DEG;
-        range[j][1] = hi * DEG;
-        start[j] = s * DEG;
+        range[j][0] = lo * tn_model_dof_unit(m, j);
+        range[j][1] = hi * tn_model_dof_unit(m, j);
+        start[j] = s * tn_model_dof_unit(m, j);
         seen[j] = 1;
     }
     for (j = 0; j < m->ndof; j++)

@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEG (TNI_PI / 180.0)
 
 /* path resolved against the folder of the file that names it */
 static void resolve(const char *base, const char *rel, char *out, size_t size)
@@ -337,7 +336,7 @@ tn_status tn_keyframe_load(tn_control *c, const tn_model *m, const char *path, t
             (st = tni_yaml_key_nonnegative(&f, d, "kp", 1, &out.kp[j], err)) ||
             (st = tni_yaml_key_number(&f, d, "target", 1, &target, err)))
             goto done;
-        out.target[j] = target * DEG;
+        out.target[j] = target * tn_model_dof_unit(m, j);
     }
     *c = out;
 done:
