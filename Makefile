@@ -80,10 +80,11 @@ layering:
 	$(Q)sh scripts/layering.sh
 
 # the lanes' files, each for its vector instructions (lib/sim/lanes.h); only x86 has them
-ifneq ($(filter x86_64% i386% i486% i586% i686%,$(shell $(CC) -dumpmachine 2>/dev/null)),)
-$(B)/obj/lib/sim/lanes4.o $(B)/pic/lib/sim/lanes4.o: CFLAGS_EXTRA = -mavx2
-$(B)/obj/lib/sim/lanes8.o $(B)/pic/lib/sim/lanes8.o: CFLAGS_EXTRA = -mavx512f
-endif
+LANES_X86 := $(filter x86_64% i386% i486% i586% i686%,$(shell $(CC) -dumpmachine 2>/dev/null))
+LANES4_FLAGS := $(if $(LANES_X86),-mavx2)
+LANES8_FLAGS := $(if $(LANES_X86),-mavx512f)
+$(B)/obj/lib/sim/lanes4.o $(B)/pic/lib/sim/lanes4.o: CFLAGS_EXTRA = $(LANES4_FLAGS)
+$(B)/obj/lib/sim/lanes8.o $(B)/pic/lib/sim/lanes8.o: CFLAGS_EXTRA = $(LANES8_FLAGS)
 $(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 # the libraries export their TN_API functions only (test/exports.sh checks libtentou.so)
@@ -113,7 +114,7 @@ $(BRIDGE): $(BRIDGE_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^ $(if $(BRIDGE_OBJ),,)
 
 ifeq ($(MPI),1)
-$(TOOL_OBJ) $(PROGRAM): CC = $(MPICC)
+$(TOOL_OBJ) $(PROGRAM): override CC = $(MPICC)
 $(TOOL_OBJ): CFLAGS_EXTRA += -DTN_MPI
 endif
 
@@ -181,10 +182,12 @@ FUZZ_FLAGS := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-s
 FUZZ_VIEW  := viewer/traj_csv.c viewer/gl.c
 FUZZ_OBJ   := $(patsubst %.c,$(FZ)/obj/%.o,$(LIB_SRC) $(BRIDGE_SRC) $(FUZZ_VIEW) fuzz/file.c)
 
+$(FZ)/obj/lib/sim/lanes4.o: FUZZ_EXTRA = $(LANES4_FLAGS)
+$(FZ)/obj/lib/sim/lanes8.o: FUZZ_EXTRA = $(LANES8_FLAGS)
 $(FZ)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  FUZZ-CC $<")
-	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(YAML_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(YAML_CFLAGS) $(FUZZ_EXTRA) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 
 $(FZ)/libfuzzed.a: $(FUZZ_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
