@@ -10,6 +10,7 @@ Environment: TENTOU_SANITIZE=1 builds with AddressSanitizer and UndefinedBehavio
 TENTOU_BUILD_DIR (default build/python) is where the objects and the built module go."""
 import glob
 import os
+import platform
 import re
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
@@ -37,8 +38,11 @@ def pkg_config(flag, package, fallback):
         return fallback
 
 
-COMMON = ["-std=c99", "-O3", "-g", "-Wall", "-Wextra", "-ffp-contract=off", "-fvisibility=hidden",
-          "-D_POSIX_C_SOURCE=200809L"]
+COMMON = ["-std=c99", "-O3", "-g", "-Wall", "-Wextra", "-ffp-contract=off", "-fno-fast-math",
+          "-fno-tree-vectorize", "-fvisibility=hidden", "-D_POSIX_C_SOURCE=200809L"]
+# the lanes' files, each for its vector instructions, as the Makefile compiles them
+X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i486", "i586", "i686")
+LANE_FLAGS = {"lib/sim/lanes4.c": ["-mavx2"], "lib/sim/lanes8.c": ["-mavx512f"]} if X86 else {}
 LIB_FLAGS = COMMON + ["-pedantic"] + pkg_config("--cflags", "yaml-0.1", [])
 SAN_FLAGS = ["-O1", "-fsanitize=address,undefined", "-fno-omit-frame-pointer",
              "-fno-sanitize-recover=all"] if SANITIZE else []
@@ -68,7 +72,8 @@ class BuildExt(build_ext):
                        extra_postargs=flags + SAN_FLAGS)
             return obj
 
-        jobs = [(s, LIB_FLAGS) for s in LIB_SOURCES] + [(s, COMMON) for s in BINDING_SOURCES]
+        jobs = ([(s, LIB_FLAGS + LANE_FLAGS.get(s, [])) for s in LIB_SOURCES] +
+                [(s, COMMON) for s in BINDING_SOURCES])
         with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
             objects = list(pool.map(compile_one, jobs))
         cc.link_shared_object(
