@@ -15,6 +15,13 @@ SOMAJOR := $(firstword $(subst ., ,$(VERSION)))
 # flags the build needs, kept apart from the user's CFLAGS
 REQ_CFLAGS := -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L \
               -Iinclude -Ilib -MMD -MP
+# The floating-point contract, placed after the user's CFLAGS so that no flag can undo it: a
+# result is the same whatever the compiler, its flags or the processor. No contraction of
+# a * b + c into a fused multiply-add, no fast-math, and for GCC no auto-vectorizer (GCC 12's
+# SLP pass fuses c*a - s*b, s*a + c*b pairs into fmaddsub even under -ffp-contract=off). The
+# engine's vector lanes are written as vectors and do not need the vectorizer.
+CC_IS_CLANG := $(shell $(CC) --version 2>/dev/null | grep -q clang && echo 1)
+FP_CFLAGS := -ffp-contract=off -fno-fast-math $(if $(CC_IS_CLANG),,-fno-tree-vectorize)
 ifeq ($(SAN),1)
 B := build-san
 REQ_CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -72,6 +79,12 @@ all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 layering:
 	$(Q)sh scripts/layering.sh
 
+# the lanes' files, each for its vector instructions (lib/sim/lanes.h); only x86 has them
+LANES_X86 := $(filter x86_64% i386% i486% i586% i686%,$(shell $(CC) -dumpmachine 2>/dev/null))
+LANES4_FLAGS := $(if $(LANES_X86),-mavx2)
+LANES8_FLAGS := $(if $(LANES_X86),-mavx512f)
+$(B)/obj/lib/sim/lanes4.o $(B)/pic/lib/sim/lanes4.o: CFLAGS_EXTRA = $(LANES4_FLAGS)
+$(B)/obj/lib/sim/lanes8.o $(B)/pic/lib/sim/lanes8.o: CFLAGS_EXTRA = $(LANES8_FLAGS)
 $(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 # the libraries export their TN_API functions only (test/exports.sh checks libtentou.so)
@@ -80,11 +93,11 @@ $(B)/obj/lib/%.o $(B)/pic/lib/%.o $(B)/obj/bridge/%.o: REQ_CFLAGS += -fvisibilit
 $(B)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $<")
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) -c $< -o $@
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) $(FP_CFLAGS) -c $< -o $@
 
 $(B)/pic/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) -fPIC -c $< -o $@
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS_EXTRA) $(CFLAGS) $(FP_CFLAGS) -fPIC -c $< -o $@
 
 $(STATIC): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
@@ -101,7 +114,7 @@ $(BRIDGE): $(BRIDGE_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^ $(if $(BRIDGE_OBJ),,)
 
 ifeq ($(MPI),1)
-$(TOOL_OBJ) $(PROGRAM): CC = $(MPICC)
+$(TOOL_OBJ) $(PROGRAM): override CC = $(MPICC)
 $(TOOL_OBJ): CFLAGS_EXTRA += -DTN_MPI
 endif
 
@@ -148,7 +161,7 @@ $(PCFILE): include/tentou.h Makefile
 $(B)/test/%: test/%.c $(STATIC) $(BRIDGE)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  TEST-CC $<")
-	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(LDSAN) -o $@ $< $(TEST_OBJ) $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
+	$(Q)$(CC) $(REQ_CFLAGS) $(CFLAGS) $(FP_CFLAGS) $(LDSAN) -o $@ $< $(TEST_OBJ) $(BRIDGE) $(STATIC) -lcmocka $(LIBS) \
 	   $(if $(findstring test_alloc,$@),-Wl$(,)--wrap=malloc$(,)--wrap=calloc$(,)--wrap=realloc$(,)--wrap=free)
 , := ,
 # the option parser's test links the programs' parser itself
@@ -169,10 +182,12 @@ FUZZ_FLAGS := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-s
 FUZZ_VIEW  := viewer/traj_csv.c viewer/gl.c
 FUZZ_OBJ   := $(patsubst %.c,$(FZ)/obj/%.o,$(LIB_SRC) $(BRIDGE_SRC) $(FUZZ_VIEW) fuzz/file.c)
 
+$(FZ)/obj/lib/sim/lanes4.o: FUZZ_EXTRA = $(LANES4_FLAGS)
+$(FZ)/obj/lib/sim/lanes8.o: FUZZ_EXTRA = $(LANES8_FLAGS)
 $(FZ)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  FUZZ-CC $<")
-	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(YAML_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+	$(Q)$(FUZZ_CC) $(REQ_CFLAGS) $(YAML_CFLAGS) $(FUZZ_EXTRA) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 
 $(FZ)/libfuzzed.a: $(FUZZ_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
@@ -207,7 +222,7 @@ demo:
 
 $(B)/bench/%: bench/%.c $(STATIC)
 	@mkdir -p $(dir $@)
-	$(Q)$(CC) $(REQ_CFLAGS) -O3 -march=native $(CFLAGS) $(LDSAN) -o $@ $< $(STATIC) $(LIBS)
+	$(Q)$(CC) $(REQ_CFLAGS) -O3 -march=native $(CFLAGS) $(FP_CFLAGS) $(LDSAN) -o $@ $< $(STATIC) $(LIBS)
 
 bench: all $(BENCHES)
 	$(Q)B=$(B) sh bench/run.sh $(BENCHES)
