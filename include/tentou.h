@@ -18,6 +18,7 @@
 #include "tentou/scenario.h"
 #include "tentou/trajectory.h"
 #include "tentou/urdf.h"
+#include "tentou/mjcf.h"
 #include "tentou/bvh.h"
 #include "tentou/rng.h"
 #include "tentou/ga.h"

@@ -12,6 +12,7 @@ static const tnt_command commands[] = {
     {"sweep", tnt_cmd_sweep, "run a study of many falls into a labelled dataset (CSV, IMU)"},
     {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
+    {"mjcf", tnt_cmd_mjcf, "write a body (and a scenario) as MJCF for MuJoCo"},
     {"fmu", tnt_cmd_fmu, "pack a scenario's fall as an FMI 2.0 co-simulation FMU"},
     {"bridge", tnt_cmd_bridge, "serve the simulation to rosbridge clients (WebSocket)"},
     {"version", tnt_cmd_version, "print the version"},

@@ -20,6 +20,7 @@ int tnt_cmd_bridge(int argc, char **argv);
 int tnt_cmd_evolve(int argc, char **argv);
 int tnt_cmd_sweep(int argc, char **argv);
 int tnt_cmd_fmu(int argc, char **argv);
+int tnt_cmd_mjcf(int argc, char **argv);
 
 /* One error format for every command, GCC's with the command in front:
  * "tentou fall: file:line:col: error: message" (prog is "tentou fall"). Both return 1. */
@@ -33,6 +34,8 @@ int tnt_failf(const char *prog, const char *file, const char *fmt, ...)
 int tnt_make_dir(const char *dir, tn_error *err);
 /* 1 when dir is a folder holding anything */
 int tnt_dir_has_entries(const char *dir);
+/* loads a body file (.yaml) or a robot (.urdf, tentou/urdf.h) with an optional range table */
+tn_status tnt_load_body(tn_model *m, const char *path, const char *ranges, tn_error *err);
 void tnt_join(char *out, size_t size, const char *dir, const char *name);
 /* path without "./" and "dir/.." detours (lexically), into out */
 void tnt_clean_path(const char *path, char *out, size_t size);

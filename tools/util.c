@@ -98,3 +98,8 @@ void tnt_clean_path(const char *path, char *out, size_t size)
     if (!out[0] && path[0])
         snprintf(out, size, ".");
 }
+
+tn_status tnt_load_body(tn_model *m, const char *path, const char *ranges, tn_error *err)
+{
+    return tn_model_load(m, path, ranges, err);
+}
