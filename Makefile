@@ -35,7 +35,10 @@ endif
 PKGS_LIB := yaml-0.1
 YAML_CFLAGS := $(shell pkg-config --cflags $(PKGS_LIB) 2>/dev/null)
 YAML_LIBS := $(shell pkg-config --libs $(PKGS_LIB) 2>/dev/null || echo -lyaml)
-LIBS := $(YAML_LIBS) -lpthread -lm
+# expat reads URDF files (lib/io/xml.c is its only user)
+EXPAT_CFLAGS := $(shell pkg-config --cflags expat 2>/dev/null)
+EXPAT_LIBS := $(shell pkg-config --libs expat 2>/dev/null || echo -lexpat)
+LIBS := $(YAML_LIBS) $(EXPAT_LIBS) -lpthread -lm
 ZIP_CFLAGS := $(shell pkg-config --cflags libzip 2>/dev/null)
 ZIP_LIBS := $(shell pkg-config --libs libzip 2>/dev/null || echo -lzip)
 
@@ -74,6 +77,8 @@ layering:
 
 $(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+$(B)/obj/lib/io/xml.o: CFLAGS_EXTRA = $(EXPAT_CFLAGS)
+$(B)/pic/lib/io/xml.o: CFLAGS_EXTRA = $(EXPAT_CFLAGS)
 # the libraries export their TN_API functions only (test/exports.sh checks libtentou.so)
 $(B)/obj/lib/%.o $(B)/pic/lib/%.o $(B)/obj/bridge/%.o: REQ_CFLAGS += -fvisibility=hidden
 
@@ -136,7 +141,7 @@ $(B)/bin/tentou-view: $(VIEW_OBJ) $(B)/obj/tools/opts.o $(STATIC)
 
 # the .pc file names the prefix it is installed under, so install writes it anew
 define write_pc
-printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
+printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1 expat\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
   '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)'
 endef
 

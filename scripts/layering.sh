@@ -5,7 +5,8 @@
 #   engine  spatial algebra, the model, kinematics, dynamics, forces, contact, integrators
 #   sim     scenario preparation, stance, episodes, damage, report, scene
 #   evolve  the generic GA, its checkpoint, the worker pool, random streams, the fitness
-#   io      the YAML loaders (the only users of libyaml), trajectory, BVH, URDF
+#   io      the YAML loaders (the only users of libyaml), trajectory, BVH, URDF (xml.c: the
+#           only user of expat), MJCF
 #   study   studies: a design of many falls, each prepared, run, labelled and written
 # A file includes headers of its own folder by name and of a lower folder as "layer/name.h";
 # it never includes a higher folder. Nothing in lib/ or include/ includes GL, windowing, image
@@ -52,4 +53,8 @@ bad=$(grep -lE '#include *[<"](GL/|GLFW/|EGL/|png\.h|sys/socket\.h|netinet/|\.\.
 bad=$(grep -l 'yaml\.h' "$root"/lib/*/*.[ch] "$root"/include/*.h "$root"/include/tentou/*.h 2>/dev/null |
       grep -v '/lib/io/loader[a-z_]*\.[ch]$' || true)
 [ -z "$bad" ] || { echo "layering: only lib/io/loader*.c may include yaml.h: $bad" >&2; exit 1; }
+
+bad=$(grep -lE '#include *[<"](expat|libxml/)' "$root"/lib/*/*.[ch] "$root"/include/*.h \
+          "$root"/include/tentou/*.h 2>/dev/null | grep -v '/lib/io/xml\.c$' || true)
+[ -z "$bad" ] || { echo "layering: only lib/io/xml.c may include expat.h: $bad" >&2; exit 1; }
 exit 0

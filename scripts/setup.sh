@@ -8,11 +8,12 @@
 set -u
 cd "$(dirname "$0")/.."
 
-DEBS="build-essential pkg-config libyaml-dev libcmocka-dev libosmesa6-dev libglfw3-dev \
+DEBS="build-essential pkg-config libyaml-dev libexpat1-dev libcmocka-dev libosmesa6-dev libglfw3-dev \
 libgl-dev libpng-dev xvfb xauth gnuplot-nox ffmpeg python3-venv python3-pip nodejs npm \
 openmpi-bin libopenmpi-dev clang libclang-rt-dev \
 libegl-dev libegl-mesa0 libgl1-mesa-dri libzip-dev"
-PIPS="numpy pin mujoco bvhio roslibpy scipy pytest"   # pin is Pinocchio (module pinocchio)
+PIPS="numpy pin mujoco bvhio roslibpy scipy pytest example-robot-data"
+# pin is Pinocchio (module pinocchio); example-robot-data has no module, only robots' URDFs
 # the Python package (test/python.sh): setuptools and wheel build it, Gymnasium for tentou.gym,
 # FMPy simulates the FMU of tentou fmu, matplotlib draws the example's plot
 PIPS="$PIPS setuptools wheel gymnasium fmpy matplotlib"
@@ -39,7 +40,12 @@ if [ "${TN_SETUP_CLIENTS:-1}" = 1 ]; then
     if [ -x .venv/bin/python ]; then
         for p in $PIPS; do
             mod=$p; [ "$p" = pin ] && mod=pinocchio
-            .venv/bin/python -c "import $mod" 2>/dev/null && continue
+            if [ "$p" = example-robot-data ]; then
+                site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+                [ -d "$site/cmeel.prefix/share/example-robot-data/robots" ] && continue
+            else
+                .venv/bin/python -c "import $mod" 2>/dev/null && continue
+            fi
             echo "setup: installing the Python package $p into .venv"
             .venv/bin/pip install -q --disable-pip-version-check "$p" || failed="$failed pip:$p"
         done

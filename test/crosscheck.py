@@ -81,10 +81,13 @@ class Pinocchio:
         fext = pin.StdVec_Force()
         for _ in range(self.model.njoints):
             fext.append(pin.Force.Zero())
+        # in Pinocchio's own joint frames (a URDF's frames need not be parallel to tentou's
+        # link frames; their origins, the joint centres, are the same points)
         xf = np.array(st["xfrc"]).reshape(-1, 6)
-        rot = np.array(st["link_rot"]).reshape(-1, 3, 3)
+        pin.forwardKinematics(self.model, self.data, q)
         for link, jid in enumerate(self.link_joint):
-            fext[jid] = pin.Force(rot[link].T @ xf[link, 0:3], rot[link].T @ xf[link, 3:6])
+            rot = self.data.oMi[jid].rotation
+            fext[jid] = pin.Force(rot.T @ xf[link, 0:3], rot.T @ xf[link, 3:6])
         qacc_x = pin.aba(self.model, self.data, q, v, tau, fext)[self.iv]
         return {"aba": rel(st["qacc"], qacc), "aba_xfrc": rel(st["qacc_x"], qacc_x),
                 "crba": rel(Mt, M), "rnea": rel(st["rnea"], rnea)}

@@ -3,8 +3,8 @@
  *
  *   crosscheck_dump URDF_OUT NSTATES SEED [BODY.yaml]
  *
- * The model is BODY.yaml when given (tn_model_load), else the builder's test body
- * (crosscheck_model.h).
+ * The model is BODY.yaml when given (tn_model_load), a robot when it ends in .urdf
+ * (tn_urdf_load), else the builder's test body (crosscheck_model.h).
  * The first line describes the model (sizes, gravity, DOF names in tentou's order); each
  * further line is one state: q, v (random, unit root quaternion), tau (random) with
  * qacc = ABA(q, v, tau), a (random) with rnea = RNEA(q, v, a), M = CRBA(q) row-major, and
@@ -28,6 +28,12 @@ static void print_array(const char *key, const double *x, int n, int last)
     printf("]%s", last ? "" : ", ");
 }
 
+static int is_urdf(const char *path)
+{
+    size_t n = strlen(path);
+    return n > 5 && strcmp(path + n - 5, ".urdf") == 0;
+}
+
 int main(int argc, char **argv)
 {
     static tn_model model;
@@ -46,7 +52,9 @@ int main(int argc, char **argv)
     }
     n = atoi(argv[2]);
     rng = (uint64_t)strtoull(argv[3], NULL, 10);
-    if ((argc == 5 ? tn_model_load(m, argv[4], NULL, &err) : xc_build_model(m, &err)) != TN_OK ||
+    if ((argc < 5 ? xc_build_model(m, &err)
+         : is_urdf(argv[4]) ? tn_urdf_load(m, argv[4], NULL, NULL, &err)
+                            : tn_model_load(m, argv[4], NULL, &err)) != TN_OK ||
         tn_urdf_write(m, argv[1], &err) != TN_OK) {
         char msg[600];
         tn_error_format(&err, msg, sizeof msg);

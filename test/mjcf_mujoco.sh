@@ -25,7 +25,7 @@ san=""
 # shellcheck disable=SC2086
 ${CC:-cc} -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L -Iinclude -Itest \
     -O2 $san -o "$dir/crosscheck_mjcf" test/crosscheck_mjcf.c "$B/lib/libtentou.a" \
-    $(pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml) -lpthread -lm || fail "build"
+    $(pkg-config --libs yaml-0.1 expat 2>/dev/null || echo -lyaml -lexpat) -lpthread -lm || fail "build"
 sc=models/scenarios/paper-push.yaml
 "$dir/crosscheck_mjcf" $sc "$dir/paper.xml" 200 20261215 > "$dir/paper.jsonl" || fail "dump"
 "$PY" test/crosscheck_mjcf.py "$dir/paper.xml" "$dir/paper.jsonl" --tol 1e-9 || fail "accelerations"

@@ -101,5 +101,13 @@ void tnt_clean_path(const char *path, char *out, size_t size)
 
 tn_status tnt_load_body(tn_model *m, const char *path, const char *ranges, tn_error *err)
 {
-    return tn_model_load(m, path, ranges, err);
+    size_t n = strlen(path);
+    tn_urdf_import info;
+    tn_status st;
+    if (n < 5 || strcmp(path + n - 5, ".urdf") != 0)
+        return tn_model_load(m, path, ranges, err);
+    st = tn_urdf_load(m, path, ranges, &info, err);
+    if (st == TN_OK)
+        fprintf(stderr, "tentou: %s: %s\n", path, info.note);
+    return st;
 }

@@ -1,4 +1,4 @@
-/* tentou: URDF export of a model, so that other tools (Pinocchio, MuJoCo, ROS) see the same body.
+/* tentou: URDF import of a robot and export of a model, so that other tools (Pinocchio, MuJoCo, ROS) see the same body.
  *
  * Mapping. Every link becomes a URDF link with an inertial (mass, centre of mass, inertia about
  * the centre of mass in link axes) and, when it has a contact box, the same box as visual and
@@ -33,6 +33,38 @@ extern "C" {
  * change the dynamics by less than 1e-10 relative for a human-sized body. */
 #define TN_URDF_MUJOCO_BOUNDMASS 1e-12
 #define TN_URDF_MUJOCO_BOUNDINERTIA 1e-14
+
+/* ---- import ---- */
+
+/* What an import merged and approximated, for the caller to tell the user. */
+typedef struct tn_urdf_import {
+    int merged;      /* fixed joints whose child was merged into its parent */
+    int boxes;       /* box collision geometries (kept exactly, when one per link) */
+    int spheres;     /* sphere, cylinder and mesh collision geometries, each approximated ... */
+    int cylinders;   /* ... by its bounding box */
+    int meshes;
+    int unions;      /* links whose several geometries became one box around them all */
+    char note[400];  /* all of it in one sentence, e.g. "3 fixed joints merged into their
+                      * parents; approximated by their bounding boxes: 12 meshes" */
+} tn_urdf_import;
+
+/* Reads the URDF at path into m (finished, floating root = the URDF's root link) and applies
+ * the range table ranges_path (may be NULL). Mapping: every link below a revolute or
+ * continuous joint becomes a tentou link with one DOF named after the joint; a fixed joint's
+ * child is merged into its parent (masses, centres of mass and inertias combined exactly).
+ * tentou's link frames are the URDF's turned to the root's axes at the zero pose, so every
+ * joint axis must lie along the root's X, Y or Z axis there (most humanoids' do); q is the
+ * URDF's joint angle. Joint limits give the range (a continuous joint gets [-pi, pi]), the
+ * start angle is 0 clamped into it, effort gives dof_torque_limit, <dynamics damping> the
+ * joint friction; limit springs are 0. Collision geometry becomes one contact box per link:
+ * a box exactly, a sphere, a cylinder or a mesh (STL or OBJ, package:// names looked up at
+ * and above the URDF's folder) by its bounding box, several geometries by the box around them
+ * all; info (may be NULL) counts what was merged and approximated. Errors name the file,
+ * line and column of the element at fault. On failure m is left empty. */
+TN_API tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
+                              tn_urdf_import *info, tn_error *err);
+
+/* ---- export ---- */
 
 /* Checks that m can be exported (names usable in URDF, no clash with intermediate links). */
 TN_API tn_status tn_urdf_validate(const tn_model *m, tn_error *err);

@@ -23,7 +23,7 @@ san=""
 # shellcheck disable=SC2086
 ${CC:-cc} -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L -Iinclude -Itest \
     -O2 $san -o "$dir/crosscheck_dump" test/crosscheck_dump.c "$B/lib/libtentou.a" \
-    $(pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml) -lpthread -lm || exit 1
+    $(pkg-config --libs yaml-0.1 expat 2>/dev/null || echo -lyaml -lexpat) -lpthread -lm || exit 1
 status=0
 for body in builtin models/humanoid.yaml; do
     name=$(basename "$body" .yaml)

@@ -1,0 +1,638 @@
+/* URDF reader: a robot's links, joints, inertias and collision geometry as a tentou model
+ * (tentou/urdf.h says what maps to what). */
+#include "tentou/loader.h"
+#include "tentou/urdf.h"
+#include "mesh.h"
+#include "xml.h"
+#include "engine/spatial.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* a joint axis counts as the root's X, Y or Z when it is this close to it (cosine) */
+#define AXIS_TOLERANCE 1e-9
+
+typedef struct ulink {
+    const tni_xel *el;
+    const char *name;
+    int joint;          /* the joint it is the child of, -1 for the root */
+    double R[9], P[3];  /* its frame at the zero pose, in the root's frame */
+    int owner;          /* the tentou link that carries it */
+    /* mass properties gathered into an owner: mass, first moment, inertia about P_owner */
+    double mass, h[3], I[6];
+    double lo[3], hi[3]; /* bounding box of the owner's collision geometry (owner frame) */
+    int ngeom;
+} ulink;
+
+typedef struct ujoint {
+    const tni_xel *el;
+    const char *name, *type;
+    int parent, child;
+} ujoint;
+
+typedef struct reader {
+    tni_xfile f;
+    tn_error *err;
+    tn_urdf_import *info;
+    char dir[512];      /* the URDF's folder */
+    int nlink, njoint;
+    ulink *link;
+    ujoint *joint;
+    int *order;         /* links in depth-first order from the root */
+} reader;
+
+/* ---- numbers and poses ---- */
+
+static tn_status numbers(reader *r, const tni_xel *e, const char *attr, int n, int required,
+                         const double *dflt, double *out)
+{
+    const char *s = tni_xml_attr(e, attr);
+    char *end;
+    int i;
+    if (!s) {
+        if (required)
+            return tni_xml_error(&r->f, e, r->err, "<%s> needs the attribute '%s'", e->name,
+                                 attr);
+        for (i = 0; i < n; i++)
+            out[i] = dflt ? dflt[i] : 0.0;
+        return TN_OK;
+    }
+    for (i = 0; i < n; i++) {
+        out[i] = strtod(s, &end);
+        if (end == s || !isfinite(out[i]))
+            return tni_xml_error(&r->f, e, r->err, "<%s %s=\"%s\">: expected %d number%s",
+                                 e->name, attr, tni_xml_attr(e, attr), n, n > 1 ? "s" : "");
+        s = end;
+    }
+    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+        s++;
+    if (*s)
+        return tni_xml_error(&r->f, e, r->err, "<%s %s=\"%s\">: expected %d number%s",
+                             e->name, attr, tni_xml_attr(e, attr), n, n > 1 ? "s" : "");
+    return TN_OK;
+}
+
+/* URDF's roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll), row-major */
+static void rpy_matrix(const double rpy[3], double R[9])
+{
+    double cr = cos(rpy[0]), sr = sin(rpy[0]), cp = cos(rpy[1]), sp = sin(rpy[1]);
+    double cy = cos(rpy[2]), sy = sin(rpy[2]);
+    R[0] = cy * cp; R[1] = cy * sp * sr - sy * cr; R[2] = cy * sp * cr + sy * sr;
+    R[3] = sy * cp; R[4] = sy * sp * sr + cy * cr; R[5] = sy * sp * cr - cy * sr;
+    R[6] = -sp;     R[7] = cp * sr;                R[8] = cp * cr;
+}
+
+static void mat_mul(const double A[9], const double B[9], double C[9])
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
+}
+
+static void mat_vec(const double A[9], const double v[3], double out[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        out[i] = A[3 * i] * v[0] + A[3 * i + 1] * v[1] + A[3 * i + 2] * v[2];
+}
+
+/* an <origin xyz rpy> (either absent: zero) */
+static tn_status origin(reader *r, const tni_xel *parent, double R[9], double p[3])
+{
+    const tni_xel *o = tni_xml_child(parent, "origin");
+    double rpy[3] = {0, 0, 0};
+    tn_status st;
+    p[0] = p[1] = p[2] = 0.0;
+    if (o && ((st = numbers(r, o, "xyz", 3, 0, NULL, p)) ||
+              (st = numbers(r, o, "rpy", 3, 0, NULL, rpy))))
+        return st;
+    rpy_matrix(rpy, R);
+    return TN_OK;
+}
+
+static tn_status name_of(reader *r, const tni_xel *e, const char **name)
+{
+    *name = tni_xml_attr(e, "name");
+    if (!*name || !**name)
+        return tni_xml_error(&r->f, e, r->err, "<%s> needs a name", e->name);
+    return TN_OK;
+}
+
+static int link_index(const reader *r, const char *name)
+{
+    int i;
+    for (i = 0; i < r->nlink; i++)
+        if (strcmp(r->link[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* ---- the tree ---- */
+
+static tn_status read_tree(reader *r)
+{
+    const tni_xel *root = r->f.root, *e;
+    int i, n;
+    tn_status st;
+    if (strcmp(root->name, "robot") != 0)
+        return tni_xml_error(&r->f, root, r->err, "expected <robot>, found <%s>", root->name);
+    for (e = root->child; e; e = e->next) {
+        r->nlink += strcmp(e->name, "link") == 0;
+        r->njoint += strcmp(e->name, "joint") == 0;
+    }
+    if (r->nlink == 0)
+        return tni_xml_error(&r->f, root, r->err, "the robot has no <link>");
+    r->link = calloc((size_t)r->nlink, sizeof *r->link);
+    r->joint = calloc((size_t)r->njoint + 1, sizeof *r->joint);
+    r->order = calloc((size_t)r->nlink, sizeof *r->order);
+    if (!r->link || !r->joint || !r->order)
+        return tn_error_set(r->err, TN_ERR_NOMEM, r->f.path, 0, 0, "out of memory");
+    for (n = 0, e = tni_xml_child(root, "link"); e; e = tni_xml_next(e), n++) {
+        r->link[n].el = e;
+        r->link[n].joint = -1;
+        if ((st = name_of(r, e, &r->link[n].name)))
+            return st;
+        r->nlink = n; /* link_index sees the links before this one */
+        if (link_index(r, r->link[n].name) >= 0)
+            return tni_xml_error(&r->f, e, r->err, "link '%s' is defined twice", r->link[n].name);
+    }
+    r->nlink = n;
+    for (n = 0, e = tni_xml_child(root, "joint"); e; e = tni_xml_next(e), n++) {
+        ujoint *j = &r->joint[n];
+        const tni_xel *pe = tni_xml_child(e, "parent"), *ce = tni_xml_child(e, "child");
+        const char *pn = pe ? tni_xml_attr(pe, "link") : NULL;
+        const char *cn = ce ? tni_xml_attr(ce, "link") : NULL;
+        j->el = e;
+        if ((st = name_of(r, e, &j->name)))
+            return st;
+        for (i = 0; i < n; i++)
+            if (strcmp(r->joint[i].name, j->name) == 0)
+                return tni_xml_error(&r->f, e, r->err, "joint '%s' is defined twice", j->name);
+        if (!(j->type = tni_xml_attr(e, "type")))
+            return tni_xml_error(&r->f, e, r->err, "joint '%s' needs a type", j->name);
+        if (!pn || !cn)
+            return tni_xml_error(&r->f, e, r->err, "joint '%s' needs <parent link=...> and "
+                                 "<child link=...>", j->name);
+        if ((j->parent = link_index(r, pn)) < 0)
+            return tni_xml_error(&r->f, pe, r->err, "no link '%s'", pn);
+        if ((j->child = link_index(r, cn)) < 0)
+            return tni_xml_error(&r->f, ce, r->err, "no link '%s'", cn);
+        if (r->link[j->child].joint >= 0)
+            return tni_xml_error(&r->f, ce, r->err, "link '%s' is the child of two joints", cn);
+        r->link[j->child].joint = n;
+    }
+    return TN_OK;
+}
+
+/* Orders the links depth first from the root (parents before children, as tentou's model
+ * needs) and sets their zero-pose frames. */
+static tn_status walk(reader *r)
+{
+    int root = -1, i, n = 0, top = 0;
+    int *stack;
+    tn_status st;
+    for (i = 0; i < r->nlink; i++)
+        if (r->link[i].joint < 0) {
+            if (root >= 0)
+                return tni_xml_error(&r->f, r->link[i].el, r->err,
+                                     "links '%s' and '%s' both have no parent joint: a robot "
+                                     "is one tree", r->link[root].name, r->link[i].name);
+            root = i;
+        }
+    if (root < 0)
+        return tni_xml_error(&r->f, r->f.root, r->err, "every link has a parent: the joints "
+                             "form a loop");
+    stack = malloc(sizeof(int) * (size_t)r->nlink);
+    if (!stack)
+        return tn_error_set(r->err, TN_ERR_NOMEM, r->f.path, 0, 0, "out of memory");
+    memset(r->link[root].R, 0, sizeof r->link[root].R);
+    r->link[root].R[0] = r->link[root].R[4] = r->link[root].R[8] = 1.0;
+    stack[top++] = root;
+    while (top > 0) {
+        int p = stack[--top];
+        r->order[n++] = p;
+        /* children pushed last to first, so that they come out in file order */
+        for (i = r->njoint - 1; i >= 0; i--) {
+            const ujoint *j = &r->joint[i];
+            ulink *c = &r->link[j->child];
+            double Ro[9], po[3], d[3];
+            if (j->parent != p)
+                continue;
+            if ((st = origin(r, j->el, Ro, po))) {
+                free(stack);
+                return st;
+            }
+            mat_mul(r->link[p].R, Ro, c->R);
+            mat_vec(r->link[p].R, po, d);
+            c->P[0] = r->link[p].P[0] + d[0];
+            c->P[1] = r->link[p].P[1] + d[1];
+            c->P[2] = r->link[p].P[2] + d[2];
+            stack[top++] = j->child;
+        }
+    }
+    free(stack);
+    if (n < r->nlink)
+        for (i = 0; i < r->nlink; i++) {
+            int k;
+            for (k = 0; k < n && r->order[k] != i; k++)
+                ;
+            if (k == n)
+                return tni_xml_error(&r->f, r->link[i].el, r->err,
+                                     "link '%s' is not connected to the root '%s' (its joints "
+                                     "form a loop)", r->link[i].name, r->link[root].name);
+        }
+    return TN_OK;
+}
+
+/* ---- mass properties and geometry, gathered into the owning tentou link ---- */
+
+static tn_status add_inertial(reader *r, const ulink *u, ulink *owner)
+{
+    const tni_xel *in = tni_xml_child(u->el, "inertial"), *me, *ie;
+    double Ri[9], c[3], Rw[9], cw[3], mass, v[6], I[9], T[9], Iw[9];
+    tn_status st;
+    int i, k;
+    if (!in)
+        return TN_OK;
+    if (!(me = tni_xml_child(in, "mass")) || !(ie = tni_xml_child(in, "inertia")))
+        return tni_xml_error(&r->f, in, r->err, "<inertial> of link '%s' needs <mass> and "
+                             "<inertia>", u->name);
+    if ((st = origin(r, in, Ri, c)) || (st = numbers(r, me, "value", 1, 1, NULL, &mass)))
+        return st;
+    if (mass < 0)
+        return tni_xml_error(&r->f, me, r->err, "link '%s' has a negative mass", u->name);
+    {
+        static const char *const names[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+        for (k = 0; k < 6; k++)
+            if ((st = numbers(r, ie, names[k], 1, 1, NULL, &v[k])))
+                return st;
+    }
+    if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[0] + v[1] < v[2] * (1 - 1e-12) ||
+        v[1] + v[2] < v[0] * (1 - 1e-12) || v[0] + v[2] < v[1] * (1 - 1e-12))
+        return tni_xml_error(&r->f, ie, r->err, "link '%s' has a non-physical inertia (a "
+                             "moment is negative or exceeds the sum of the other two)", u->name);
+    I[0] = v[0]; I[1] = v[3]; I[2] = v[4];
+    I[3] = v[3]; I[4] = v[1]; I[5] = v[5];
+    I[6] = v[4]; I[7] = v[5]; I[8] = v[2];
+    /* into the root's axes: Iw = Rw I Rw^T, Rw = R_link R_inertial; the centre of mass
+     * relative to the owner's origin */
+    mat_mul(u->R, Ri, Rw);
+    mat_mul(Rw, I, T);
+    for (i = 0; i < 3; i++)
+        for (k = 0; k < 3; k++)
+            Iw[3 * i + k] = T[3 * i] * Rw[3 * k] + T[3 * i + 1] * Rw[3 * k + 1] +
+                            T[3 * i + 2] * Rw[3 * k + 2];
+    mat_vec(u->R, c, cw);
+    for (i = 0; i < 3; i++)
+        cw[i] += u->P[i] - owner->P[i];
+    /* about the owner's origin: I_o = I_c + m (c.c 1 - c c^T) */
+    {
+        double cc = cw[0] * cw[0] + cw[1] * cw[1] + cw[2] * cw[2];
+        owner->I[0] += Iw[0] + mass * (cc - cw[0] * cw[0]);
+        owner->I[1] += Iw[4] + mass * (cc - cw[1] * cw[1]);
+        owner->I[2] += Iw[8] + mass * (cc - cw[2] * cw[2]);
+        owner->I[3] += Iw[1] - mass * cw[0] * cw[1];
+        owner->I[4] += Iw[2] - mass * cw[0] * cw[2];
+        owner->I[5] += Iw[5] - mass * cw[1] * cw[2];
+    }
+    owner->mass += mass;
+    for (i = 0; i < 3; i++)
+        owner->h[i] += mass * cw[i];
+    return TN_OK;
+}
+
+/* "package://PKG/rest": a folder named PKG at or above the URDF's folder, or beside one */
+static int resolve_mesh(const reader *r, const char *uri, char *out, size_t size)
+{
+    struct stat st;
+    char dir[512], pkg[256];
+    const char *rest;
+    if (strncmp(uri, "file://", 7) == 0) {
+        snprintf(out, size, "%s", uri + 7);
+        return stat(out, &st) == 0;
+    }
+    if (strncmp(uri, "package://", 10) != 0) {
+        if (uri[0] == '/')
+            snprintf(out, size, "%s", uri);
+        else
+            snprintf(out, size, "%s/%s", r->dir, uri);
+        return stat(out, &st) == 0;
+    }
+    uri += 10;
+    while (*uri == '/') /* "package:///name/..." is seen in the wild */
+        uri++;
+    rest = strchr(uri, '/');
+    if (!rest || rest == uri || (size_t)(rest - uri) >= sizeof pkg)
+        return 0;
+    snprintf(pkg, sizeof pkg, "%.*s", (int)(rest - uri), uri);
+    snprintf(dir, sizeof dir, "%s", r->dir);
+    for (;;) {
+        char *slash = strrchr(dir, '/');
+        const char *base = slash ? slash + 1 : dir;
+        if (strcmp(base, pkg) == 0 &&
+            snprintf(out, size, "%s%s", dir, rest) < (int)size && stat(out, &st) == 0)
+            return 1;
+        if (snprintf(out, size, "%s/%s%s", dir, pkg, rest) < (int)size && stat(out, &st) == 0)
+            return 1;
+        if (!slash || slash == dir)
+            return 0;
+        *slash = '\0';
+    }
+}
+
+static void grow_box(ulink *o, const double Rg[9], const double pg[3], const double half[3])
+{
+    int c, i;
+    for (c = 0; c < 8; c++) {
+        double v[3], w[3];
+        for (i = 0; i < 3; i++)
+            v[i] = (c >> i & 1) ? half[i] : -half[i];
+        mat_vec(Rg, v, w);
+        for (i = 0; i < 3; i++) {
+            if (w[i] + pg[i] < o->lo[i]) o->lo[i] = w[i] + pg[i];
+            if (w[i] + pg[i] > o->hi[i]) o->hi[i] = w[i] + pg[i];
+        }
+    }
+}
+
+static tn_status add_collision(reader *r, const ulink *u, const tni_xel *col, ulink *o)
+{
+    const tni_xel *g = tni_xml_child(col, "geometry"), *s;
+    double Rc[9], pc[3], Rg[9], pg[3], half[3], v[3];
+    tn_status st;
+    int i;
+    if (!g || !g->child)
+        return tni_xml_error(&r->f, col, r->err, "<collision> of link '%s' needs a <geometry>",
+                             u->name);
+    s = g->child;
+    if ((st = origin(r, col, Rc, pc)))
+        return st;
+    mat_mul(u->R, Rc, Rg);
+    mat_vec(u->R, pc, pg);
+    for (i = 0; i < 3; i++)
+        pg[i] += u->P[i] - o->P[i];
+    if (!strcmp(s->name, "box")) {
+        if ((st = numbers(r, s, "size", 3, 1, NULL, v)))
+            return st;
+        for (i = 0; i < 3; i++)
+            half[i] = 0.5 * v[i];
+        r->info->boxes++;
+    } else if (!strcmp(s->name, "sphere")) {
+        if ((st = numbers(r, s, "radius", 1, 1, NULL, v)))
+            return st;
+        half[0] = half[1] = half[2] = v[0];
+        r->info->spheres++;
+    } else if (!strcmp(s->name, "cylinder")) {
+        if ((st = numbers(r, s, "radius", 1, 1, NULL, v)) ||
+            (st = numbers(r, s, "length", 1, 1, NULL, v + 1)))
+            return st;
+        half[0] = half[1] = v[0];
+        half[2] = 0.5 * v[1];
+        r->info->cylinders++;
+    } else if (!strcmp(s->name, "mesh")) {
+        static const double one[3] = {1, 1, 1};
+        const char *uri = tni_xml_attr(s, "filename");
+        char path[1024];
+        double scale[3];
+        tn_error merr;
+        if (!uri)
+            return tni_xml_error(&r->f, s, r->err, "<mesh> needs a filename");
+        if ((st = numbers(r, s, "scale", 3, 0, one, scale)))
+            return st;
+        if (!resolve_mesh(r, uri, path, sizeof path))
+            return tni_xml_error(&r->f, s, r->err, "mesh '%s' not found (a package:// name "
+                                 "is looked for at and above the URDF's folder)", uri);
+        if ((st = tni_mesh_bounds(path, scale, Rg, pg, o->lo, o->hi, &merr)))
+            return tni_xml_error(&r->f, s, r->err, "mesh '%s': %s", uri, merr.message);
+        r->info->meshes++;
+        o->ngeom++;
+        return TN_OK;
+    } else {
+        return tni_xml_error(&r->f, s, r->err, "unknown geometry <%s> (box, sphere, cylinder "
+                             "or mesh)", s->name);
+    }
+    for (i = 0; i < 3; i++)
+        if (!(half[i] >= 0))
+            return tni_xml_error(&r->f, s, r->err, "<%s> has a negative size", s->name);
+    grow_box(o, Rg, pg, half);
+    o->ngeom++;
+    return TN_OK;
+}
+
+/* ---- the model ---- */
+
+static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink *u)
+{
+    const tni_xel *ax = tni_xml_child(j->el, "axis"), *lim = tni_xml_child(j->el, "limit");
+    const tni_xel *dyn = tni_xml_child(j->el, "dynamics");
+    static const double xaxis[3] = {1, 0, 0};
+    double a[3], w[3], n, lo = -TNI_PI, hi = TNI_PI, effort = 0, damping = 0;
+    int k, best = 0, d;
+    tn_status st;
+    if (ax && (st = numbers(r, ax, "xyz", 3, 0, xaxis, a)))
+        return st;
+    if (!ax)
+        memcpy(a, xaxis, sizeof a);
+    n = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (!(n > 0))
+        return tni_xml_error(&r->f, ax, r->err, "joint '%s' has a zero axis", j->name);
+    for (k = 0; k < 3; k++)
+        a[k] /= n;
+    mat_vec(u->R, a, w);
+    for (k = 1; k < 3; k++)
+        if (fabs(w[k]) > fabs(w[best]))
+            best = k;
+    if (fabs(w[best]) < 1 - AXIS_TOLERANCE)
+        return tni_xml_error(&r->f, ax ? ax : j->el, r->err,
+                             "joint '%s' turns about (%.6g, %.6g, %.6g) in the root's frame at "
+                             "the zero pose: tentou's joints turn about its X, Y or Z axis",
+                             j->name, w[0], w[1], w[2]);
+    if (!strcmp(j->type, "revolute")) {
+        if (!lim)
+            return tni_xml_error(&r->f, j->el, r->err, "revolute joint '%s' needs a <limit>",
+                                 j->name);
+        if ((st = numbers(r, lim, "lower", 1, 1, NULL, &lo)) ||
+            (st = numbers(r, lim, "upper", 1, 1, NULL, &hi)))
+            return st;
+        if (!(lo <= hi))
+            return tni_xml_error(&r->f, lim, r->err, "joint '%s': lower > upper", j->name);
+    }
+    if (lim && (st = numbers(r, lim, "effort", 1, 0, NULL, &effort)))
+        return st;
+    if (effort < 0)
+        return tni_xml_error(&r->f, lim, r->err, "joint '%s' has a negative effort", j->name);
+    if (dyn && (st = numbers(r, dyn, "damping", 1, 0, NULL, &damping)))
+        return st;
+    if (damping < 0)
+        return tni_xml_error(&r->f, dyn, r->err, "joint '%s' has a negative damping", j->name);
+    d = tn_model_add_dof(m, j->name, (tn_axis)best, w[best] > 0 ? 1.0 : -1.0, j->type, r->err);
+    if (d < 0)
+        return tni_xml_error(&r->f, j->el, r->err, "%s", r->err ? r->err->message : "bad joint");
+    m->dof_range[d][0] = lo;
+    m->dof_range[d][1] = hi;
+    m->dof_start[d] = lo > 0 ? lo : hi < 0 ? hi : 0.0;
+    m->dof_torque_limit[d] = effort;
+    m->dof_damping[d] = damping;
+    return TN_OK;
+}
+
+/* The owners: the root and every link below a moving joint; a fixed joint's child is
+ * merged into its parent's owner. */
+static tn_status assign_owners(reader *r, int *nown)
+{
+    int k;
+    *nown = 0;
+    for (k = 0; k < r->nlink; k++) {
+        ulink *u = &r->link[r->order[k]];
+        const ujoint *j = u->joint >= 0 ? &r->joint[u->joint] : NULL;
+        if (!j) {
+            u->owner = r->order[k];
+            ++*nown;
+        } else if (!strcmp(j->type, "fixed")) {
+            u->owner = r->link[j->parent].owner;
+            r->info->merged++;
+        } else if (!strcmp(j->type, "revolute") || !strcmp(j->type, "continuous")) {
+            u->owner = r->order[k];
+            ++*nown;
+        } else if (!strcmp(j->type, "prismatic")) {
+            return tni_xml_error(&r->f, j->el, r->err, "joint '%s' is prismatic: tentou reads "
+                                 "revolute, continuous and fixed joints", j->name);
+        } else {
+            return tni_xml_error(&r->f, j->el, r->err, "joint '%s' has type '%s' (revolute, "
+                                 "continuous or fixed)", j->name, j->type);
+        }
+    }
+    if (*nown > TN_MAX_LINKS)
+        return tni_xml_error(&r->f, r->f.root, r->err, "the robot has %d moving links with its "
+                             "root, more than tentou's %d (TN_MAX_LINKS)", *nown, TN_MAX_LINKS);
+    return TN_OK;
+}
+
+static tn_status build(reader *r, tn_model *m)
+{
+    int k, i, nown;
+    tn_status st;
+    const char *rname = tni_xml_attr(r->f.root, "name");
+    if ((st = assign_owners(r, &nown)))
+        return st;
+    for (k = 0; k < r->nlink; k++) {
+        ulink *u = &r->link[r->order[k]];
+        for (i = 0; i < 3; i++) {
+            u->lo[i] = HUGE_VAL;
+            u->hi[i] = -HUGE_VAL;
+        }
+    }
+    for (k = 0; k < r->nlink; k++) {
+        ulink *u = &r->link[r->order[k]], *o = &r->link[u->owner];
+        const tni_xel *c;
+        if ((st = add_inertial(r, u, o)))
+            return st;
+        for (c = tni_xml_child(u->el, "collision"); c; c = tni_xml_next(c))
+            if ((st = add_collision(r, u, c, o)))
+                return st;
+    }
+    tn_model_init(m, rname ? rname : "", 1);
+    if (rname && strlen(rname) >= TN_NAME_MAX)
+        snprintf(m->name, sizeof m->name, "%.*s", TN_NAME_MAX - 1, rname);
+    for (k = 0; k < r->nlink; k++) {
+        int li = r->order[k], l, parent = -1;
+        ulink *u = &r->link[li];
+        const ujoint *j = u->joint >= 0 ? &r->joint[u->joint] : NULL;
+        double off[3] = {0, 0, 0}, com[3] = {0, 0, 0}, I[6];
+        if (u->owner != li)
+            continue;
+        if (j) {
+            const ulink *po = &r->link[r->link[j->parent].owner];
+            parent = tn_model_link_index(m, po->name);
+            for (i = 0; i < 3; i++)
+                off[i] = u->P[i] - po->P[i];
+        }
+        /* inertia about the centre of mass from the one about the origin */
+        if (u->mass > 0)
+            for (i = 0; i < 3; i++)
+                com[i] = u->h[i] / u->mass;
+        I[0] = u->I[0] - u->mass * (com[1] * com[1] + com[2] * com[2]);
+        I[1] = u->I[1] - u->mass * (com[0] * com[0] + com[2] * com[2]);
+        I[2] = u->I[2] - u->mass * (com[0] * com[0] + com[1] * com[1]);
+        I[3] = u->I[3] + u->mass * com[0] * com[1];
+        I[4] = u->I[4] + u->mass * com[0] * com[2];
+        I[5] = u->I[5] + u->mass * com[1] * com[2];
+        l = tn_model_add_link(m, u->name, parent, j ? j->name : NULL, off, u->mass, com, I,
+                              r->err);
+        if (l < 0)
+            return tni_xml_error(&r->f, u->el, r->err, "%s", r->err ? r->err->message : "bad link");
+        if (u->ngeom > 0)
+            for (i = 0; i < 3; i++) {
+                m->link_box_center[l][i] = 0.5 * (u->lo[i] + u->hi[i]);
+                m->link_box_size[l][i] = u->hi[i] - u->lo[i];
+            }
+        if (u->ngeom > 1)
+            r->info->unions++;
+        if (j && (st = add_joint(r, m, j, u)))
+            return st;
+    }
+    if ((st = tn_model_finish(m, r->err)))
+        return tn_error_set(r->err, st, r->f.path, 0, 0, "%s", r->err ? r->err->message : "");
+    return TN_OK;
+}
+
+static void write_note(tn_urdf_import *in)
+{
+    int n = 0, k = 0;
+    n = snprintf(in->note, sizeof in->note, "%d fixed joint%s merged into their parents",
+                 in->merged, in->merged == 1 ? "" : "s");
+    if (in->meshes + in->spheres + in->cylinders > 0) {
+        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; approximated by their "
+                      "bounding boxes:");
+        if (in->meshes)
+            n += snprintf(in->note + n, sizeof in->note - (size_t)n, "%s %d mesh%s", k++ ? "," : "",
+                          in->meshes, in->meshes == 1 ? "" : "es");
+        if (in->spheres)
+            n += snprintf(in->note + n, sizeof in->note - (size_t)n, "%s %d sphere%s",
+                          k++ ? "," : "", in->spheres, in->spheres == 1 ? "" : "s");
+        if (in->cylinders)
+            n += snprintf(in->note + n, sizeof in->note - (size_t)n, "%s %d cylinder%s",
+                          k++ ? "," : "", in->cylinders, in->cylinders == 1 ? "" : "s");
+    }
+    if (in->unions > 0 && (size_t)n < sizeof in->note)
+        snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d link%s with several collision "
+                 "geometries get%s one box around them all", in->unions,
+                 in->unions == 1 ? "" : "s", in->unions == 1 ? "s" : "");
+}
+
+tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
+                       tn_urdf_import *info, tn_error *err)
+{
+    reader r;
+    tn_urdf_import scratch;
+    tn_status st;
+    const char *slash = strrchr(path, '/');
+    memset(&r, 0, sizeof r);
+    r.err = err;
+    r.info = info ? info : &scratch;
+    memset(r.info, 0, sizeof *r.info);
+    tn_error_clear(err);
+    if (slash)
+        snprintf(r.dir, sizeof r.dir, "%.*s", (int)(slash - path), path);
+    else
+        snprintf(r.dir, sizeof r.dir, ".");
+    if ((st = tni_xml_load(&r.f, path, err)))
+        goto done;
+    if ((st = read_tree(&r)) || (st = walk(&r)) || (st = build(&r, m)))
+        goto done;
+    if (ranges_path && (st = tn_model_apply_ranges(m, ranges_path, err)))
+        goto done;
+    write_note(r.info);
+done:
+    if (st)
+        tn_model_init(m, "", 1);
+    tni_xml_free(&r.f);
+    free(r.link);
+    free(r.joint);
+    free(r.order);
+    return st;
+}

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="elbow" type="revolute">
+    <parent link="base"/><child link="arm"/>
+  </joint>
+</robot>

@@ -1,0 +1,172 @@
+/* URDF import (tn_urdf_load): a small robot whose every number is known by hand -- a fixed
+ * joint merged with its inertia combined, an rpy-turned joint frame, each geometry's box --
+ * and bad files, each refused with its line and column. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "tentou.h"
+
+#define DIR "test/data/urdf/"
+
+static tn_model model;
+
+static void near(double got, double want)
+{
+    if (fabs(got - want) > 1e-12) {
+        print_error("got %.17g, want %.17g\n", got, want);
+        fail();
+    }
+}
+
+static void test_small_robot(void **state)
+{
+    tn_model *m = &model;
+    tn_urdf_import info;
+    tn_error err;
+    int base, leg, wheel, hip, spin;
+    (void)state;
+    assert_int_equal(tn_urdf_load(m, DIR "ok-two.urdf", NULL, &info, &err), TN_OK);
+    assert_string_equal(m->name, "two");
+    assert_int_equal(m->nlink, 3); /* the sensor is merged into the base */
+    assert_int_equal(m->ndof, 2);
+    assert_int_equal(m->floating, 1);
+    base = tn_model_link_index(m, "base");
+    leg = tn_model_link_index(m, "leg");
+    wheel = tn_model_link_index(m, "wheel");
+    hip = tn_model_dof_index(m, "hip");
+    spin = tn_model_dof_index(m, "spin");
+    assert_true(base == 0 && leg == 1 && wheel == 2 && hip == 0 && spin == 1);
+    assert_int_equal(tn_model_link_index(m, "sensor"), -1);
+    assert_string_equal(m->joint_name[leg], "hip");
+
+    /* base + sensor: 4 kg at (0, 0, 0.1) and 1 kg at (0.3, 0, 0.1) */
+    near(m->link_mass[base], 5.0);
+    near(m->link_com[base][0], 0.06);
+    near(m->link_com[base][2], 0.1);
+    /* parallel axes: 0.1 + 0.01 about x; about y and z the x-offsets 0.06 and 0.24 add
+     * 4 * 0.06^2 + 1 * 0.24^2 = 0.072 */
+    near(m->link_inertia[base][0], 0.11);
+    near(m->link_inertia[base][1], 0.11 + 0.072);
+    near(m->link_inertia[base][2], 0.11 + 0.072);
+    near(m->link_inertia[base][3], 0.0);
+
+    /* the leg's frame is turned 90 degrees about z: its x axis is the root's y */
+    near(m->link_offset[leg][0], 0.0);
+    near(m->link_offset[leg][1], 0.1);
+    near(m->link_offset[leg][2], -0.1);
+    assert_int_equal(m->dof_axis[hip], TN_AXIS_Y);
+    near(m->dof_sign[hip], 1.0);
+    near(m->link_com[leg][2], -0.2);
+    near(m->link_inertia[leg][0], 0.03); /* R I R^T with R = Rz(90 deg) */
+    near(m->link_inertia[leg][1], 0.02);
+    near(m->link_inertia[leg][2], 0.01);
+    near(m->link_inertia[leg][3], -0.001);
+    near(m->dof_range[hip][0], -1.0);
+    near(m->dof_range[hip][1], 0.5);
+    near(m->dof_torque_limit[hip], 30.0);
+    near(m->dof_damping[hip], 0.2);
+    near(m->dof_limit_stiffness[hip], 0.0);
+
+    /* the continuous wheel: about z, the whole turn as its range, no torque bound */
+    near(m->link_offset[wheel][2], -0.4);
+    assert_int_equal(m->dof_axis[spin], TN_AXIS_Z);
+    near(m->dof_range[spin][0], -3.141592653589793);
+    near(m->dof_range[spin][1], 3.141592653589793);
+    near(m->dof_torque_limit[spin], 0.0);
+
+    /* boxes: the base's box and the sensor's sphere under one box; the leg's cylinder and the
+     * wheel's mesh (a 0.2 m cube's corners) by their bounding boxes */
+    near(m->link_box_center[base][0], 0.15);
+    near(m->link_box_center[base][2], 0.025);
+    near(m->link_box_size[base][0], 0.7);
+    near(m->link_box_size[base][1], 0.3);
+    near(m->link_box_size[base][2], 0.25);
+    near(m->link_box_center[leg][2], -0.2);
+    near(m->link_box_size[leg][0], 0.1);
+    near(m->link_box_size[leg][1], 0.1);
+    near(m->link_box_size[leg][2], 0.4);
+    near(m->link_box_size[wheel][0], 0.2);
+    near(m->link_box_size[wheel][2], 0.2);
+    near(m->link_box_center[wheel][0], 0.0);
+    assert_int_equal(info.merged, 1);
+    assert_int_equal(info.boxes, 1);
+    assert_int_equal(info.spheres, 1);
+    assert_int_equal(info.cylinders, 1);
+    assert_int_equal(info.meshes, 1);
+    assert_int_equal(info.unions, 1);
+    assert_non_null(strstr(info.note, "1 fixed joint merged"));
+    assert_non_null(strstr(info.note, "bounding boxes: 1 mesh, 1 sphere, 1 cylinder"));
+}
+
+/* Each bad file: the status, the line and a column, and words of the message. */
+static void expect(const char *file, tn_status code, int line, const char *words)
+{
+    tn_error err;
+    assert_int_equal(tn_urdf_load(&model, file, NULL, NULL, &err), code);
+    assert_int_equal(model.nlink, 0); /* left empty */
+    assert_string_equal(err.file, file);
+    if (err.line != line || err.column < 1 || !strstr(err.message, words)) {
+        print_error("%s: got %d:%d '%s', want line %d and '%s'\n", file, err.line, err.column,
+                    err.message, line, words);
+        fail();
+    }
+}
+
+static void test_bad_files(void **state)
+{
+    tn_error err;
+    (void)state;
+    expect(DIR "bad-xml.urdf", TN_ERR_PARSE, 4, "not well-formed XML");
+    expect(DIR "bad-parent.urdf", TN_ERR_SCHEMA, 6, "no link 'torso'");
+    expect(DIR "bad-axis.urdf", TN_ERR_SCHEMA, 7, "X, Y or Z axis");
+    expect(DIR "bad-number.urdf", TN_ERR_SCHEMA, 4, "expected 1 number");
+    expect(DIR "bad-loop.urdf", TN_ERR_SCHEMA, 2, "loop");
+    expect(DIR "bad-mesh.urdf", TN_ERR_SCHEMA, 5, "not found");
+    expect(DIR "bad-limit.urdf", TN_ERR_SCHEMA, 5, "needs a <limit>");
+    assert_int_equal(tn_urdf_load(&model, DIR "missing.urdf", NULL, NULL, &err), TN_ERR_IO);
+}
+
+/* A chain longer than TN_MAX_LINKS is refused by name, not truncated. */
+static void test_too_many_links(void **state)
+{
+    char path[] = "/tmp/tn_urdf_chainXXXXXX";
+    tn_error err;
+    FILE *f;
+    int fd = mkstemp(path), i;
+    (void)state;
+    assert_true(fd >= 0);
+    f = fdopen(fd, "w");
+    assert_non_null(f);
+    fprintf(f, "<robot name=\"chain\">\n");
+    for (i = 0; i <= TN_MAX_LINKS; i++)
+        fprintf(f, "<link name=\"l%d\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" "
+                   "ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n", i);
+    for (i = 1; i <= TN_MAX_LINKS; i++)
+        fprintf(f, "<joint name=\"j%d\" type=\"continuous\"><parent link=\"l%d\"/>"
+                   "<child link=\"l%d\"/><axis xyz=\"0 %d %d\"/></joint>\n", i, i - 1, i, i % 2,
+                (i + 1) % 2);
+    fprintf(f, "</robot>\n");
+    fclose(f);
+    assert_int_equal(tn_urdf_load(&model, path, NULL, NULL, &err), TN_ERR_SCHEMA);
+    unlink(path);
+    assert_non_null(strstr(err.message, "TN_MAX_LINKS"));
+    assert_int_equal(err.line, 1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_small_robot),
+        cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_too_many_links),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
