@@ -404,6 +404,8 @@ int tnt_cmd_evolve(int argc, char **argv)
                tn_fitness_new(&fit, sc, worker_count(&params), &err) != TN_OK) {
         tnt_fail(PROG, &err);
     } else {
+        if (tnt_mpi_leader())
+            tnt_body_note(sc);
         tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters */
         tnt_mpi_share(&problem);
         if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK)

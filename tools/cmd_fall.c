@@ -56,6 +56,7 @@ int tnt_cmd_fall(int argc, char **argv)
         rc = tnt_fail(PROG, &err);
         goto out;
     }
+    tnt_body_note(sc);
     control = sc->control;
     if ((keyframe && tn_keyframe_load(&control, &sc->model, keyframe, &err) != TN_OK) ||
         tn_damage_new(&d, &sc->model, sc->head_link, &err)) {

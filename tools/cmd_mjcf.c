@@ -49,6 +49,7 @@ int tnt_cmd_mjcf(int argc, char **argv)
         if (tn_scenario_load(&sc, scenario, ranges, &err) != TN_OK ||
             tn_scenario_prepare(&sc, &err) != TN_OK)
             return tnt_fail("tentou mjcf", &err);
+        tnt_body_note(&sc);
         if (body && !same_file(body, sc.body_path))
             return tnt_opts_error("tentou mjcf", "the scenario's body is %s, not %s",
                                   sc.body_path, body);

@@ -36,6 +36,8 @@ int tnt_make_dir(const char *dir, tn_error *err);
 int tnt_dir_has_entries(const char *dir);
 /* loads a body file (.yaml) or a robot (.urdf, tentou/urdf.h) with an optional range table */
 tn_status tnt_load_body(tn_model *m, const char *path, const char *ranges, tn_error *err);
+/* prints what reading the scenario's robot URDF approximated (nothing for a body file) */
+void tnt_body_note(const tn_scenario *sc);
 void tnt_join(char *out, size_t size, const char *dir, const char *name);
 /* path without "./" and "dir/.." detours (lexically), into out */
 void tnt_clean_path(const char *path, char *out, size_t size);

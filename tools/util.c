@@ -111,3 +111,9 @@ tn_status tnt_load_body(tn_model *m, const char *path, const char *ranges, tn_er
         fprintf(stderr, "tentou: %s: %s\n", path, info.note);
     return st;
 }
+
+void tnt_body_note(const tn_scenario *sc)
+{
+    if (sc->body_note[0])
+        fprintf(stderr, "tentou: %s: %s\n", sc->body_path, sc->body_note);
+}

@@ -14,7 +14,8 @@
 extern "C" {
 #endif
 
-/* Loads the body file body_path into m, applies the range table ranges_path (NULL: the
+/* Loads the body file body_path into m (a path ending in ".urdf" is a robot, read by
+ * tn_urdf_load in tentou/urdf.h), applies the range table ranges_path (NULL: the
  * body's own ranges and start angles) and finishes the model (tn_model_finish). m is
  * caller-owned; on failure it is left empty (tn_model_init with name "", no links) and err
  * (may be NULL) says why: TN_ERR_IO, TN_ERR_PARSE, TN_ERR_SCHEMA or TN_ERR_MODEL. */

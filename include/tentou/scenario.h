@@ -1,6 +1,6 @@
 /* tentou: scenarios and episodes -- the paper's experiment as data, and the loop that runs it.
  *
- * A scenario names a body and a range table, sets the floor, the step and the integrator, the
+ * A scenario names a body (or a robot's URDF) and a range table, sets the floor, the step and the integrator, the
  * push, the reaction (standing gains, onset, reflex damping), the damage weights, the feet the
  * body stands on, how long to run and when to stop early. Schema: docs/scenario-format.md. */
 #ifndef TENTOU_SCENARIO_H
@@ -15,7 +15,10 @@ extern "C" {
 
 typedef struct tn_scenario {
     char path[512];            /* the scenario file */
-    char body_path[512];       /* the body file, resolved against the scenario's folder */
+    char body_path[512];       /* the body file or robot URDF, resolved against the scenario's
+                                * folder */
+    char body_note[400];       /* what reading a URDF merged and approximated (tentou/urdf.h:
+                                * tn_urdf_import), "" for a body file: for the user's eyes */
     char ranges_path[512];     /* the range table, "" for the body's own */
     tn_model model;            /* body + ranges + the scenario's options and damage weights */
     double duration;           /* longest simulated time (s) */

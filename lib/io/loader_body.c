@@ -1,6 +1,7 @@
 /* The body file: links scaled from stature, mass and sex by segment fractions, joints, DOFs.
  * The schema is in docs/model-format.md; this file checks it node by node. */
 #include "tentou/loader.h"
+#include "tentou/urdf.h"
 #include "io.h"
 #include "loader_yaml.h"
 #include "engine/spatial.h"
@@ -470,6 +471,16 @@ tn_status tn_model_load(tn_model *m, const char *body_path, const char *ranges_p
 tn_status tn_model_load_sized(tn_model *m, const char *body_path, const char *ranges_path,
                               const tn_body_size *size, tn_error *err)
 {
-    tn_status st = read_sized(m, body_path, ranges_path, size, err);
+    size_t n = strlen(body_path);
+    tn_status st;
+    if (n > 5 && strcmp(body_path + n - 5, ".urdf") == 0) {
+        if (size) {
+            tn_model_init(m, "", 1);
+            return tn_error_set(err, TN_ERR_ARG, body_path, 0, 0,
+                                "a robot's URDF has its own size: it cannot be scaled");
+        }
+        return tn_urdf_load(m, body_path, ranges_path, NULL, err);
+    }
+    st = read_sized(m, body_path, ranges_path, size, err);
     return st ? st : tni_model_finish(m, body_path, err);
 }

@@ -1,6 +1,7 @@
 /* Scenario and keyframe files (schema: docs/scenario-format.md). */
 #include "tentou/loader.h"
 #include "tentou/scenario.h"
+#include "tentou/urdf.h"
 #include "io.h"
 #include "loader_yaml.h"
 #include "engine/spatial.h"
@@ -223,10 +224,13 @@ static tn_status check_kind(const tni_yfile *f, const tni_ynode *r, tn_error *er
 static tn_status load_model(const tni_yfile *f, const tni_ynode *r, const char *ranges_path,
                             tn_scenario *sc, tn_error *err)
 {
-    const tni_ynode *v;
+    const tni_ynode *v, *urdf = tni_yaml_get(r, "urdf");
     const char *text;
     tn_status st;
-    if ((st = tni_yaml_key_string(f, r, "body", 1, &text, err)))
+    /* the body: a body file, or a robot's URDF */
+    if (urdf && tni_yaml_get(r, "body"))
+        return tni_yaml_error(f, urdf, err, "a scenario names a 'body' or a 'urdf', not both");
+    if ((st = tni_yaml_key_string(f, r, urdf ? "urdf" : "body", 1, &text, err)))
         return st;
     resolve(sc->path, text, sc->body_path, sizeof sc->body_path);
     if (ranges_path)
@@ -235,6 +239,14 @@ static tn_status load_model(const tni_yfile *f, const tni_ynode *r, const char *
         if ((st = tni_yaml_string(f, v, &text, err)))
             return st;
         resolve(sc->path, text, sc->ranges_path, sizeof sc->ranges_path);
+    }
+    if (urdf) {
+        tn_urdf_import info;
+        if ((st = tn_urdf_load(&sc->model, sc->body_path,
+                               sc->ranges_path[0] ? sc->ranges_path : NULL, &info, err)))
+            return st;
+        snprintf(sc->body_note, sizeof sc->body_note, "%s", info.note);
+        return TN_OK;
     }
     return tni_model_read(&sc->model, sc->body_path, sc->ranges_path[0] ? sc->ranges_path : NULL,
                           err);
@@ -277,7 +289,7 @@ static tn_status read_rest(const tni_yfile *f, const tni_ynode *n, tn_scenario *
 tn_status tn_scenario_load(tn_scenario *sc, const char *path, const char *ranges_path,
                            tn_error *err)
 {
-    static const char *const keys[] = {"body", "ranges", "duration", "timestep", "integrator",
+    static const char *const keys[] = {"body", "urdf", "ranges", "duration", "timestep", "integrator",
                                        "gravity", "floor", "push", "reaction", "stance",
                                        "damage", "record_rate", "rest", NULL};
     tni_yfile f;
