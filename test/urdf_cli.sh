@@ -19,6 +19,9 @@ grep -q '<joint name="r_knee_y" type="revolute">' "$dir/file.urdf" \
     || fail "joint names are DOF names"
 [ "$(grep -c '<link ' "$dir/file.urdf")" -gt 15 ] || fail "intermediate links missing"
 tail -n 1 "$dir/file.urdf" | grep -qx '</robot>' || fail "document not closed"
+# the file says what it is for, and that MuJoCo wants `tentou mjcf` instead
+grep -q "For kinematics and dynamics tools" "$dir/file.urdf" || fail "no note of its purpose"
+grep -q "For MuJoCo write MJCF with .tentou mjcf." "$dir/file.urdf" || fail "no MuJoCo note"
 
 # the elderly table: waist_y from -13 to -1 degrees
 table=models/ranges/elderly-65-85.yaml

@@ -144,7 +144,15 @@ static void out_model(sink *s, const tn_model *m)
         }
     }
     out(s, "': %d links, %d DOFs, %s root (the root joint is not written), total mass %.17g kg."
-           " Joints are named after the DOFs. -->\n",
+           " Joints are named after the DOFs.\n"
+           "     For kinematics and dynamics tools (Pinocchio, RBDL, ROS): one revolute joint per "
+           "DOF, massless\n     links between the DOFs of one joint, the contact boxes as "
+           "visual and collision boxes.\n"
+           "     Not a simulation set-up: a URDF has no root joint (readers fix the root unless "
+           "told\n     otherwise) and no floor. For MuJoCo write MJCF with `tentou mjcf`: "
+           "this file loaded in\n     MuJoCo directly gets a fixed base and contacts between "
+           "links, since the massless\n     in-between links defeat its parent-child contact "
+           "filter. -->\n",
         m->nlink, m->ndof, m->floating ? "floating" : "fixed", m->total_mass);
     out(s, "<robot name=\"");
     out_name(s, m->name[0] ? m->name : "tentou");
@@ -152,6 +160,9 @@ static void out_model(sink *s, const tn_model *m)
     /* MuJoCo's URDF extension (other readers skip unknown elements): keep every link a body,
      * keep the boxes, and lift the massless intermediate links to a negligible mass, since
      * MuJoCo refuses moving bodies without mass (real links are many orders above the bound) */
+    out(s, "  <!-- MuJoCo's URDF extension: only the compiler options MuJoCo needs to load this "
+           "file; the\n       falling body for MuJoCo (free root, floor, link-floor contacts "
+           "only) is `tentou mjcf`. -->\n");
     out(s, "  <mujoco>\n    <compiler fusestatic=\"false\" discardvisual=\"false\" "
            "boundmass=\"%g\" boundinertia=\"%g\"/>\n  </mujoco>\n",
         TN_URDF_MUJOCO_BOUNDMASS, TN_URDF_MUJOCO_BOUNDINERTIA);
