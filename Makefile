@@ -67,7 +67,7 @@ VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 FMU_SO  := $(B)/lib/tentou-fmu.so
 
-.PHONY: all test check bench install uninstall clean demo paper sensitivity study layering fuzz \
+.PHONY: all test check check-blender bench install uninstall clean demo paper sensitivity study layering fuzz \
         fuzz-replay
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
@@ -203,6 +203,13 @@ fuzz-replay: $(FUZZ_NAMES:%=$(B)/fuzz/fuzz_%)
 check:
 	$(Q)sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory test
+
+# the Blender import (scripts/blender_import.py) under `blender -b`: Debian's Blender is large,
+# so `make check` leaves it out and this target installs it first
+check-blender:
+	$(Q)TN_SETUP_CLIENTS=0 TN_SETUP_BLENDER=1 sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory all
+	$(Q)B=$(B) sh test/blender/check.sh
 
 # one fall per age group, quick: trajectories, reports, BVH, filmstrips in out/demo
 demo:

@@ -5,6 +5,7 @@
 # with the others and exits non-zero at the end (a check whose tool is missing cannot run).
 #   scripts/setup.sh           Debian packages, then the Python and Node test clients
 #   TN_SETUP_CLIENTS=0 ...     Debian packages only
+#   TN_SETUP_BLENDER=1 ...     Blender too (for `make check-blender`)
 set -u
 cd "$(dirname "$0")/.."
 
@@ -17,6 +18,8 @@ PIPS="numpy pin mujoco bvhio roslibpy scipy pytest example-robot-data"
 # the Python package (test/python.sh): setuptools and wheel build it, Gymnasium for tentou.gym,
 # FMPy simulates the FMU of tentou fmu, matplotlib draws the example's plot
 PIPS="$PIPS setuptools wheel gymnasium fmpy matplotlib"
+# Blender only on request (large): `make check-blender` sets TN_SETUP_BLENDER=1
+[ "${TN_SETUP_BLENDER:-0}" = 1 ] && DEBS="$DEBS blender"
 failed=""
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "ok installed"; }
