@@ -181,7 +181,8 @@ def main(argv):
         raise SystemExit("blender_import: --size needs WxH, e.g. 480x360")
     frames, frame_time = read_timing(a.bvh)
     # an empty scene: Blender's start-up cube, camera and light would be in the picture
-    bpy.ops.wm.read_factory_settings(use_empty=True)
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
     scene = bpy.context.scene
     arm = import_bvh(os.path.abspath(a.bvh))
     set_timing(scene, frames, frame_time)

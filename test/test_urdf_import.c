@@ -102,7 +102,7 @@ static void test_small_robot(void **state)
     assert_int_equal(info.cylinders, 1);
     assert_int_equal(info.meshes, 1);
     assert_int_equal(info.unions, 1);
-    assert_non_null(strstr(info.note, "1 fixed joint merged"));
+    assert_non_null(strstr(info.note, "1 fixed joint merged into its parent;"));
     assert_non_null(strstr(info.note, "bounding boxes: 1 mesh, 1 sphere, 1 cylinder"));
 }
 

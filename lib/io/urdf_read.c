@@ -583,8 +583,12 @@ static tn_status build(reader *r, tn_model *m)
 static void write_note(tn_urdf_import *in)
 {
     int n = 0, k = 0;
-    n = snprintf(in->note, sizeof in->note, "%d fixed joint%s merged into their parents",
-                 in->merged, in->merged == 1 ? "" : "s");
+    n = snprintf(in->note, sizeof in->note, "%d fixed joint%s merged into %s parent%s",
+                 in->merged, in->merged == 1 ? "" : "s", in->merged == 1 ? "its" : "their",
+                 in->merged == 1 ? "" : "s");
+    if (in->boxes + in->meshes + in->spheres + in->cylinders == 0)
+        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; no collision geometry: no "
+                      "link touches the floor");
     if (in->meshes + in->spheres + in->cylinders > 0) {
         n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; approximated by their "
                       "bounding boxes:");
