@@ -25,7 +25,7 @@ $T version --help | grep -q "usage: tentou version" || fail "tentou version --he
 
 # the commands in the order of use: simulate, optimise, export, serve, then the rest
 order=$($T --help | sed -n 's/^  \([a-z]*\) .*/\1/p' | tr '\n' ' ')
-[ "$order" = "fall evolve sweep bvh urdf fmu bridge version " ] || fail "command order: $order"
+[ "$order" = "fall evolve sweep bvh urdf mjcf fmu bridge version " ] || fail "command order: $order"
 
 expect_error 2 "tentou: error: unknown command 'fal'; did you mean 'fall'?" $T fal
 expect_error 2 "did you mean 'evolve'?" $T evovle
@@ -36,7 +36,7 @@ $T frobnicate 2>&1 | grep -q "did you mean" && fail "a guess for a word like no 
 expect_error 2 "tentou: error: unknown option '--colour'" $T --colour
 
 # every command: --help on stdout, usage errors named with the hint, system errors with why
-for cmd in fall evolve bvh urdf bridge version; do
+for cmd in fall evolve bvh urdf mjcf bridge version; do
     $T $cmd --help | grep -q "^usage: tentou $cmd" || fail "tentou $cmd --help"
     expect_error 2 "tentou $cmd: error: unknown option '--bogus'" $T $cmd --bogus
     grep -q "(see 'tentou $cmd --help')" "$tmp/err" || fail "tentou $cmd: no --help hint"
@@ -55,5 +55,7 @@ expect_error 1 "tentou bvh: $tmp/no/x.bvh: error: .*: No such file or directory"
     $T bvh "$tmp/fall/trajectory.csv" -o "$tmp/no/x.bvh"
 expect_error 1 "tentou urdf: $tmp/no/x.urdf: error: .*: No such file or directory" \
     $T urdf models/humanoid.yaml -o "$tmp/no/x.urdf"
+expect_error 1 "tentou mjcf: $tmp/no/x.xml: error: .*: No such file or directory" \
+    $T mjcf models/humanoid.yaml -o "$tmp/no/x.xml"
 [ -z "$(find "$tmp" -name "*.tmp*")" ] || fail "a temporary file was left behind"
 exit 0
