@@ -3,8 +3,8 @@
 # example-robot-data package, scripts/setup.sh) with `urdf:`. `tentou fall` balances, settles
 # and pushes it: it falls backward, its head hits the floor, the report and trajectory name
 # the URDF, `tentou bvh` and the trajectory loader read the robot back; `tentou evolve` runs a
-# generation on it. A scenario naming both a body and a URDF, and a broken URDF, are refused
-# with file:line:col. About 3 s (10 s under the sanitizers).
+# generation on it; MuJoCo's accelerations on its MJCF equal tentou's to 1e-9 (100 states). A scenario naming both a body and a URDF, and a broken URDF, are refused
+# with file:line:col. About 4 s (12 s under the sanitizers).
 set -u
 B=${B:-build}
 T=$B/bin/tentou
@@ -12,8 +12,8 @@ PY=${TN_PYTHON:-.venv/bin/python}
 robots=""
 [ -x "$PY" ] && robots=$("$PY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])' \
     2>/dev/null)/cmeel.prefix/share/example-robot-data/robots
-if [ ! -f "$robots/talos_data/robots/talos_reduced.urdf" ]; then
-    echo "skipped: no example-robot-data in .venv (run scripts/setup.sh)"
+if [ ! -f "$robots/talos_data/robots/talos_reduced.urdf" ] || ! "$PY" -c "import mujoco" 2>/dev/null; then
+    echo "skipped: no example-robot-data or mujoco in .venv (run scripts/setup.sh)"
     exit 77
 fi
 dir=$(mktemp -d "${TMPDIR:-/tmp}/tn_urdf_fall.XXXXXX") || exit 1
@@ -38,6 +38,21 @@ grep -q "ROOT base_link" "$dir/fall.bvh" || fail "the BVH's root"
     > "$dir/out" 2> "$dir/err" || fail "evolve: $(cat "$dir/err")"
 [ "$(wc -l < "$dir/evolve/fitness.csv")" -eq 3 ] || fail "fitness.csv: $(cat "$dir/evolve/fitness.csv")"
 grep -q "leg_left_4_joint:" "$dir/evolve/best.yaml" || fail "best.yaml names the robot's joints"
+
+# the robot as MJCF: MuJoCo's accelerations equal tentou's (test/crosscheck_mjcf.c, .py)
+san=""
+[ "${SAN:-0}" = 1 ] && san="-fsanitize=address,undefined -fno-omit-frame-pointer"
+# shellcheck disable=SC2086
+${CC:-cc} -std=c99 -Wall -Wextra -pedantic -Werror -D_POSIX_C_SOURCE=200809L -Iinclude -Itest \
+    -O2 $san -o "$dir/crosscheck_mjcf" test/crosscheck_mjcf.c "$B/lib/libtentou.a" \
+    $(pkg-config --libs yaml-0.1 expat 2>/dev/null || echo -lyaml -lexpat) -lpthread -lm \
+    || fail "build"
+"$dir/crosscheck_mjcf" "$dir/talos.yaml" "$dir/talos.xml" 100 20261215 > "$dir/talos.jsonl" \
+    2> "$dir/err" || fail "mjcf dump: $(cat "$dir/err")"
+"$PY" test/crosscheck_mjcf.py "$dir/talos.xml" "$dir/talos.jsonl" --tol 1e-9 > "$dir/xc" 2>&1
+st=$?
+sed "s#$dir/##" "$dir/xc"
+[ $st -eq 0 ] || fail "MuJoCo differs on Talos"
 
 # both a body and a URDF; a URDF that is not well-formed
 { echo "body: ../humanoid.yaml"; cat "$dir/talos.yaml"; } > "$dir/both.yaml"
