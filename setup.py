@@ -74,7 +74,7 @@ class BuildExt(build_ext):
         cc.link_shared_object(
             objects, self.get_ext_fullpath(ext.name),
             libraries=["pthread", "m"],
-            extra_postargs=pkg_config("--libs", "yaml-0.1", ["-lyaml"]) + SAN_FLAGS)
+            extra_postargs=pkg_config("--libs", "yaml-0.1 expat", ["-lyaml", "-lexpat"]) + SAN_FLAGS)
 
 
 setup(
