@@ -42,7 +42,10 @@ endif
 PKGS_LIB := yaml-0.1
 YAML_CFLAGS := $(shell pkg-config --cflags $(PKGS_LIB) 2>/dev/null)
 YAML_LIBS := $(shell pkg-config --libs $(PKGS_LIB) 2>/dev/null || echo -lyaml)
-LIBS := $(YAML_LIBS) -lpthread -lm
+# expat reads URDF files (lib/io/xml.c is its only user)
+EXPAT_CFLAGS := $(shell pkg-config --cflags expat 2>/dev/null)
+EXPAT_LIBS := $(shell pkg-config --libs expat 2>/dev/null || echo -lexpat)
+LIBS := $(YAML_LIBS) $(EXPAT_LIBS) -lpthread -lm
 ZIP_CFLAGS := $(shell pkg-config --cflags libzip 2>/dev/null)
 ZIP_LIBS := $(shell pkg-config --libs libzip 2>/dev/null || echo -lzip)
 
@@ -71,7 +74,7 @@ VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 FMU_SO  := $(B)/lib/tentou-fmu.so
 
-.PHONY: all test check bench install uninstall clean demo paper sensitivity study layering fuzz \
+.PHONY: all test check check-blender bench install uninstall clean demo paper sensitivity study layering fuzz \
         fuzz-replay
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
@@ -87,6 +90,8 @@ $(B)/obj/lib/sim/lanes4.o $(B)/pic/lib/sim/lanes4.o: CFLAGS_EXTRA = $(LANES4_FLA
 $(B)/obj/lib/sim/lanes8.o $(B)/pic/lib/sim/lanes8.o: CFLAGS_EXTRA = $(LANES8_FLAGS)
 $(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
+$(B)/obj/lib/io/xml.o: CFLAGS_EXTRA = $(EXPAT_CFLAGS)
+$(B)/pic/lib/io/xml.o: CFLAGS_EXTRA = $(EXPAT_CFLAGS)
 # the libraries export their TN_API functions only (test/exports.sh checks libtentou.so)
 $(B)/obj/lib/%.o $(B)/pic/lib/%.o $(B)/obj/bridge/%.o: REQ_CFLAGS += -fvisibility=hidden
 
@@ -149,7 +154,7 @@ $(B)/bin/tentou-view: $(VIEW_OBJ) $(B)/obj/tools/opts.o $(STATIC)
 
 # the .pc file names the prefix it is installed under, so install writes it anew
 define write_pc
-printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
+printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: tentou\nDescription: simulates how a human body falls\nVersion: %s\nRequires.private: yaml-0.1 expat\nLibs: -L$${libdir} -ltentou\nLibs.private: -lpthread -lm\nCflags: -I$${includedir}\n' \
   '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)'
 endef
 
@@ -213,6 +218,13 @@ fuzz-replay: $(FUZZ_NAMES:%=$(B)/fuzz/fuzz_%)
 check:
 	$(Q)sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory test
+
+# the Blender import (scripts/blender_import.py) under `blender -b`: Debian's Blender is large,
+# so `make check` leaves it out and this target installs it first
+check-blender:
+	$(Q)TN_SETUP_CLIENTS=0 TN_SETUP_BLENDER=1 sh scripts/setup.sh
+	$(Q)$(MAKE) --no-print-directory all
+	$(Q)B=$(B) sh test/blender/check.sh
 
 # one fall per age group, quick: trajectories, reports, BVH, filmstrips in out/demo
 demo:
