@@ -152,15 +152,79 @@ static int refuse(int status, char *resp, size_t cap, char *why, size_t wcap, co
     return status;
 }
 
+/* what the handshake needs from the header fields */
+typedef struct head {
+    const char *key, *origin;
+    size_t key_n, origin_n;
+    int upgrade, connection, version, version_seen, host;
+} head;
+
+/* One field, its name from p to colon and its trimmed value from v to ve, into h; the reason
+ * to refuse the request (400), or NULL. */
+static const char *take_field(head *h, const char *p, const char *colon, const char *v,
+                              const char *ve)
+{
+#define NAME(s) ieq(p, (size_t)(colon - p), s)
+    if (NAME("Upgrade"))
+        h->upgrade |= has_token(v, (size_t)(ve - v), "websocket");
+    else if (NAME("Connection"))
+        h->connection |= has_token(v, (size_t)(ve - v), "upgrade");
+    else if (NAME("Host"))
+        h->host = 1;
+    else if (NAME("Sec-WebSocket-Version")) {
+        h->version_seen = 1;
+        h->version = (ve - v == 2 && v[0] == '1' && v[1] == '3');
+    } else if (NAME("Sec-WebSocket-Key")) {
+        if (h->key)
+            return "repeated Sec-WebSocket-Key";
+        h->key = v;
+        h->key_n = (size_t)(ve - v);
+    } else if (NAME("Origin")) {
+        /* RFC 6454 section 7.3: at most one; with two, which one the check saw is unclear */
+        if (h->origin)
+            return "repeated Origin";
+        h->origin = v;
+        h->origin_n = (size_t)(ve - v);
+    }
+#undef NAME
+    return NULL;
+}
+
+/* The header fields from p up to the empty line ending the head, into h; names compare
+ * case-insensitively, values are trimmed. The reason to refuse the request (400), or NULL. */
+static const char *read_fields(const char *p, const char *end, head *h)
+{
+    while (p < end) {
+        const char *colon, *v, *ve, *eol = p, *bad;
+        while (eol + 1 < end && !(eol[0] == '\r' && eol[1] == '\n'))
+            eol++;
+        if (eol + 1 >= end)
+            return "header line without CRLF";
+        if (eol == p)
+            break; /* the empty line ending the head */
+        colon = memchr(p, ':', (size_t)(eol - p));
+        if (!colon || colon == p || *p == ' ' || *p == '\t')
+            return "malformed header line";
+        v = colon + 1;
+        while (v < eol && (*v == ' ' || *v == '\t'))
+            v++;
+        ve = eol;
+        while (ve > v && (ve[-1] == ' ' || ve[-1] == '\t'))
+            ve--;
+        if ((bad = take_field(h, p, colon, v, ve)))
+            return bad;
+        p = eol + 2;
+    }
+    return NULL;
+}
+
 int tni_http_handshake(const char *req, size_t n, const char *const *origins, int norigins,
                        char *resp, size_t cap, char *why, size_t wcap)
 {
-    const char *p = req, *end = req + n, *eol;
-    const char *key = NULL, *origin = NULL;
-    size_t key_n = 0, origin_n = 0;
-    int upgrade = 0, connection = 0, version = 0, version_seen = 0, host = 0;
+    const char *p = req, *end = req + n, *eol, *bad;
     unsigned char raw[32];
     char accept[29];
+    head h;
 
     /* request line: GET <target> HTTP/1.1 */
     eol = memchr(p, '\r', n);
@@ -171,67 +235,24 @@ int tni_http_handshake(const char *req, size_t n, const char *const *origins, in
                       "not a GET request");
     if (memcmp(eol - 9, " HTTP/1.1", 9))
         return refuse(400, resp, cap, why, wcap, "not HTTP/1.1");
-    p = eol + 2;
-
-    /* header fields; names compare case-insensitively; values are trimmed */
-    while (p < end) {
-        const char *colon, *v, *ve;
-        eol = p;
-        while (eol + 1 < end && !(eol[0] == '\r' && eol[1] == '\n'))
-            eol++;
-        if (eol + 1 >= end)
-            return refuse(400, resp, cap, why, wcap, "header line without CRLF");
-        if (eol == p)
-            break; /* the empty line ending the head */
-        colon = memchr(p, ':', (size_t)(eol - p));
-        if (!colon || colon == p || *p == ' ' || *p == '\t')
-            return refuse(400, resp, cap, why, wcap, "malformed header line");
-        v = colon + 1;
-        while (v < eol && (*v == ' ' || *v == '\t'))
-            v++;
-        ve = eol;
-        while (ve > v && (ve[-1] == ' ' || ve[-1] == '\t'))
-            ve--;
-#define NAME(s) ieq(p, (size_t)(colon - p), s)
-        if (NAME("Upgrade"))
-            upgrade |= has_token(v, (size_t)(ve - v), "websocket");
-        else if (NAME("Connection"))
-            connection |= has_token(v, (size_t)(ve - v), "upgrade");
-        else if (NAME("Host"))
-            host = 1;
-        else if (NAME("Sec-WebSocket-Version")) {
-            version_seen = 1;
-            version = (ve - v == 2 && v[0] == '1' && v[1] == '3');
-        } else if (NAME("Sec-WebSocket-Key")) {
-            if (key)
-                return refuse(400, resp, cap, why, wcap, "repeated Sec-WebSocket-Key");
-            key = v;
-            key_n = (size_t)(ve - v);
-        } else if (NAME("Origin")) {
-            /* RFC 6454 section 7.3: at most one; with two, which one the check saw is unclear */
-            if (origin)
-                return refuse(400, resp, cap, why, wcap, "repeated Origin");
-            origin = v;
-            origin_n = (size_t)(ve - v);
-        }
-#undef NAME
-        p = eol + 2;
-    }
-    if (!upgrade || !connection)
+    memset(&h, 0, sizeof h);
+    if ((bad = read_fields(eol + 2, end, &h)))
+        return refuse(400, resp, cap, why, wcap, bad);
+    if (!h.upgrade || !h.connection)
         return refuse(426, resp, cap, why, wcap, "not a WebSocket upgrade request");
-    if (!version_seen || !version)
+    if (!h.version_seen || !h.version)
         return refuse(426, resp, cap, why, wcap, "Sec-WebSocket-Version is not 13");
-    if (!host)
+    if (!h.host)
         return refuse(400, resp, cap, why, wcap, "no Host header");
-    if (!key || key_n != 24 || tni_base64_decode(key, key_n, raw, sizeof raw) != 16)
+    if (!h.key || h.key_n != 24 || tni_base64_decode(h.key, h.key_n, raw, sizeof raw) != 16)
         return refuse(400, resp, cap, why, wcap, "Sec-WebSocket-Key is not base64 of 16 bytes");
-    if (origin && !tni_origin_allowed(origin, origin_n, origins, norigins)) {
+    if (h.origin && !tni_origin_allowed(h.origin, h.origin_n, origins, norigins)) {
         char msg[200];
         snprintf(msg, sizeof msg, "Origin '%.*s' is not allowed (see --allow-origin)",
-                 (int)(origin_n > 120 ? 120 : origin_n), origin);
+                 (int)(h.origin_n > 120 ? 120 : h.origin_n), h.origin);
         return refuse(403, resp, cap, why, wcap, msg);
     }
-    tni_ws_accept_key(key, key_n, accept);
+    tni_ws_accept_key(h.key, h.key_n, accept);
     snprintf(resp, cap,
              "HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
              "Sec-WebSocket-Accept: %s\r\n\r\n",
