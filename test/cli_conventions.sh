@@ -23,7 +23,7 @@ version=$(sed -n 's/^#define TN_VERSION_STRING "\(.*\)"/\1/p' include/tentou.h)
 [ "$($T version)" = "tentou $version" ] || fail "tentou version"
 $T version --help | grep -q "usage: tentou version" || fail "tentou version --help"
 
-# the commands in the order of use: simulate, optimise, export, serve, then the rest
+# the commands in the order of use: simulate, optimise, export, serve, then the version
 order=$($T --help | sed -n 's/^  \([a-z]*\) .*/\1/p' | tr '\n' ' ')
 [ "$order" = "fall evolve sweep bvh urdf fmu bridge version " ] || fail "command order: $order"
 
@@ -36,7 +36,7 @@ $T frobnicate 2>&1 | grep -q "did you mean" && fail "a guess for a word like no 
 expect_error 2 "tentou: error: unknown option '--colour'" $T --colour
 
 # every command: --help on stdout, usage errors named with the hint, system errors with why
-for cmd in fall evolve bvh urdf bridge version; do
+for cmd in $order; do
     $T $cmd --help | grep -q "^usage: tentou $cmd" || fail "tentou $cmd --help"
     expect_error 2 "tentou $cmd: error: unknown option '--bogus'" $T $cmd --bogus
     grep -q "(see 'tentou $cmd --help')" "$tmp/err" || fail "tentou $cmd: no --help hint"
