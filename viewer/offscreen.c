@@ -22,7 +22,7 @@ static int open_context(tnv_context *c, const char *backend, int w, int h)
 #ifdef TNV_HAVE_OSMESA
         if (tnv_backend_osmesa.create(c, w, h, "tentou-view") == 0)
             return 0;
-        fprintf(stderr, "tentou-view: trying EGL instead of OSMesa\n");
+        fprintf(stderr, "tentou-view: note: trying EGL instead of OSMesa\n");
         memset(c, 0, sizeof *c);
 #endif
         return tnv_backend_egl.create(c, w, h, "tentou-view");
