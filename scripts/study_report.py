@@ -192,8 +192,10 @@ def main():
              "header comments and `falls.schema.json` name every column's unit and meaning.",
              ""]
     if a.seconds > 0:
-        lines += [f"The sweep took {a.seconds:.1f} s on {a.threads} threads "
-                  f"({len(rows) / a.seconds:.1f} falls/s, IMU and labels written).", ""]
+        lines += [f"The sweep took {a.seconds:.1f} s of wall time on {a.threads} threads "
+                  f"({len(rows) / a.seconds:.1f} falls/s, IMU and labels written; on a machine "
+                  "shared with other work this says little: `make bench` gives the rate per "
+                  "CPU-second too).", ""]
     lines += ["| group | falls | mean D (kN) | mean HIC15 | max P(AIS>=3) | head touched | hip over 3.44 kN | wrist over 2.14 kN |",
               "|---|---|---|---|---|---|---|---|"]
     for g, t, _ in GROUPS:
@@ -253,7 +255,10 @@ def main():
               ""]
     if a.filmstrip:
         lines += ["## One of them", "", f"![filmstrip]({a.filmstrip})", ""]
-    lines += ["Reproduce: `make study` (runs `tentou sweep models/studies/push-directions.yaml -o out/study`, "
+    lines += ["Files: `falls.csv` (the table), `falls.schema.json` (its columns), `imu/NNNNNN.csv` "
+              "(each fall's IMU: waist, chest, wrist, thigh and head at 100 Hz), `falls/NNNNNN/` "
+              "(trajectory, report and BVH of the falls the study keeps).", "",
+              "Reproduce: `make study` (runs `tentou sweep models/studies/push-directions.yaml -o out/study`, "
               "then this report).", ""]
     with open(f"{a.dir}/report.md", "w") as f:
         f.write("\n".join(lines))
