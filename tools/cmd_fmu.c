@@ -65,8 +65,14 @@ static int place(const tn_scenario *sc, const char *scenario, char *dir, char *b
                      "absolute path (%s); an FMU carries only relative ones", text);
         return -1;
     }
-    while (!strncmp(text, "../", 3) || !strncmp(text, "./", 2))
-        up += text[1] == '.', text += text[1] == '.' ? 3 : 2;
+    for (;;) {
+        if (!strncmp(text, "../", 3))
+            up++, text += 3;
+        else if (!strncmp(text, "./", 2))
+            text += 2;
+        else
+            break;
+    }
     for (p = text; (p = strstr(p, "..")); p += 2)
         if ((p == text || p[-1] == '/') && (p[2] == '/' || !p[2])) {
             tn_error_set(err, TN_ERR_ARG, scenario, 0, 0, "the body path %s climbs back up; "

@@ -70,6 +70,7 @@ PyObject *tnp_damage_yaml(const tn_damage *d, const tn_model *m);
 /* module functions living in their own files */
 PyObject *tnp_fall(PyObject *self, PyObject *args, PyObject *kw);
 PyObject *tnp_evolve(PyObject *self, PyObject *args, PyObject *kw);
+PyObject *tnp_sweep(PyObject *self, PyObject *args, PyObject *kw);
 PyObject *tnp_fitness_control(PyObject *self, PyObject *args);
 PyObject *tnp_fitness_genes(PyObject *self, PyObject *args);
 PyObject *tnp_fitness_bounds(PyObject *self, PyObject *args);

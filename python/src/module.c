@@ -287,6 +287,8 @@ static PyMethodDef methods[] = {
      "fall(scenario, control=None) -> (end, state, damage, nframe, time, q, link_pos)"},
     {"evolve", (PyCFunction)(void (*)(void))tnp_evolve, METH_VARARGS | METH_KEYWORDS,
      "evolve(scenario, params, checkpoint=None, resume=False, callback=None) -> dict"},
+    {"sweep", (PyCFunction)(void (*)(void))tnp_sweep, METH_VARARGS | METH_KEYWORDS,
+     "sweep(study, output, threads=0, resume=False, callback=None) -> dict"},
     {"fitness_control", tnp_fitness_control, METH_VARARGS,
      "fitness_control(scenario, genes) -> Control"},
     {"fitness_genes", tnp_fitness_genes, METH_VARARGS, "fitness_genes(scenario, control) -> bytes"},

@@ -7,7 +7,8 @@ least -- the Python binding of the tentou C library.
 
 Objects: :class:`Model` (a body), :class:`Scenario` (an experiment), :class:`State` (q, v and
 link poses as numpy views), :class:`Control` (PD toward a keyframe), :class:`Damage`;
-:func:`fall` and :func:`evolve` run what ``tentou fall`` and ``tentou evolve`` run. Errors are
+:func:`fall`, :func:`evolve` and :func:`sweep` run what ``tentou fall``, ``tentou evolve`` and
+``tentou sweep`` run. Errors are
 :class:`Error` subclasses whose str() is 'file:line:col: error: message'. The Gymnasium
 environments are in :mod:`tentou.gym` (``pip install tentou[gym]``)."""
 from ._core import (ArgumentError, Error, FileError, ModelError, NonFiniteError,
@@ -17,10 +18,11 @@ from .evolution import (Evolution, Generation, control_to_genes, evolve, gene_bo
                         genes_to_control)
 from .model import Control, Damage, Force, Model, Push, State
 from .scenario import Fall, Scenario, fall
+from .study import Sweep, sweep
 
 __all__ = [
     "ArgumentError", "Control", "Damage", "Error", "Evolution", "Fall", "FileError", "Force",
     "Generation", "Model", "ModelError", "NonFiniteError", "OutOfMemoryError", "ParseError",
-    "Push", "Scenario", "SchemaError", "State", "control_to_genes", "evolve", "fall",
-    "gene_bounds", "genes_to_control", "__version__",
+    "Push", "Scenario", "SchemaError", "State", "Sweep", "control_to_genes", "evolve", "fall",
+    "gene_bounds", "genes_to_control", "sweep", "__version__",
 ]

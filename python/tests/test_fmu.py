@@ -161,3 +161,27 @@ def test_fmu_command_errors(cli, tmp_path):
                        capture_output=True, text=True)
     assert r.returncode == 1 and "nope.yaml: error: cannot open" in r.stderr
     assert not (tmp_path / "x.fmu").exists()
+
+
+def test_resources_keep_the_relative_body_path(cli, tmp_path):
+    """A scenario two folders below its body: resources/ lays them out so the path holds."""
+    from conftest import ROOT
+    deep = tmp_path / "a" / "b"
+    deep.mkdir(parents=True)
+    shutil.copy(ROOT / "models" / "humanoid.yaml", tmp_path / "humanoid.yaml")
+    text = SCENARIO.read_text().replace("../humanoid.yaml", "../../humanoid.yaml")
+    (deep / "push.yaml").write_text(text.replace("../ranges/", str(ROOT / "models/ranges") + "/"))
+    cli("fmu", deep / "push.yaml", "-o", tmp_path / "deep.fmu")
+    with zipfile.ZipFile(tmp_path / "deep.fmu") as z:
+        names = z.namelist()
+    assert "resources/scenario/scenario/push.yaml" in names and "resources/humanoid.yaml" in names
+    r = fmpy.simulate_fmu(str(tmp_path / "deep.fmu"), stop_time=0.05, output_interval=0.01)
+    assert len(r) == 6 and np.isfinite(r["damage"]).all()
+
+    import subprocess
+    (deep / "abs.yaml").write_text(text.replace("../../humanoid.yaml", str(tmp_path / "humanoid.yaml"))
+                                   .replace("../ranges/", str(ROOT / "models/ranges") + "/"))
+    bad = subprocess.run([cli.exe, "fmu", deep / "abs.yaml", "-o", tmp_path / "abs.fmu"],
+                         capture_output=True, text=True)
+    assert bad.returncode == 1 and "absolute path" in bad.stderr
+    assert not (tmp_path / "abs.fmu").exists()
