@@ -18,7 +18,8 @@ run() {
     name=$1 cc=$2 flags=$3 lib=$4
     # shellcheck disable=SC2086
     $cc -std=c99 -Iinclude $flags -o "$tmp/$name.bin" test/same_bits.c "$lib" \
-        $(pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml) -lpthread -lm ||
+        $(pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml) \
+        $(pkg-config --libs expat 2>/dev/null || echo -lexpat) -lpthread -lm ||
         fail "$name: the driver did not build"
     "$tmp/$name.bin" . > "$tmp/$name.out" || fail "$name: the driver failed (exit $?)"
     grep -v '^D ' "$tmp/$name.out" > "$tmp/$name.csv"
