@@ -31,6 +31,10 @@ B := build
 endif
 # `make MPI=1`: the tentou program built with mpicc, its evolve and sweep sharing their work over
 # MPI ranks (tools/mpi.c); the library is the same, and never sees MPI
+# a clang build lives beside the GCC one (`make CC=clang test`), never mixing their objects
+ifeq ($(CC_IS_CLANG),1)
+B := $(B)-clang
+endif
 ifeq ($(MPI),1)
 B := $(B)-mpi
 MPICC ?= mpicc
@@ -74,7 +78,7 @@ VIEWER  := $(if $(VIEW_SRC),$(B)/bin/tentou-view)
 PCFILE  := $(B)/lib/pkgconfig/tentou.pc
 FMU_SO  := $(B)/lib/tentou-fmu.so
 
-.PHONY: all test check check-blender bench install uninstall clean demo paper sensitivity study layering fuzz \
+.PHONY: all test test-units check check-blender bench install uninstall clean demo paper sensitivity study layering fuzz \
         fuzz-replay
 all: layering $(STATIC) $(SHARED) $(BRIDGE) $(PROGRAM) $(VIEWER) $(PCFILE)
 
@@ -175,6 +179,12 @@ $(B)/test/test_opts: $(B)/obj/tools/opts.o
 
 test: all $(TESTS)
 	$(Q)B=$(B) SAN=$(SAN) sh test/run.sh $(TESTS)
+
+# the unit tests and the byte-identical reference outputs alone: CI runs them built with clang
+# (`make CC=clang test-units`), the whole suite being run with GCC
+test-units: all $(TESTS)
+	$(Q)B=$(B) SAN=$(SAN) TN_SCRIPTS="test/reference_outputs.sh test/regression_falls.sh" \
+		sh test/run.sh $(TESTS)
 
 # fuzzing (fuzz/README.md): `make fuzz` builds a libFuzzer target per parser into build-fuzz/
 # with clang (FUZZ_CC), ASan and UBSan, from the sources directly, and lays out their seed

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Runs every cmocka program given as an argument, then every test/*.sh script, and prints one
 # closing line "N passed, N failed, N skipped". Exits non-zero when anything failed.
+# TN_SCRIPTS names the script tests to run (default: every test/*.sh).
 # A script test exits 0 (pass), 77 (skipped, after printing why) or anything else (fail).
 # Strict mode (TN_STRICT=1, or CI set to anything but "" or "false", as CI services do): a
 # skip counts as a failure, since a check that cannot run in CI is not a check.
@@ -12,7 +13,7 @@ pass=0; fail=0; skip=0; failed=""
 for t in "$@"; do
     if "$t"; then pass=$((pass + 1)); else fail=$((fail + 1)); failed="$failed $t"; fi
 done
-for s in test/*.sh; do
+for s in ${TN_SCRIPTS:-test/*.sh}; do
     [ "$s" = test/run.sh ] && continue
     [ -f "$s" ] || continue
     echo "[ RUN      ] $s"
