@@ -7,11 +7,14 @@
 # stance (init-stance: models/ga/near-stance.yaml), both age groups each, then DIR/sensitivity.md
 # with every variant's start and end differences and a verdict.
 #
-#   scripts/sensitivity.sh [--seeds N] [--gens N] [--pop N] [--jobs N] [--only NAME] [-o DIR]
+#   scripts/sensitivity.sh [--seeds N] [--gens N] [--pop N] [--jobs N] [--only NAME]
+#                          [--full PAPERDIR] [-o DIR]
 #
 # Default: 10 seeds x 150 generations of 30 per group and variant, into out/sensitivity. Runs
 # already there are reused or resumed, as paper.sh does, so a stopped study continues where it
-# was. --only runs one variant (a file name without .yaml, or "baseline").
+# was. --only runs one variant (a file name without .yaml, or "baseline"). --full names a longer
+# run of the baseline (a scripts/paper.sh folder, e.g. of `--full --seeds 20`): the report then
+# tests its groups at this study's generation count and at its end, to show the count is enough.
 set -u
 OUT=out/sensitivity
 SEEDS=10
@@ -19,15 +22,16 @@ GENS=150
 POP=30
 JOBS=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 ONLY=""
+FULL=""
 die() { echo "sensitivity: $*" >&2; exit 1; }
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
     case $1 in
-    --seeds | --gens | --pop | --jobs | --only | -o)
+    --seeds | --gens | --pop | --jobs | --only | --full | -o)
         [ $# -ge 2 ] || die "$1 needs a value"
         case $1 in
         --seeds) SEEDS=$2 ;; --gens) GENS=$2 ;; --pop) POP=$2 ;; --jobs) JOBS=$2 ;;
-        --only) ONLY=$2 ;; -o) OUT=$2 ;;
+        --only) ONLY=$2 ;; --full) FULL=$2 ;; -o) OUT=$2 ;;
         esac
         shift ;;
     -h | --help) usage; exit 0 ;;
@@ -53,5 +57,6 @@ for v in $variants; do
         --scenario "$s" --groups "$groups" ${ga:+--ga "$ga"} -o "$OUT/$v" ||
         die "$v stopped; run the same command again to resume"
 done
-python3 scripts/sensitivity_report.py --out "$OUT" || die "the report failed"
+[ -z "$FULL" ] || [ -d "$FULL/runs" ] || die "--full: no runs in $FULL"
+python3 scripts/sensitivity_report.py --out "$OUT" ${FULL:+--full "$FULL"} || die "the report failed"
 echo "sensitivity: -> $OUT/sensitivity.md"

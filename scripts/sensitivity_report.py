@@ -66,9 +66,74 @@ def verdict(start, end):
     return "holds: elderly end higher" if end["diff"] > 0 else "flips: elderly end lower"
 
 
+def best_at(run, generation):
+    """The best damage of a run (its fitness.csv) at a generation, or None if it stopped earlier."""
+    with open(os.path.join(run, "fitness.csv")) as f:
+        for r in csv.DictReader(f):
+            if int(r["generation"]) == generation:
+                return float(r["best"])
+    return None
+
+
+def last_generation(folder):
+    """The generation a paper.sh folder's runs ended at (the first run's last fitness row)."""
+    runs = os.path.join(folder, "runs")
+    group = sorted(os.listdir(runs))[0]
+    seed = sorted(d for d in os.listdir(os.path.join(runs, group))
+                  if os.path.isdir(os.path.join(runs, group, d)))[0]
+    with open(os.path.join(runs, group, seed, "fitness.csv")) as f:
+        return max(int(r["generation"]) for r in csv.DictReader(f))
+
+
+def longer_run(full, generations):
+    """Lines comparing the groups of a longer run of the baseline (a paper.sh folder) at this
+    study's generation count and at the longer run's end: if the verdict and the difference
+    agree, the study's shorter evolutions decide what the full ones would."""
+    groups = sorted(os.listdir(os.path.join(full, "runs")),
+                    key=lambda g: (not g.startswith("elderly"), g))
+    groups = [g for g in groups if os.path.isdir(os.path.join(full, "runs", g))]
+    if len(groups) != 2:
+        return []
+    at, end, last = {}, {}, {}
+    for g in groups:
+        base = os.path.join(full, "runs", g)
+        seeds = sorted(d for d in os.listdir(base) if os.path.isdir(os.path.join(base, d)))
+        at[g], end[g] = [], []
+        for d in seeds:
+            rows = os.path.join(base, d, "fitness.csv")
+            if not os.path.isfile(rows):
+                continue
+            with open(rows) as f:
+                gens = [int(r["generation"]) for r in csv.DictReader(f)]
+            last[g] = gens[-1]
+            x = best_at(os.path.join(base, d), generations)
+            if x is not None:
+                at[g].append(x)
+                end[g].append(best_at(os.path.join(base, d), gens[-1]))
+    if any(len(at[g]) < 2 for g in groups) or last[groups[0]] <= generations:
+        return []
+    L = ["\n## Are %d generations enough?\n" % generations,
+         "The baseline's longer run (%s: %d and %d seeds, %d generations) tested at generation "
+         "%d and at its end, as the table tests each variant:\n"
+         % (os.path.basename(os.path.normpath(full)), len(at[groups[0]]), len(at[groups[1]]),
+            last[groups[0]], generations),
+         "| generation | elderly best | adult best | elderly − adult [95 % CI] | "
+         "p (Welch / MW) |", "|---|---|---|---|---|"]
+    for label, xs in ((str(generations), at), (str(last[groups[0]]), end)):
+        c = stats.compare(xs[groups[0]], xs[groups[1]])
+        m0, s0 = stats.mean_sd(xs[groups[0]])
+        m1, s1 = stats.mean_sd(xs[groups[1]])
+        L.append(f"| {label} | {m0:.0f} ± {s0:.0f} | {m1:.0f} ± {s1:.0f} | "
+                 f"{c['diff']:+.0f} [{c['diff_ci'][0]:+.0f}, {c['diff_ci'][1]:+.0f}] | "
+                 f"{c['welch_p']:.2g} / {c['mw_p']:.2g} |")
+    return L
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
+    ap.add_argument("--full", help="a longer run of the baseline (a paper.sh folder) to show "
+                    "whether this study's generation count is enough")
     a = ap.parse_args()
     variants = sorted(d for d in os.listdir(a.out)
                       if os.path.isfile(os.path.join(a.out, d, "data", "runs.csv")))
@@ -107,6 +172,9 @@ def main():
           f"{e['diff']:+.0f} [{e['diff_ci'][0]:+.0f}, {e['diff_ci'][1]:+.0f}], "
           f"{e['welch_p']:.2g} / {e['mw_p']:.2g} | {e['seeds_needed']} | "
           f"{fl[0]:.1f} % / {fl[1]:.1f} % | {verdict(s, e)} |")
+    if a.full:
+        gens = last_generation(os.path.join(a.out, variants[0]))
+        L.extend(longer_run(a.full, gens))
     w("\nRerun one variant with `scripts/sensitivity.sh --only NAME` (its runs, Figure 2 and "
       "report land in out/sensitivity/NAME), the whole study with `make sensitivity`.")
     with open(os.path.join(a.out, "sensitivity.md"), "w") as f:
