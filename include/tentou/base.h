@@ -20,7 +20,7 @@ extern "C" {
 
 /* ---- size limits (fixed so that a state needs no allocation inside a step) ---- */
 #define TN_MAX_LINKS 64                 /* links, the root included (a URDF humanoid has 30-40) */
-#define TN_MAX_DOFS 64                  /* joint degrees of freedom, the root excluded */
+#define TN_MAX_DOFS 100                 /* joint degrees of freedom, the root excluded */
 #define TN_MAX_BODIES (1 + TN_MAX_DOFS) /* internal bodies: root + one per joint DOF */
 #define TN_MAX_NQ (7 + TN_MAX_DOFS)     /* position coordinates */
 #define TN_MAX_NV (6 + TN_MAX_DOFS)     /* velocity coordinates */
