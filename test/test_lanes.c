@@ -1,7 +1,8 @@
 /* Tests of the lanes (lib/sim/lanes*.c on lib/engine/stage_*.h): several falls stepped side
  * by side in SIMD lanes give, genome by genome, the bit-identical damage of the one-by-one
  * path (tn_fitness_eval), whatever their neighbours, the number of genomes, a lane that blows
- * up, or the GA that asks -- at every width the processor has (8 with AVX-512, 4 with AVX2). */
+ * up, or the GA that asks -- at every width the processor has (8 with AVX-512, 4 with AVX2),
+ * on the humanoid and on the humanoid with prismatic DOFs. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -12,7 +13,9 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define SCENARIO "models/scenarios/paper-push.yaml"
 #define MAXG 40
@@ -191,6 +194,121 @@ static void ga_paths_identical(void **ctx)
     assert_memory_equal(fit[0], fit[1], sizeof fit[0]);
 }
 
+/* ---- prismatic DOFs: the humanoid with a slide at each elbow ---- */
+
+/* Edits of a file copied line by line: a line equal to edit[0] becomes edit[1]. The slides
+ * go in before the elbow's hinge: the right one along Y, the left one along X, each stopped at
+ * +-3 cm by a limit spring of 20 kN/m. */
+typedef const char *const edit[2];
+static edit body_edits[] = {
+    {"      - name: r_elbow_y\n",
+     "      - name: r_elbow_slide\n        type: prismatic\n        axis: Y\n        sign: +1\n"
+     "        motion: lateral\n        range: [-0.03, 0.03]\n        limit_stiffness: 20000\n"
+     "        limit_damping: 100\n      - name: r_elbow_y\n"},
+    {"      - name: l_elbow_y\n",
+     "      - name: l_elbow_slide\n        type: prismatic\n        axis: X\n        sign: -1\n"
+     "        motion: forward\n        range: [-0.03, 0.03]\n        limit_stiffness: 20000\n"
+     "        limit_damping: 100\n      - name: l_elbow_y\n"},
+};
+static edit scenario_edits[] = {
+    {"body: ../humanoid.yaml\n", "body: body.yaml\n"},
+    {"ranges: ../ranges/elderly-65-85.yaml", "ranges: ranges.yaml\n"},
+};
+
+/* copies file `from` to `to` with n edits (a line equal to, or for a line without its
+ * newline starting with, edit[0] becomes edit[1]) and `append` at the end; returns the number
+ * of lines edited */
+static int copy_edited(const char *from, const char *to, edit *e, int n, const char *append)
+{
+    FILE *in = fopen(from, "r"), *out = fopen(to, "w");
+    char line[1024];
+    int done = 0, i;
+    assert_non_null(in);
+    assert_non_null(out);
+    while (fgets(line, sizeof line, in)) {
+        const char *put = line;
+        for (i = 0; i < n; i++)
+            if (strncmp(line, e[i][0], strlen(e[i][0])) == 0) {
+                put = e[i][1];
+                done++;
+                break;
+            }
+        fputs(put, out);
+    }
+    if (append)
+        fputs(append, out);
+    fclose(in);
+    assert_int_equal(fclose(out), 0);
+    return done;
+}
+
+/* the largest distance a slide moved from the stance over a fall */
+typedef struct slide_travel {
+    int dof[2];
+    double start[2], most;
+} slide_travel;
+
+static int track_slides(const tn_model *m, const tn_state *s, void *user)
+{
+    slide_travel *t = user;
+    int i;
+    (void)m;
+    for (i = 0; i < 2; i++)
+        t->most = fmax(t->most, fabs(s->q[7 + t->dof[i]] - t->start[i]));
+    return 0;
+}
+
+/* 9 genomes (more than the widest lanes, so lanes are refilled) on the body with slides */
+static void prismatic(void **ctx)
+{
+    static tn_scenario sc;
+    static double g[2 * TN_MAX_DOFS];
+    static tn_damage d;
+    char dir[256], body[300], ranges[300], scenario[300];
+    const char *base = getenv("TMPDIR");
+    slide_travel travel = {{-1, -1}, {0, 0}, 0.0};
+    tn_error err;
+    tn_state *s;
+    int j;
+    (void)ctx;
+    snprintf(dir, sizeof dir, "%s/tentou-lanes-XXXXXX", base && *base ? base : "/tmp");
+    assert_non_null(mkdtemp(dir));
+    snprintf(body, sizeof body, "%s/body.yaml", dir);
+    snprintf(ranges, sizeof ranges, "%s/ranges.yaml", dir);
+    snprintf(scenario, sizeof scenario, "%s/scenario.yaml", dir);
+    assert_int_equal(copy_edited("models/humanoid.yaml", body, body_edits, 2, NULL), 2);
+    assert_int_equal(copy_edited("models/ranges/elderly-65-85.yaml", ranges, NULL, 0,
+                                 "  r_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n"
+                                 "  l_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n"), 0);
+    assert_int_equal(copy_edited(SCENARIO, scenario, scenario_edits, 2, NULL), 2);
+    if (tn_scenario_load(&sc, scenario, NULL, &err) != TN_OK ||
+        tn_scenario_prepare(&sc, &err) != TN_OK) {
+        char buf[600];
+        tn_error_format(&err, buf, sizeof buf);
+        fail_msg("%s", buf);
+    }
+    for (j = 0; j < sc.model.ndof; j++)
+        if (sc.model.dof_type[j] == TN_JOINT_PRISMATIC) {
+            assert_true(travel.dof[1] < 0);
+            travel.dof[travel.dof[0] < 0 ? 0 : 1] = j;
+        }
+    assert_true(travel.dof[1] >= 0 && sc.model.ndof == 23);
+    assert_int_equal(compare(&sc, 41, 9), 0);
+    /* the slides do move in these falls: a lane test of prismatic joints that never slid would
+     * test nothing */
+    random_genomes(&sc, 41, 1, g);
+    for (j = 0; j < 2; j++)
+        travel.start[j] = sc.start_q[7 + travel.dof[j]];
+    assert_non_null(s = tn_state_new(&sc.model));
+    sc.record_rate = 1.0 / sc.model.opt.timestep; /* every step */
+    assert_int_equal(tn_fitness_episode(&sc, g, s, &d, track_slides, &travel, NULL), TN_OK);
+    printf("    9 falls on slides, identical to the one-by-one path; a slide moved %.1f mm\n",
+           1e3 * travel.most);
+    assert_true(travel.most > 1e-3);
+    tn_state_free(s);
+    assert_int_equal(unlink(body) | unlink(ranges) | unlink(scenario) | rmdir(dir), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -198,6 +316,7 @@ int main(void)
         cmocka_unit_test(any_count),
         cmocka_unit_test(blown_lane),
         cmocka_unit_test(ga_paths_identical),
+        cmocka_unit_test(prismatic),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }
