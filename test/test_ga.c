@@ -945,6 +945,60 @@ static void expect_bad(const tn_ga_problem *pb, const tn_ga_params *p, const cha
         fail_msg("message '%s' lacks '%s'", err.message, words);
 }
 
+/* A child bit for bit equal to a parent takes the parent's fitness instead of a call: every
+ * individual's fitness is still exactly the fitness of its genes, the calls plus the inherited
+ * ones are the evaluations counted, and with the default rates some children do inherit. */
+typedef struct calls {
+    long n;
+} calls;
+
+static double sphere_counted(const double *x, int n, void *user, int worker)
+{
+    ((calls *)user)->n++; /* one thread */
+    return sphere(x, n, NULL, worker);
+}
+
+static int sum_inherited(const tn_ga_progress *p, void *user)
+{
+    long *sum = user;
+    assert_true(p->inherited >= 0 && p->inherited <= p->new_evaluations);
+    *sum += p->inherited;
+    return 0;
+}
+
+static void test_inherited_fitness(void **state)
+{
+    calls c = {0};
+    long inherited = 0;
+    tn_ga_problem pb = problem(sphere_counted, &c);
+    tn_ga_params p;
+    tn_ga_run_opts o;
+    tn_ga *ga;
+    double x[N];
+    int i;
+    (void)state;
+    tn_ga_params_default(&p);
+    p.population = 20;
+    p.generations = 40;
+    p.seed = 5;
+    p.threads = 1;
+    memset(&o, 0, sizeof o);
+    o.callback = sum_inherited;
+    o.callback_user = &inherited;
+    assert_int_equal(tn_ga_new(&ga, &pb, &p, NULL), TN_OK);
+    assert_int_equal(tn_ga_run(ga, &o, NULL), TN_OK);
+    printf("    %ld of %ld children took a parent's fitness\n", inherited,
+           tn_ga_evaluations(ga) - p.population);
+    assert_true(inherited > 0);
+    assert_int_equal(c.n + inherited, tn_ga_evaluations(ga));
+    assert_int_equal(tn_ga_evaluations(ga), 20 + 40 * 19);
+    for (i = 0; i < p.population; i++) {
+        double f = tn_ga_individual(ga, i, x), again = sphere(x, N, NULL, 0);
+        assert_memory_equal(&f, &again, sizeof f);
+    }
+    tn_ga_free(ga);
+}
+
 static void test_bad_params(void **state)
 {
     tn_ga_problem pb = problem(sphere, NULL), b;
@@ -1028,6 +1082,7 @@ int main(void)
         cmocka_unit_test(test_bad_params),
         cmocka_unit_test(test_initial_spread),
         cmocka_unit_test(test_shared_search),
+        cmocka_unit_test(test_inherited_fitness),
     };
     return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
 }

@@ -10,7 +10,9 @@
  * Determinism: every random draw happens in the single-threaded breeding step, from a stream
  * keyed by (seed, generation, pair), so a run is bit-identical for any thread count and any
  * order of evaluation; only the fitness evaluations run in parallel. The fitness must depend
- * only on the genes (per-worker scratch must be reset by the callback).
+ * only on the genes (per-worker scratch must be reset by the callback): a child that is bit
+ * for bit one of its parents (no crossover and no mutation changed it) takes the parent's
+ * fitness without a call, and counts as evaluated.
  *
  * Log-scale genes are searched in ln(value): the operators see ln(lo) .. ln(hi), the fitness
  * and every accessor see the value itself.
@@ -120,6 +122,8 @@ typedef struct tn_ga_progress {
     int invalid;           /* individuals whose fitness was not finite */
     long evaluations;      /* fitness evaluations so far, resumed runs included */
     long new_evaluations;  /* evaluations made in this generation */
+    long inherited;        /* of these, children identical to a parent that took its fitness
+                              without a call */
     double seconds;        /* wall-clock seconds of search so far, resumed runs included */
 } tn_ga_progress;
 

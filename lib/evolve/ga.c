@@ -283,12 +283,12 @@ static long evaluate(tn_ga *ga, tni_pool *pool)
             if (isnan(ga->fit[i]))
                 ga->fit[i] = ga->part[i];
     }
-    ga->evaluations += todo;
+    ga->evaluations += todo + ga->inherited;
     return todo;
 }
 
 /* statistics of the current generation; also advances the best-ever genome */
-static void summarise(tn_ga *ga, tn_ga_progress *pr, long fresh)
+static void summarise(tn_ga *ga, tn_ga_progress *pr, long calls)
 {
     double sum = 0.0, sq = 0.0, best = INFINITY, worst = -INFINITY;
     int i, ibest = -1, nfin = 0;
@@ -316,7 +316,8 @@ static void summarise(tn_ga *ga, tn_ga_progress *pr, long fresh)
     pr->best_ever = ga->best_fit;
     pr->invalid = ga->pop - nfin;
     pr->evaluations = ga->evaluations;
-    pr->new_evaluations = fresh;
+    pr->new_evaluations = calls + ga->inherited;
+    pr->inherited = ga->inherited;
     pr->seconds = ga->seconds;
     if (nfin == 0) {
         pr->mean = pr->worst = pr->std = NAN;
@@ -355,13 +356,14 @@ int tn_ga_run(tn_ga *ga, const tn_ga_run_opts *opts, tn_error *err)
     while (ga->generation < ga->par.generations) {
         tn_ga_progress pr;
         double t0 = now_seconds();
-        long fresh;
+        long calls;
+        ga->inherited = 0;
         if (ga->generation >= 0)
             tni_ga_breed(ga);
-        fresh = evaluate(ga, pool);
+        calls = evaluate(ga, pool);
         ga->generation++;
         ga->seconds += now_seconds() - t0;
-        summarise(ga, &pr, fresh);
+        summarise(ga, &pr, calls);
         if (opts->checkpoint && (st = tn_ga_save(ga, opts->checkpoint, err)) != TN_OK) {
             rc = st;
             break;

@@ -30,7 +30,8 @@ struct tn_ga {
     double *fit;               /* (pop) fitness, NaN while not evaluated */
     double *best_genes;        /* (ngene) best genome seen, search coordinates */
     double best_fit;           /* its fitness, +inf before any evaluation */
-    long evaluations;          /* fitness calls so far */
+    long evaluations;          /* individuals given a fitness so far (the elites carried over
+                                  not counted): fitness calls and inherited fitnesses */
     double seconds;            /* wall-clock search time of completed generations */
 
     /* scratch */
@@ -43,12 +44,14 @@ struct tn_ga {
     unsigned char *mine;       /* (pop) 1: this process evaluates individual i now */
     double *part;              /* (pop) this process's new fitness values, for share */
     tn_ga_queue *queue;        /* the generation's genomes for fitness_many */
+    int inherited;             /* children of the last breeding that took a parent's fitness */
 };
 
 /* Draws the initial population (generation 0) into ga->genes; fitness becomes NaN. */
 void tni_ga_init_population(tn_ga *ga);
 /* Breeds generation ga->generation + 1 from the evaluated current one into ga->genes/fit:
- * elites keep their fitness, the children get NaN (to be evaluated). */
+ * elites keep their fitness, a child identical to a parent takes its fitness (counted in
+ * ga->inherited), the other children get NaN (to be evaluated). */
 void tni_ga_breed(tn_ga *ga);
 /* Genes of one genome from search coordinates to real units. */
 void tni_ga_decode(const tn_ga *ga, const double *search, double *real);

@@ -151,6 +151,20 @@ static void mutate(const tn_ga *ga, double *x, tn_rng *r)
     }
 }
 
+/* The fitness of a child that is bit for bit one of its parents -- neither crossover nor
+ * mutation changed a gene, as for about 6 % of the children with the default rates -- is
+ * that parent's: the fitness depends only on the genes (tentou/ga.h), so evaluating it again
+ * could only give the same number. NaN (to be evaluated) for any other child. */
+static double inherited(const tn_ga *ga, const double *child, int a, int b)
+{
+    size_t bytes = (size_t)ga->ngene * sizeof(double);
+    if (memcmp(child, ga->genes + (size_t)a * ga->ngene, bytes) == 0)
+        return ga->fit[a];
+    if (memcmp(child, ga->genes + (size_t)b * ga->ngene, bytes) == 0)
+        return ga->fit[b];
+    return NAN;
+}
+
 void tni_ga_breed(tn_ga *ga)
 {
     size_t n = (size_t)ga->ngene, bytes = n * sizeof(double);
@@ -178,10 +192,12 @@ void tni_ga_breed(tn_ga *ga)
         }
         mutate(ga, c1, &r);
         mutate(ga, c2, &r);
-        ga->next_fit[slot++] = NAN;
+        ga->next_fit[slot++] = inherited(ga, c1, a, b);
         if (slot < ga->pop)
-            ga->next_fit[slot++] = NAN;
+            ga->next_fit[slot++] = inherited(ga, c2, a, b);
     }
+    for (ga->inherited = 0, slot = ga->par.elites; slot < ga->pop; slot++)
+        ga->inherited += !isnan(ga->next_fit[slot]);
     swap = ga->genes;
     ga->genes = ga->next_genes;
     ga->next_genes = swap;
