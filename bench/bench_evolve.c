@@ -32,16 +32,26 @@ static double now_s(void)
     return 1e-9 * now_ns();
 }
 
-/* seconds of a GA run of pop x gens on `threads` workers, at most `lanes` side by side */
+/* sums the children that took a parent's fitness */
+static int count_inherited(const tn_ga_progress *p, void *user)
+{
+    *(long *)user += p->inherited;
+    return 0;
+}
+
+/* seconds of a GA run of pop x gens on `threads` workers, at most `lanes` side by side; the
+ * evaluations, of them the inherited ones (may be NULL), and the best D */
 static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int lanes,
-                     long *evals, double *best)
+                     long *evals, long *inherited, double *best)
 {
     tn_fitness *f;
     tn_ga_problem pb;
     tn_ga_params p;
+    tn_ga_run_opts o;
     tn_ga *ga;
     tn_error err;
     double t0, t = -1.0;
+    long kept = 0;
     tn_ga_params_default(&p);
     p.population = pop;
     p.generations = gens;
@@ -55,10 +65,15 @@ static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int 
     }
     tn_fitness_problem(f, &p, &pb);
     if (tn_ga_new(&ga, &pb, &p, &err) == TN_OK) {
+        memset(&o, 0, sizeof o);
+        o.callback = count_inherited;
+        o.callback_user = &kept;
         t0 = now_s();
-        if (tn_ga_run(ga, NULL, &err) == TN_OK) {
+        if (tn_ga_run(ga, &o, &err) == TN_OK) {
             t = now_s() - t0;
             *evals = tn_ga_evaluations(ga);
+            if (inherited)
+                *inherited = kept;
             if (best)
                 *best = tn_ga_best(ga, NULL);
         }
@@ -71,13 +86,13 @@ static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int 
 typedef struct group_run {
     const tn_scenario *sc;
     double seconds, best;
-    long evals;
+    long evals, inherited;
 } group_run;
 
 static void *full_run(void *arg)
 {
     group_run *g = arg;
-    g->seconds = run_ga(g->sc, 30, 500, 1, 8, &g->evals, &g->best);
+    g->seconds = run_ga(g->sc, 30, 500, 1, 8, &g->evals, &g->inherited, &g->best);
     return NULL;
 }
 
@@ -132,7 +147,7 @@ int main(int argc, char **argv)
                 secs[c][r] = secs[c - 1][r]; /* not on this processor: the same path again */
                 continue;
             }
-            secs[c][r] = run_ga(&sc[0], 30, 1, threads[c], most[c], &evals, NULL);
+            secs[c][r] = run_ga(&sc[0], 30, 1, threads[c], most[c], &evals, NULL, NULL);
             if (!(secs[c][r] > 0.0)) {
                 fprintf(stderr, "bench_evolve: the GA failed\n");
                 return 1;
@@ -171,9 +186,10 @@ int main(int argc, char **argv)
                 fprintf(stderr, "bench_evolve: the full run failed\n");
                 return 1;
             }
-            printf("evolve: full run 30 x 500, %-27s %8.1f s  (%ld evaluations, %.1f eval/s, "
-                   "best D %.1f)\n", ranges[i], g[i].seconds, g[i].evals,
-                   (double)g[i].evals / g[i].seconds, g[i].best);
+            printf("evolve: full run 30 x 500, %-27s %8.1f s  (%ld evaluations, %ld of them "
+                   "children that took a parent's D; %.1f eval/s, best D %.1f)\n", ranges[i],
+                   g[i].seconds, g[i].evals, g[i].inherited, (double)g[i].evals / g[i].seconds,
+                   g[i].best);
         }
         printf("evolve: %-38s %8.1f s = %.2f min  (both groups at once, a core each; target "
                "<= 5 min)\n", "the paper's whole experiment, seed 1", t0, t0 / 60.0);
