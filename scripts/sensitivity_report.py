@@ -57,13 +57,19 @@ def flattening(folder, group):
 
 
 def verdict(start, end):
+    """Both halves of conclusion (ii): the groups start alike (no test tells them apart) and
+    end apart with the elderly higher. Each half holds or fails on its own."""
     def apart(c):
         return c["welch_p"] < 0.05 and c["mw_p"] < 0.05
-    if apart(start):
-        return "fails: the groups start apart"
+    first = ("start: fails (apart)" if apart(start) else
+             f"start: holds (not told apart, power {start['power']:.2f})")
     if not apart(end):
-        return f"not shown: no end difference detected (power {end['power']:.2f})"
-    return "holds: elderly end higher" if end["diff"] > 0 else "flips: elderly end lower"
+        last = f"end: not shown (not told apart, power {end['power']:.2f})"
+    else:
+        last = "end: holds (elderly higher)" if end["diff"] > 0 else "end: flips (elderly lower)"
+    whole = "**holds**" if first.startswith("start: holds") and last == "end: holds (elderly higher)" \
+        else "**fails**" if first.startswith("start: fails") or "flips" in last else "**not shown**"
+    return f"{whole}; {first}; {last}"
 
 
 def best_at(run, generation):

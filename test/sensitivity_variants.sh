@@ -58,7 +58,7 @@ grep -q 'adult-30-50-elderly-stance,' "$tmp/study/stance-shared/data/runs.csv" |
     fail "stance-shared did not run the adults from the elderly stance"
 grep -q '^| \*\*init-stance\*\*: the initial population near the stance' "$tmp/study/sensitivity.md" ||
     fail "sensitivity.md does not describe init-stance"
-grep -Eq '\| (holds|flips|fails|not shown)[^|]*\|$' "$tmp/study/sensitivity.md" || fail "no verdict"
+grep -Eq '\| \*\*(holds|fails|not shown)\*\*; start: [^|]*; end: [^|]*\|$' "$tmp/study/sensitivity.md" || fail "no verdict"
 sh scripts/sensitivity.sh --only nope -o "$tmp/study" > "$tmp/nope.out" 2>&1 && fail "--only nope accepted"
 grep -q "no variant 'nope'" "$tmp/nope.out" || fail "no message for --only nope"
 echo "$n sensitivity variants: each the paper's push with one change, each falling differently; the study runs"
