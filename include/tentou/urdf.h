@@ -57,9 +57,9 @@ typedef struct tn_urdf_import {
  * URDF's joint angle. Joint limits give the range (a continuous joint gets [-pi, pi]), the
  * start angle is 0 clamped into it, effort gives dof_torque_limit, <dynamics damping> the
  * joint friction; limit springs are 0. Collision geometry becomes one contact box per link:
- * a box exactly, a sphere, a cylinder or a mesh (STL or OBJ, package:// names looked up at
- * and above the URDF's folder) by its bounding box, several geometries by the box around them
- * all; info (may be NULL) counts what was merged and approximated. Errors name the file,
+ * a box exactly, a sphere, a cylinder or a mesh (STL, OBJ or Collada, package:// names looked
+ * up at and above the URDF's folder) by its bounding box, several geometries by the box around
+ * them all; info (may be NULL) counts what was merged and approximated. Errors name the file,
  * line and column of the element at fault. On failure m is left empty. */
 TN_API tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
                               tn_urdf_import *info, tn_error *err);

@@ -1,4 +1,5 @@
-/* Mesh extents: STL (binary and ASCII) and OBJ vertices, streamed (mesh.h). */
+/* Mesh extents: STL (binary and ASCII) and OBJ vertices, streamed; Collada in collada.c
+ * (mesh.h). */
 #include "mesh.h"
 
 #include <ctype.h>
@@ -115,10 +116,13 @@ tn_status tni_mesh_bounds(const char *path, const double scale[3], const double 
     x.lo = lo;
     x.hi = hi;
     x.n = 0;
+    if (ends_with(path, ".dae"))
+        return tni_collada_bounds(path, scale, R, t, lo, hi, err);
     if (!ends_with(path, ".stl") && !ends_with(path, ".obj"))
         return tn_error_set(err, TN_ERR_SCHEMA, path, 0, 0,
-                            "mesh format not read (STL and OBJ are): give the collision "
-                            "geometry as a box, sphere, cylinder or an STL/OBJ mesh");
+                            "mesh format not read (STL, OBJ and Collada are): give the "
+                            "collision geometry as a box, sphere, cylinder or an STL, OBJ or "
+                            "Collada mesh");
     fp = fopen(path, "rb");
     if (!fp)
         return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open the mesh: %s",

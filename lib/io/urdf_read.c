@@ -407,7 +407,12 @@ static tn_status add_collision(reader *r, const ulink *u, const tni_xel *col, ul
             return tni_xml_error(&r->f, s, r->err, "mesh '%s' not found (a package:// name "
                                  "is looked for at and above the URDF's folder)", uri);
         if ((st = tni_mesh_bounds(path, scale, Rg, pg, o->lo, o->hi, &merr)))
-            return tni_xml_error(&r->f, s, r->err, "mesh '%s': %s", uri, merr.message);
+            /* a fault inside the mesh file is shown where it is */
+            return merr.line > 0 ? tn_error_set(r->err, st, merr.file, merr.line, merr.column,
+                                                "%s (the mesh of link '%s', URDF line %d)",
+                                                merr.message, u->name, s->line)
+                                 : tni_xml_error(&r->f, s, r->err, "mesh '%s': %s", uri,
+                                                 merr.message);
         r->info->meshes++;
         o->ngeom++;
         return TN_OK;

@@ -219,3 +219,102 @@ tn_status tni_xml_error(const tni_xfile *f, const tni_xel *e, tn_error *err, con
     return tn_error_set(err, TN_ERR_SCHEMA, f->path, e ? e->line : 0, e ? e->column : 0, "%s",
                         msg);
 }
+
+/* ---- streaming ---- */
+
+struct tni_xstream {
+    XML_Parser parser;
+    const tni_xcallbacks *cb;
+    void *user;
+    const char *path;
+    tn_error *err;
+    tn_status status; /* the first failure of a callback */
+};
+
+static void XMLCALL on_stream_start(void *data, const XML_Char *name, const XML_Char **attr)
+{
+    tni_xstream *s = data;
+    if (s->status == TN_OK && s->cb->start)
+        s->cb->start(s, s->user, name, attr);
+}
+
+static void XMLCALL on_stream_end(void *data, const XML_Char *name)
+{
+    tni_xstream *s = data;
+    if (s->status == TN_OK && s->cb->end)
+        s->cb->end(s, s->user, name);
+}
+
+static void XMLCALL on_stream_text(void *data, const XML_Char *text, int len)
+{
+    tni_xstream *s = data;
+    if (s->status == TN_OK && s->cb->text)
+        s->cb->text(s, s->user, text, len);
+}
+
+void tni_xml_stream_where(const tni_xstream *s, int *line, int *column)
+{
+    *line = (int)XML_GetCurrentLineNumber(s->parser);
+    *column = (int)XML_GetCurrentColumnNumber(s->parser) + 1;
+}
+
+void tni_xml_stream_fail(tni_xstream *s, int line, int column, tn_status code, const char *fmt,
+                         ...)
+{
+    char msg[256];
+    va_list ap;
+    if (s->status != TN_OK)
+        return;
+    if (line <= 0)
+        tni_xml_stream_where(s, &line, &column);
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    s->status = tn_error_set(s->err, code, s->path, line, column, "%s", msg);
+    XML_StopParser(s->parser, XML_FALSE);
+}
+
+tn_status tni_xml_stream(const char *path, const tni_xcallbacks *cb, void *user, tn_error *err)
+{
+    tni_xstream s;
+    FILE *fp;
+    char buf[65536];
+    size_t n;
+    tn_status st = TN_OK;
+    memset(&s, 0, sizeof s);
+    s.cb = cb;
+    s.user = user;
+    s.path = path;
+    s.err = err;
+    fp = fopen(path, "rb");
+    if (!fp)
+        return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open: %s", strerror(errno));
+    s.parser = XML_ParserCreate(NULL);
+    if (!s.parser) {
+        fclose(fp);
+        return tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "out of memory");
+    }
+    XML_SetUserData(s.parser, &s);
+    XML_SetElementHandler(s.parser, on_stream_start, on_stream_end);
+    XML_SetCharacterDataHandler(s.parser, on_stream_text);
+    do {
+        n = fread(buf, 1, sizeof buf, fp);
+        if (ferror(fp)) {
+            st = tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot read: %s", strerror(errno));
+            break;
+        }
+        if (XML_Parse(s.parser, buf, (int)n, n == 0) == XML_STATUS_ERROR) {
+            st = s.status != TN_OK
+                     ? s.status
+                     : tn_error_set(err, TN_ERR_PARSE, path,
+                                    (int)XML_GetCurrentLineNumber(s.parser),
+                                    (int)XML_GetCurrentColumnNumber(s.parser) + 1,
+                                    "not well-formed XML: %s",
+                                    XML_ErrorString(XML_GetErrorCode(s.parser)));
+            break;
+        }
+    } while (n > 0);
+    XML_ParserFree(s.parser);
+    fclose(fp);
+    return st;
+}

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base">
+    <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <collision><geometry><mesh filename="../mesh/bad-number.dae"/></geometry></collision>
+  </link>
+</robot>
