@@ -2,7 +2,8 @@
  * (a unit, Y up, nested node transforms, a stride-4 accessor, an unplaced geometry), the same
  * placed by a caller's scale and pose, generated files whose numbers straddle the reader's
  * 64 KiB buffer at every cut with a <matrix> and a second instance, bad files refused at their
- * line and column, and a URDF whose link is approximated by the box of its Collada mesh. */
+ * line and column, and a URDF whose link is approximated by the box of its Collada mesh. Only
+ * the vertices that a primitive's <p> names count. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -104,12 +105,15 @@ static void write_straddling(const char *path, int cut)
                 "<technique_common><accessor source=\"#a\" count=\"%ld\" stride=\"3\" "
                 "offset=\"1\"/></technique_common>\n"
                 "</source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/>"
-                "</vertices></mesh></geometry>\n</library_geometries>\n"
+                "</vertices>\n<triangles><input semantic=\"VERTEX\" source=\"#v\"/><p>", n + 1);
+    for (k = 0; k <= n; k++) /* every vertex */
+        fprintf(fp, "%ld ", k);
+    fprintf(fp, "</p></triangles></mesh></geometry>\n</library_geometries>\n"
                 "<library_visual_scenes><visual_scene id=\"s\">\n"
                 "<node><instance_geometry url=\"#g\"/></node>\n"
                 "<node><matrix>0 1 0 0\n1 0 0 0\n0 0 1 -5\n0 0 0 1</matrix>"
                 "<instance_geometry url=\"#g\"/></node>\n"
-                "</visual_scene></library_visual_scenes>\n</COLLADA>\n", n + 1);
+                "</visual_scene></library_visual_scenes>\n</COLLADA>\n");
     fclose(fp);
 }
 
@@ -155,13 +159,14 @@ static void expect(const char *file, tn_status code, int line, int column, const
 static void test_bad_files(void **state)
 {
     (void)state;
-    expect(DIR "bad-xml.dae", TN_ERR_PARSE, 12, 9, "not well-formed XML");
+    expect(DIR "bad-xml.dae", TN_ERR_PARSE, 13, 9, "not well-formed XML");
     expect(DIR "bad-number.dae", TN_ERR_PARSE, 8, 52, "'x1' is not a finite number");
     expect(DIR "bad-count.dae", TN_ERR_SCHEMA, 8, 11, "count=\"7\"> holds 6 numbers");
-    expect(DIR "bad-url.dae", TN_ERR_SCHEMA, 18, 9, "no such <geometry>");
+    expect(DIR "bad-url.dae", TN_ERR_SCHEMA, 19, 9, "no such <geometry>");
+    expect(DIR "bad-index.dae", TN_ERR_SCHEMA, 12, 80, "vertex index 2: the mesh has 2");
     expect(DIR "bad-up-axis.dae", TN_ERR_SCHEMA, 3, 27, "expected X_UP, Y_UP or Z_UP");
-    expect(DIR "bad-rotate.dae", TN_ERR_SCHEMA, 17, 20, "<rotate> holds 3 numbers, not 4");
-    expect(DIR "bad-lookat.dae", TN_ERR_SCHEMA, 17, 20, "<lookat> is not read");
+    expect(DIR "bad-rotate.dae", TN_ERR_SCHEMA, 18, 20, "<rotate> holds 3 numbers, not 4");
+    expect(DIR "bad-lookat.dae", TN_ERR_SCHEMA, 18, 20, "<lookat> is not read");
     expect(DIR "missing.dae", TN_ERR_IO, 0, 0, "cannot open");
     expect(DIR "../urdf/ok-two.urdf", TN_ERR_SCHEMA, 0, 0, "STL, OBJ and Collada");
 }

@@ -25,12 +25,13 @@
 #define MAX_RECORDS 65536 /* geometries, sources, instances and scenes, each */
 #define MAX_ID 255        /* characters of an id or a url */
 #define MAX_TOKEN 63      /* characters of one number */
+#define MAX_MARKS (64L << 20) /* bytes of the used-vertex bits of all the geometries */
 
 /* the elements the reader follows; every other one is OTHER */
 typedef enum kind {
     OTHER, COLLADA, ASSET, UNIT, UP_AXIS, GEOMETRY, MESH, SOURCE, FLOAT_ARRAY, ACCESSOR,
     VERTICES, INPUT, VISUAL_SCENE, NODE, MATRIX, TRANSLATE, ROTATE, SCALE, INSTANCE_GEOMETRY,
-    SCENE, INSTANCE_VISUAL_SCENE, REFUSED
+    SCENE, INSTANCE_VISUAL_SCENE, P, H, PH, PRIMITIVE, REFUSED
 } kind;
 
 typedef struct where {
@@ -41,6 +42,9 @@ typedef struct geometry {
     char *id, *positions;  /* the POSITION source's url */
     where at, input_at;
     int is_mesh;           /* 0: a <convex_mesh>, <spline> or <brep> */
+    int primitives;        /* its <triangles>, <polylist>, ... */
+    unsigned char *used;   /* a bit per vertex that a primitive's <p> names */
+    long used_bytes;
     int first, n;          /* its instances' maps in the second pass */
 } geometry;
 
@@ -77,6 +81,7 @@ typedef struct reader {
     records geometries, sources, instances, scenes; /* scenes: char * ids */
     char *scene_url;
     int geometry, source, scene; /* the open ones, -1 outside */
+    int ngeometry, nsource;      /* met so far in the second pass */
     /* the node stack: each open node's map, and whether a child came before a transform */
     double node[MAX_DEPTH][12];
     int node_placed[MAX_DEPTH];
@@ -87,9 +92,15 @@ typedef struct reader {
     where token_at, open_at; /* of the number being read, of its element */
     double value[16];
     int nvalue, want;
-    long index;            /* of the next number in a position array */
+    long index;            /* of the next number in a position array or a <p> */
+    /* the open primitive: its inputs per vertex, the VERTEX input's offset (-1: none), the
+     * vertices its <p> may name; 1 while a <p> or <h> is read */
+    int prim_inputs, prim_vertex, in_p;
+    long prim_limit, marks;
     /* the second pass: the open position source, its maps, the vertex being read */
     const source *reading;
+    const unsigned char *used;
+    long used_bytes;
     const double *maps;
     int nmaps;
     double v[3];
@@ -103,7 +114,11 @@ typedef struct reader {
 static const char *const kind_names[] = {
     "", "COLLADA", "asset", "unit", "up_axis", "geometry", "mesh", "source", "float_array",
     "accessor", "vertices", "input", "visual_scene", "node", "matrix", "translate", "rotate",
-    "scale", "instance_geometry", "scene", "instance_visual_scene", NULL};
+    "scale", "instance_geometry", "scene", "instance_visual_scene", "p", "h", "ph", NULL};
+
+/* the elements whose <p> index the vertices: a mesh's surface */
+static const char *const primitives[] = {"triangles", "polylist", "polygons", "lines",
+                                         "linestrips", "tristrips", "trifans", NULL};
 
 /* the elements whose meaning would change the geometry and that are not read */
 static const char *const refused[] = {"lookat", "skew", "instance_node", "instance_controller",
@@ -115,6 +130,9 @@ static kind kind_of(const char *name)
     for (k = 1; kind_names[k]; k++)
         if (strcmp(name, kind_names[k]) == 0)
             return (kind)k;
+    for (k = 0; primitives[k]; k++)
+        if (strcmp(name, primitives[k]) == 0)
+            return PRIMITIVE;
     for (k = 0; refused[k]; k++)
         if (strcmp(name, refused[k]) == 0)
             return REFUSED;
@@ -272,17 +290,55 @@ static void fold_vertex(reader *r)
     r->vertices++;
 }
 
+/* a vertex that a <p> names: its bit in the geometry's set (grown as needed, within bounds) */
+static void mark_vertex(tni_xstream *s, reader *r, double x)
+{
+    geometry *g = (geometry *)r->geometries.item + r->geometry;
+    long j = (long)x, byte;
+    if (x != floor(x) || x < 0 || x >= (double)r->prim_limit) {
+        tni_xml_stream_fail(s, r->token_at.line, r->token_at.column, TN_ERR_SCHEMA,
+                            "vertex index %s: the mesh has %ld vertices", r->token,
+                            r->prim_limit);
+        return;
+    }
+    byte = j >> 3;
+    if (byte >= g->used_bytes) {
+        long size = byte + 1 > 2 * g->used_bytes ? byte + 1 : 2 * g->used_bytes;
+        unsigned char *p;
+        if (r->marks + size - g->used_bytes > MAX_MARKS) {
+            tni_xml_stream_fail(s, r->token_at.line, r->token_at.column, TN_ERR_PARSE,
+                                "more than %ld vertices named by the file's primitives",
+                                MAX_MARKS * 8);
+            return;
+        }
+        if (!(p = realloc(g->used, (size_t)size))) {
+            tni_xml_stream_fail(s, 0, 0, TN_ERR_NOMEM, "out of memory");
+            return;
+        }
+        memset(p + g->used_bytes, 0, (size_t)(size - g->used_bytes));
+        r->marks += size - g->used_bytes;
+        g->used = p;
+        g->used_bytes = size;
+    }
+    g->used[byte] |= (unsigned char)(1 << (j & 7));
+}
+
 static void take_number(tni_xstream *s, reader *r, double x)
 {
     if (r->reading) {
         long i = r->index++ - r->reading->offset;
         if (i >= 0 && i < r->reading->stride * r->reading->count) {
-            long c = i % r->reading->stride;
+            long c = i % r->reading->stride, j = i / r->reading->stride;
             if (c < 3)
                 r->v[c] = x;
-            if (c == 2)
+            if (c == 2 && j >> 3 < r->used_bytes && r->used[j >> 3] & 1 << (j & 7))
                 fold_vertex(r);
         }
+        return;
+    }
+    if (r->in_p) {
+        if (r->index++ % r->prim_inputs == r->prim_vertex)
+            mark_vertex(s, r, x);
         return;
     }
     if (r->nvalue == r->want) {
@@ -303,11 +359,13 @@ static void end_token(tni_xstream *s, reader *r)
     r->token[r->token_len] = '\0';
     r->token_len = 0;
     x = strtod(r->token, &end);
-    /* xs:double's digits, signs, point and exponent (strtod alone would take hex and "inf") */
-    if (end == r->token || *end || strspn(r->token, "0123456789+-.eE") != strlen(r->token) ||
-        !isfinite(x)) {
+    /* xs:double's digits, signs, point and exponent (strtod alone would take hex and "inf");
+     * an index's digits */
+    if (end == r->token || *end || !isfinite(x) ||
+        strspn(r->token, r->in_p ? "0123456789" : "0123456789+-.eE") != strlen(r->token)) {
         tni_xml_stream_fail(s, r->token_at.line, r->token_at.column, TN_ERR_PARSE,
-                            "'%s' is not a finite number", r->token);
+                            r->in_p ? "'%s' is not a vertex index" : "'%s' is not a finite number",
+                            r->token);
         return;
     }
     take_number(s, r, x);
@@ -347,6 +405,8 @@ static int inside(const reader *r, kind parent)
 {
     return r->depth >= 1 && r->stack[r->depth - 1] == parent;
 }
+
+static int find(const records *rec, size_t size, size_t offset, const char *url);
 
 static void start_layout(tni_xstream *s, reader *r, kind k, const char *name,
                          const char **attr, where at)
@@ -423,6 +483,38 @@ static void start_layout(tni_xstream *s, reader *r, kind k, const char *name,
             tni_xml_stream_fail(s, 0, 0, TN_ERR_SCHEMA, "<input semantic=\"POSITION\"> needs "
                                 "a source");
         g->input_at = at;
+    } else if (k == PRIMITIVE && inside(r, MESH) && r->geometry >= 0) {
+        ((geometry *)r->geometries.item)[r->geometry].primitives++;
+        r->prim_inputs = 0;
+        r->prim_vertex = -1;
+    } else if (k == INPUT && inside(r, PRIMITIVE) && r->geometry >= 0) {
+        const char *sem = attr_of(attr, "semantic");
+        long offset;
+        if (!count_attr(s, "offset", attr, 0, 0, &offset))
+            return;
+        if (offset >= 1024) {
+            tni_xml_stream_fail(s, 0, 0, TN_ERR_SCHEMA, "an input offset above 1023");
+            return;
+        }
+        if (offset + 1 > r->prim_inputs)
+            r->prim_inputs = (int)offset + 1;
+        if (sem && strcmp(sem, "VERTEX") == 0)
+            r->prim_vertex = (int)offset;
+    } else if ((k == P || k == H) && r->geometry >= 0 &&
+               (inside(r, PRIMITIVE) || (inside(r, PH) && r->stack[r->depth - 2] == PRIMITIVE))) {
+        const geometry *g = (const geometry *)r->geometries.item + r->geometry;
+        int c = find(&r->sources, sizeof(source), offsetof(source, id), g->positions);
+        const source *src = c >= 0 ? (const source *)r->sources.item + c : NULL;
+        if (r->prim_vertex < 0)
+            return;
+        if (!src || src->geometry != r->geometry) {
+            tni_xml_stream_fail(s, 0, 0, TN_ERR_SCHEMA, "the <vertices> of this <mesh> name "
+                                "no POSITION <source> before its primitives");
+            return;
+        }
+        r->prim_limit = src->count >= 0 ? src->count : src->array_count / 3;
+        r->in_p = 1;
+        r->index = 0;
     } else if (k == VISUAL_SCENE) {
         char **id = add_record(s, &r->scenes, sizeof *id);
         if (id && copy_id(s, attr_of(attr, "id"), id))
@@ -489,14 +581,17 @@ static void on_start(tni_xstream *s, void *user, const char *name, const char **
     if (r->pass == 1) {
         start_layout(s, r, k, name, attr, at);
     } else if (k == SOURCE && inside(r, MESH) && r->geometry >= 0) {
-        r->source++;
+        r->source = r->nsource++; /* the same count as the first pass's records */
     } else if (k == GEOMETRY) {
-        r->geometry++;
-    } else if (k == FLOAT_ARRAY && inside(r, SOURCE) && r->source >= 0) {
+        r->geometry = r->ngeometry++;
+    } else if (k == FLOAT_ARRAY && inside(r, SOURCE) && r->source >= 0 &&
+               r->source < r->sources.n) { /* the file may have changed between the passes */
         const source *c = (const source *)r->sources.item + r->source;
         const geometry *g = (const geometry *)r->geometries.item + c->geometry;
         if (c->used) {
             r->reading = c;
+            r->used = g->used;
+            r->used_bytes = g->used_bytes;
             r->maps = r->maps_all + 12 * g->first;
             r->nmaps = g->n;
             r->index = 0;
@@ -510,8 +605,9 @@ static void on_end(tni_xstream *s, void *user, const char *name)
     reader *r = user;
     kind k = r->stack[--r->depth];
     (void)name;
-    if (r->want > 0 || r->reading)
+    if (r->want > 0 || r->reading || r->in_p)
         end_token(s, r);
+    r->in_p = 0;
     if (k == FLOAT_ARRAY && r->reading) {
         if (r->index != r->reading->array_count)
             tni_xml_stream_fail(s, r->reading->array_at.line, r->reading->array_at.column,
@@ -546,9 +642,9 @@ static void on_end(tni_xstream *s, void *user, const char *name)
         memcpy(r->node[r->nodes - 1], M, sizeof M);
     } else if (k == NODE && r->nodes > 0 && r->scene >= 0) {
         r->nodes--;
-    } else if (k == SOURCE && inside(r, MESH) && r->pass == 1) {
+    } else if (k == SOURCE && inside(r, MESH)) {
         r->source = -1;
-    } else if (k == GEOMETRY && r->pass == 1) {
+    } else if (k == GEOMETRY) {
         r->geometry = -1;
     } else if (k == VISUAL_SCENE) {
         r->scene = -1;
@@ -558,7 +654,7 @@ static void on_end(tni_xstream *s, void *user, const char *name)
 static void on_text(tni_xstream *s, void *user, const char *text, int len)
 {
     reader *r = user;
-    if (r->reading || r->want > 0) {
+    if (r->reading || r->want > 0 || r->in_p) {
         numbers_text(s, r, text, len);
     } else if (r->pass == 1 && r->depth == 3 && r->stack[2] == UP_AXIS) {
         int i;
@@ -658,8 +754,8 @@ static tn_status plan(reader *r, tn_error *err)
     for (g = 0; g < r->geometries.n; g++) {
         source *c;
         int k;
-        if (gs[g].n == 0)
-            continue;
+        if (gs[g].n == 0 || (gs[g].is_mesh && gs[g].primitives == 0))
+            continue; /* unplaced, or an empty mesh (exporters write them): no surface */
         if (!gs[g].is_mesh)
             return at_error(r, gs[g].at, err, "geometry '%s' is not a <mesh> (a <convex_mesh>, "
                             "<spline> or <brep> is not read)", gs[g].id);
@@ -696,6 +792,7 @@ static void free_records(reader *r)
     for (i = 0; i < r->geometries.n; i++) {
         free(((geometry *)r->geometries.item)[i].id);
         free(((geometry *)r->geometries.item)[i].positions);
+        free(((geometry *)r->geometries.item)[i].used);
     }
     for (i = 0; i < r->sources.n; i++) {
         source *c = (source *)r->sources.item + i;
@@ -720,6 +817,8 @@ static void start_pass(reader *r, int pass)
     r->pass = pass;
     r->depth = 0;
     r->geometry = r->source = r->scene = -1;
+    r->ngeometry = r->nsource = 0;
+    r->in_p = 0;
     r->nodes = 0;
     r->want = 0;
     r->token_len = 0;
