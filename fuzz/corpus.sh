@@ -1,22 +1,23 @@
 #!/bin/sh
 # Lays out the seed corpus of every fuzz target under OUT/NAME, from the project's own files:
 #   sh fuzz/corpus.sh BIN OUT      (BIN: the folder of the built targets)
-# The YAML targets take models/ and test/data/; the others fuzz/seeds/NAME (hand-made
-# sessions, requests and frames, the first rows of a fall's trajectory); the JSON target one
-# message a file from the rosbridge sessions; the checkpoint seed is written by its own target
+# The YAML targets take models/ and test/data/, the Collada one test/data/mesh/; the others
+# fuzz/seeds/NAME (hand-made sessions, requests and frames, the first rows of a fall's
+# trajectory); the JSON target one message a file from the rosbridge sessions; the checkpoint seed is written by its own target
 # (TN_FUZZ_SEED), as only a GA of the target's problem makes a checkpoint it accepts.
 set -eu
 BIN=$1
 OUT=$2
 rm -rf "$OUT"
 mkdir -p "$OUT"
-for n in body ranges scenario keyframe ga_settings trajectory checkpoint json ws http rosbridge server; do
+for n in body ranges scenario keyframe ga_settings trajectory checkpoint json ws http rosbridge server collada; do
     mkdir -p "$OUT/$n"
 done
 for f in models/humanoid.yaml test/data/*.yaml; do
     case $f in *ranges*) cp "$f" "$OUT/ranges/" ;; *) cp "$f" "$OUT/body/" ;; esac
 done
 cp models/ranges/*.yaml "$OUT/ranges/"
+cp test/data/mesh/*.dae "$OUT/collada/"
 cp models/scenarios/*.yaml "$OUT/scenario/"
 for f in test/data/scenario/*.yaml; do
     case $f in */keyframe-*) cp "$f" "$OUT/keyframe/" ;; *) cp "$f" "$OUT/scenario/" ;; esac

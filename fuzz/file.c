@@ -16,7 +16,8 @@ static char path[sizeof dir + 64];
 static void remove_workdir(void)
 {
     static const char *const names[] = {"humanoid.yaml", "ranges", "input.yaml", "input.csv",
-                                        "input.ckpt", "scenarios/input.yaml", "scenarios", NULL};
+                                        "input.ckpt", "input.dae", "scenarios/input.yaml",
+                                        "scenarios", NULL};
     char p[sizeof path];
     int i;
     for (i = 0; names[i]; i++) {

@@ -13,6 +13,7 @@ dict() {
     body | ranges | scenario | keyframe | ga_settings) echo fuzz/yaml.dict ;;
     trajectory) echo fuzz/csv.dict ;;
     checkpoint) echo fuzz/checkpoint.dict ;;
+    collada) echo fuzz/collada.dict ;;
     json | rosbridge) echo fuzz/json.dict ;;
     http | server) echo fuzz/http.dict ;;
     *) echo fuzz/ws.dict ;;

@@ -141,6 +141,39 @@ static void test_buffer_boundary(void **state)
     unlink(path);
 }
 
+/* One vertex (1, 2, 3) under each <up_axis>, and none (COLLADA's default, Y up), turned to
+ * Z up: X_UP's (x, y, z) is (-y, -z, x), Y_UP's (x, -z, y) */
+static void test_up_axes(void **state)
+{
+    static const char *const axes[] = {"<up_axis>X_UP</up_axis>", "<up_axis>Y_UP</up_axis>",
+                                       "", "<up_axis> Z_UP </up_axis>"};
+    static const double want[4][3] = {{-2, -3, 1}, {1, -3, 2}, {1, -3, 2}, {1, 2, 3}};
+    char path[] = "/tmp/tn_mesh_XXXXXX";
+    int a, fd;
+    (void)state;
+    fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    for (a = 0; a < 4; a++) {
+        FILE *fp = fopen(path, "w");
+        double lo[3], hi[3];
+        tn_error err;
+        assert_non_null(fp);
+        fprintf(fp, "<COLLADA><asset>%s</asset><library_geometries><geometry id=\"g\"><mesh>"
+                    "<source id=\"p\"><float_array id=\"a\" count=\"3\">1 2 3</float_array>"
+                    "</source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/>"
+                    "</vertices><lines><input semantic=\"VERTEX\" source=\"#v\"/><p>0 0</p>"
+                    "</lines></mesh></geometry></library_geometries><library_visual_scenes>"
+                    "<visual_scene id=\"s\"><node><instance_geometry url=\"#g\"/></node>"
+                    "</visual_scene></library_visual_scenes></COLLADA>\n", axes[a]);
+        fclose(fp);
+        empty(lo, hi);
+        assert_int_equal(tni_collada_bounds(path, one, I3, zero, lo, hi, &err), TN_OK);
+        expect_box(lo, hi, want[a], want[a], 0);
+    }
+    unlink(path);
+}
+
 /* Each bad file: the status, the line and column, and words of the message. */
 static void expect(const char *file, tn_status code, int line, int column, const char *words)
 {
@@ -205,6 +238,7 @@ int main(void)
         cmocka_unit_test(test_box),
         cmocka_unit_test(test_box_placed),
         cmocka_unit_test(test_buffer_boundary),
+        cmocka_unit_test(test_up_axes),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_urdf),
     };

@@ -3,16 +3,19 @@
  * What is read, from the COLLADA 1.4.1 and 1.5.0 specifications (Khronos Group): a
  * <geometry>'s vertex positions are the <float_array> of the <source> that its
  * <vertices><input semantic="POSITION" source="#..."/> names, read through that source's
- * <accessor> (count, stride, offset: the first three values of each stride are x, y, z). A
+ * <accessor> (count, stride, offset: the first three values of each stride are x, y, z); its
+ * surface is its primitives (<triangles>, <polylist>, <polygons>, <lines>, strips, fans), whose
+ * <p> lists name vertices at their VERTEX input's offset: only the vertices named count. A
  * <visual_scene> places a geometry with <node><instance_geometry url="#..."/>, each node's
  * <matrix>, <translate>, <rotate> and <scale> applied in their order, nested nodes inside their
  * parents. The document's <asset><unit meter="..."/> scales to metres, its <up_axis> (Y_UP by
  * default) turns to the URDF's Z up: Y_UP's (x, y, z) is (x, -z, y), X_UP's is (-y, -z, x).
  *
  * Two passes over the file, so that memory stays bounded whatever its length: the first
- * gathers the geometries, sources, scenes and node transforms (a few numbers each), the
- * second reads the position arrays number by number and folds each vertex, placed by every
- * instance of its geometry, into the box: no array is held. */
+ * gathers the geometries, sources, scenes and node transforms (a few numbers each) and a bit
+ * per vertex that a primitive names, the second reads the position arrays number by number
+ * and folds each named vertex, placed by every instance of its geometry, into the box: no
+ * array is held. */
 #include "mesh.h"
 #include "xml.h"
 
@@ -20,6 +23,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define MAX_DEPTH 512     /* elements nested in one another */
 #define MAX_RECORDS 65536 /* geometries, sources, instances and scenes, each */
@@ -96,7 +100,7 @@ typedef struct reader {
     /* the open primitive: its inputs per vertex, the VERTEX input's offset (-1: none), the
      * vertices its <p> may name; 1 while a <p> or <h> is read */
     int prim_inputs, prim_vertex, in_p;
-    long prim_limit, marks;
+    long prim_limit, marks, max_vertices;
     /* the second pass: the open position source, its maps, the vertex being read */
     const source *reading;
     const unsigned char *used;
@@ -299,6 +303,14 @@ static void mark_vertex(tni_xstream *s, reader *r, double x)
         tni_xml_stream_fail(s, r->token_at.line, r->token_at.column, TN_ERR_SCHEMA,
                             "vertex index %s: the mesh has %ld vertices", r->token,
                             r->prim_limit);
+        return;
+    }
+    /* a vertex takes at least 6 bytes of the file ("0 0 0 "): the bits stay a small part of
+     * the file's length, whatever the counts claim */
+    if (x >= (double)r->max_vertices) {
+        tni_xml_stream_fail(s, r->token_at.line, r->token_at.column, TN_ERR_SCHEMA,
+                            "vertex index %s: the file is too short to hold that many "
+                            "vertices", r->token);
         return;
     }
     byte = j >> 3;
@@ -830,10 +842,12 @@ tn_status tni_collada_bounds(const char *path, const double scale[3], const doub
 {
     static const tni_xcallbacks cb = {on_start, on_end, on_text};
     reader *r = calloc(1, sizeof *r);
+    struct stat st_file;
     tn_status st;
     if (!r)
         return tn_error_set(err, TN_ERR_NOMEM, path, 0, 0, "out of memory");
     r->path = path;
+    r->max_vertices = stat(path, &st_file) == 0 ? (long)(st_file.st_size / 6) : 0;
     r->meter = 1.0;
     r->up = 1; /* Y_UP, COLLADA's default */
     r->scale = scale;
