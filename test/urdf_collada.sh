@@ -6,9 +6,11 @@
 # that coal loads, to 1e-6 of the mesh's size (assimp keeps single-precision floats); coal
 # leaves a Y_UP file's axes as they are, so its box is turned to Z up before the comparison.
 # Then IIT's HyQ (9 Collada collision meshes) imported and checked against Pinocchio (ABA, ABA
-# with link forces, CRBA, RNEA at 200 random states, 1e-9), and Romeo's three URDFs refused for
+# with link forces, CRBA, RNEA at 200 random states, 1e-9); its links' contact boxes and those
+# of Kinova's arm (11 Collada meshes) equal to 1e-6 m the boxes around Pinocchio's placed
+# collision geometry (test/urdf_boxes.py); and Romeo's three URDFs refused for
 # what they are, not for their meshes: tilted joint axes (romeo, romeo_laas_small) and an
-# inertia that breaks the triangle inequality (romeo_small). About 4 s.
+# inertia that breaks the triangle inequality (romeo_small). About 5 s.
 set -u
 B=${B:-build}
 PY=${TN_PYTHON:-.venv/bin/python}
@@ -75,6 +77,18 @@ grep -q "aba " "$dir/hyq.txt" || fail "hyq: no comparison ran"
 "$B/bin/tentou" mjcf "$robots/$hyq" -o "$dir/hyq.xml" 2> "$dir/err" \
     || fail "tentou mjcf hyq: $(cat "$dir/err")"
 grep -q "approximated by their bounding boxes: 9 meshes" "$dir/err" || fail "the note: $(cat "$dir/err")"
+
+# the links' contact boxes of HyQ and of Kinova's arm (11 Collada meshes), placed in the robot,
+# against Pinocchio's collision geometry (test/urdf_boxes.py)
+for urdf in $hyq kinova_description/robots/kinova.urdf; do
+    "$B/bin/tentou" urdf "$robots/$urdf" -o "$dir/boxes.urdf" 2> "$dir/err" \
+        || fail "tentou urdf $urdf: $(cat "$dir/err")"
+    "$PY" test/urdf_boxes.py "$robots/$urdf" "$dir/boxes.urdf" "$(dirname "$(dirname "$robots")")" \
+        2>&1 | grep -v '^Warn' > "$dir/boxes.txt"
+    cat "$dir/boxes.txt"
+    grep -q FAIL "$dir/boxes.txt" && fail "$urdf: the contact boxes differ"
+    grep -q "boxes equal" "$dir/boxes.txt" || fail "$urdf: no comparison ran"
+done
 
 # Romeo: refused at the line at fault, for its joints and inertia, not its meshes
 romeo() { # URDF, then the words of the refusal
