@@ -56,6 +56,7 @@ typedef struct source {
     char *id, *array_id, *accessor_url;
     int geometry;
     long array_count, count, stride, offset; /* count < 0: no accessor */
+    long span;             /* stride * count, once checked */
     where at, array_at, accessor_at;
     int used;              /* the position source of an instanced geometry */
 } source;
@@ -206,7 +207,7 @@ static int count_attr(tni_xstream *s, const char *name, const char **attr, long 
         return 1;
     }
     *out = strtol(text, &end, 10);
-    if (end == text || *end || *out < min || *out > 1L << 40) {
+    if (end == text || *end || *out < min || *out > 2147483647L) {
         tni_xml_stream_fail(s, 0, 0, TN_ERR_PARSE, "%s=\"%s\": expected a whole number of at "
                             "least %ld", name, text, min);
         return 0;
@@ -339,7 +340,7 @@ static void take_number(tni_xstream *s, reader *r, double x)
 {
     if (r->reading) {
         long i = r->index++ - r->reading->offset;
-        if (i >= 0 && i < r->reading->stride * r->reading->count) {
+        if (i >= 0 && i < r->reading->span) {
             long c = i % r->reading->stride, j = i / r->reading->stride;
             if (c < 3)
                 r->v[c] = x;
@@ -626,7 +627,7 @@ static void on_end(tni_xstream *s, void *user, const char *name)
                                 TN_ERR_SCHEMA, "<float_array count=\"%ld\"> holds %ld numbers",
                                 r->reading->array_count, r->index);
         r->reading = NULL;
-    } else if (k == UP_AXIS && r->pass == 1 && r->depth == 2) {
+    } else if (k == UP_AXIS && r->pass == 1 && r->depth == 2 && r->stack[1] == ASSET) {
         static const char *const axes[] = {"X_UP", "Y_UP", "Z_UP"};
         int a;
         r->up_text[r->up_len] = '\0';
@@ -668,7 +669,7 @@ static void on_text(tni_xstream *s, void *user, const char *text, int len)
     reader *r = user;
     if (r->reading || r->want > 0 || r->in_p) {
         numbers_text(s, r, text, len);
-    } else if (r->pass == 1 && r->depth == 3 && r->stack[2] == UP_AXIS) {
+    } else if (r->pass == 1 && r->depth == 3 && r->stack[1] == ASSET && r->stack[2] == UP_AXIS) {
         int i;
         for (i = 0; i < len; i++)
             if (text[i] != ' ' && text[i] != '\t' && text[i] != '\n' && text[i] != '\r') {
@@ -790,9 +791,11 @@ static tn_status plan(reader *r, tn_error *err)
             return at_error(r, c->accessor_at, err, "the <accessor> of source '%s' reads an "
                             "array other than its own <float_array>", c->id);
         }
-        if (c->stride < 3 || c->offset + c->stride * c->count > c->array_count)
+        if (c->stride < 3 || c->stride > 1024 ||
+            (double)c->offset + (double)c->stride * (double)c->count > (double)c->array_count)
             return at_error(r, c->accessor_at, err, "the <accessor> of source '%s' needs a "
-                            "stride of at least 3 and its count's values in the array", c->id);
+                            "stride from 3 to 1024 and its count's values in the array", c->id);
+        c->span = c->stride * c->count;
         c->used = 1;
     }
     return TN_OK;
