@@ -1,7 +1,8 @@
 #!/bin/sh
 # `tentou sweep` on a 12-fall study: the table, its schema and the IMU files are the same bytes
-# on 1 and 2 threads and after a SIGKILL mid-study resumed with --resume; a used folder and a
-# changed study are refused. About 3 s (about 20 s under the sanitizers).
+# on 1 and 2 threads, one by one (--lanes 1) and side by side in the lanes, and after a SIGKILL
+# mid-study resumed with --resume; a used folder and a changed study are refused. About 4 s
+# (about 25 s under the sanitizers).
 B=${B:-build}
 T="$B/bin/tentou"
 S=test/data/study/small.yaml
@@ -27,6 +28,13 @@ awk -F, '!/^#/ { if (!n) n = NF; else if (NF != n) bad = 1 } END { exit bad }' \
 "$T" sweep "$S" -o "$dir/b" --threads 2 >"$dir/b.out" 2>"$dir/b.err" || { cat "$dir/b.err"; exit 1; }
 cmp "$dir/a/falls.csv" "$dir/b/falls.csv" || fail "2 threads give another table"
 diff -r "$dir/a/imu" "$dir/b/imu" >/dev/null || fail "2 threads give other IMU files"
+
+# one by one, the same bytes as side by side in the lanes: the table, IMU, reports and BVH
+"$T" sweep "$S" -o "$dir/o" --threads 1 --lanes 1 >"$dir/o.out" 2>"$dir/o.err" ||
+    { cat "$dir/o.err"; exit 1; }
+cmp "$dir/a/falls.csv" "$dir/o/falls.csv" || fail "one by one gives another table"
+diff -r "$dir/a/imu" "$dir/o/imu" >/dev/null || fail "one by one gives other IMU files"
+diff -r "$dir/a/falls" "$dir/o/falls" >/dev/null || fail "one by one gives other reports or BVH"
 
 # killed with SIGKILL once a few falls are done, then resumed
 "$T" sweep "$S" -o "$dir/c" --threads 1 >"$dir/c.out" 2>"$dir/c.err" &
@@ -78,4 +86,4 @@ rm -f "test/data/study/.light-$$.yaml"
 grep -q '^0,unstable,' "$dir/l/falls.csv" || fail "the light body's row is not marked unstable"
 
 [ "$fails" -eq 0 ] || exit 1
-echo "sweep: identical on 1 and 2 threads and after kill + resume"
+echo "sweep: identical on 1 and 2 threads, one by one and in lanes, and after kill + resume"

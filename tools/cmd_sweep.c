@@ -1,4 +1,4 @@
-/* tentou sweep STUDY -o DIR [--threads N] [--resume]
+/* tentou sweep STUDY -o DIR [--threads N] [--lanes N] [--resume]
  * Runs every fall of a study into a dataset: DIR/falls.csv and its schema, per-fall IMU and
  * extra files. Resumable: a killed or interrupted sweep continues with --resume. */
 #include "opts.h"
@@ -10,13 +10,15 @@
 #include <unistd.h>
 
 static const char usage[] =
-    "usage: tentou sweep STUDY -o DIR [--threads N] [--resume]\n"
+    "usage: tentou sweep STUDY -o DIR [--threads N] [--lanes N] [--resume]\n"
     "  Runs every fall of the study file (docs/study-format.md) and writes the dataset:\n"
     "  DIR/falls.csv (one row per fall: the variables and the labels, units in its header\n"
     "  comments), DIR/falls.schema.json, DIR/imu/NNNNNN.csv per fall when the study has an\n"
     "  IMU, DIR/falls/NNNNNN/ when it asks for trajectories, reports or BVH.\n"
     "  -o, --output DIR  output folder (created if missing)\n"
     "  --threads N       worker threads, 0 = every core (default 0); results never depend on it\n"
+    "  --lanes N         at most N falls side by side per thread (8, 4; 1 = one by one;\n"
+    "                    default 8, or what the processor has); results never depend on it\n"
     "  --resume          continue the sweep of DIR (same study file): finished falls are kept\n"
     "  Ctrl-C stops after the falls being run; --resume continues.\n";
 
@@ -66,11 +68,12 @@ static int show(const tn_sweep_progress *p, void *user)
 int tnt_cmd_sweep(int argc, char **argv)
 {
     const char *dir = NULL, *pos[1];
-    long threads = 0;
+    long threads = 0, lanes = 8;
     int resume = 0, npos, stopped = 0, rc;
     const tnt_opt opts[] = {
         {"output", 'o', TNT_OPT_STRING, &dir, 0, 0, NULL},
         {"threads", 0, TNT_OPT_INT, &threads, 0, 256, NULL},
+        {"lanes", 0, TNT_OPT_INT, &lanes, 1, 8, NULL},
         {"resume", 0, TNT_OPT_FLAG, &resume, 0, 0, NULL},
         {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
     };
@@ -99,6 +102,7 @@ int tnt_cmd_sweep(int argc, char **argv)
         tn_study_free(st);
         return tnt_fail(PROG, &err);
     }
+    st->lanes = (int)lanes;
     d.out = stderr;
     d.tty = isatty(fileno(stderr));
     d.next = 0;

@@ -109,6 +109,10 @@ typedef struct tn_study {
     tn_imu_noise noise;
     double hip_threshold;            /* N, default TN_FEMUR_FRACTURE_FORCE */
     double wrist_threshold;          /* N, default TN_RADIUS_FRACTURE_FORCE */
+    int lanes;                       /* the widest lanes tn_sweep_run runs falls on side by
+                                      * side: 8 (set by tn_study_load), 4, or 1 (one by one);
+                                      * the processor may allow fewer. Results do not depend
+                                      * on it. */
 } tn_study;
 
 /* One fall's values: a number per variable (for a text variable the text index). */

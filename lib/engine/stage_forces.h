@@ -34,13 +34,14 @@ static inline void tw_passive(const tn_model *m, const tw *q, const tw *v, tw *t
 }
 
 /* PD torques of control c at time t toward targets with gains kp (a state's own: the genome's
- * part of the control), or the standing hold before the onset; bounded by the torque limit.
+ * part of the control), or the standing hold before the onset (c's, or a lane's own: onset);
+ * bounded by the torque limit.
  * Root entries 0. */
 static inline void tw_control(const tn_model *m, const tn_control *c, const tw *q, const tw *v,
-                              tw t, const tw *kp, const tw *target, tw *tau)
+                              tw t, tw onset, const tw *kp, const tw *target, tw *tau)
 {
     int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
-    tw_mask react = TW_GE(t, tw_all(c->onset));
+    tw_mask react = TW_GE(t, onset);
     for (j = 0; j < rv; j++)
         tau[j] = tw_all(0.0);
     for (j = 0; j < m->ndof; j++) {
@@ -210,6 +211,36 @@ static inline void tw_contact_commit(const tn_model *m, TW_STATE *s)
         }
 }
 
+/* Push p (input entry i) as evaluated at step size h: the window [from, until) its step's
+ * start must lie in, its point (link frame) and force. A state may carry each lane's own
+ * pushes and onset (the lanes' state, lib/sim/lanes_run.h, defines TW_LANE_INPUT): the
+ * input's pushes then give only their links. */
+TW_INLINE void tw_push_of(const TW_STATE *s, int i, const tn_push *p, double h, tw *from,
+                          tw *until, tw point[3], tw force[3])
+{
+#ifdef TW_LANE_INPUT
+    (void)p;
+    (void)h;
+    *from = s->push_from[i];
+    *until = s->push_until[i];
+    memcpy(point, s->push_point[i], sizeof(tw) * 3);
+    memcpy(force, s->push_force[i], sizeof(tw) * 3);
+#else
+    (void)s;
+    (void)i;
+    *from = tw_all(p->start - 0.5 * h);
+    *until = tw_all(p->start + p->duration - 0.5 * h);
+    tw_all3(p->point, point);
+    tw_all3(p->force, force);
+#endif
+}
+
+#ifdef TW_LANE_INPUT
+#define TW_ONSET(s, c) ((s)->onset)
+#else
+#define TW_ONSET(s, c) tw_all((c)->onset)
+#endif
+
 /* Every force of one evaluation into s->qfrc and s->xfrc, for input in (may be NULL) with the
  * control's gains kp and targets given apart (a lane's own). Returns 0 when no link force was
  * applied (xfrc is then all zero). */
@@ -243,28 +274,27 @@ static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, 
          * float rounding of the clock cannot drop a step */
         const tn_push *p = &in->push[i];
         double h = m->opt.timestep;
-        tw t = s->work.step_start, w[3], f[3];
+        tw t = s->work.step_start, w[3], f[3], from, until;
         const tw *R, *origin;
         tw_mask on;
         if (p->link < 0 || p->link >= m->nlink)
             continue;
-        on = tw_not(TW_LT(t, tw_all(p->start - 0.5 * h)) |
-                    TW_GE(t, tw_all(p->start + p->duration - 0.5 * h)));
+        tw_push_of(s, i, p, h, &from, &until, w, f);
+        on = tw_not(TW_LT(t, from) | TW_GE(t, until));
         if (!tw_any(on))
             continue;
         R = s->work.R[m->link_body[p->link]];
         origin = s->work.p[m->link_body[p->link]];
-        tw_all3(p->point, w);
         tw_mat_vec(R, w, w);
         w[0] = origin[0] + w[0];
         w[1] = origin[1] + w[1];
         w[2] = origin[2] + w[2];
-        tw_all3(p->force, f);
         tw_point_force(m, s, p->link, w, f, on);
         linked = 1;
     }
     if (in->control) {
-        tw_control(m, in->control, s->q, s->v, s->time, kp, target, s->qfrc_control);
+        tw_control(m, in->control, s->q, s->v, s->time, TW_ONSET(s, in->control), kp, target,
+                   s->qfrc_control);
         for (i = 0; i < nv; i++)
             s->qfrc[i] += s->qfrc_control[i];
     }

@@ -561,6 +561,7 @@ static tn_status read_study(loader *L, const tni_ynode *r)
         return e;
     if ((v = tni_yaml_get(r, "outputs")) && (e = read_outputs(L, v)))
         return e;
+    st->lanes = 8;
     st->hip_threshold = TN_FEMUR_FRACTURE_FORCE;
     st->wrist_threshold = TN_RADIUS_FRACTURE_FORCE;
     if ((v = tni_yaml_get(r, "thresholds"))) {

@@ -4,13 +4,13 @@
 #include "sim.h"
 #include "engine/stages1.h"
 
-double tni_quiet_from(const tn_scenario *sc, double onset)
+double tni_quiet_from(const tn_push *push, int npush, double onset)
 {
     double t = onset > 0.0 ? onset : 0.0;
     int i;
-    for (i = 0; i < sc->npush; i++)
-        if (sc->push[i].start + sc->push[i].duration > t)
-            t = sc->push[i].start + sc->push[i].duration;
+    for (i = 0; i < npush; i++)
+        if (push[i].start + push[i].duration > t)
+            t = push[i].start + push[i].duration;
     return t;
 }
 
@@ -28,7 +28,7 @@ tn_status tn_episode_run(const tn_scenario *sc, const tn_control *c, tn_state *s
     in.npush = sc->npush;
     memcpy(in.push, sc->push, sizeof in.push);
     in.control = c ? c : &sc->control;
-    quiet_from = tni_quiet_from(sc, in.control->onset);
+    quiet_from = tni_quiet_from(sc->push, sc->npush, in.control->onset);
     every = sc->record_rate > 0 ? (long)(1.0 / (sc->record_rate * h) + 0.5) : 0;
     if (every < 1)
         every = 1;

@@ -16,11 +16,29 @@
 #define TNI_LANES_X86 0
 #endif
 
+/* What a source that is more than genomes (the sweep's falls, lib/study) sees of each lane's
+ * episode, all optional. */
+typedef struct tnl_watch {
+    /* when ticket is loaded: its own pushes (on the scenario's links, in their order; given
+     * the scenario's) and reaction onset (given the scenario's) */
+    void (*input)(void *user, int ticket, tn_push push[TN_MAX_PUSHES], double *onset);
+    /* its state at the start and after every step, as tn_episode_run's frame callback sees it
+     * at a record rate of one per step: time, q, v, link_pos, link_rot, link_vel, and the
+     * floor forces (link_floor_force; zero at the start). Non-zero ends the episode
+     * (TN_END_CALLER). */
+    int (*step)(void *user, int ticket, const tn_model *m, const tn_state *s);
+    /* its end, before put: TN_OK or TN_ERR_NONFINITE (the step blew up), why, and its last
+     * state as step saw it */
+    void (*end)(void *user, int ticket, tn_status status, tn_episode_end why,
+                const tn_state *last);
+} tnl_watch;
+
 /* Where a lane's genomes come from and its damages go (the GA's queue, through fitness.c). */
 typedef struct tnl_source {
     int (*take)(void *user, double *genes); /* next genome into genes: its ticket, -1 if none */
     void (*put)(void *user, int ticket, double damage); /* +inf when the episode failed */
     void *user;
+    const tnl_watch *watch; /* NULL: the scenario's pushes and onset, nothing watched */
 } tnl_source;
 
 /* The widest lanes that can run scenario sc on this processor, at most `most`: 8, 4, or 1

@@ -5,10 +5,14 @@
  * The step is that of the one-by-one path, the same lines (lib/engine/stage_*.h) compiled for
  * vectors of TNI_W doubles; the state is structure-of-arrays with the field names of
  * tn_state, every number a vector of TNI_W lanes. So a lane's damage is bit-identical to
- * tn_episode_run's for the same genome, whatever its neighbours (test/test_lanes.c). */
+ * tn_episode_run's for the same genome, whatever its neighbours (test/test_lanes.c).
+ *
+ * A lane may have its own pushes and onset, and its state watched after every step
+ * (tnl_watch, lanes.h): the sweep's falls of one body run so (lib/study/lanes.c). */
 #ifndef TENTOU_LANES_RUN_H
 #define TENTOU_LANES_RUN_H
 
+#include "engine/spatial.h"
 #include "engine/width.h"
 
 typedef struct tnl_state {
@@ -33,13 +37,19 @@ typedef struct tnl_state {
     tw kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
     tn_control control;
     tn_input in;
+    /* each lane's pushes (their links in.push's) and onset: stage_forces.h's TW_LANE_INPUT */
+    tw push_from[TN_MAX_PUSHES], push_until[TN_MAX_PUSHES];
+    tw push_point[TN_MAX_PUSHES][3], push_force[TN_MAX_PUSHES][3];
+    tw onset, quiet_from;
     /* the episode of each lane */
     tw peak[TN_MAX_LINKS], still;
     long steps[TNI_W];
     int ticket[TNI_W]; /* -1: idle */
+    tn_state view;     /* one lane's state as a watch sees it */
 } tnl_state;
 
 #define TW_STATE tnl_state
+#define TW_LANE_INPUT 1
 #include "engine/stage_step.h"
 
 /* One RK4 step (tn_step); the kinematics of s->q, s->v are current. Returns the lanes whose
@@ -64,11 +74,35 @@ static tw_mask lanes_step(const tn_model *m, tnl_state *s)
     return finite;
 }
 
+/* lane `lane`'s pushes and onset: the scenario's, or the watch's for its ticket */
+static void lanes_input(const tn_scenario *sc, tnl_state *s, const tnl_source *src, int lane)
+{
+    double h = sc->model.opt.timestep, onset = s->control.onset;
+    tn_push push[TN_MAX_PUSHES];
+    int i, k;
+    memcpy(push, sc->push, sizeof push);
+    if (src->watch && src->watch->input && s->ticket[lane] >= 0)
+        src->watch->input(src->user, s->ticket[lane], push, &onset);
+    for (i = 0; i < sc->npush; i++) { /* as tw_push_of computes them for one state */
+        const tn_push *p = &push[i];
+        s->push_from[i][lane] = p->start - 0.5 * h;
+        s->push_until[i][lane] = p->start + p->duration - 0.5 * h;
+        for (k = 0; k < 3; k++) {
+            s->push_point[i][k][lane] = p->point[k];
+            s->push_force[i][k][lane] = p->force[k];
+        }
+    }
+    s->onset[lane] = onset;
+    s->quiet_from[lane] = tni_quiet_from(push, sc->npush, onset);
+}
+
 /* lane `lane` at the scenario's settled start, with the genome's kp and targets */
-static void lanes_load(const tn_scenario *sc, tnl_state *s, int lane, const double *genes)
+static void lanes_load(const tn_scenario *sc, tnl_state *s, const tnl_source *src, int lane,
+                       const double *genes)
 {
     const tn_model *m = &sc->model;
     int i, l, k;
+    lanes_input(sc, s, src, lane);
     for (i = 0; i < m->nq; i++)
         s->q[i][lane] = sc->start_q[i];
     for (i = 0; i < m->nv; i++)
@@ -83,6 +117,8 @@ static void lanes_load(const tn_scenario *sc, tnl_state *s, int lane, const doub
             s->contact_anchor[l][k][1][lane] = sc->start_anchor[l][k][1];
             s->contact_stuck[l][k][lane] = sc->start_stuck[l][k] ? -1 : 0;
         }
+        for (k = 0; k < 3; k++)
+            s->link_floor_force[l][k][lane] = 0.0;
         s->peak[l][lane] = 0.0;
     }
     s->time[lane] = 0.0;
@@ -95,7 +131,7 @@ static void lanes_refill(const tn_scenario *sc, tnl_state *s, const tnl_source *
                          double *genes)
 {
     s->ticket[lane] = src->take(src->user, genes);
-    lanes_load(sc, s, lane, genes);
+    lanes_load(sc, s, src, lane, genes);
 }
 
 static double lanes_damage(const tn_model *m, const tnl_state *s, int lane)
@@ -107,34 +143,104 @@ static double lanes_damage(const tn_model *m, const tnl_state *s, int lane)
     return d;
 }
 
+/* lane's state into s->view as tn_step leaves a state (tn_kinematics' link outputs) */
+static void lanes_view(const tn_model *m, tnl_state *s, int lane)
+{
+    tn_state *v = &s->view;
+    int i, l, k;
+    v->time = s->time[lane];
+    for (i = 0; i < m->nq; i++)
+        v->q[i] = s->q[i][lane];
+    for (i = 0; i < m->nv; i++)
+        v->v[i] = s->v[i][lane];
+    for (l = 0; l < m->nlink; l++) {
+        int b = m->link_body[l];
+        double R[9], vel[6];
+        for (k = 0; k < 9; k++)
+            R[k] = s->work.R[b][k][lane];
+        for (k = 0; k < 6; k++)
+            vel[k] = s->work.vel[b][k][lane];
+        memcpy(v->link_rot[l], R, sizeof R);
+        for (k = 0; k < 3; k++) {
+            v->link_pos[l][k] = s->work.p[b][k][lane];
+            v->link_floor_force[l][k] = s->link_floor_force[l][k][lane];
+        }
+        tni_mat_vec(R, vel + 3, v->link_vel[l]);
+        tni_mat_vec(R, vel, v->link_vel[l] + 3);
+    }
+}
+
+/* the watch's look at lane after a step (or at its start): non-zero ends it */
+static int lanes_watch(const tn_model *m, tnl_state *s, const tnl_source *src, int lane)
+{
+    if (!src->watch || !src->watch->step)
+        return 0;
+    lanes_view(m, s, lane);
+    return src->watch->step(src->user, s->ticket[lane], m, &s->view);
+}
+
+/* lane's episode over: the watch told, the damage given */
+static void lanes_end(const tn_model *m, tnl_state *s, const tnl_source *src, int lane,
+                      tn_episode_end why, int finite)
+{
+    if (src->watch && src->watch->end)
+        src->watch->end(src->user, s->ticket[lane], finite ? TN_OK : TN_ERR_NONFINITE, why,
+                        &s->view);
+    src->put(src->user, s->ticket[lane], finite ? lanes_damage(m, s, lane) : INFINITY);
+}
+
+/* the start of every lane just loaded (fresh): watched, or ended when its watch says so */
+static int lanes_start(const tn_scenario *sc, tnl_state *s, const tnl_source *src,
+                       const int *fresh, double *genes)
+{
+    int lane, reloaded = 0;
+    for (lane = 0; lane < TNI_W; lane++)
+        while (fresh[lane] && s->ticket[lane] >= 0 && lanes_watch(&sc->model, s, src, lane)) {
+            lanes_end(&sc->model, s, src, lane, TN_END_CALLER, 1);
+            lanes_refill(sc, s, src, lane, genes);
+            tw_kinematics_bodies(&sc->model, s);
+            reloaded = 1;
+        }
+    return reloaded;
+}
+
 /* Runs the episode of every genome src gives, TNI_W at a time. */
 static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src)
 {
     const tn_model *m = &sc->model;
-    double h = m->opt.timestep, quiet_from = tni_quiet_from(sc, sc->control.onset);
+    double h = m->opt.timestep;
     double genes[2 * TN_MAX_DOFS] = {0};
     long nstep = (long)(sc->duration / h + 0.5);
-    int lane, l, j, active;
+    int lane, l, j, active, fresh[TNI_W];
     /* the input of the one-by-one episode (tn_episode_run): no torques or point forces, the
-     * scenario's pushes, its control with zero target velocities (tn_fitness_control) */
+     * scenario's pushes, its control with zero target velocities (tn_fitness_control) unless
+     * a watch gives the lanes more than genomes (then the scenario's control as it is) */
     tn_input_clear(&s->in);
     s->in.npush = sc->npush;
     memcpy(s->in.push, sc->push, sizeof s->in.push);
     s->control = sc->control;
-    for (j = 0; j < m->ndof; j++)
-        s->control.target_vel[j] = 0.0;
+    if (!src->watch)
+        for (j = 0; j < m->ndof; j++)
+            s->control.target_vel[j] = 0.0;
     s->in.control = &s->control;
     for (lane = 0, active = 0; lane < TNI_W; lane++) {
         lanes_refill(sc, s, src, lane, genes);
         active += s->ticket[lane] >= 0;
-    }
-    if (nstep < 1) { /* no step: nothing can touch, D = 0 */
-        for (lane = 0; lane < TNI_W; lane++)
-            for (; s->ticket[lane] >= 0; lanes_refill(sc, s, src, lane, genes))
-                src->put(src->user, s->ticket[lane], 0.0);
-        return;
+        fresh[lane] = 1;
     }
     tw_kinematics_bodies(m, s);
+    if (nstep < 1) { /* no step: nothing can touch, D = 0; the start alone is watched */
+        for (lane = 0; lane < TNI_W; lane++)
+            for (; s->ticket[lane] >= 0; lanes_refill(sc, s, src, lane, genes)) {
+                tw_kinematics_bodies(m, s);
+                lanes_end(m, s, src, lane,
+                          lanes_watch(m, s, src, lane) ? TN_END_CALLER : TN_END_DURATION, 1);
+            }
+        return;
+    }
+    lanes_start(sc, s, src, fresh, genes);
+    for (lane = 0, active = 0; lane < TNI_W; lane++)
+        active += s->ticket[lane] >= 0;
     while (active > 0) {
         tw_mask finite = lanes_step(m, s), rest = TW_NONE;
         int reloaded = 0;
@@ -146,24 +252,33 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
         if (sc->rest_time > 0) {
             tw speed = tw_max_link_speed(m, s);
             tw still = tw_sel(TW_LT(speed, tw_all(sc->rest_speed)), s->still + h, tw_all(0.0));
-            s->still = tw_sel(TW_GT(s->time, tw_all(quiet_from)), still, s->still);
+            s->still = tw_sel(TW_GT(s->time, s->quiet_from), still, s->still);
             rest = TW_GE(s->still, tw_all(sc->rest_time));
         }
         for (lane = 0; lane < TNI_W; lane++) {
+            fresh[lane] = 0;
             if (s->ticket[lane] < 0)
                 continue;
             if (!finite[lane])
-                src->put(src->user, s->ticket[lane], INFINITY);
-            else if (++s->steps[lane] >= nstep || rest[lane])
-                src->put(src->user, s->ticket[lane], lanes_damage(m, s, lane));
+                lanes_end(m, s, src, lane, TN_END_DURATION, 0);
+            else if (lanes_watch(m, s, src, lane))
+                lanes_end(m, s, src, lane, TN_END_CALLER, 1);
+            else if (rest[lane])
+                lanes_end(m, s, src, lane, TN_END_REST, 1);
+            else if (++s->steps[lane] >= nstep)
+                lanes_end(m, s, src, lane, TN_END_DURATION, 1);
             else
                 continue;
             lanes_refill(sc, s, src, lane, genes);
             active -= s->ticket[lane] < 0;
-            reloaded = 1;
+            fresh[lane] = reloaded = 1;
         }
-        if (reloaded)
+        if (reloaded) {
             tw_kinematics_bodies(m, s);
+            if (lanes_start(sc, s, src, fresh, genes))
+                for (lane = 0, active = 0; lane < TNI_W; lane++)
+                    active += s->ticket[lane] >= 0;
+        }
     }
 }
 

@@ -4,9 +4,9 @@
 
 #include "tentou/scenario.h"
 
-/* When an episode's rest test may begin: once every push has ended and the reaction has
- * begun (at onset); episode.c and the lanes share it. */
-double tni_quiet_from(const tn_scenario *sc, double onset);
+/* When an episode's rest test may begin: once every push (npush of push) has ended and the
+ * reaction has begun (at onset); episode.c and the lanes share it. */
+double tni_quiet_from(const tn_push *push, int npush, double onset);
 
 /* The stance (stance.c), the steps of tn_scenario_prepare: */
 /* start_dof and start_pitch from the range table's start angles, the balance DOFs balanced so

@@ -224,3 +224,17 @@ void tnl_dataset_row(FILE *out, const tn_study *st, long i, const tn_fall_values
     }
     fputc('\n', out);
 }
+
+tn_status tnl_row_write(const tn_study *st, const char *dir, long i, const tn_fall_values *fv,
+                        const tnl_fall *f, tn_error *err)
+{
+    char path[TN_PATH_MAX + 32];
+    tn_atomic_file af;
+    tn_status e;
+    tnl_fall_path(path, sizeof path, dir, "rows", i, ".csv");
+    if ((e = tn_atomic_open(&af, path, err)))
+        return e;
+    af.no_sync = 1; /* a row lost to a power cut is found and redone on resume */
+    tnl_dataset_row(af.fp, st, i, fv, f);
+    return tn_atomic_commit(&af, err);
+}

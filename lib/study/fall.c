@@ -19,17 +19,8 @@ void tnl_fall_path(char *out, size_t size, const char *dir, const char *sub, lon
     snprintf(out, size, "%s/%s/%06ld%s", dir, sub, i, ext);
 }
 
-/* the scenario of the fall's group, subject and floor: the base scenario with the body file
- * scaled to the subject, the group's range table and the floor, balanced and settled */
-static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, tnl_variant *var,
-                                 tn_error *err)
+void tnl_variant_key(const tn_fall_values *fv, double key[TNL_KEY])
 {
-    const tn_scenario *base = &st->base;
-    tn_scenario *sc = &var->sc;
-    const char *ranges = st->text[(int)fv->v[TN_VAR_GROUP]];
-    double key[7];
-    tn_body_size size;
-    tn_status e;
     key[0] = fv->v[TN_VAR_GROUP];
     key[1] = fv->v[TN_VAR_SEX];
     key[2] = fv->v[TN_VAR_STATURE];
@@ -37,10 +28,28 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
     key[4] = fv->v[TN_VAR_FLOOR_STIFFNESS];
     key[5] = fv->v[TN_VAR_FLOOR_DAMPING];
     key[6] = fv->v[TN_VAR_FLOOR_FRICTION];
+}
+
+/* the scenario of the fall's group, subject and floor: the base scenario with the body file
+ * scaled to the subject, the group's range table and the floor, balanced and settled */
+tn_status tnl_variant_prepare(const tn_study *st, const tn_fall_values *fv, tnl_variant *var,
+                              tn_error *err)
+{
+    const tn_scenario *base = &st->base;
+    tn_scenario *sc = &var->sc;
+    const char *ranges = st->text[(int)fv->v[TN_VAR_GROUP]];
+    double key[TNL_KEY];
+    tn_body_size size;
+    tn_status e;
+    tnl_variant_key(fv, key);
     if (var->valid && !memcmp(key, var->key, sizeof key))
-        return var->status;
+        return TN_OK;
     var->valid = 0;
     *sc = *base;
+    if (sc->npush == 0) { /* the study's push is its first: one there is */
+        sc->npush = 1;
+        memset(&sc->push[0], 0, sizeof sc->push[0]);
+    }
     size.stature = key[2];
     size.mass = key[3];
     size.sex = strcmp(st->text[(int)key[1]], "female") ? 0 : 1;
@@ -62,11 +71,13 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
     e = tn_scenario_prepare(sc, err);
     if (e && e != TN_ERR_SCHEMA && e != TN_ERR_NONFINITE && e != TN_ERR_MODEL)
         return e;
+    sc->duration = st->duration;
+    sc->record_rate = st->base.record_rate;
     /* a body or floor the scenario cannot stand on is a result of the study, kept as such */
     memcpy(var->key, key, sizeof key);
     var->valid = 1;
     var->status = e;
-    return e;
+    return TN_OK;
 }
 
 /* the push of the fall: the base scenario's first push with the fall's link, force, point
@@ -74,19 +85,17 @@ static tn_status prepare_variant(const tn_study *st, const tn_fall_values *fv, t
  * box centre (its vertical axis) by the change of azimuth, so that the base azimuth gives the
  * base push exactly; on another link it is on the box's side the push comes from. Both lie on
  * the force's horizontal line through the box, so the moment does not depend on the choice. */
-static void set_push(const tn_study *st, const tn_fall_values *fv, tn_scenario *sc)
+static void set_push(const tn_study *st, const tn_fall_values *fv, const tn_scenario *sc,
+                     tn_push *p)
 {
     const tn_model *m = &sc->model;
     const tn_push *base = &st->base.push[0];
-    tn_push *p = &sc->push[0];
     double az = fv->v[TN_VAR_PUSH_AZIMUTH] * DEG, mag = fv->v[TN_VAR_PUSH_MAGNITUDE];
     double dx = cos(az), dy = sin(az);
     int l = tn_model_link_index(m, st->text[(int)fv->v[TN_VAR_PUSH_LINK]]);
     const double *c = m->link_box_center[l];
-    if (st->base.npush == 0) {
-        sc->npush = 1;
+    if (st->base.npush == 0)
         p->start = 0.0;
-    }
     p->link = l;
     p->force[0] = mag * dx;
     p->force[1] = mag * dy;
@@ -159,32 +168,27 @@ static void add_noise(const tn_study *st, long i, tn_imu *imu)
         }
 }
 
-typedef struct recorder {
-    const tn_study *st;
-    tnl_fall *f;
-    long step, every;
-    tn_trajectory_writer *traj;
-    double *q;            /* BVH frames (nq each), or NULL */
-    long max_frames;
-    tn_error err;
-    int failed;
-} recorder;
-
-/* every physics step: the IMU; every record_rate'th: the trajectory and the BVH frames */
-static int on_step(const tn_model *m, const tn_state *s, void *user)
+/* every state: the damage record (after a step), the IMU; every `every`th: the trajectory and
+ * the BVH frames */
+int tnl_fall_step(const tn_model *m, const tn_state *s, void *live)
 {
-    recorder *r = user;
-    if (r->st->has_imu)
-        tn_imu_record(&r->f->imu, m, s);
-    if (r->step++ % r->every == 0) {
-        if (r->traj && tn_trajectory_append(r->traj, m, s, &r->err) != TN_OK) {
-            r->failed = 1;
+    tnl_live *lv = live;
+    tnl_fall *f = lv->f;
+    if (lv->step == 0)
+        tn_com(m, s, lv->com0);
+    else
+        tn_damage_record(&f->damage, m, s);
+    if (lv->st->has_imu)
+        tn_imu_record(&f->imu, m, s);
+    if (lv->step++ % lv->every == 0) {
+        if (lv->traj_open && tn_trajectory_append(&lv->traj, m, s, &lv->err) != TN_OK) {
+            lv->failed = 1;
             return 1;
         }
-        if (r->q && r->f->nframe < r->max_frames)
-            memcpy(r->q + (size_t)r->f->nframe * (size_t)m->nq, s->q,
+        if (lv->q && f->nframe < lv->max_frames)
+            memcpy(lv->q + (size_t)f->nframe * (size_t)m->nq, s->q,
                    sizeof(double) * (size_t)m->nq);
-        r->f->nframe++;
+        f->nframe++;
     }
     return 0;
 }
@@ -219,124 +223,152 @@ static tn_status write_report(const char *path, const tn_scenario *sc, const tnl
     return tn_atomic_commit(&af, err);
 }
 
-/* runs the episode with the recorder; the trajectory, report and BVH into dir/falls/NNNNNN */
-static tn_status run_episode(const tn_study *st, long i, const char *dir, tn_scenario *sc,
-                             const tn_control *c, tn_state *s, tnl_fall *f, tn_error *err)
+/* the fall's folder dir/falls/NNNNNN, its trajectory opened and its BVH frames allocated */
+static tn_status open_outputs(tnl_live *lv, tn_error *err)
 {
+    const tn_scenario *sc = &lv->var->sc;
     char fdir[TN_PATH_MAX + 32], path[TN_PATH_MAX + 64];
-    tn_trajectory_writer traj;
-    recorder rec;
     double h = sc->model.opt.timestep;
-    tn_status e = TN_OK;
-    int outputs = tn_study_outputs(st, i);
-    memset(&rec, 0, sizeof rec);
-    rec.st = st;
-    rec.f = f;
-    rec.every = sc->record_rate > 0 ? (long)(1.0 / (sc->record_rate * h) + 0.5) : 1;
-    if (rec.every < 1)
-        rec.every = 1;
-    snprintf(fdir, sizeof fdir, "%s/falls/%06ld", dir, i);
-    if (outputs && mkdir(fdir, 0777) != 0 && errno != EEXIST)
+    snprintf(fdir, sizeof fdir, "%s/falls/%06ld", lv->dir, lv->i);
+    if (mkdir(fdir, 0777) != 0 && errno != EEXIST)
         return tn_error_set(err, TN_ERR_IO, fdir, 0, 0, "cannot create the folder: %s",
                             strerror(errno));
-    if (outputs & TN_OUT_TRAJECTORY) {
+    if (lv->outputs & TN_OUT_TRAJECTORY) {
         tn_trajectory_info info;
+        tn_status e;
         memset(&info, 0, sizeof info);
         snprintf(info.body, sizeof info.body, "%s", sc->body_path);
         snprintf(info.ranges, sizeof info.ranges, "%s", sc->ranges_path);
         snprintf(info.scenario, sizeof info.scenario, "%s", sc->path);
         snprintf(path, sizeof path, "%s/trajectory.csv", fdir);
-        if ((e = tn_trajectory_open(&traj, &sc->model, path, &info, err)))
+        if ((e = tn_trajectory_open(&lv->traj, &sc->model, path, &info, err)))
             return e;
-        rec.traj = &traj;
+        lv->traj_open = 1;
     }
-    if (outputs & TN_OUT_BVH) {
-        rec.max_frames = (long)(sc->duration / ((double)rec.every * h)) + 2;
-        if (!(rec.q = malloc(sizeof(double) * (size_t)rec.max_frames * (size_t)sc->model.nq))) {
-            e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
-            goto out;
-        }
+    if (lv->outputs & TN_OUT_BVH) {
+        lv->max_frames = (long)(sc->duration / ((double)lv->every * h)) + 2;
+        if (!(lv->q = malloc(sizeof(double) * (size_t)lv->max_frames * (size_t)sc->model.nq)))
+            return tn_error_set(err, TN_ERR_NOMEM, lv->st->path, 0, 0, "out of memory");
     }
-    sc->record_rate = 1.0 / h; /* the callback at every step: the IMU needs them all */
-    f->status = tn_episode_run(sc, c, s, &f->damage, on_step, &rec, &f->end);
-    if (rec.failed) {
-        *err = rec.err;
+    return TN_OK;
+}
+
+/* the report and the BVH of a fall that ended well, its trajectory committed */
+static tn_status close_outputs(tnl_live *lv, tn_error *err)
+{
+    const tn_scenario *sc = &lv->var->sc;
+    char path[TN_PATH_MAX + 64];
+    tn_status e;
+    if (lv->traj_open) {
+        lv->traj_open = 0;
+        if ((e = tn_trajectory_commit(&lv->traj, err)))
+            return e;
+    }
+    if (lv->outputs & TN_OUT_REPORT) {
+        snprintf(path, sizeof path, "%s/falls/%06ld/report.yaml", lv->dir, lv->i);
+        if ((e = write_report(path, sc, lv->f, err)))
+            return e;
+    }
+    if (lv->q) {
+        long n = lv->f->nframe < lv->max_frames ? lv->f->nframe : lv->max_frames;
+        snprintf(path, sizeof path, "%s/falls/%06ld/trajectory.bvh", lv->dir, lv->i);
+        return tn_bvh_write_frames(path, &sc->model, lv->q, n,
+                                   (double)lv->every * sc->model.opt.timestep, err);
+    }
+    return TN_OK;
+}
+
+void tnl_fall_abort(tnl_live *lv)
+{
+    if (lv->traj_open)
+        tn_trajectory_abort(&lv->traj);
+    lv->traj_open = 0;
+    free(lv->q);
+    lv->q = NULL;
+    tn_imu_free(&lv->f->imu);
+}
+
+tn_status tnl_fall_begin(const tn_study *st, long i, const tn_fall_values *fv, const char *dir,
+                         const tnl_variant *var, tnl_live *lv, tnl_fall *f, tn_error *err)
+{
+    const tn_scenario *sc = &var->sc;
+    double h = sc->model.opt.timestep;
+    tn_status e;
+    memset(lv, 0, sizeof *lv);
+    memset(f, 0, sizeof *f);
+    lv->st = st;
+    lv->var = var;
+    lv->i = i;
+    lv->dir = dir;
+    lv->f = f;
+    memcpy(lv->push, sc->push, sizeof lv->push);
+    set_push(st, fv, sc, &lv->push[0]);
+    if ((e = set_reflex(st, i, fv, sc, &lv->control, err)))
+        return e;
+    f->push_start = lv->push[0].start;
+    f->stature = sc->model.stature;
+    f->mass = sc->model.total_mass;
+    lv->every = sc->record_rate > 0 ? (long)(1.0 / (sc->record_rate * h) + 0.5) : 1;
+    if (lv->every < 1)
+        lv->every = 1;
+    tn_damage_init(&f->damage, &sc->model, sc->head_link);
+    if (st->has_imu && (e = tn_imu_init(&f->imu, &sc->model, &st->imu, sc->duration, err)))
+        return e;
+    lv->outputs = tn_study_outputs(st, i);
+    if (lv->outputs && (e = open_outputs(lv, err))) {
+        tnl_fall_abort(lv);
+        return e;
+    }
+    return TN_OK;
+}
+
+tn_status tnl_fall_end(tnl_live *lv, tn_status status, tn_episode_end why,
+                       const tn_state *last, tn_error *err)
+{
+    const tn_model *m = &lv->var->sc.model;
+    tnl_fall *f = lv->f;
+    tn_label_links ll;
+    double com1[3];
+    tn_status e = TN_OK;
+    if (lv->failed) {
+        *err = lv->err;
         e = err->code;
         goto out;
     }
-    f->time = s->time;
-    if (f->status != TN_OK) /* a result (the row says so), not a failure of the sweep */
+    f->status = status;
+    f->end = why;
+    f->time = last->time;
+    if (status != TN_OK) /* a result (the row says so), not a failure of the sweep */
         goto out;
-    if (rec.traj && (e = tn_trajectory_commit(&traj, err)))
+    if ((e = close_outputs(lv, err)))
         goto out;
-    rec.traj = NULL;
-    if (outputs & TN_OUT_REPORT) {
-        snprintf(path, sizeof path, "%s/report.yaml", fdir);
-        if ((e = write_report(path, sc, f, err)))
-            goto out;
-    }
-    if (rec.q) {
-        snprintf(path, sizeof path, "%s/trajectory.bvh", fdir);
-        e = tn_bvh_write_frames(path, &sc->model, rec.q,
-                                f->nframe < rec.max_frames ? f->nframe : rec.max_frames,
-                                (double)rec.every * h, err);
+    tn_com(m, last, com1);
+    tn_label_links_find(m, &ll);
+    tn_labels_compute(&f->labels, m, &f->damage, &ll, lv->com0, com1);
+    if (lv->st->has_imu) {
+        add_noise(lv->st, lv->i, &f->imu);
+        e = write_imu(lv->st, lv->i, lv->dir, &f->imu, err);
     }
 out:
-    if (rec.traj)
-        tn_trajectory_abort(rec.traj);
-    free(rec.q);
+    tnl_fall_abort(lv);
     return e;
 }
 
 tn_status tnl_fall_run(const tn_study *st, long i, const tn_fall_values *fv, const char *dir,
-                       tnl_variant *var, tn_state *s, tnl_fall *f, tn_error *err)
+                       const tnl_variant *var, tn_scenario *sc, tn_state *s, tnl_fall *f,
+                       tn_error *err)
 {
-    tn_scenario *sc = &var->sc;
-    tn_control control;
-    tn_label_links ll;
-    double com0[3], com1[3];
-    tn_status e;
-    memset(f, 0, sizeof *f);
-    f->stature = fv->v[TN_VAR_STATURE];
-    f->mass = fv->v[TN_VAR_MASS];
-    if ((e = prepare_variant(st, fv, var, err))) {
-        if (e != TN_ERR_SCHEMA && e != TN_ERR_NONFINITE && e != TN_ERR_MODEL)
-            return e;
-        f->status = e; /* its row says so, its labels are empty */
-        return TN_OK;
-    }
-    sc->duration = st->duration;
-    sc->record_rate = st->base.record_rate;
-    set_push(st, fv, sc);
-    if ((e = set_reflex(st, i, fv, sc, &control, err)))
+    tnl_live lv;
+    tn_episode_end why;
+    tn_status e, status;
+    if ((e = tnl_fall_begin(st, i, fv, dir, var, &lv, f, err)))
         return e;
-    f->push_start = sc->push[0].start;
-    f->stature = sc->model.stature;
-    f->mass = sc->model.total_mass;
-    if ((e = tn_scenario_start(sc, s, err)))
+    if ((e = tn_scenario_start(sc, s, err))) {
+        tnl_fall_abort(&lv);
         return e;
-    tn_com(&sc->model, s, com0);
-    tn_damage_init(&f->damage, &sc->model, sc->head_link);
-    if (st->has_imu && (e = tn_imu_init(&f->imu, &sc->model, &st->imu, sc->duration, err)))
-        return e;
-    if ((e = run_episode(st, i, dir, sc, &control, s, f, err)))
-        goto fail;
-    if (f->status != TN_OK) {
-        tn_imu_free(&f->imu);
-        return TN_OK;
     }
-    tn_kinematics(&sc->model, s);
-    tn_com(&sc->model, s, com1);
-    tn_label_links_find(&sc->model, &ll);
-    tn_labels_compute(&f->labels, &sc->model, &f->damage, &ll, com0, com1);
-    if (st->has_imu) {
-        add_noise(st, i, &f->imu);
-        if ((e = write_imu(st, i, dir, &f->imu, err)))
-            goto fail;
-    }
-    tn_imu_free(&f->imu);
-    return TN_OK;
-fail:
-    tn_imu_free(&f->imu);
-    return e;
+    memcpy(sc->push, lv.push, sizeof sc->push);
+    sc->record_rate = 1.0 / sc->model.opt.timestep; /* every step: the IMU needs them all */
+    status = tn_episode_run(sc, &lv.control, s, NULL, tnl_fall_step, &lv, &why);
+    return tnl_fall_end(&lv, status, why, s, err);
 }

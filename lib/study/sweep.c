@@ -1,6 +1,12 @@
 /* Running a study: every fall of the design over a pool of threads, each fall's row kept in
  * dir/rows/ as soon as it ends (so a killed sweep resumes where it was), the table assembled
- * in design order at the end -- the same bytes for any thread count. */
+ * in design order at the end -- the same bytes for any thread count.
+ *
+ * The falls still to run go in chunks. A chunk's falls are sorted by variant (body, group,
+ * floor) and push link; each variant is prepared once, by one worker, and shared; then the
+ * falls of a variant and link go in pieces to the workers, whose lanes run several side by
+ * side (piece.c). A fall's result depends on its values alone, so neither the order nor the
+ * neighbours in the lanes change a byte. */
 #include "sweep.h"
 #include "evolve/pool.h"
 
@@ -11,21 +17,36 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#define CHUNK_PER_THREAD 128 /* falls a chunk holds per thread: progress and stops after each */
+
 typedef struct worker {
-    tnl_variant var;
-    tn_state *s;
-    tnl_fall fall;
+    tnl_runner *r;
     tn_error err;
     tn_status status;  /* the first failure of this worker */
     long failed;       /* non-finite falls */
 } worker;
 
+/* a fall of a chunk by what it shares with others */
+typedef struct entry {
+    double key[TNL_KEY];
+    int link;
+    long i;
+} entry;
+
 typedef struct sweep {
     const tn_study *st;
     const tn_fall_values *fv;
     const char *dir;
-    const long *todo;  /* fall indices of this batch */
     worker *w;
+    tnl_variant *var;  /* nvar of them, kept from chunk to chunk */
+    int nvar;
+    int *prepare;      /* variants to prepare in this chunk, nprepare of them */
+    long *first;       /* ... and for each, a fall of it */
+    int nprepare;
+    tnl_piece *piece;  /* this chunk's */
+    int npiece;
+    entry *entry;      /* this chunk's falls, sorted */
+    long *fall;        /* their indices in that order */
 } sweep;
 
 static double now(void)
@@ -103,33 +124,92 @@ static void remove_temporaries(const char *folder)
     closedir(d);
 }
 
-static tn_status write_row(const sweep *sw, long i, const tnl_fall *f, tn_error *err)
-{
-    char path[TN_PATH_MAX + 32];
-    tn_atomic_file af;
-    tn_status e;
-    tnl_fall_path(path, sizeof path, sw->dir, "rows", i, ".csv");
-    if ((e = tn_atomic_open(&af, path, err)))
-        return e;
-    af.no_sync = 1; /* a row lost to a power cut is found and redone on resume */
-    tnl_dataset_row(af.fp, sw->st, i, &sw->fv[i], f);
-    return tn_atomic_commit(&af, err);
-}
-
-static void fall_job(void *ctx, int index, int worker_id)
+static void prepare_job(void *ctx, int index, int worker_id)
 {
     sweep *sw = ctx;
     worker *w = &sw->w[worker_id];
-    long i = sw->todo[index];
-    tn_status e;
-    if (w->status)
-        return; /* this worker failed already: the sweep stops after the batch */
-    e = tnl_fall_run(sw->st, i, &sw->fv[i], sw->dir, &w->var, w->s, &w->fall, &w->err);
-    if (!e)
-        e = write_row(sw, i, &w->fall, &w->err);
-    if (!e && w->fall.status != TN_OK)
-        w->failed++;
-    w->status = e;
+    if (!w->status)
+        w->status = tnl_variant_prepare(sw->st, &sw->fv[sw->first[index]],
+                                        &sw->var[sw->prepare[index]], &w->err);
+}
+
+static void piece_job(void *ctx, int index, int worker_id)
+{
+    sweep *sw = ctx;
+    worker *w = &sw->w[worker_id];
+    if (!w->status) /* this worker failed already: the sweep stops after the chunk */
+        w->status = tnl_piece_run(&sw->piece[index], w->r, &w->failed, &w->err);
+}
+
+/* by variant key and push link (0: the same group) */
+static int entry_group(const entry *a, const entry *b)
+{
+    int k;
+    for (k = 0; k < TNL_KEY; k++)
+        if (a->key[k] != b->key[k])
+            return a->key[k] < b->key[k] ? -1 : 1;
+    return a->link < b->link ? -1 : a->link > b->link;
+}
+
+/* by group, then in design order */
+static int entry_order(const void *pa, const void *pb)
+{
+    const entry *a = pa, *b = pb;
+    int g = entry_group(a, b);
+    return g ? g : a->i < b->i ? -1 : a->i > b->i;
+}
+
+/* the variant kept for key, or a free one marked to prepare (with fall i of it); in_use
+ * marks the variants this chunk holds */
+static int variant_for(sweep *sw, const double *key, long i, int *in_use)
+{
+    int k;
+    for (k = 0; k < sw->nvar; k++)
+        if (sw->var[k].valid && !memcmp(sw->var[k].key, key, sizeof sw->var[k].key)) {
+            in_use[k] = 1;
+            return k;
+        }
+    for (k = 0; in_use[k]; k++) /* there are as many variants as a chunk has falls */
+        ;
+    in_use[k] = 1;
+    sw->var[k].valid = 0;
+    sw->prepare[sw->nprepare] = k;
+    sw->first[sw->nprepare++] = i;
+    return k;
+}
+
+/* the chunk todo[0..n): its falls sorted, its variants found or marked to prepare, its
+ * pieces (each at most `most` falls of one variant and link) */
+static void plan_chunk(sweep *sw, const long *todo, long n, int most, int *in_use)
+{
+    long a, b, k;
+    for (k = 0; k < n; k++) {
+        const tn_fall_values *fv = &sw->fv[todo[k]];
+        tnl_variant_key(fv, sw->entry[k].key);
+        sw->entry[k].link = tn_model_link_index(&sw->st->base.model,
+                                                sw->st->text[(int)fv->v[TN_VAR_PUSH_LINK]]);
+        sw->entry[k].i = todo[k];
+    }
+    qsort(sw->entry, (size_t)n, sizeof *sw->entry, entry_order);
+    memset(in_use, 0, sizeof *in_use * (size_t)sw->nvar);
+    sw->nprepare = sw->npiece = 0;
+    for (a = 0; a < n; a = b) {
+        int v = variant_for(sw, sw->entry[a].key, sw->entry[a].i, in_use), pieces;
+        for (b = a; b < n && !entry_group(&sw->entry[a], &sw->entry[b]); b++)
+            sw->fall[b] = sw->entry[b].i;
+        pieces = (int)((b - a + most - 1) / most);
+        for (k = 0; k < pieces; k++) { /* of even sizes */
+            tnl_piece *p = &sw->piece[sw->npiece++];
+            long from = a + (b - a) * k / pieces, to = a + (b - a) * (k + 1) / pieces;
+            p->st = sw->st;
+            p->fv = sw->fv;
+            p->dir = sw->dir;
+            p->var = &sw->var[v];
+            p->link = sw->entry[a].link;
+            p->fall = sw->fall + from;
+            p->n = (int)(to - from);
+        }
+    }
 }
 
 /* the study file kept in dir: written on a new sweep, compared on a resumed one */
@@ -219,26 +299,44 @@ static tn_status make_dirs(const tn_study *st, const char *dir, tn_error *err)
     return TN_OK;
 }
 
-/* runs the falls in todo (n of them) in batches; progress after each */
-static tn_status run_batches(sweep *sw, tni_pool *pool, int threads, const long *todo, long n,
-                             tn_sweep_progress *pg, tn_sweep_callback cb, void *user,
-                             int *stopped, tn_error *err)
+/* the first failure of any worker (TN_OK: none), and the non-finite falls so far */
+static tn_status workers_status(const sweep *sw, int threads, long *failed, tn_error *err)
 {
     int k;
-    long batch = 4L * threads, at;
-    double t0 = now();
-    for (at = 0; at < n; at += batch) {
-        long count = n - at < batch ? n - at : batch;
-        sw->todo = todo + at;
-        tni_pool_run(pool, (int)count, fall_job, sw);
-        pg->failed = 0;
-        for (k = 0; k < threads; k++) {
-            if (sw->w[k].status) {
-                *err = sw->w[k].err;
-                return sw->w[k].status;
-            }
-            pg->failed += sw->w[k].failed;
+    *failed = 0;
+    for (k = 0; k < threads; k++) {
+        if (sw->w[k].status) {
+            *err = sw->w[k].err;
+            return sw->w[k].status;
         }
+        *failed += sw->w[k].failed;
+    }
+    return TN_OK;
+}
+
+/* runs the falls in todo (n of them) in chunks; progress after each */
+static tn_status run_chunks(sweep *sw, tni_pool *pool, int threads, const long *todo, long n,
+                            tn_sweep_progress *pg, tn_sweep_callback cb, void *user,
+                            int *stopped, int *in_use, tn_error *err)
+{
+    long chunk = (long)sw->nvar, at;
+    double t0 = now();
+    tn_status e;
+    for (at = 0; at < n; at += chunk) {
+        long count = n - at < chunk ? n - at : chunk;
+        /* pieces small enough that every worker has a few, large enough to fill the lanes */
+        long most = count / (2L * threads);
+        if (most > 4L * sw->st->lanes)
+            most = 4L * sw->st->lanes;
+        if (most < 2L * sw->st->lanes)
+            most = 2L * sw->st->lanes;
+        plan_chunk(sw, todo + at, count, (int)most, in_use);
+        tni_pool_run(pool, sw->nprepare, prepare_job, sw);
+        if ((e = workers_status(sw, threads, &pg->failed, err)))
+            return e;
+        tni_pool_run(pool, sw->npiece, piece_job, sw);
+        if ((e = workers_status(sw, threads, &pg->failed, err)))
+            return e;
         pg->done += count;
         pg->seconds = now() - t0;
         if (cb && cb(pg, user) && at + count < n) {
@@ -249,34 +347,71 @@ static tn_status run_batches(sweep *sw, tni_pool *pool, int threads, const long 
     return TN_OK;
 }
 
+/* the sweep's memory for threads workers and chunks of `chunk` falls */
+static tn_status sweep_alloc(sweep *sw, int threads, long chunk, tn_error *err)
+{
+    int k;
+    sw->w = calloc((size_t)threads, sizeof *sw->w);
+    sw->var = calloc((size_t)chunk, sizeof *sw->var);
+    sw->nvar = (int)chunk;
+    sw->prepare = malloc(sizeof *sw->prepare * (size_t)chunk);
+    sw->first = malloc(sizeof *sw->first * (size_t)chunk);
+    sw->piece = malloc(sizeof *sw->piece * (size_t)chunk);
+    sw->entry = malloc(sizeof *sw->entry * (size_t)chunk);
+    sw->fall = malloc(sizeof *sw->fall * (size_t)chunk);
+    if (!sw->w || !sw->var || !sw->prepare || !sw->first || !sw->piece || !sw->entry ||
+        !sw->fall)
+        return tn_error_set(err, TN_ERR_NOMEM, sw->st->path, 0, 0, "out of memory");
+    for (k = 0; k < threads; k++)
+        if (!(sw->w[k].r = tnl_runner_new(sw->st)))
+            return tn_error_set(err, TN_ERR_NOMEM, sw->st->path, 0, 0, "out of memory");
+    return TN_OK;
+}
+
+static void sweep_free(sweep *sw, int threads)
+{
+    int k;
+    if (sw->w)
+        for (k = 0; k < threads; k++)
+            tnl_runner_free(sw->w[k].r);
+    free(sw->w);
+    free(sw->var);
+    free(sw->prepare);
+    free(sw->first);
+    free(sw->piece);
+    free(sw->entry);
+    free(sw->fall);
+}
+
 tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
                        tn_sweep_callback cb, void *user, int *stopped, tn_error *err)
 {
-    tn_fall_values *fv = NULL;
-    long *todo = NULL, n = 0, i;
-    worker *w = NULL;
+    long *todo = NULL, n = 0, i, chunk;
+    int *in_use = NULL;
     tni_pool *pool = NULL;
     tn_sweep_progress pg;
     sweep sw;
     tn_status e;
-    int k;
     *stopped = 0;
     if (threads < 1 || threads > 256)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "threads %d outside [1, 256]", threads);
     if ((e = make_dirs(st, dir, err)) || (e = keep_study(st, dir, resume, err)))
         return e;
-    fv = tn_study_falls(st);
-    todo = malloc(sizeof *todo * (size_t)st->samples);
-    w = calloc((size_t)threads, sizeof *w);
-    if (!fv || !todo || !w) {
+    memset(&sw, 0, sizeof sw);
+    sw.st = st;
+    sw.dir = dir;
+    chunk = CHUNK_PER_THREAD * (long)threads;
+    if (chunk > st->samples)
+        chunk = st->samples > 0 ? st->samples : 1;
+    sw.fv = tn_study_falls(st);
+    todo = malloc(sizeof *todo * (size_t)(st->samples > 0 ? st->samples : 1));
+    in_use = malloc(sizeof *in_use * (size_t)chunk);
+    if (!sw.fv || !todo || !in_use) {
         e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
         goto out;
     }
-    for (k = 0; k < threads; k++)
-        if (!(w[k].s = tn_state_new(&st->base.model))) {
-            e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
-            goto out;
-        }
+    if ((e = sweep_alloc(&sw, threads, chunk, err)))
+        goto out;
     for (i = 0; i < st->samples; i++) { /* the falls without a row yet */
         char row[TN_PATH_MAX + 32];
         tnl_fall_path(row, sizeof row, dir, "rows", i, ".csv");
@@ -288,23 +423,17 @@ tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int res
     pg.resumed = pg.done = st->samples - n;
     if ((e = tni_pool_new(&pool, threads, err)))
         goto out;
-    memset(&sw, 0, sizeof sw);
-    sw.st = st;
-    sw.fv = fv;
-    sw.dir = dir;
-    sw.w = w;
     if (cb && n == 0)
         cb(&pg, user);
-    if ((e = run_batches(&sw, pool, threads, todo, n, &pg, cb, user, stopped, err)) || *stopped)
+    if ((e = run_chunks(&sw, pool, threads, todo, n, &pg, cb, user, stopped, in_use, err)) ||
+        *stopped)
         goto out;
     e = assemble(st, dir, err);
 out:
     tni_pool_free(pool);
-    if (w)
-        for (k = 0; k < threads; k++)
-            tn_state_free(w[k].s);
-    free(w);
+    sweep_free(&sw, threads);
+    free((void *)sw.fv);
+    free(in_use);
     free(todo);
-    free(fv);
     return e;
 }

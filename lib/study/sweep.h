@@ -6,13 +6,16 @@
 
 #include "tentou/labels.h"
 #include "tentou/study.h"
+#include "tentou/trajectory.h"
 
-/* A worker's prepared scenario, kept while consecutive falls share its body, group and floor. */
+#define TNL_KEY 7 /* a variant: group, sex, stature, mass, floor stiffness, damping, friction */
+
+/* A prepared scenario, shared by the falls whose body, group and floor are its key. */
 typedef struct tnl_variant {
     int valid;
     tn_status status; /* TN_OK, or why tn_scenario_prepare refused this variant */
-    double key[7];   /* group, sex, stature, mass, floor stiffness, damping, friction */
-    tn_scenario sc;  /* prepared: balanced and settled */
+    double key[TNL_KEY];
+    tn_scenario sc;  /* prepared: balanced and settled; the study's duration and record rate */
 } tnl_variant;
 
 /* What one fall gave. */
@@ -30,11 +33,75 @@ typedef struct tnl_fall {
     long nframe;          /* trajectory frames kept (TN_OUT_TRAJECTORY | TN_OUT_BVH) */
 } tnl_fall;
 
-/* Runs fall i of st with values fv, reusing var when it matches, writing its IMU CSV and
- * extra outputs under dir (its row is the caller's). err says why on a failure other than a
- * non-finite simulation (which is a result, in f->status). */
+/* A fall being run: its own push and control on its variant's scenario, what it records at
+ * every step (the damage record, the IMU, the trajectory), its outputs under dir. */
+typedef struct tnl_live {
+    const tn_study *st;
+    const tnl_variant *var;
+    long i;
+    const char *dir;
+    tnl_fall *f;
+    tn_push push[TN_MAX_PUSHES];
+    tn_control control;
+    double com0[3];
+    long step, every;     /* states seen; trajectory and BVH frames every `every` */
+    int outputs;          /* TN_OUT_* */
+    tn_trajectory_writer traj;
+    int traj_open;
+    double *q;            /* BVH frames (nq each), or NULL */
+    long max_frames;
+    tn_error err;         /* why step stopped the episode */
+    int failed;
+} tnl_live;
+
+/* The variant key of fall values fv: its body, group and floor. */
+void tnl_variant_key(const tn_fall_values *fv, double key[TNL_KEY]);
+/* var prepared for key (fall values fv), unless it holds that key already. A body or floor
+ * the scenario cannot stand on is a result (var->status), not a failure. */
+tn_status tnl_variant_prepare(const tn_study *st, const tn_fall_values *fv, tnl_variant *var,
+                              tn_error *err);
+
+/* Fall i (values fv) on its prepared variant (status TN_OK): lv ready for its episode, f
+ * zeroed and filled as it goes. */
+tn_status tnl_fall_begin(const tn_study *st, long i, const tn_fall_values *fv, const char *dir,
+                         const tnl_variant *var, tnl_live *lv, tnl_fall *f, tn_error *err);
+/* The fall's state at its start and after every step (tn_frame_fn): non-zero stops it. */
+int tnl_fall_step(const tn_model *m, const tn_state *s, void *live);
+/* Its end: status (TN_OK or TN_ERR_NONFINITE), why, and its last state (with the link
+ * kinematics); the labels, the IMU file and the outputs. Frees what begin took. */
+tn_status tnl_fall_end(tnl_live *lv, tn_status status, tn_episode_end why,
+                       const tn_state *last, tn_error *err);
+/* Aborts a begun fall (its outputs dropped). */
+void tnl_fall_abort(tnl_live *lv);
+
+/* Fall i one by one: begun, its episode run on s from the start of sc (a copy of var's
+ * scenario: its push and record rate set here), ended. */
 tn_status tnl_fall_run(const tn_study *st, long i, const tn_fall_values *fv, const char *dir,
-                       tnl_variant *var, tn_state *s, tnl_fall *f, tn_error *err);
+                       const tnl_variant *var, tn_scenario *sc, tn_state *s, tnl_fall *f,
+                       tn_error *err);
+
+/* Fall i's row into dir/rows/NNNNNN.csv (dataset.c). */
+tn_status tnl_row_write(const tn_study *st, const char *dir, long i, const tn_fall_values *fv,
+                        const tnl_fall *f, tn_error *err);
+
+/* A piece of a sweep (piece.c): falls fall[0..n) of one variant, pushed on one link. */
+typedef struct tnl_piece {
+    const tn_study *st;
+    const tn_fall_values *fv; /* every fall's values */
+    const char *dir;
+    const tnl_variant *var;
+    int link;
+    const long *fall;
+    int n;
+} tnl_piece;
+
+/* A worker's scratch for pieces. */
+typedef struct tnl_runner tnl_runner;
+tnl_runner *tnl_runner_new(const tn_study *st); /* NULL: out of memory */
+void tnl_runner_free(tnl_runner *r);
+/* Runs the piece's falls (through the lanes up to st->lanes wide, else one by one), each
+ * one's row written as it ends; adds the non-finite falls to *failed. */
+tn_status tnl_piece_run(const tnl_piece *p, tnl_runner *r, long *failed, tn_error *err);
 
 /* The dataset: header comments and the header row, one row, and the schema (JSON). */
 void tnl_dataset_header(FILE *out, const tn_study *st);
