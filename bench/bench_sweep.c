@@ -1,6 +1,8 @@
 /* make bench: falls per second of `tentou sweep` on the paper's push (bench/sweep.yaml: 80
- * falls, labels and a 5-site IMU written per fall) on 1 and 2 threads, against the bare
- * episodes of the same falls (one by one, damage only, nothing written) in the same run. */
+ * falls, labels and a 5-site IMU written per fall) on 1 and 2 threads, one by one
+ * (--lanes 1) and side by side in the lanes, against the bare episodes of the same falls (one
+ * by one, damage only, nothing written) in the same run. The target: 200 falls/s on 2 cores.
+ *   bench_sweep [--quick]   (--quick: one round instead of the median of 3) */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +13,7 @@
 #include "timing.h"
 
 #define ROUNDS 3
+#define RUNS 5 /* bare; one by one and lanes on 1 thread; the same on 2 */
 
 /* CPU seconds of the whole process (every thread): a rate per CPU-second does not depend on
  * how busy the machine is */
@@ -53,16 +56,20 @@ static double bare(const tn_study *st, tn_scenario *sc)
     return (double)st->samples / t0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     static tn_scenario sc[2];
     static const char *const groups[2] = {"models/ranges/elderly-65-85.yaml",
                                           "models/ranges/adult-30-50.yaml"};
+    static const char *const what[RUNS] = {
+        "bare episodes, one by one, 1 thread",
+        "sweep, labels + IMU, one by one, 1 thread", "sweep, labels + IMU, lanes, 1 thread",
+        "sweep, labels + IMU, one by one, 2 threads", "sweep, labels + IMU, lanes, 2 threads"};
     tn_study *st = tn_study_new();
-    double rate[3][ROUNDS], cpu[3][ROUNDS], med[3], cmed[3];
+    double rate[RUNS][ROUNDS], cpu[RUNS][ROUNDS], med[RUNS], cmed[RUNS];
     char dir[] = "/tmp/tentou-bench-sweep-XXXXXX", cmd[128];
     tn_error err;
-    int r, c, stopped;
+    int r, c, stopped, rounds = argc > 1 && !strcmp(argv[1], "--quick") ? 1 : ROUNDS;
     if (!st || tn_study_load(st, "bench/sweep.yaml", &err) != TN_OK)
         return fail(&err);
     for (c = 0; c < 2; c++)
@@ -71,17 +78,18 @@ int main(void)
             return fail(&err);
     if (!mkdtemp(dir))
         return perror("bench_sweep"), 1;
-    for (r = 0; r < ROUNDS; r++) {
+    for (r = 0; r < rounds; r++) {
         double c0 = cpu_s();
         rate[0][r] = bare(st, sc);
         cpu[0][r] = (double)st->samples / (cpu_s() - c0);
-        for (c = 1; c <= 2; c++) {
+        for (c = 1; c < RUNS; c++) {
             char out[64];
             double t0;
-            snprintf(out, sizeof out, "%s/r%d-t%d", dir, r, c);
+            snprintf(out, sizeof out, "%s/r%d-%d", dir, r, c);
+            st->lanes = c % 2 ? 1 : 8;
             t0 = now_ns();
             c0 = cpu_s();
-            if (tn_sweep_run(st, out, c, 0, NULL, NULL, &stopped, &err) != TN_OK)
+            if (tn_sweep_run(st, out, c <= 2 ? 1 : 2, 0, NULL, NULL, &stopped, &err) != TN_OK)
                 return fail(&err);
             rate[c][r] = (double)st->samples / ((now_ns() - t0) * 1e-9);
             cpu[c][r] = (double)st->samples / (cpu_s() - c0);
@@ -90,23 +98,21 @@ int main(void)
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0)
         fprintf(stderr, "bench_sweep: could not remove %s\n", dir);
-    for (c = 0; c < 3; c++) {
-        qsort(rate[c], ROUNDS, sizeof(double), cmp_double);
-        med[c] = rate[c][ROUNDS / 2];
-        qsort(cpu[c], ROUNDS, sizeof(double), cmp_double);
-        cmed[c] = cpu[c][ROUNDS / 2];
+    for (c = 0; c < RUNS; c++) {
+        qsort(rate[c], (size_t)rounds, sizeof(double), cmp_double);
+        med[c] = rate[c][rounds / 2];
+        qsort(cpu[c], (size_t)rounds, sizeof(double), cmp_double);
+        cmed[c] = cpu[c][rounds / 2];
     }
-    printf("sweep: bench/sweep.yaml, %ld falls of the paper's push (%ld online cores)\n",
-           st->samples, sysconf(_SC_NPROCESSORS_ONLN));
-    printf("sweep: %-44s %8.1f falls/s  %6.1f per CPU-s  (medians of %d)\n",
-           "bare episodes, one by one, 1 thread", med[0], cmed[0], ROUNDS);
-    printf("sweep: %-44s %8.1f falls/s  %6.1f per CPU-s\n",
-           "tentou sweep, labels + IMU written, 1 thread", med[1], cmed[1]);
-    printf("sweep: %-44s %8.1f falls/s  %6.1f per CPU-s  (target 200 falls/s)\n",
-           "tentou sweep, labels + IMU written, 2 threads", med[2], cmed[2]);
-    printf("sweep: %-44s %8.2f x\n", "sweep 1 thread / bare (the cost of labels, IMU, files)",
-           med[1] / med[0]);
-    printf("sweep: %-44s %8.2f x\n", "scaling 2 / 1 threads", med[2] / med[1]);
+    printf("sweep: bench/sweep.yaml, %ld falls of the paper's push (%ld online cores), "
+           "medians of %d\n", st->samples, sysconf(_SC_NPROCESSORS_ONLN), rounds);
+    for (c = 0; c < RUNS; c++)
+        printf("sweep: %-44s %8.1f falls/s  %6.1f per CPU-s%s\n", what[c], med[c], cmed[c],
+               c == RUNS - 1 ? "  (target 200 falls/s)" : "");
+    printf("sweep: %-44s %8.2f x\n", "lanes / one by one, 1 thread", med[2] / med[1]);
+    printf("sweep: %-44s %8.2f x\n", "lanes / one by one, 2 threads", med[4] / med[3]);
+    printf("sweep: %-44s %8.2f x\n", "one by one / bare (labels, IMU, files)", med[1] / med[0]);
+    printf("sweep: %-44s %8.2f x\n", "lanes scaling, 2 / 1 threads", med[4] / med[2]);
     tn_study_free(st);
     return 0;
 }
