@@ -1,6 +1,7 @@
 /* Study files and designs: bad files fail at their file:line:column with the reason; the grid
  * runs the first variable slowest; a Latin hypercube uses every stratum of every variable once;
- * random designs repeat for a seed and change with it. About 0.2 s. */
+ * random designs repeat for a seed and change with it; a body mass index pairs the mass with
+ * the stature. About 0.2 s. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -41,6 +42,8 @@ static void bad_files_say_where(void **ctx)
         {"bad-sex.yaml", 5, 17, "male or female"},
         {"bad-step.yaml", 5, 43, "positive"},
         {"bad-reflex.yaml", 0, 0, "nowhere.yaml"},
+        {"bad-bmi-mass.yaml", 6, 5, "give body mass or bmi, not both"},
+        {"bad-bmi-range.yaml", 6, 5, "gives masses of 56.32 to 345.6 kg"},
     };
     size_t i;
     (void)ctx;
@@ -144,6 +147,38 @@ static void random_repeats_for_a_seed(void **ctx)
 }
 
 /* The labels' risk curve and thresholds as published. */
+/* bmi.yaml: statures and body mass indices drawn, each mass bmi x stature^2; without bmi the
+ * index column is the mass's */
+static void mass_follows_stature(void **ctx)
+{
+    tn_study *st = load("test/data/study/bmi.yaml");
+    tn_fall_values *fv = tn_study_falls(st);
+    double lo = 1e9, hi = 0;
+    long i;
+    (void)ctx;
+    assert_non_null(fv);
+    assert_true(st->mass_from_bmi);
+    for (i = 0; i < st->samples; i++) {
+        const double *v = fv[i].v;
+        assert_true(v[TN_VAR_MASS] == v[TN_VAR_BMI] * (v[TN_VAR_STATURE] * v[TN_VAR_STATURE]));
+        assert_true(v[TN_VAR_BMI] >= 18.5 && v[TN_VAR_BMI] <= 40);
+        assert_true(v[TN_VAR_STATURE] >= 1.5 && v[TN_VAR_STATURE] <= 1.85);
+        lo = v[TN_VAR_MASS] < lo ? v[TN_VAR_MASS] : lo;
+        hi = v[TN_VAR_MASS] > hi ? v[TN_VAR_MASS] : hi;
+    }
+    assert_true(hi - lo > 20); /* the masses vary with both */
+    free(fv);
+    tn_study_free(st);
+    st = load("test/data/study/small.yaml"); /* 1.7 m, 65 kg: the body file's subject */
+    fv = tn_study_falls(st);
+    assert_non_null(fv);
+    assert_false(st->mass_from_bmi);
+    assert_true(fv[0].v[TN_VAR_MASS] == 65.0);
+    assert_true(fabs(fv[0].v[TN_VAR_BMI] - 65.0 / (1.7 * 1.7)) < 1e-12);
+    free(fv);
+    tn_study_free(st);
+}
+
 static void risk_curve_values(void **ctx)
 {
     (void)ctx;
@@ -161,6 +196,7 @@ int main(void)
         cmocka_unit_test(grid_first_variable_slowest),
         cmocka_unit_test(lhs_uses_every_stratum_once),
         cmocka_unit_test(random_repeats_for_a_seed),
+        cmocka_unit_test(mass_follows_stature),
         cmocka_unit_test(risk_curve_values),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

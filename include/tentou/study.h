@@ -37,6 +37,8 @@ typedef enum tn_study_var_id {
     TN_VAR_FLOOR_STIFFNESS,/* N/m per box corner */
     TN_VAR_FLOOR_DAMPING,  /* N s/m per box corner */
     TN_VAR_FLOOR_FRICTION, /* Coulomb coefficient */
+    TN_VAR_BMI,            /* kg/m^2: body mass index; when given, the mass is BMI x stature^2
+                            * (tn_study.mass_from_bmi), else it is the mass's over stature^2 */
     TN_VAR_COUNT
 } tn_study_var_id;
 
@@ -109,6 +111,8 @@ typedef struct tn_study {
     tn_imu_noise noise;
     double hip_threshold;            /* N, default TN_FEMUR_FRACTURE_FORCE */
     double wrist_threshold;          /* N, default TN_RADIUS_FRACTURE_FORCE */
+    int mass_from_bmi;               /* 1: the study gives body.bmi, each fall's mass is
+                                      * bmi x stature^2 */
     int lanes;                       /* the widest lanes tn_sweep_run runs falls on side by
                                       * side: 8 (set by tn_study_load), 4, or 1 (one by one);
                                       * the processor may allow fewer. Results do not depend

@@ -33,6 +33,9 @@ const tni_study_var_info tni_study_vars[TN_VAR_COUNT] = {
     {"floor", "stiffness", "floor_stiffness", "N/m", "floor stiffness per box corner", 0, 1, 1e7},
     {"floor", "damping", "floor_damping", "N s/m", "floor damping per box corner", 0, 0, 1e5},
     {"floor", "friction", "floor_friction", "", "floor Coulomb friction coefficient", 0, 0, 5},
+    {"body", "bmi", "bmi", "kg/m^2",
+     "body mass index, mass / stature^2: given (the mass then follows the stature), or that of "
+     "the stature and mass", 0, 10, 60},
 };
 
 const char *tn_study_var_name(tn_study_var_id id)
@@ -464,6 +467,7 @@ static tn_status base_values(loader *L, const tni_ynode *at)
     memset(base, 0, sizeof base);
     base[TN_VAR_STATURE] = st->base_size.stature;
     base[TN_VAR_MASS] = st->base_size.mass;
+    base[TN_VAR_BMI] = st->base_size.mass / (st->base_size.stature * st->base_size.stature);
     if (sc->npush > 0) {
         base[TN_VAR_PUSH_MAGNITUDE] = sqrt(p->force[0] * p->force[0] + p->force[1] * p->force[1]);
         base[TN_VAR_PUSH_AZIMUTH] = atan2(p->force[1], p->force[0]) / DEG;
@@ -506,6 +510,50 @@ static tn_status base_values(loader *L, const tni_ynode *at)
     return TN_OK;
 }
 
+/* the smallest and largest value variable v can take (its base value a single level) */
+static void var_bounds(const tn_study_var *v, double *lo, double *hi)
+{
+    int k;
+    if (v->form == TN_FORM_UNIFORM) {
+        *lo = v->a;
+        *hi = v->b;
+    } else if (v->form == TN_FORM_NORMAL) {
+        *lo = v->lo;
+        *hi = v->hi;
+    } else {
+        *lo = *hi = v->level[0];
+        for (k = 1; k < v->nlevel; k++) {
+            *lo = v->level[k] < *lo ? v->level[k] : *lo;
+            *hi = v->level[k] > *hi ? v->level[k] : *hi;
+        }
+    }
+}
+
+/* body.bmi given: not with body.mass, and every mass it gives for the statures in range */
+static tn_status mass_from_bmi(loader *L, const tni_ynode *vars)
+{
+    tn_study *st = L->st;
+    const tni_ynode *body = tni_yaml_get(vars, "body");
+    const tni_ynode *bmi = body ? tni_yaml_get(body, "bmi") : NULL;
+    const tni_study_var_info *mass = &tni_study_vars[TN_VAR_MASS];
+    double s_lo, s_hi, b_lo, b_hi;
+    if (!bmi)
+        return TN_OK;
+    if (tni_yaml_get(body, "mass"))
+        return tni_yaml_key_error(L->f, bmi, L->err,
+                                  "give body mass or bmi, not both (with bmi the mass is bmi x "
+                                  "stature^2)");
+    var_bounds(&st->var[TN_VAR_STATURE], &s_lo, &s_hi);
+    var_bounds(&st->var[TN_VAR_BMI], &b_lo, &b_hi);
+    if (b_lo * s_lo * s_lo < mass->min || b_hi * s_hi * s_hi > mass->max)
+        return tni_yaml_key_error(L->f, bmi, L->err,
+                                  "bmi x stature^2 gives masses of %g to %g kg; the mass must "
+                                  "lie in [%g, %g] kg", b_lo * s_lo * s_lo, b_hi * s_hi * s_hi,
+                                  mass->min, mass->max);
+    st->mass_from_bmi = 1;
+    return TN_OK;
+}
+
 static tn_status read_study(loader *L, const tni_ynode *r)
 {
     static const char *const keys[] = {"scenario", "design", "samples", "seed", "duration",
@@ -540,7 +588,7 @@ static tn_status read_study(loader *L, const tni_ynode *r)
                                   "samples must lie in [1, %ld]", TN_STUDY_MAX_FALLS);
     if ((e = tni_yaml_need(L->f, r, "variables", &v, L->err)) || (e = read_variables(L, v)))
         return e;
-    if ((e = base_values(L, v)))
+    if ((e = base_values(L, v)) || (e = mass_from_bmi(L, v)))
         return e;
     if (design == TN_DESIGN_GRID) {
         double n = 1;

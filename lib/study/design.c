@@ -50,6 +50,19 @@ static void permutation(const tn_study *st, int id, long *perm)
     }
 }
 
+/* the mass from the body mass index when the study gives it, else the index of the mass */
+static void pair_mass(const tn_study *st, tn_fall_values *fv, long n)
+{
+    long i;
+    for (i = 0; i < n; i++) {
+        double *v = fv[i].v, s2 = v[TN_VAR_STATURE] * v[TN_VAR_STATURE];
+        if (st->mass_from_bmi)
+            v[TN_VAR_MASS] = v[TN_VAR_BMI] * s2;
+        else
+            v[TN_VAR_BMI] = v[TN_VAR_MASS] / s2;
+    }
+}
+
 tn_fall_values *tn_study_falls(const tn_study *st)
 {
     long n = st->samples, i, *perm = NULL;
@@ -68,6 +81,7 @@ tn_fall_values *tn_study_falls(const tn_study *st)
                 rest /= v->nlevel;
             }
         }
+        pair_mass(st, out, n);
         return out;
     }
     if (st->design == TN_DESIGN_LHS && !(perm = malloc(sizeof *perm * (size_t)n))) {
@@ -88,5 +102,6 @@ tn_fall_values *tn_study_falls(const tn_study *st)
         }
     }
     free(perm);
+    pair_mass(st, out, n);
     return out;
 }
