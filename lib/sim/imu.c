@@ -1,5 +1,6 @@
 /* The virtual IMU (see tentou/imu.h): specific force and angular velocity in sensor axes. */
 #include "tentou/imu.h"
+#include "base/format.h"
 #include "engine/spatial.h"
 
 #include <stdlib.h>
@@ -127,13 +128,17 @@ void tn_imu_print_csv(const tn_imu *imu, FILE *f)
         for (c = 0; c < TN_IMU_CHANNELS; c++)
             fprintf(f, ",%s_%s", imu->cfg.site[i].name, axis[c]);
     fputc('\n', f);
-    for (k = 0; k < imu->nsample; k++) {
-        fprintf(f, "%.6f", (double)(k + 1) / imu->cfg.rate);
+    for (k = 0; k < imu->nsample; k++) { /* a line at a time, the samples as "%.6g" */
+        char line[32 + TN_IMU_MAX_SITES * TN_IMU_CHANNELS * TNI_G6_MAX];
+        int n = snprintf(line, 32, "%.6f", (double)(k + 1) / imu->cfg.rate);
         for (i = 0; i < imu->cfg.nsite; i++) {
             const double *o = tn_imu_at(imu, k, i);
-            for (c = 0; c < TN_IMU_CHANNELS; c++)
-                fprintf(f, ",%.6g", o[c]);
+            for (c = 0; c < TN_IMU_CHANNELS; c++) {
+                line[n++] = ',';
+                n += tni_format_g6(o[c], line + n);
+            }
         }
-        fputc('\n', f);
+        line[n++] = '\n';
+        fwrite(line, 1, (size_t)n, f);
     }
 }
