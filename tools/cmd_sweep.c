@@ -3,6 +3,7 @@
  * extra files. Resumable: a killed or interrupted sweep continues with --resume. */
 #include "opts.h"
 #include "progress.h"
+#include "sweep_media.h"
 #include "tools.h"
 
 #include <signal.h>
@@ -14,7 +15,8 @@ static const char usage[] =
     "  Runs every fall of the study file (docs/study-format.md) and writes the dataset:\n"
     "  DIR/falls.csv (one row per fall: the variables and the labels, units in its header\n"
     "  comments), DIR/falls.schema.json, DIR/imu/NNNNNN.csv per fall when the study has an\n"
-    "  IMU, DIR/falls/NNNNNN/ when it asks for trajectories, reports or BVH.\n"
+    "  IMU, DIR/falls/NNNNNN/ when it asks for trajectories, reports, BVH, filmstrips\n"
+    "  (filmstrip.png) or videos (fall.mp4; both drawn by tentou-view, videos through ffmpeg).\n"
     "  -o, --output DIR  output folder (created if missing)\n"
     "  --threads N       worker threads, 0 = every core (default 0); results never depend on it\n"
     "  --lanes N         at most N falls side by side per thread (8, 4; 1 = one by one;\n"
@@ -117,6 +119,13 @@ int tnt_cmd_sweep(int argc, char **argv)
     if (e != TN_OK) {
         tn_study_free(st);
         return tnt_fail(PROG, &err);
+    }
+    if (!stopped && (rc = tnt_sweep_media(st, dir, &stop_flag)) != 0) {
+        stopped = rc == 130;
+        if (!stopped) {
+            tn_study_free(st);
+            return rc;
+        }
     }
     if (stopped)
         fprintf(stderr, "sweep: stopped; 'tentou sweep %s -o %s --resume' continues\n", pos[0],

@@ -76,8 +76,15 @@ typedef enum tn_reflex_kind {
     TN_REFLEX_KEYFRAME
 } tn_reflex_kind;
 
-/* Per-fall extra outputs (see tn_study_outputs). */
-enum { TN_OUT_TRAJECTORY = 1, TN_OUT_REPORT = 2, TN_OUT_BVH = 4 };
+/* Per-fall extra outputs (see tn_study_outputs). The filmstrip and video are drawn from the
+ * kept trajectory by the tentou sweep command (through tentou-view), not by the library. */
+enum {
+    TN_OUT_TRAJECTORY = 1,
+    TN_OUT_REPORT = 2,
+    TN_OUT_BVH = 4,
+    TN_OUT_FILMSTRIP = 8,
+    TN_OUT_VIDEO = 16
+};
 
 typedef struct tn_imu_noise {
     double accel_sd, gyro_sd;           /* white noise per sample (m/s^2, rad/s) */

@@ -399,7 +399,8 @@ static tn_status read_imu(loader *L, const tni_ynode *n)
 /* outputs: a list of files for every fall, or {files: [...], falls: [indices]} */
 static tn_status read_outputs(loader *L, const tni_ynode *n)
 {
-    static const char *const names[] = {"trajectory", "report", "bvh", NULL};
+    static const char *const names[] = {"trajectory", "report", "bvh", "filmstrip", "video",
+                                        NULL};
     static const char *const keys[] = {"files", "falls", NULL};
     const tni_ynode *c;
     tn_status e;
@@ -433,7 +434,8 @@ static tn_status read_outputs(loader *L, const tni_ynode *n)
             return e;
         L->st->outputs |= 1 << k;
     }
-    if (L->st->outputs & TN_OUT_BVH) /* the BVH is made from the trajectory */
+    /* the BVH, the filmstrip and the video are made from the trajectory */
+    if (L->st->outputs & (TN_OUT_BVH | TN_OUT_FILMSTRIP | TN_OUT_VIDEO))
         L->st->outputs |= TN_OUT_TRAJECTORY;
     return TN_OK;
 }
