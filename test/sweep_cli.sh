@@ -35,6 +35,14 @@ diff -r "$dir/a/imu" "$dir/b/imu" >/dev/null || fail "2 threads give other IMU f
 cmp "$dir/a/falls.csv" "$dir/o/falls.csv" || fail "one by one gives another table"
 diff -r "$dir/a/imu" "$dir/o/imu" >/dev/null || fail "one by one gives other IMU files"
 diff -r "$dir/a/falls" "$dir/o/falls" >/dev/null || fail "one by one gives other reports or BVH"
+# ... also for falls that blow up (10 kN pushes far off the links): rows saying so, no IMU file
+printf 'scenario: ../../../models/scenarios/paper-push.yaml\ndesign: grid\nduration: 1.5\nvariables:\n  push:\n    magnitude: 10000\n    duration: [0.5, 2]\n    azimuth: [0, 180]\n    height: [-2, 2]\nimu:\n  rate: 100\n  sites:\n    - {name: waist, link: pelvis, offset: [0, 0, 0]}\n' \
+    >"test/data/study/.blowup-$$.yaml"
+"$T" sweep "test/data/study/.blowup-$$.yaml" -o "$dir/n1" --lanes 1 >/dev/null 2>&1 &&
+    "$T" sweep "test/data/study/.blowup-$$.yaml" -o "$dir/n8" >/dev/null 2>&1 || fail "the blow-up study failed"
+rm -f "test/data/study/.blowup-$$.yaml"
+grep -q '^[0-9]*,nonfinite,' "$dir/n8/falls.csv" || fail "no fall of the blow-up study blew up"
+diff -r "$dir/n1" "$dir/n8" >/dev/null || fail "one by one and the lanes differ on falls that blow up"
 
 # killed with SIGKILL once a few falls are done, then resumed
 "$T" sweep "$S" -o "$dir/c" --threads 1 >"$dir/c.out" 2>"$dir/c.err" &

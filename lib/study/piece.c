@@ -150,7 +150,8 @@ tn_status tnl_piece_run(const tnl_piece *p, tnl_runner *r, long *failed, tn_erro
     }
     r->sc = p->var->sc;
     r->sc.push[0].link = p->link;
-    if ((width = tni_lanes_width(&r->sc, r->width)) > 1) {
+    /* a lane step costs about three single steps: lanes for half a width of falls or more */
+    if ((width = tni_lanes_width(&r->sc, r->width)) > 1 && 2 * p->n >= width) {
         if (!r->lanes && !(r->lanes = tni_lanes_new(width))) /* the same width every time */
             return tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
         return run_lanes(p, r, width, failed, err);

@@ -178,11 +178,24 @@ static int variant_for(sweep *sw, const double *key, long i, int *in_use)
     return k;
 }
 
-/* the chunk todo[0..n): its falls sorted, its variants found or marked to prepare, its
- * pieces (each at most `most` falls of one variant and link) */
-static void plan_chunk(sweep *sw, const long *todo, long n, int most, int *in_use)
+/* where piece k of `pieces` starts in a group of g falls: even shares, on a multiple of the
+ * lanes' width when the group has enough, so that every fill of the lanes but the last is
+ * full */
+static long piece_start(long g, long k, long pieces, long width)
 {
-    long a, b, k;
+    long at = g * k / pieces;
+    if (k == 0 || k == pieces || g < pieces * width)
+        return at;
+    at = (at + width / 2) / width * width;
+    return at < g ? at : g;
+}
+
+/* the chunk todo[0..n): its falls sorted, its variants found or marked to prepare, its
+ * pieces: about one per thread, shared out among the variant and link groups by their size
+ * (at least one each), so that the threads get even work and the lanes long runs */
+static void plan_chunk(sweep *sw, const long *todo, long n, int threads, int *in_use)
+{
+    long a, b, k, want = threads, width = sw->st->lanes > 1 ? sw->st->lanes : 1;
     for (k = 0; k < n; k++) {
         const tn_fall_values *fv = &sw->fv[todo[k]];
         tnl_variant_key(fv, sw->entry[k].key);
@@ -194,13 +207,16 @@ static void plan_chunk(sweep *sw, const long *todo, long n, int most, int *in_us
     memset(in_use, 0, sizeof *in_use * (size_t)sw->nvar);
     sw->nprepare = sw->npiece = 0;
     for (a = 0; a < n; a = b) {
-        int v = variant_for(sw, sw->entry[a].key, sw->entry[a].i, in_use), pieces;
+        int v = variant_for(sw, sw->entry[a].key, sw->entry[a].i, in_use);
+        long pieces;
         for (b = a; b < n && !entry_group(&sw->entry[a], &sw->entry[b]); b++)
             sw->fall[b] = sw->entry[b].i;
-        pieces = (int)((b - a + most - 1) / most);
+        pieces = ((b - a) * want + n / 2) / n; /* its share, rounded */
+        pieces = pieces < 1 ? 1 : pieces > b - a ? b - a : pieces;
         for (k = 0; k < pieces; k++) { /* of even sizes */
             tnl_piece *p = &sw->piece[sw->npiece++];
-            long from = a + (b - a) * k / pieces, to = a + (b - a) * (k + 1) / pieces;
+            long from = a + piece_start(b - a, k, pieces, width);
+            long to = a + piece_start(b - a, k + 1, pieces, width);
             p->st = sw->st;
             p->fv = sw->fv;
             p->dir = sw->dir;
@@ -324,16 +340,15 @@ static tn_status run_chunks(sweep *sw, tni_pool *pool, int threads, const long *
     tn_status e;
     for (at = 0; at < n; at += chunk) {
         long count = n - at < chunk ? n - at : chunk;
-        /* pieces small enough that every worker has a few, large enough to fill the lanes */
-        long most = count / (2L * threads);
-        if (most > 4L * sw->st->lanes)
-            most = 4L * sw->st->lanes;
-        if (most < 2L * sw->st->lanes)
-            most = 2L * sw->st->lanes;
-        plan_chunk(sw, todo + at, count, (int)most, in_use);
+        plan_chunk(sw, todo + at, count, threads, in_use);
         tni_pool_run(pool, sw->nprepare, prepare_job, sw);
         if ((e = workers_status(sw, threads, &pg->failed, err)))
             return e;
+        pg->seconds = now() - t0;
+        if (sw->nprepare && cb && cb(pg, user)) { /* preparing can take a while: a stop too */
+            *stopped = 1;
+            return TN_OK;
+        }
         tni_pool_run(pool, sw->npiece, piece_job, sw);
         if ((e = workers_status(sw, threads, &pg->failed, err)))
             return e;
