@@ -158,7 +158,8 @@ typedef struct tn_sweep_progress {
     double seconds; /* wall time of this run */
 } tn_sweep_progress;
 
-/* Called after every batch of falls; nonzero stops the sweep at that batch (resumable). */
+/* Called after every chunk of falls (128 per thread) and after a chunk's bodies are prepared;
+ * nonzero stops the sweep there (resumable). */
 typedef int (*tn_sweep_callback)(const tn_sweep_progress *p, void *user);
 
 /* Runs every fall of st into dir (created if missing) with threads workers: dir/falls.csv
