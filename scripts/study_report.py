@@ -187,7 +187,8 @@ def main():
     lines = ["# The example study: the paper's push from 12 directions",
              "",
              f"{len(rows)} falls ({len(ok)} simulated to the end) of `models/studies/push-directions.yaml`: "
-             "both age groups x 5 statures (1.50-1.90 m, 65 kg) x 12 push directions x 3 magnitudes "
+             "both age groups x 5 body sizes (1.50-1.90 m at a body mass index of 25: 56.3-90.3 kg) "
+             "x 12 push directions x 3 magnitudes "
              "(600, 800, 1000 N for 0.1 s on the chest). Every number below is from `falls.csv`; its "
              "header comments and `falls.schema.json` name every column's unit and meaning.",
              ""]
@@ -257,7 +258,7 @@ def main():
         lines += ["## One of them", "", f"![filmstrip]({a.filmstrip})", ""]
     lines += ["Files: `falls.csv` (the table), `falls.schema.json` (its columns), `imu/NNNNNN.csv` "
               "(each fall's IMU: waist, chest, wrist, thigh and head at 100 Hz), `falls/NNNNNN/` "
-              "(trajectory, report and BVH of the falls the study keeps).", "",
+              "(trajectory, report, BVH and filmstrip of the falls the study keeps).", "",
               "Reproduce: `make study` (runs `tentou sweep models/studies/push-directions.yaml -o out/study`, "
               "then this report).", ""]
     with open(f"{a.dir}/report.md", "w") as f:

@@ -28,7 +28,7 @@ typedef struct tnl_watch {
      * (TN_END_CALLER). */
     int (*step)(void *user, int ticket, const tn_model *m, const tn_state *s);
     /* its end, before put: TN_OK or TN_ERR_NONFINITE (the step blew up), why, and its last
-     * state as step saw it */
+     * state as step saw it (NULL after a blow-up) */
     void (*end)(void *user, int ticket, tn_status status, tn_episode_end why,
                 const tn_state *last);
 } tnl_watch;

@@ -185,7 +185,7 @@ static void lanes_end(const tn_model *m, tnl_state *s, const tnl_source *src, in
 {
     if (src->watch && src->watch->end)
         src->watch->end(src->user, s->ticket[lane], finite ? TN_OK : TN_ERR_NONFINITE, why,
-                        &s->view);
+                        finite ? &s->view : NULL);
     src->put(src->user, s->ticket[lane], finite ? lanes_damage(m, s, lane) : INFINITY);
 }
 

@@ -337,9 +337,9 @@ tn_status tnl_fall_end(tnl_live *lv, tn_status status, tn_episode_end why,
     }
     f->status = status;
     f->end = why;
-    f->time = last->time;
     if (status != TN_OK) /* a result (the row says so), not a failure of the sweep */
         goto out;
+    f->time = last->time;
     if ((e = close_outputs(lv, err)))
         goto out;
     tn_com(m, last, com1);

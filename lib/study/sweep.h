@@ -68,7 +68,8 @@ tn_status tnl_fall_begin(const tn_study *st, long i, const tn_fall_values *fv, c
 /* The fall's state at its start and after every step (tn_frame_fn): non-zero stops it. */
 int tnl_fall_step(const tn_model *m, const tn_state *s, void *live);
 /* Its end: status (TN_OK or TN_ERR_NONFINITE), why, and its last state (with the link
- * kinematics); the labels, the IMU file and the outputs. Frees what begin took. */
+ * kinematics; unused, and may be NULL, after a blow-up); the labels, the IMU file and the
+ * outputs. Frees what begin took. */
 tn_status tnl_fall_end(tnl_live *lv, tn_status status, tn_episode_end why,
                        const tn_state *last, tn_error *err);
 /* Aborts a begun fall (its outputs dropped). */
