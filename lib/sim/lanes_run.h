@@ -8,7 +8,7 @@
  * tn_episode_run's for the same genome, whatever its neighbours (test/test_lanes.c).
  *
  * A lane may have its own pushes and onset, and its state watched after every step
- * (tnl_watch, lanes.h): the sweep's falls of one body run so (lib/study/lanes.c). */
+ * (tnl_watch, lanes.h): the sweep's falls of one body run so (lib/study/piece.c). */
 #ifndef TENTOU_LANES_RUN_H
 #define TENTOU_LANES_RUN_H
 
@@ -37,7 +37,7 @@ typedef struct tnl_state {
     tw kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
     tn_control control;
     tn_input in;
-    /* each lane's pushes (their links in.push's) and onset: stage_forces.h's TW_LANE_INPUT */
+    /* each lane's pushes (on in.push's links) and onset: stage_forces.h's TW_LANE_INPUT */
     tw push_from[TN_MAX_PUSHES], push_until[TN_MAX_PUSHES];
     tw push_point[TN_MAX_PUSHES][3], push_force[TN_MAX_PUSHES][3];
     tw onset, quiet_from;
