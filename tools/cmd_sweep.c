@@ -1,8 +1,9 @@
-/* tentou sweep STUDY -o DIR [--threads N] [--resume]
+/* tentou sweep STUDY -o DIR [--threads N] [--lanes N] [--resume]
  * Runs every fall of a study into a dataset: DIR/falls.csv and its schema, per-fall IMU and
  * extra files. Resumable: a killed or interrupted sweep continues with --resume. */
 #include "opts.h"
 #include "progress.h"
+#include "sweep_media.h"
 #include "tools.h"
 
 #include <signal.h>
@@ -10,13 +11,16 @@
 #include <unistd.h>
 
 static const char usage[] =
-    "usage: tentou sweep STUDY -o DIR [--threads N] [--resume]\n"
+    "usage: tentou sweep STUDY -o DIR [--threads N] [--lanes N] [--resume]\n"
     "  Runs every fall of the study file (docs/study-format.md) and writes the dataset:\n"
     "  DIR/falls.csv (one row per fall: the variables and the labels, units in its header\n"
     "  comments), DIR/falls.schema.json, DIR/imu/NNNNNN.csv per fall when the study has an\n"
-    "  IMU, DIR/falls/NNNNNN/ when it asks for trajectories, reports or BVH.\n"
+    "  IMU, DIR/falls/NNNNNN/ when it asks for trajectories, reports, BVH, filmstrips\n"
+    "  (filmstrip.png) or videos (fall.mp4; both drawn by tentou-view, videos through ffmpeg).\n"
     "  -o, --output DIR  output folder (created if missing)\n"
     "  --threads N       worker threads, 0 = every core (default 0); results never depend on it\n"
+    "  --lanes N         at most N falls side by side per thread (8, 4; 1 = one by one;\n"
+    "                    default 8, or what the processor has); results never depend on it\n"
     "  --resume          continue the sweep of DIR (same study file): finished falls are kept\n"
     "  Ctrl-C stops after the falls being run; --resume continues.\n";
 
@@ -66,11 +70,12 @@ static int show(const tn_sweep_progress *p, void *user)
 int tnt_cmd_sweep(int argc, char **argv)
 {
     const char *dir = NULL, *pos[1];
-    long threads = 0;
+    long threads = 0, lanes = 8;
     int resume = 0, npos, stopped = 0, rc;
     const tnt_opt opts[] = {
         {"output", 'o', TNT_OPT_STRING, &dir, 0, 0, NULL},
         {"threads", 0, TNT_OPT_INT, &threads, 0, 256, NULL},
+        {"lanes", 0, TNT_OPT_INT, &lanes, 1, 8, NULL},
         {"resume", 0, TNT_OPT_FLAG, &resume, 0, 0, NULL},
         {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
     };
@@ -99,6 +104,7 @@ int tnt_cmd_sweep(int argc, char **argv)
         tn_study_free(st);
         return tnt_fail(PROG, &err);
     }
+    st->lanes = (int)lanes;
     d.out = stderr;
     d.tty = isatty(fileno(stderr));
     d.next = 0;
@@ -113,6 +119,13 @@ int tnt_cmd_sweep(int argc, char **argv)
     if (e != TN_OK) {
         tn_study_free(st);
         return tnt_fail(PROG, &err);
+    }
+    if (!stopped && (rc = tnt_sweep_media(st, dir, &stop_flag)) != 0) {
+        stopped = rc == 130;
+        if (!stopped) {
+            tn_study_free(st);
+            return rc;
+        }
     }
     if (stopped)
         fprintf(stderr, "sweep: stopped; 'tentou sweep %s -o %s --resume' continues\n", pos[0],

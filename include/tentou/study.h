@@ -37,6 +37,8 @@ typedef enum tn_study_var_id {
     TN_VAR_FLOOR_STIFFNESS,/* N/m per box corner */
     TN_VAR_FLOOR_DAMPING,  /* N s/m per box corner */
     TN_VAR_FLOOR_FRICTION, /* Coulomb coefficient */
+    TN_VAR_BMI,            /* kg/m^2: body mass index; when given, the mass is BMI x stature^2
+                            * (tn_study.mass_from_bmi), else it is the mass's over stature^2 */
     TN_VAR_COUNT
 } tn_study_var_id;
 
@@ -74,8 +76,15 @@ typedef enum tn_reflex_kind {
     TN_REFLEX_KEYFRAME
 } tn_reflex_kind;
 
-/* Per-fall extra outputs (see tn_study_outputs). */
-enum { TN_OUT_TRAJECTORY = 1, TN_OUT_REPORT = 2, TN_OUT_BVH = 4 };
+/* Per-fall extra outputs (see tn_study_outputs). The filmstrip and video are drawn from the
+ * kept trajectory by the tentou sweep command (through tentou-view), not by the library. */
+enum {
+    TN_OUT_TRAJECTORY = 1,
+    TN_OUT_REPORT = 2,
+    TN_OUT_BVH = 4,
+    TN_OUT_FILMSTRIP = 8,
+    TN_OUT_VIDEO = 16
+};
 
 typedef struct tn_imu_noise {
     double accel_sd, gyro_sd;           /* white noise per sample (m/s^2, rad/s) */
@@ -109,6 +118,12 @@ typedef struct tn_study {
     tn_imu_noise noise;
     double hip_threshold;            /* N, default TN_FEMUR_FRACTURE_FORCE */
     double wrist_threshold;          /* N, default TN_RADIUS_FRACTURE_FORCE */
+    int mass_from_bmi;               /* 1: the study gives body.bmi, each fall's mass is
+                                      * bmi x stature^2 */
+    int lanes;                       /* the widest lanes tn_sweep_run runs falls on side by
+                                      * side: 8 (set by tn_study_load), 4, or 1 (one by one);
+                                      * the processor may allow fewer. Results do not depend
+                                      * on it. */
 } tn_study;
 
 /* One fall's values: a number per variable (for a text variable the text index). */
@@ -143,7 +158,8 @@ typedef struct tn_sweep_progress {
     double seconds; /* wall time of this run */
 } tn_sweep_progress;
 
-/* Called after every batch of falls; nonzero stops the sweep at that batch (resumable). */
+/* Called after every chunk of falls (128 per thread) and after a chunk's bodies are prepared;
+ * nonzero stops the sweep there (resumable). */
 typedef int (*tn_sweep_callback)(const tn_sweep_progress *p, void *user);
 
 /* Runs every fall of st into dir (created if missing) with threads workers: dir/falls.csv
