@@ -1,9 +1,11 @@
 #!/bin/sh
-# tentou evolve over MPI (make MPI=1, Open MPI from Debian): 1, 2 and 3 ranks give the
-# fitness.csv and best.yaml of the program built without MPI, bit for bit; a rank killed with
-# SIGKILL ends the job with an error and a valid checkpoint, and --resume on another rank count
-# finishes exactly as a run never interrupted; the commands that do not share work refuse
-# several ranks.
+# tentou evolve and sweep over MPI (make MPI=1, Open MPI from Debian): 1, 2 and 3 ranks give
+# the fitness.csv and best.yaml, or the dataset folder (table, schema, rows, IMU and per-fall
+# files), of the program built without MPI, bit for bit; a rank killed with SIGKILL ends the
+# job with an error and a valid checkpoint (or rows), and --resume on another rank count
+# finishes exactly as a run never interrupted; TENTOU_MPI_STATS counts the messages; the
+# commands that do not share work refuse several ranks. About 45 s here under load, most of it
+# the evolutions (the sweeps of 72 short falls take a second each).
 set -u
 B=${B:-build}
 MB=$B-mpi
@@ -36,11 +38,12 @@ same() { # folder, reference: the same results (fitness.csv less its wall-clock 
 }
 $T evolve $args -o "$tmp/ref" > /dev/null 2>&1 || fail "the reference run failed"
 for n in 1 2 3; do
-    mpirun -n $n $M evolve $args -o "$tmp/r$n" > "$tmp/r$n.log" 2>&1 ||
+    TENTOU_MPI_STATS=$((n == 2)) mpirun -n $n $M evolve $args -o "$tmp/r$n" > "$tmp/r$n.log" 2>&1 ||
         { tail -5 "$tmp/r$n.log"; fail "mpirun -n $n failed"; }
     same "$tmp/r$n" "$tmp/ref" || fail "$n ranks differ from the program without MPI"
 done
 grep -q "3 MPI ranks share every generation" "$tmp/r3.log" || fail "the run does not name its ranks"
+cp "$tmp/r2.log" "$tmp/stats.log"
 
 # a rank killed mid-run: the job fails, the checkpoint stays valid, a resume on 3 ranks finishes
 # as the run never interrupted
@@ -64,7 +67,47 @@ mpirun -n 3 $M evolve --resume "$tmp/killed" > "$tmp/resume.log" 2>&1 ||
 grep -q "resuming" "$tmp/resume.log" || fail "the resume did not resume"
 same "$tmp/killed" "$tmp/long-ref" || fail "killed + resumed differs from the run never interrupted"
 
+# the communication counted: per generation, one allreduce of the population and one of the stop
+grep -q "^mpi: 2 ranks, $((gens + 1)) generations: per generation" "$tmp/stats.log" ||
+    fail "no message counts for evolve: $(cat "$tmp/stats.log")"
+
+# sweep: a study of 72 short falls (IMU, extra files for four of them) on 1, 2 and 3 ranks is
+# the folder of the program without MPI, and the other ranks leave no scratch behind
+st=test/data/study/mpi.yaml
+export TMPDIR="$tmp/scratch"
+mkdir -p "$TMPDIR"
+$T sweep $st --threads 1 -o "$tmp/sweep-ref" > /dev/null 2>&1 || fail "the reference sweep failed"
+for n in 1 2 3; do
+    TENTOU_MPI_STATS=1 mpirun -n $n $M sweep $st --threads 1 -o "$tmp/sweep$n" > "$tmp/sweep$n.log" 2>&1 ||
+        { tail -5 "$tmp/sweep$n.log"; fail "sweep on $n ranks failed"; }
+    diff -r "$tmp/sweep-ref" "$tmp/sweep$n" > /dev/null || fail "sweep on $n ranks differs from the program without MPI"
+done
+[ -z "$(ls "$TMPDIR")" ] || fail "scratch left behind: $(ls "$TMPDIR")"
+grep -q "^mpi: 3 ranks, [0-9]* windows: per window" "$tmp/sweep3.log" ||
+    fail "no message counts for sweep: $(cat "$tmp/sweep3.log")"
+
+# a rank killed mid-sweep: the job fails, the rows written stay whole, and a resume on 2 ranks
+# gives the table of the sweep never interrupted
+mpirun -n 3 $M sweep $st --threads 1 -o "$tmp/swkilled" > "$tmp/swkilled.log" 2>&1 &
+job=$!
+n=0
+while [ "$(ls "$tmp/swkilled/rows" 2>/dev/null | grep -vc '\.tmp\.')" -lt 1 ] && [ $n -lt 3000 ]; do
+    sleep 0.01; n=$((n + 1))
+done
+victim=$(pgrep -f "$M sweep $st --threads 1 -o $tmp/swkilled" | tail -1)
+[ -n "$victim" ] || fail "no rank to kill in the sweep"
+kill -KILL "$victim"
+wait $job && fail "the sweep succeeded with a rank killed"
+[ -f "$tmp/swkilled/falls.csv" ] && fail "the sweep ended before the kill (test too fast?)"
+echo "sweep killed after $(ls "$tmp/swkilled/rows" | grep -vc '\.tmp\.') of 72 falls"
+mpirun -n 2 $M sweep $st --threads 1 -o "$tmp/swkilled" --resume > "$tmp/swresume.log" 2>&1 ||
+    { tail -5 "$tmp/swresume.log"; fail "the sweep's resume on 2 ranks failed"; }
+cmp -s "$tmp/sweep-ref/falls.csv" "$tmp/swkilled/falls.csv" || fail "killed + resumed sweep: another table"
+diff -r "$tmp/sweep-ref/imu" "$tmp/swkilled/imu" > /dev/null || fail "killed + resumed sweep: other IMU files"
+diff -r "$tmp/sweep-ref/falls" "$tmp/swkilled/falls" > /dev/null || fail "killed + resumed sweep: other fall files"
+unset TMPDIR
+
 # the commands that run on one rank say so
 mpirun -n 2 $M fall $S -o "$tmp/fall" > "$tmp/fall.log" 2>&1 && fail "fall ran on 2 ranks"
 grep -q "runs on one MPI rank, not 2" "$tmp/fall.log" || fail "no message for fall on 2 ranks"
-echo "evolve on 1, 2, 3 ranks = without MPI; a killed rank leaves a checkpoint that resumes exactly"
+echo "evolve and sweep on 1, 2, 3 ranks = without MPI; a killed rank leaves a state that resumes exactly"

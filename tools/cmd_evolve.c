@@ -207,6 +207,7 @@ typedef struct run_ctx {
 static int on_generation(const tn_ga_progress *g, void *user)
 {
     run_ctx *r = user;
+    tnt_mpi_unit("generation");
     if (!tnt_mpi_leader()) /* the leader writes; every rank stops where any one must */
         return tnt_mpi_any(stop_flag);
     if (g->generation == 0) {

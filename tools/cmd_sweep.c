@@ -1,6 +1,7 @@
 /* tentou sweep STUDY -o DIR [--threads N] [--resume]
  * Runs every fall of a study into a dataset: DIR/falls.csv and its schema, per-fall IMU and
  * extra files. Resumable: a killed or interrupted sweep continues with --resume. */
+#include "mpi.h"
 #include "opts.h"
 #include "progress.h"
 #include "tools.h"
@@ -18,7 +19,9 @@ static const char usage[] =
     "  -o, --output DIR  output folder (created if missing)\n"
     "  --threads N       worker threads, 0 = every core (default 0); results never depend on it\n"
     "  --resume          continue the sweep of DIR (same study file): finished falls are kept\n"
-    "  Ctrl-C stops after the falls being run; --resume continues.\n";
+    "  Ctrl-C stops after the falls being run; --resume continues.\n"
+    "  Under mpirun (make MPI=1) the ranks share the falls, each with its threads; rank 0\n"
+    "  writes DIR (docs/mpi.md).\n";
 
 #define PROG "tentou sweep"
 
@@ -44,6 +47,7 @@ static int show(const tn_sweep_progress *p, void *user)
     double rate = p->seconds > 0 ? (double)ran / p->seconds : 0.0;
     int last = p->done == p->total, fill, i;
     char eta[32], bar[25];
+    tnt_mpi_unit("window");
     if (!last && p->seconds < d->next)
         return stop_flag;
     d->next = p->seconds + (d->tty ? 0.1 : 10.0);
@@ -79,6 +83,9 @@ int tnt_cmd_sweep(int argc, char **argv)
     display d;
     tn_status e;
     struct sigaction sa;
+    tn_sweep_share share;
+    char scratch[TN_PATH_MAX];
+    int lead = tnt_mpi_leader();
 
     rc = tnt_opts_parse(PROG, usage, opts, argc, argv, pos, 1, &npos);
     if (rc != TNT_OPTS_OK)
@@ -95,9 +102,18 @@ int tnt_cmd_sweep(int argc, char **argv)
         return tnt_failf(PROG, NULL, "out of memory");
     }
     tn_error_clear(&err);
-    if (tn_study_load(st, pos[0], &err) != TN_OK) {
+    e = tn_study_load(st, pos[0], &err);
+    if (!tnt_mpi_all(e == TN_OK)) { /* every rank reads the study; any failing stops all */
         tn_study_free(st);
+        if (e == TN_OK)
+            return 1;
         return tnt_fail(PROG, &err);
+    }
+    if (!tnt_mpi_all(tnt_mpi_share_sweep(&share, scratch, sizeof scratch) == 0)) {
+        tn_study_free(st);
+        if (scratch[0])
+            rmdir(scratch);
+        return lead ? tnt_failf(PROG, NULL, "a rank cannot make its scratch folder") : 1;
     }
     d.out = stderr;
     d.tty = isatty(fileno(stderr));
@@ -107,17 +123,20 @@ int tnt_cmd_sweep(int argc, char **argv)
     sa.sa_flags = 0;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    e = tn_sweep_run(st, dir, (int)threads, resume, show, &d, &stopped, &err);
-    if (d.tty)
+    e = tn_sweep_run_shared(st, dir, (int)threads, resume, &share, lead ? show : NULL, &d,
+                            &stopped, &err);
+    if (scratch[0])
+        rmdir(scratch);
+    if (d.tty && lead)
         fputc('\n', stderr);
-    if (e != TN_OK) {
+    if (e != TN_OK) { /* the same error on every rank: the leader says it */
         tn_study_free(st);
-        return tnt_fail(PROG, &err);
+        return lead ? tnt_fail(PROG, &err) : 1;
     }
-    if (stopped)
+    if (lead && stopped)
         fprintf(stderr, "sweep: stopped; 'tentou sweep %s -o %s --resume' continues\n", pos[0],
                 dir);
-    else
+    else if (lead)
         printf("sweep: %ld falls -> %s/falls.csv\n", st->samples, dir);
     tn_study_free(st);
     return stopped ? 130 : 0;

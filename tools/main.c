@@ -71,7 +71,7 @@ static const char *closest(const char *name)
 /* the commands that share their work over MPI ranks; the others run on one */
 static int runs_on_ranks(const char *name)
 {
-    return !strcmp(name, "evolve");
+    return !strcmp(name, "evolve") || !strcmp(name, "sweep");
 }
 
 static int run(int argc, char **argv)
@@ -93,7 +93,7 @@ static int run(int argc, char **argv)
             if (tnt_mpi_size() > 1 && !runs_on_ranks(argv[1])) {
                 if (tnt_mpi_leader())
                     fprintf(stderr, "tentou %s: error: runs on one MPI rank, not %d (only "
-                                    "evolve shares its work over ranks)\n",
+                                    "evolve and sweep share their work over ranks)\n",
                             argv[1], tnt_mpi_size());
                 return 2;
             }

@@ -3,9 +3,33 @@
 #include "mpi.h"
 
 #include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* The communication counted (TENTOU_MPI_STATS): the messages and bytes the job sends in all,
+ * as the least any implementation sends them -- a broadcast or a gather N-1 messages, an
+ * allreduce 2(N-1) (up a tree and back down) -- counted by every rank, printed by the leader
+ * per unit of work (a generation, a window of falls). Counts, not times: they say what a
+ * network must carry, whatever the machine. */
+typedef struct stats {
+    long collectives, messages, units;
+    double bytes;
+} stats;
+static stats the_stats;
+static const char *the_unit;
 
 #ifdef TN_MPI
+#include <limits.h>
 #include <mpi.h>
+
+static void count(long collectives, long messages, double bytes)
+{
+    the_stats.collectives += collectives;
+    the_stats.messages += messages;
+    the_stats.bytes += bytes;
+}
 
 static int the_rank, the_size = 1;
 
@@ -17,8 +41,11 @@ int tnt_mpi_init(int *argc, char ***argv)
     return the_size;
 }
 
+static void print_stats(void);
+
 void tnt_mpi_finalize(void)
 {
+    print_stats();
     MPI_Finalize();
 }
 
@@ -26,6 +53,7 @@ int tnt_mpi_all(int ok)
 {
     int in = ok != 0, out = 0;
     MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    count(1, 2L * (the_size - 1), 2.0 * (the_size - 1) * sizeof in);
     return out;
 }
 
@@ -33,6 +61,7 @@ int tnt_mpi_any(int flag)
 {
     int in = flag != 0, out = 0;
     MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    count(1, 2L * (the_size - 1), 2.0 * (the_size - 1) * sizeof in);
     return out;
 }
 
@@ -42,6 +71,61 @@ static void allreduce_sum(double *part, int n, void *user)
 {
     (void)user;
     MPI_Allreduce(MPI_IN_PLACE, part, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    count(1, 2L * (the_size - 1), 2.0 * (the_size - 1) * n * sizeof *part);
+}
+
+/* the leader's n bytes to every rank, in pieces MPI's int counts can hold */
+static void broadcast(void *buf, size_t n, void *user)
+{
+    size_t at = 0;
+    (void)user;
+    do {
+        size_t piece = n - at < INT_MAX ? n - at : INT_MAX;
+        MPI_Bcast((char *)buf + at, (int)piece, MPI_BYTE, 0, MPI_COMM_WORLD);
+        at += piece;
+    } while (at < n);
+    count(1, the_size - 1, (double)(the_size - 1) * (double)n);
+}
+
+/* every rank's bytes to the leader: their sizes first, then the bytes (at most INT_MAX in all
+ * per gather, MPI's int displacements; nonzero past that, on every rank) */
+static int gather(const void *mine, size_t n, char **all, size_t *sizes, void *user)
+{
+    unsigned long long size = n, *got = NULL;
+    int *counts = NULL, *displs = NULL, k, bad = 0;
+    double total = 0;
+    (void)user;
+    *all = NULL;
+    if (the_rank == 0 && !(got = malloc(sizeof *got * (size_t)the_size)))
+        bad = 1;
+    MPI_Gather(&size, 1, MPI_UNSIGNED_LONG_LONG, got, 1, MPI_UNSIGNED_LONG_LONG, 0,
+               MPI_COMM_WORLD);
+    if (the_rank == 0 && !bad) {
+        counts = malloc(sizeof *counts * (size_t)the_size);
+        displs = malloc(sizeof *displs * (size_t)the_size);
+        for (k = 0; k < the_size; k++)
+            total += (double)got[k];
+        bad = !counts || !displs || total > INT_MAX || !(*all = malloc((size_t)total + 1));
+        for (k = 0; !bad && k < the_size; k++) {
+            sizes[k] = (size_t)got[k];
+            counts[k] = (int)got[k];
+            displs[k] = k ? displs[k - 1] + counts[k - 1] : 0;
+        }
+    }
+    MPI_Bcast(&bad, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    count(2, 2L * (the_size - 1), (double)(the_size - 1) * (sizeof size + sizeof bad));
+    if (!bad) {
+        MPI_Gatherv(mine, (int)n, MPI_BYTE, *all, counts, displs, MPI_BYTE, 0, MPI_COMM_WORLD);
+        count(1, the_size - 1, the_rank == 0 ? total - (double)got[0] : 0);
+    }
+    if (bad) {
+        free(*all);
+        *all = NULL;
+    }
+    free(got);
+    free(counts);
+    free(displs);
+    return bad;
 }
 
 const char *tnt_mpi_name(void)
@@ -66,10 +150,13 @@ int tnt_mpi_init(int *argc, char ***argv)
     return 1;
 }
 
-void tnt_mpi_finalize(void) {}
+static void print_stats(void);
+void tnt_mpi_finalize(void) { print_stats(); }
 int tnt_mpi_all(int ok) { return ok != 0; }
 int tnt_mpi_any(int flag) { return flag != 0; }
 static void (*const allreduce_sum)(double *, int, void *) = NULL;
+static void (*const broadcast)(void *, size_t, void *) = NULL;
+static int (*const gather)(const void *, size_t, char **, size_t *, void *) = NULL;
 const char *tnt_mpi_name(void) { return NULL; }
 
 #endif
@@ -86,4 +173,46 @@ void tnt_mpi_share(tn_ga_problem *pb)
         pb->share = allreduce_sum;
         pb->share_user = NULL;
     }
+}
+
+int tnt_mpi_share_sweep(tn_sweep_share *sh, char *scratch, size_t size)
+{
+    const char *tmp = getenv("TMPDIR");
+    memset(sh, 0, sizeof *sh);
+    scratch[0] = '\0';
+    if (the_size < 2)
+        return 0;
+    sh->index = the_rank;
+    sh->count = the_size;
+    sh->broadcast = broadcast;
+    sh->gather = gather;
+    if (the_rank > 0) { /* where this rank's falls wait to be sent: its node's own */
+        snprintf(scratch, size, "%s/tentou-sweep-rank%d.XXXXXX", tmp && *tmp ? tmp : "/tmp",
+                 the_rank);
+        if (!mkdtemp(scratch))
+            return -1;
+        sh->scratch = scratch;
+    }
+    return 0;
+}
+
+void tnt_mpi_unit(const char *unit)
+{
+    the_unit = unit;
+    the_stats.units++;
+}
+
+/* the leader's line of counts, when TENTOU_MPI_STATS is set (and not 0) */
+static void print_stats(void)
+{
+    const char *on = getenv("TENTOU_MPI_STATS");
+    double u = the_stats.units > 0 ? (double)the_stats.units : 1.0;
+    if (!on || !*on || !strcmp(on, "0") || the_rank != 0 || the_size < 2)
+        return;
+    fprintf(stderr, "mpi: %d ranks, %ld %s%s: per %s %.1f collectives, %.1f messages, %.0f bytes "
+                    "(in all %ld collectives, %ld messages, %.0f bytes)\n",
+            the_size, the_stats.units, the_unit ? the_unit : "unit",
+            the_stats.units == 1 ? "" : "s", the_unit ? the_unit : "unit",
+            (double)the_stats.collectives / u, (double)the_stats.messages / u,
+            the_stats.bytes / u, the_stats.collectives, the_stats.messages, the_stats.bytes);
 }

@@ -10,6 +10,7 @@
 #define TENTOU_TOOLS_MPI_H
 
 #include "tentou/ga.h"
+#include "tentou/study.h"
 
 /* Starts MPI (once, before anything else reads argv); returns the number of ranks. */
 int tnt_mpi_init(int *argc, char ***argv);
@@ -24,6 +25,13 @@ int tnt_mpi_all(int ok);
 int tnt_mpi_any(int flag);
 /* Shares the GA's evaluations over the ranks (sets pb's share fields when there are several). */
 void tnt_mpi_share(tn_ga_problem *pb);
+/* Shares a sweep over the ranks (sh's fields; all zero on one rank). A rank other than the
+ * leader gets a scratch folder of its own under $TMPDIR (or /tmp) in scratch (size bytes),
+ * empty again after the sweep; the caller removes it. -1 when it cannot be made. */
+int tnt_mpi_share_sweep(tn_sweep_share *sh, char *scratch, size_t size);
+/* One unit of work done (a "generation", a "window" of falls), for TENTOU_MPI_STATS: when set
+ * (not to 0) the leader prints at the end the messages and bytes sent per unit. */
+void tnt_mpi_unit(const char *unit);
 /* "MPI" and the library's version when built with MPI, for --version; NULL without. */
 const char *tnt_mpi_name(void);
 

@@ -155,6 +155,35 @@ typedef int (*tn_sweep_callback)(const tn_sweep_progress *p, void *user);
 TN_API tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
                        tn_sweep_callback cb, void *user, int *stopped, tn_error *err);
 
+/* One sweep shared by several processes (MPI ranks, machines), as tn_ga_problem's share is for
+ * a search: each calls tn_sweep_run_shared with the same study, folder and resume flag. The
+ * leader (index 0) reads dir's finished rows and tells the others which falls are left; they
+ * run in windows of count x 4 x the leader's threads falls, the j-th fall of a window on
+ * process j % count, each with its own threads. A process other than the leader writes its
+ * falls' files into its own scratch folder (node-local is best) and sends them, and the
+ * leader writes them into dir: it alone writes the rows, the table, the schema and the
+ * per-fall files, so the bytes are those of one process, for any count and threads. Every
+ * process returns the same status and err (a failure on any one, or the leader's cb stopping,
+ * ends them all at the same window). */
+typedef struct tn_sweep_share {
+    int index;           /* this process, 0 .. count-1 */
+    int count;           /* processes sharing the sweep; 0 or 1: none */
+    const char *scratch; /* index > 0: an empty folder of this process's own */
+    /* The leader's n bytes at buf copied into every other process's buf (n the same on all). */
+    void (*broadcast)(void *buf, size_t n, void *user);
+    /* Every process's n bytes at mine to the leader: there *all (malloc'ed; free() it) holds
+     * them in index order, sizes[k] (count entries) being process k's n; elsewhere *all =
+     * NULL. Returns nonzero when the bytes cannot be sent (too many for one message). */
+    int (*gather)(const void *mine, size_t n, char **all, size_t *sizes, void *user);
+    void *user;
+} tn_sweep_share;
+
+/* tn_sweep_run over the processes of share (NULL or a count of 0 or 1: this one alone). */
+TN_API tn_status tn_sweep_run_shared(const tn_study *st, const char *dir, int threads,
+                                     int resume, const tn_sweep_share *share,
+                                     tn_sweep_callback cb, void *user, int *stopped,
+                                     tn_error *err);
+
 #ifdef __cplusplus
 }
 #endif

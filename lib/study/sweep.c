@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 typedef struct worker {
     tnl_variant var;
@@ -23,9 +24,13 @@ typedef struct worker {
 typedef struct sweep {
     const tn_study *st;
     const tn_fall_values *fv;
-    const char *dir;
+    const char *dir;   /* where this process's falls go: the sweep's, or a share's scratch */
     const long *todo;  /* fall indices of this batch */
     worker *w;
+    int threads;       /* this process's workers */
+    const tn_sweep_share *sh; /* NULL: this process alone */
+    long *mine;        /* this process's falls of a window */
+    size_t *sizes;     /* a share's gather: sh->count entries */
 } sweep;
 
 static double now(void)
@@ -219,29 +224,58 @@ static tn_status make_dirs(const tn_study *st, const char *dir, tn_error *err)
     return TN_OK;
 }
 
-/* runs the falls in todo (n of them) in batches; progress after each */
-static tn_status run_batches(sweep *sw, tni_pool *pool, int threads, const long *todo, long n,
+/* a share's scratch folder as make_dirs found it: its falls' files went to the leader */
+static void clear_scratch(const char *scratch)
+{
+    static const char *const subs[] = {"rows", "imu", "falls"};
+    char path[TN_PATH_MAX + 32];
+    size_t k;
+    for (k = 0; k < sizeof subs / sizeof subs[0]; k++) {
+        snprintf(path, sizeof path, "%s/%s", scratch, subs[k]);
+        remove_temporaries(path);
+        rmdir(path);
+    }
+}
+
+/* runs the falls in todo (n of them) in windows of window x 4 falls per process, this
+ * process's share of each (every one alone, every count-th shared); progress after each */
+static tn_status run_batches(sweep *sw, tni_pool *pool, int window, const long *todo, long n,
                              tn_sweep_progress *pg, tn_sweep_callback cb, void *user,
                              int *stopped, tn_error *err)
 {
-    int k;
-    long batch = 4L * threads, at;
+    const tn_sweep_share *sh = sw->sh;
+    int k, count = sh ? sh->count : 1, index = sh ? sh->index : 0;
+    long batch = 4L * window * count, at;
     double t0 = now();
     for (at = 0; at < n; at += batch) {
-        long count = n - at < batch ? n - at : batch;
-        sw->todo = todo + at;
-        tni_pool_run(pool, (int)count, fall_job, sw);
-        pg->failed = 0;
-        for (k = 0; k < threads; k++) {
-            if (sw->w[k].status) {
+        long size = n - at < batch ? n - at : batch, nmine = 0, failed = 0, j;
+        tn_status e = TN_OK;
+        int stop = 0;
+        for (j = index; j < size; j += count)
+            sw->mine[nmine++] = todo[at + j];
+        sw->todo = sw->mine;
+        tni_pool_run(pool, (int)nmine, fall_job, sw);
+        for (k = 0; k < sw->threads; k++) {
+            if (sw->w[k].status && !e) {
+                e = sw->w[k].status;
                 *err = sw->w[k].err;
-                return sw->w[k].status;
             }
-            pg->failed += sw->w[k].failed;
+            failed += sw->w[k].failed;
         }
-        pg->done += count;
-        pg->seconds = now() - t0;
-        if (cb && cb(pg, user) && at + count < n) {
+        if (sh)
+            e = tnl_share_window(sh, sw->st, sw->dir, sw->dir, sw->mine, nmine, e, err,
+                                 sw->sizes, &failed);
+        if (!e) {
+            pg->failed = failed;
+            pg->done += size;
+            pg->seconds = now() - t0;
+            stop = cb && cb(pg, user) && at + size < n;
+        }
+        if (sh)
+            e = tnl_share_verdict(sh, e, &stop, err);
+        if (e)
+            return e;
+        if (stop) {
             *stopped = 1;
             return TN_OK;
         }
@@ -252,8 +286,31 @@ static tn_status run_batches(sweep *sw, tni_pool *pool, int threads, const long 
 tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
                        tn_sweep_callback cb, void *user, int *stopped, tn_error *err)
 {
+    return tn_sweep_run_shared(st, dir, threads, resume, NULL, cb, user, stopped, err);
+}
+
+/* a share's fields make sense (the same answer on every process of a launch) */
+static tn_status check_share(const tn_sweep_share *sh, tn_error *err)
+{
+    if (sh->index < 0 || sh->index >= sh->count || !sh->broadcast || !sh->gather ||
+        (sh->index > 0 && !sh->scratch))
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
+                            "a shared sweep needs broadcast, gather, an index in 0 .. %d (got "
+                            "%d) and a scratch folder beside the leader",
+                            sh->count - 1, sh->index);
+    return TN_OK;
+}
+
+tn_status tn_sweep_run_shared(const tn_study *st, const char *dir, int threads, int resume,
+                              const tn_sweep_share *share, tn_sweep_callback cb, void *user,
+                              int *stopped, tn_error *err)
+{
+    const tn_sweep_share *sh = share && share->count > 1 ? share : NULL;
+    int lead = !sh || sh->index == 0, window = threads;
+    const char *out = lead ? dir : sh->scratch;
     tn_fall_values *fv = NULL;
-    long *todo = NULL, n = 0, i;
+    long *todo = NULL, *mine = NULL, n = 0, i;
+    size_t *sizes = NULL;
     worker *w = NULL;
     tni_pool *pool = NULL;
     tn_sweep_progress pg;
@@ -263,48 +320,64 @@ tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int res
     *stopped = 0;
     if (threads < 1 || threads > 256)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "threads %d outside [1, 256]", threads);
-    if ((e = make_dirs(st, dir, err)) || (e = keep_study(st, dir, resume, err)))
+    if (sh && (e = check_share(sh, err)))
         return e;
+    if (sh && !(sizes = calloc((size_t)sh->count, sizeof *sizes)))
+        return tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
+    /* from here every process reaches tnl_share_start, where a failure of any one is all's */
+    if (!(e = make_dirs(st, out, err)) && lead)
+        e = keep_study(st, dir, resume, err);
     fv = tn_study_falls(st);
     todo = malloc(sizeof *todo * (size_t)st->samples);
+    mine = malloc(sizeof *mine * (size_t)st->samples);
     w = calloc((size_t)threads, sizeof *w);
-    if (!fv || !todo || !w) {
+    if (!e && (!fv || !todo || !mine || !w))
         e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
-        goto out;
-    }
-    for (k = 0; k < threads; k++)
-        if (!(w[k].s = tn_state_new(&st->base.model))) {
+    for (k = 0; !e && k < threads; k++)
+        if (!(w[k].s = tn_state_new(&st->base.model)))
             e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
-            goto out;
-        }
-    for (i = 0; i < st->samples; i++) { /* the falls without a row yet */
+    for (i = 0; !e && lead && i < st->samples; i++) { /* the falls without a row yet */
         char row[TN_PATH_MAX + 32];
         tnl_fall_path(row, sizeof row, dir, "rows", i, ".csv");
         if (!row_done(row, i))
             todo[n++] = i;
     }
+    if (!e)
+        e = tni_pool_new(&pool, threads, err);
+    if (sh)
+        e = tnl_share_start(sh, e, err, sizes, todo, &n, &window);
+    if (e)
+        goto out;
     memset(&pg, 0, sizeof pg);
     pg.total = st->samples;
     pg.resumed = pg.done = st->samples - n;
-    if ((e = tni_pool_new(&pool, threads, err)))
-        goto out;
     memset(&sw, 0, sizeof sw);
     sw.st = st;
     sw.fv = fv;
-    sw.dir = dir;
+    sw.dir = out;
     sw.w = w;
+    sw.threads = threads;
+    sw.sh = sh;
+    sw.mine = mine;
+    sw.sizes = sizes;
     if (cb && n == 0)
         cb(&pg, user);
-    if ((e = run_batches(&sw, pool, threads, todo, n, &pg, cb, user, stopped, err)) || *stopped)
+    if ((e = run_batches(&sw, pool, window, todo, n, &pg, cb, user, stopped, err)) || *stopped)
         goto out;
-    e = assemble(st, dir, err);
+    e = lead ? assemble(st, dir, err) : TN_OK;
+    if (sh) /* the table's fate is every process's */
+        e = tnl_share_verdict(sh, e, NULL, err);
 out:
+    if (!lead)
+        clear_scratch(out);
     tni_pool_free(pool);
     if (w)
         for (k = 0; k < threads; k++)
             tn_state_free(w[k].s);
     free(w);
+    free(mine);
     free(todo);
     free(fv);
+    free(sizes);
     return e;
 }

@@ -42,6 +42,19 @@ void tnl_dataset_row(FILE *out, const tn_study *st, long i, const tn_fall_values
                      const tnl_fall *f);
 void tnl_dataset_schema(FILE *out, const tn_study *st);
 
+/* A shared sweep (sweep_share.c, tn_sweep_share): at the start every process's status e is
+ * agreed on (all return the first failure), then the leader's falls left (todo, *n) and its
+ * threads reach all; at a window's end this process's files of the falls mine (in folder out)
+ * reach the leader, which writes them into dir and learns the first failure and the sum of
+ * the non-finite falls (*failed: this process's on entry); then the leader's verdict (its
+ * status and whether to stop) reaches all. sizes: share->count entries of room. */
+tn_status tnl_share_start(const tn_sweep_share *sh, tn_status e, tn_error *err, size_t *sizes,
+                          long *todo, long *n, int *threads);
+tn_status tnl_share_window(const tn_sweep_share *sh, const tn_study *st, const char *dir,
+                           const char *out, const long *mine, long nmine, tn_status e,
+                           tn_error *err, size_t *sizes, long *failed);
+tn_status tnl_share_verdict(const tn_sweep_share *sh, tn_status e, int *stop, tn_error *err);
+
 /* "dir/sub/NNNNNN.ext" */
 void tnl_fall_path(char *out, size_t size, const char *dir, const char *sub, long i,
                    const char *ext);
