@@ -39,6 +39,7 @@ ifeq ($(MPI),1)
 B := $(B)-mpi
 MPICC ?= mpicc
 endif
+MPICC_PROBE := $(if $(MPICC),$(MPICC),mpicc)
 ifneq ($(V),1)
 Q := @
 endif
@@ -249,10 +250,13 @@ $(B)/bench/%: bench/%.c $(STATIC)
 bench: all $(BENCHES)
 	$(Q)B=$(B) sh bench/run.sh $(BENCHES)
 
-# the paper's experiment (scripts/paper.sh): `make paper`, or `make paper ARGS=--full`
+# the paper's experiment (scripts/paper.sh): `make paper`, or `make paper ARGS=--full`; with
+# Open MPI (or MPICH) installed the MPI program too, and the runs go as one MPI job
 paper:
 	$(Q)TN_SETUP_CLIENTS=0 sh scripts/setup.sh
 	$(Q)$(MAKE) --no-print-directory all
+	$(Q)if command -v $(MPICC_PROBE) >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then \
+		$(MAKE) --no-print-directory MPI=1 $(B)-mpi/bin/tentou; fi
 	$(Q)B=$(B) sh scripts/paper.sh $(ARGS)
 
 # the sensitivity of the paper's second conclusion (scripts/sensitivity.sh): `make sensitivity`,

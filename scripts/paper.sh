@@ -4,7 +4,7 @@
 # over several seeds, then Figures 2-7 and report.md in one folder.
 #
 #   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N]
-#                    [--scenario FILE] [--groups "TABLE TABLE"] [--ga FILE] [-o DIR]
+#                    [--scenario FILE] [--groups "TABLE TABLE"] [--ga FILE] [--no-mpi] [-o DIR]
 #
 # Default: the quick run, 5 seeds x 30 generations of 30; --full runs the paper's 500
 # generations. --jobs runs (default: one per core) go side by side, each on --threads
@@ -12,8 +12,11 @@
 # interrupted or shorter one is resumed (so --full extends a quick run). --scenario replaces the
 # paper's push (models/scenarios/paper-push.yaml); --groups the two range tables (names in
 # models/ranges/, the elderly one first); --ga a GA parameter file (docs/evolve.md) for every
-# run. Needs gnuplot and python3
-# (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
+# run. With an MPI launcher (mpirun) and the MPI build (make MPI=1: build-mpi/bin/tentou) the
+# runs go as one MPI job of --jobs ranks, each rank taking whole runs (tentou batch; the same
+# results); --no-mpi (or TN_PAPER_MPI=0 in the environment) runs them side by side as
+# processes. Needs gnuplot and python3 (scripts/setup.sh installs them); the filmstrips need
+# tentou-view (OSMesa).
 set -u
 OUT=out/paper
 SEEDS=5
@@ -28,9 +31,13 @@ V="$B/bin/tentou-view"
 SCENARIO=models/scenarios/paper-push.yaml
 GA=""
 GROUPS_="elderly-65-85 adult-30-50"
+MPI=auto
+[ "${TN_PAPER_MPI:-1}" != 0 ] || MPI=no
+LAUNCHER=processes
+M="$B-mpi/bin/tentou"
 
 die() { echo "paper: $*" >&2; exit 1; }
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
 num() { case $2 in '' | *[!0-9]*) die "$1 needs a non-negative integer, not '$2'" ;; esac; }
 
 while [ $# -gt 0 ]; do
@@ -44,6 +51,7 @@ while [ $# -gt 0 ]; do
     --scenario) [ $# -ge 2 ] || die "--scenario needs a file"; SCENARIO=$2; shift ;;
     --groups) [ $# -ge 2 ] || die "--groups needs two range tables"; GROUPS_=$2; shift ;;
     --ga) [ $# -ge 2 ] || die "--ga needs a file"; GA=$2; shift ;;
+    --no-mpi) MPI=no ;;
     -o) [ $# -ge 2 ] || die "-o needs a folder"; OUT=$2; shift ;;
     -h | --help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
@@ -120,6 +128,62 @@ while [ "$s" -le "$SEEDS" ]; do
     s=$((s + 1))
 done
 if [ -t 1 ]; then every=2; else every=60; fi
+
+# ---- or: the runs as one MPI job, each rank taking whole runs (tentou batch) ----
+run_mpi() {
+    list="$OUT/runs/batch.list"
+    count=0
+    : >"$list"
+    for r in $todo; do
+        g=${r%:*}; s=${r#*:}; dir="$OUT/runs/$g/seed$s"
+        if [ -f "$dir/checkpoint.ga" ]; then
+            echo "paper: $g seed $s: resuming to $GENS generations (log: $dir.log)"
+            echo "evolve --resume $dir --gens $GENS --threads $THREADS >> $dir.log" >>"$list"
+        else
+            echo "paper: $g seed $s: evolving $POP x $GENS (log: $dir.log)"
+            rm -rf "$dir"
+            echo "evolve $SCENARIO --ranges models/ranges/$g.yaml ${GA:+--ga $GA }--pop $POP" \
+                "--gens $GENS --seed $s --threads $THREADS -o $dir > $dir.log" >>"$list"
+        fi
+        count=$((count + 1))
+    done
+    ranks=$JOBS; [ "$ranks" -le "$count" ] || ranks=$count
+    # Open MPI's: as root it wants these, and more ranks than cores want oversubscribing
+    [ "$(id -u)" != 0 ] || export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    export OMPI_MCA_rmaps_base_oversubscribe=1
+    echo "paper: the $count runs as one MPI job: mpirun -n $ranks $M batch $list (log: $OUT/runs/mpi.log)"
+    mpirun -n "$ranks" "$M" batch "$list" >"$OUT/runs/mpi.log" 2>&1 &
+    mpid=$!
+    LAUNCHER=mpi
+    running=""
+    for r in $todo; do running="$running $mpid:$r"; done
+    trap 'stop=130; kill -INT "$mpid" 2>/dev/null' INT TERM
+    left=0; n=0
+    while kill -0 "$mpid" 2>/dev/null; do
+        sleep 1 & wait $! 2>/dev/null
+        n=$((n + 1))
+        if [ $((n % every)) -eq 0 ] && kill -0 "$mpid" 2>/dev/null; then
+            if [ -t 1 ]; then printf '\r%s ' "$(status)"; else status; fi
+        fi
+    done
+    wait "$mpid"
+    rc=$?
+    [ -t 1 ] && [ "$n" -ge "$every" ] && printf '\n'
+    for r in $todo; do tail -n 1 "$OUT/runs/${r%:*}/seed${r#*:}.log"; done
+    if [ "$rc" -ne 0 ] && [ "$stop" -eq 0 ]; then
+        stop=$rc
+        tail -n 5 "$OUT/runs/mpi.log" >&2
+    fi
+    running=""; todo=""
+}
+if [ "$MPI" = auto ] && [ -n "$todo" ]; then
+    if command -v mpirun >/dev/null && [ -x "$M" ]; then
+        run_mpi
+    else
+        echo "paper: no MPI launcher and build ($M; make MPI=1): the runs go side by side"
+    fi
+fi
+
 n=0
 while :; do
     # start runs while there are cores and runs to start
@@ -160,7 +224,8 @@ elapsed=$(($(date +%s) - start))
 
 # ---- numbers, figure data, report ----
 python3 scripts/paper_report.py --out "$OUT" --mode "$MODE" --seeds "$SEEDS" --gens "$GENS" \
-    --pop "$POP" --scenario "$SCENARIO" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$JOBS" || die "the report failed"
+    --pop "$POP" --scenario "$SCENARIO" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$JOBS" \
+    --launcher "$LAUNCHER" || die "the report failed"
 
 # ---- figures ----
 gnuplot -e "dir='$OUT'" scripts/plot_damage.gp || die "Figure 2 failed"

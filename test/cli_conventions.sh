@@ -25,7 +25,7 @@ $T version --help | grep -q "usage: tentou version" || fail "tentou version --he
 
 # the commands in the order of use: simulate, optimise, export, serve, then the version
 order=$($T --help | sed -n 's/^  \([a-z]*\) .*/\1/p' | tr '\n' ' ')
-[ "$order" = "fall evolve sweep bvh urdf mjcf fmu bridge version " ] || fail "command order: $order"
+[ "$order" = "fall evolve sweep batch bvh urdf mjcf fmu bridge version " ] || fail "command order: $order"
 
 expect_error 2 "tentou: error: unknown command 'fal'; did you mean 'fall'?" $T fal
 expect_error 2 "did you mean 'evolve'?" $T evovle

@@ -107,6 +107,30 @@ diff -r "$tmp/sweep-ref/imu" "$tmp/swkilled/imu" > /dev/null || fail "killed + r
 diff -r "$tmp/sweep-ref/falls" "$tmp/swkilled/falls" > /dev/null || fail "killed + resumed sweep: other fall files"
 unset TMPDIR
 
+# the paper's group x seed grid as one MPI job (scripts/paper.sh -> tentou batch, each rank taking
+# whole runs) at 2 seeds x 3 generations on 2 ranks: every run as the program without MPI gives it
+# (the command paper.sh runs without MPI, test/paper_script.sh)
+command -v gnuplot > /dev/null || fail "gnuplot is missing (scripts/setup.sh installs it)"
+sh scripts/paper.sh --seeds 2 --gens 3 --pop 8 --jobs 2 -o "$tmp/paper" > "$tmp/paper.log" 2>&1 ||
+    { tail -5 "$tmp/paper.log"; fail "paper.sh over MPI failed"; }
+grep -q "the 4 runs as one MPI job: mpirun -n 2 " "$tmp/paper.log" || fail "paper.sh does not say it runs an MPI job"
+grep -q "as the ranks of one MPI job" "$tmp/paper/report.md" || fail "the report does not say how the runs went"
+mkdir -p "$tmp/paper-ref"
+for g in elderly-65-85 adult-30-50; do
+    for s in 1 2; do
+        $T evolve $S --ranges models/ranges/$g.yaml --pop 8 --gens 3 --seed $s --threads 1 \
+            -o "$tmp/paper-ref/$g$s" > /dev/null 2>&1 || fail "the reference run $g seed $s failed"
+        same "$tmp/paper/runs/$g/seed$s" "$tmp/paper-ref/$g$s" ||
+            fail "the MPI job's $g seed $s differs from the run without MPI"
+    done
+done
+# a bad list is refused at its line, before any run, by the leader alone
+printf 'evolve %s --gens 1 -o %s\nbridge --port 1\n' "$S" "$tmp/never" > "$tmp/bad.list"
+mpirun -n 2 $M batch "$tmp/bad.list" > "$tmp/bad.log" 2>&1 && fail "a bad list ran"
+[ "$(grep -c "bad.list:2:1: error: 'bridge' is not a command a list runs" "$tmp/bad.log")" = 1 ] ||
+    fail "no one message for a bad list: $(cat "$tmp/bad.log")"
+[ -e "$tmp/never" ] && fail "a run of a bad list started"
+
 # the commands that run on one rank say so
 mpirun -n 2 $M fall $S -o "$tmp/fall" > "$tmp/fall.log" 2>&1 && fail "fall ran on 2 ranks"
 grep -q "runs on one MPI rank, not 2" "$tmp/fall.log" || fail "no message for fall on 2 ranks"

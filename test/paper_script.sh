@@ -13,7 +13,7 @@ trap 'rm -rf "$dir"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 if [ "${SAN:-0}" = 1 ]; then gens=4; else gens=10; fi
-args="--seeds 2 --pop 8 --jobs 2"
+args="--seeds 2 --pop 8 --jobs 2 --no-mpi" # processes side by side (test/mpi.sh: one MPI job)
 
 # bad options: a clear error, nothing started
 # shellcheck disable=SC2086

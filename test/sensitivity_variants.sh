@@ -7,6 +7,7 @@ set -u
 B=${B:-build}
 T=$B/bin/tentou
 base=models/scenarios/paper-push.yaml
+export TN_PAPER_MPI=0 # its runs as processes (test/mpi.sh tests them as one MPI job)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }

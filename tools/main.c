@@ -10,6 +10,7 @@ static const tnt_command commands[] = {
     {"fall", tnt_cmd_fall, "simulate one fall: trajectory and damage report"},
     {"evolve", tnt_cmd_evolve, "evolve the reflex that minimises the damage of a fall (GA)"},
     {"sweep", tnt_cmd_sweep, "run a study of many falls into a labelled dataset (CSV, IMU)"},
+    {"batch", tnt_cmd_batch, "run a list of evolve, sweep and fall runs (over MPI ranks: whole runs)"},
     {"bvh", tnt_cmd_bvh, "write a trajectory as BVH motion (for Blender and other tools)"},
     {"urdf", tnt_cmd_urdf, "write a body as URDF (for Pinocchio, MuJoCo, ROS)"},
     {"mjcf", tnt_cmd_mjcf, "write a body (and a scenario) as MJCF for MuJoCo"},
@@ -68,10 +69,19 @@ static const char *closest(const char *name)
     return best_d <= (strlen(name) <= 3 ? 1u : 2u) ? best : NULL;
 }
 
+const tnt_command *tnt_command_find(const char *name)
+{
+    size_t i;
+    for (i = 0; i < NCOMMANDS; i++)
+        if (!strcmp(name, commands[i].name))
+            return &commands[i];
+    return NULL;
+}
+
 /* the commands that share their work over MPI ranks; the others run on one */
 static int runs_on_ranks(const char *name)
 {
-    return !strcmp(name, "evolve") || !strcmp(name, "sweep");
+    return !strcmp(name, "evolve") || !strcmp(name, "sweep") || !strcmp(name, "batch");
 }
 
 static int run(int argc, char **argv)
@@ -93,7 +103,7 @@ static int run(int argc, char **argv)
             if (tnt_mpi_size() > 1 && !runs_on_ranks(argv[1])) {
                 if (tnt_mpi_leader())
                     fprintf(stderr, "tentou %s: error: runs on one MPI rank, not %d (only "
-                                    "evolve and sweep share their work over ranks)\n",
+                                    "evolve, sweep and batch share their work over ranks)\n",
                             argv[1], tnt_mpi_size());
                 return 2;
             }

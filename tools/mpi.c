@@ -31,14 +31,25 @@ static void count(long collectives, long messages, double bytes)
     the_stats.bytes += bytes;
 }
 
-static int the_rank, the_size = 1;
+static int the_rank, the_size = 1, world_rank, world_size = 1;
+static MPI_Comm the_comm = MPI_COMM_WORLD;
 
 int tnt_mpi_init(int *argc, char ***argv)
 {
     MPI_Init(argc, argv);
-    MPI_Comm_rank(MPI_COMM_WORLD, &the_rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &the_size);
+    MPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &world_size);
+    the_rank = world_rank;
+    the_size = world_size;
     return the_size;
+}
+
+/* alone: every collective over this rank only (MPI_COMM_SELF), rank 0 of 1 */
+void tnt_mpi_alone(int alone)
+{
+    the_comm = alone ? MPI_COMM_SELF : MPI_COMM_WORLD;
+    the_rank = alone ? 0 : world_rank;
+    the_size = alone ? 1 : world_size;
 }
 
 static void print_stats(void);
@@ -52,7 +63,7 @@ void tnt_mpi_finalize(void)
 int tnt_mpi_all(int ok)
 {
     int in = ok != 0, out = 0;
-    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MIN, the_comm);
     count(1, 2L * (the_size - 1), 2.0 * (the_size - 1) * sizeof in);
     return out;
 }
@@ -60,7 +71,7 @@ int tnt_mpi_all(int ok)
 int tnt_mpi_any(int flag)
 {
     int in = flag != 0, out = 0;
-    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, the_comm);
     count(1, 2L * (the_size - 1), 2.0 * (the_size - 1) * sizeof in);
     return out;
 }
@@ -70,7 +81,7 @@ int tnt_mpi_any(int flag)
 static void allreduce_sum(double *part, int n, void *user)
 {
     (void)user;
-    MPI_Allreduce(MPI_IN_PLACE, part, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, part, n, MPI_DOUBLE, MPI_SUM, the_comm);
     count(1, 2L * (the_size - 1), 2.0 * (the_size - 1) * n * sizeof *part);
 }
 
@@ -81,7 +92,7 @@ static void broadcast(void *buf, size_t n, void *user)
     (void)user;
     do {
         size_t piece = n - at < INT_MAX ? n - at : INT_MAX;
-        MPI_Bcast((char *)buf + at, (int)piece, MPI_BYTE, 0, MPI_COMM_WORLD);
+        MPI_Bcast((char *)buf + at, (int)piece, MPI_BYTE, 0, the_comm);
         at += piece;
     } while (at < n);
     count(1, the_size - 1, (double)(the_size - 1) * (double)n);
@@ -99,7 +110,7 @@ static int gather(const void *mine, size_t n, char **all, size_t *sizes, void *u
     if (the_rank == 0 && !(got = malloc(sizeof *got * (size_t)the_size)))
         bad = 1;
     MPI_Gather(&size, 1, MPI_UNSIGNED_LONG_LONG, got, 1, MPI_UNSIGNED_LONG_LONG, 0,
-               MPI_COMM_WORLD);
+               the_comm);
     if (the_rank == 0 && !bad) {
         counts = malloc(sizeof *counts * (size_t)the_size);
         displs = malloc(sizeof *displs * (size_t)the_size);
@@ -112,10 +123,10 @@ static int gather(const void *mine, size_t n, char **all, size_t *sizes, void *u
             displs[k] = k ? displs[k - 1] + counts[k - 1] : 0;
         }
     }
-    MPI_Bcast(&bad, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Bcast(&bad, 1, MPI_INT, 0, the_comm);
     count(2, 2L * (the_size - 1), (double)(the_size - 1) * (sizeof size + sizeof bad));
     if (!bad) {
-        MPI_Gatherv(mine, (int)n, MPI_BYTE, *all, counts, displs, MPI_BYTE, 0, MPI_COMM_WORLD);
+        MPI_Gatherv(mine, (int)n, MPI_BYTE, *all, counts, displs, MPI_BYTE, 0, the_comm);
         count(1, the_size - 1, the_rank == 0 ? total - (double)got[0] : 0);
     }
     if (bad) {
@@ -152,6 +163,7 @@ int tnt_mpi_init(int *argc, char ***argv)
 
 static void print_stats(void);
 void tnt_mpi_finalize(void) { print_stats(); }
+void tnt_mpi_alone(int alone) { (void)alone; }
 int tnt_mpi_all(int ok) { return ok != 0; }
 int tnt_mpi_any(int flag) { return flag != 0; }
 static void (*const allreduce_sum)(double *, int, void *) = NULL;

@@ -25,6 +25,9 @@ int tnt_mpi_all(int ok);
 int tnt_mpi_any(int flag);
 /* Shares the GA's evaluations over the ranks (sets pb's share fields when there are several). */
 void tnt_mpi_share(tn_ga_problem *pb);
+/* alone != 0: from here this rank works by itself (rank 0 of 1, collectives over it alone),
+ * for the independent runs of `tentou batch`; 0: back to every rank. */
+void tnt_mpi_alone(int alone);
 /* Shares a sweep over the ranks (sh's fields; all zero on one rank). A rank other than the
  * leader gets a scratch folder of its own under $TMPDIR (or /tmp) in scratch (size bytes),
  * empty again after the sweep; the caller removes it. -1 when it cannot be made. */

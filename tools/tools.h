@@ -21,6 +21,9 @@ int tnt_cmd_evolve(int argc, char **argv);
 int tnt_cmd_sweep(int argc, char **argv);
 int tnt_cmd_fmu(int argc, char **argv);
 int tnt_cmd_mjcf(int argc, char **argv);
+int tnt_cmd_batch(int argc, char **argv);
+/* the command of that name, or NULL */
+const tnt_command *tnt_command_find(const char *name);
 
 /* One error format for every command, GCC's with the command in front:
  * "tentou fall: file:line:col: error: message" (prog is "tentou fall"). Both return 1. */
