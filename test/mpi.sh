@@ -67,8 +67,9 @@ mpirun -n 3 $M evolve --resume "$tmp/killed" > "$tmp/resume.log" 2>&1 ||
 grep -q "resuming" "$tmp/resume.log" || fail "the resume did not resume"
 same "$tmp/killed" "$tmp/long-ref" || fail "killed + resumed differs from the run never interrupted"
 
-# the communication counted: per generation, one allreduce of the population and one of the stop
-grep -q "^mpi: 2 ranks, $((gens + 1)) generations: per generation" "$tmp/stats.log" ||
+# the communication counted: per generation one allreduce of the population's fitness (pop
+# doubles) and one of the stop (an int), 2(N-1) messages each (docs/mpi.md)
+grep -q "^mpi: 2 ranks, $((gens + 1)) generations: per generation 2.00 collectives, 4.00 messages, $((2 * 8 * pop + 8)) bytes;" "$tmp/stats.log" ||
     fail "no message counts for evolve: $(cat "$tmp/stats.log")"
 
 # sweep: a study of 72 short falls (IMU, extra files for four of them) on 1, 2 and 3 ranks is
@@ -83,7 +84,9 @@ for n in 1 2 3; do
     diff -r "$tmp/sweep-ref" "$tmp/sweep$n" > /dev/null || fail "sweep on $n ranks differs from the program without MPI"
 done
 [ -z "$(ls "$TMPDIR")" ] || fail "scratch left behind: $(ls "$TMPDIR")"
-grep -q "^mpi: 3 ranks, [0-9]* windows: per window" "$tmp/sweep3.log" ||
+# 72 falls in windows of 3 ranks x 4 x 1 thread: 6 windows of 4 collectives, plus 7 at the start
+# and the end, each of 2 messages
+grep -q "^mpi: 3 ranks, 6 windows: per window 5.17 collectives, 10.33 messages, " "$tmp/sweep3.log" ||
     fail "no message counts for sweep: $(cat "$tmp/sweep3.log")"
 
 # a rank killed mid-sweep: the job fails, the rows written stay whole, and a resume on 2 ranks

@@ -421,6 +421,7 @@ int tnt_cmd_evolve(int argc, char **argv)
         goto out;
     fprintf(stderr, "evolve: %d worker%s, each evaluating %s\n", worker_count(&params),
             worker_count(&params) > 1 ? "s" : "", tn_fitness_path(fit));
+    tnt_mpi_begin();
     status = run_generations(&r, o.dir);
     if (r.csv)
         fclose(r.csv);

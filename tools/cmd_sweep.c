@@ -123,6 +123,7 @@ int tnt_cmd_sweep(int argc, char **argv)
     sa.sa_flags = 0;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    tnt_mpi_begin();
     e = tn_sweep_run_shared(st, dir, (int)threads, resume, &share, lead ? show : NULL, &d,
                             &stopped, &err);
     if (scratch[0])

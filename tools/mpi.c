@@ -17,7 +17,7 @@ typedef struct stats {
     long collectives, messages, units;
     double bytes;
 } stats;
-static stats the_stats;
+static stats the_stats, the_setup; /* everything; what was sent before the work began */
 static const char *the_unit;
 
 #ifdef TN_MPI
@@ -208,6 +208,11 @@ int tnt_mpi_share_sweep(tn_sweep_share *sh, char *scratch, size_t size)
     return 0;
 }
 
+void tnt_mpi_begin(void)
+{
+    the_setup = the_stats;
+}
+
 void tnt_mpi_unit(const char *unit)
 {
     the_unit = unit;
@@ -217,14 +222,17 @@ void tnt_mpi_unit(const char *unit)
 /* the leader's line of counts, when TENTOU_MPI_STATS is set (and not 0) */
 static void print_stats(void)
 {
-    const char *on = getenv("TENTOU_MPI_STATS");
-    double u = the_stats.units > 0 ? (double)the_stats.units : 1.0;
+    const char *on = getenv("TENTOU_MPI_STATS"), *unit = the_unit ? the_unit : "unit";
+    stats w = the_stats;
+    double u = w.units > 0 ? (double)w.units : 1.0;
     if (!on || !*on || !strcmp(on, "0") || the_rank != 0 || the_size < 2)
         return;
-    fprintf(stderr, "mpi: %d ranks, %ld %s%s: per %s %.1f collectives, %.1f messages, %.0f bytes "
-                    "(in all %ld collectives, %ld messages, %.0f bytes)\n",
-            the_size, the_stats.units, the_unit ? the_unit : "unit",
-            the_stats.units == 1 ? "" : "s", the_unit ? the_unit : "unit",
-            (double)the_stats.collectives / u, (double)the_stats.messages / u,
-            the_stats.bytes / u, the_stats.collectives, the_stats.messages, the_stats.bytes);
+    w.collectives -= the_setup.collectives;
+    w.messages -= the_setup.messages;
+    w.bytes -= the_setup.bytes;
+    fprintf(stderr, "mpi: %d ranks, %ld %s%s: per %s %.2f collectives, %.2f messages, %.0f "
+                    "bytes; before them %ld collectives, %ld messages, %.0f bytes\n",
+            the_size, w.units, unit, w.units == 1 ? "" : "s", unit, (double)w.collectives / u,
+            (double)w.messages / u, w.bytes / u, the_setup.collectives, the_setup.messages,
+            the_setup.bytes);
 }

@@ -35,6 +35,8 @@ int tnt_mpi_share_sweep(tn_sweep_share *sh, char *scratch, size_t size);
 /* One unit of work done (a "generation", a "window" of falls), for TENTOU_MPI_STATS: when set
  * (not to 0) the leader prints at the end the messages and bytes sent per unit. */
 void tnt_mpi_unit(const char *unit);
+/* The work begins: what was sent until now is counted apart (as "before them"). */
+void tnt_mpi_begin(void);
 /* "MPI" and the library's version when built with MPI, for --version; NULL without. */
 const char *tnt_mpi_name(void);
 
