@@ -14,9 +14,9 @@
 # models/ranges/, the elderly one first); --ga a GA parameter file (docs/evolve.md) for every
 # run. With an MPI launcher (mpirun) and the MPI build (make MPI=1: build-mpi/bin/tentou) the
 # runs go as one MPI job of --jobs ranks, each rank taking whole runs (tentou batch; the same
-# results); --no-mpi (or TN_PAPER_MPI=0 in the environment) runs them side by side as
-# processes. Needs gnuplot and python3 (scripts/setup.sh installs them); the filmstrips need
-# tentou-view (OSMesa).
+# results; MPIRUN=srun, say, names another launcher taking -n); --no-mpi (or TN_PAPER_MPI=0 in
+# the environment) runs them side by side as processes. Needs gnuplot and python3
+# (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
 set -u
 OUT=out/paper
 SEEDS=5
@@ -35,6 +35,7 @@ MPI=auto
 [ "${TN_PAPER_MPI:-1}" != 0 ] || MPI=no
 LAUNCHER=processes
 M="$B-mpi/bin/tentou"
+MPIRUN=${MPIRUN:-mpirun}
 
 die() { echo "paper: $*" >&2; exit 1; }
 usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -151,8 +152,8 @@ run_mpi() {
     # Open MPI's: as root it wants these, and more ranks than cores want oversubscribing
     [ "$(id -u)" != 0 ] || export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
     export OMPI_MCA_rmaps_base_oversubscribe=1
-    echo "paper: the $count runs as one MPI job: mpirun -n $ranks $M batch $list (log: $OUT/runs/mpi.log)"
-    mpirun -n "$ranks" "$M" batch "$list" >"$OUT/runs/mpi.log" 2>&1 &
+    echo "paper: the $count runs as one MPI job: $MPIRUN -n $ranks $M batch $list (log: $OUT/runs/mpi.log)"
+    $MPIRUN -n "$ranks" "$M" batch "$list" >"$OUT/runs/mpi.log" 2>&1 &
     mpid=$!
     LAUNCHER=mpi
     running=""
@@ -169,7 +170,10 @@ run_mpi() {
     wait "$mpid"
     rc=$?
     [ -t 1 ] && [ "$n" -ge "$every" ] && printf '\n'
-    for r in $todo; do tail -n 1 "$OUT/runs/${r%:*}/seed${r#*:}.log"; done
+    for r in $todo; do
+        log="$OUT/runs/${r%:*}/seed${r#*:}.log"
+        [ ! -f "$log" ] || tail -n 1 "$log"
+    done
     if [ "$rc" -ne 0 ] && [ "$stop" -eq 0 ]; then
         stop=$rc
         tail -n 5 "$OUT/runs/mpi.log" >&2
@@ -177,7 +181,7 @@ run_mpi() {
     running=""; todo=""
 }
 if [ "$MPI" = auto ] && [ -n "$todo" ]; then
-    if command -v mpirun >/dev/null && [ -x "$M" ]; then
+    if command -v "${MPIRUN%% *}" >/dev/null && [ -x "$M" ]; then
         run_mpi
     else
         echo "paper: no MPI launcher and build ($M; make MPI=1): the runs go side by side"

@@ -296,7 +296,7 @@ static tn_status check_share(const tn_sweep_share *sh, tn_error *err)
         (sh->index > 0 && !sh->scratch))
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
                             "a shared sweep needs broadcast, gather, an index in 0 .. %d (got "
-                            "%d) and a scratch folder beside the leader",
+                            "%d) and, but for the leader, a scratch folder",
                             sh->count - 1, sh->index);
     return TN_OK;
 }

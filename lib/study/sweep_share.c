@@ -73,7 +73,7 @@ static void pack_file(buffer *b, const char *out, const char *rel)
     uint32_t len = (uint32_t)strlen(rel);
     uint64_t size;
     FILE *f;
-    long n;
+    long n = -1;
     snprintf(path, sizeof path, "%s/%s", out, rel);
     if (!(f = fopen(path, "rb")))
         return;
