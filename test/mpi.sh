@@ -3,9 +3,10 @@
 # the fitness.csv and best.yaml, or the dataset folder (table, schema, rows, IMU and per-fall
 # files), of the program built without MPI, bit for bit; a rank killed with SIGKILL ends the
 # job with an error and a valid checkpoint (or rows), and --resume on another rank count
-# finishes exactly as a run never interrupted; TENTOU_MPI_STATS counts the messages; the
-# commands that do not share work refuse several ranks. About 45 s here under load, most of it
-# the evolutions (the sweeps of 72 short falls take a second each).
+# finishes exactly as a run never interrupted; TENTOU_MPI_STATS counts the messages; the paper's
+# grid as one MPI job (tentou batch) gives the runs of the program without MPI; the commands
+# that do not share work refuse several ranks. About 45-70 s here under load (18 s of CPU), most
+# of it the evolutions and mpirun's starts (the sweeps of 72 short falls take a second each).
 set -u
 B=${B:-build}
 MB=$B-mpi
@@ -137,4 +138,4 @@ mpirun -n 2 $M batch "$tmp/bad.list" > "$tmp/bad.log" 2>&1 && fail "a bad list r
 # the commands that run on one rank say so
 mpirun -n 2 $M fall $S -o "$tmp/fall" > "$tmp/fall.log" 2>&1 && fail "fall ran on 2 ranks"
 grep -q "runs on one MPI rank, not 2" "$tmp/fall.log" || fail "no message for fall on 2 ranks"
-echo "evolve and sweep on 1, 2, 3 ranks = without MPI; a killed rank leaves a state that resumes exactly"
+echo "evolve and sweep on 1, 2, 3 ranks and the paper's grid as one job = without MPI; a killed rank leaves a state that resumes exactly"
