@@ -74,10 +74,12 @@ static int parse_line(const char *path, int line, const char *text, run *r, tn_e
         if (r->argv[n][0] == '>')
             return tn_error_set(err, TN_ERR_PARSE, path, line, (int)(r->argv[n] - r->text) + 1,
                                 "'>' only as the last but one word: `> LOG` or `>> LOG`"), -1;
-    if (r->argc == 0 || !listable(r->argv[0]))
-        return tn_error_set(err, TN_ERR_PARSE, path, line, 1,
+    if (r->argc == 0)
+        return tn_error_set(err, TN_ERR_PARSE, path, line, 1, "no command before its log"), -1;
+    if (!listable(r->argv[0]))
+        return tn_error_set(err, TN_ERR_PARSE, path, line, (int)(r->argv[0] - r->text) + 1,
                             "'%s' is not a command a list runs (evolve, sweep, fall)",
-                            r->argc ? r->argv[0] : r->log), -1;
+                            r->argv[0]), -1;
     r->argv[r->argc] = NULL;
     return 0;
 }
