@@ -102,6 +102,7 @@ victim=$(pgrep -f "$M sweep $st --threads 1 -o $tmp/swkilled" | tail -1)
 [ -n "$victim" ] || fail "no rank to kill in the sweep"
 kill -KILL "$victim"
 wait $job && fail "the sweep succeeded with a rank killed"
+grep -q "rank [0-9]* .*signal 9" "$tmp/swkilled.log" || fail "mpirun did not say which rank died: $(cat "$tmp/swkilled.log")"
 [ -f "$tmp/swkilled/falls.csv" ] && fail "the sweep ended before the kill (test too fast?)"
 echo "sweep killed after $(ls "$tmp/swkilled/rows" | grep -vc '\.tmp\.') of 72 falls"
 mpirun -n 2 $M sweep $st --threads 1 -o "$tmp/swkilled" --resume > "$tmp/swresume.log" 2>&1 ||
