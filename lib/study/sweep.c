@@ -6,7 +6,12 @@
  * floor) and push link; each variant is prepared once, by one worker, and shared; then the
  * falls of a variant and link go in pieces to the workers, whose lanes run several side by
  * side (piece.c). A fall's result depends on its values alone, so neither the order nor the
- * neighbours in the lanes change a byte. */
+ * neighbours in the lanes change a byte.
+ *
+ * Shared by several processes (tn_sweep_share), the falls go in windows: each process takes
+ * its part of a window (the j-th fall to process j mod count) and runs it in chunks as above,
+ * then the other processes send their falls' files to the leader (sweep_share.c). Alone, a
+ * window is one chunk. */
 #include "sweep.h"
 #include "evolve/pool.h"
 
@@ -16,6 +21,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #define CHUNK_PER_THREAD 128 /* falls a chunk holds per thread: progress and stops after each */
 
@@ -36,7 +42,10 @@ typedef struct entry {
 typedef struct sweep {
     const tn_study *st;
     const tn_fall_values *fv;
-    const char *dir;
+    const char *dir;   /* where this process's falls go: the sweep's, or a share's scratch */
+    const tn_sweep_share *sh; /* NULL: this process alone */
+    long *mine;        /* this process's falls of a window */
+    size_t *sizes;     /* a share's gather: sh->count entries */
     worker *w;
     tnl_variant *var;  /* nvar of them, kept from chunk to chunk */
     int nvar;
@@ -330,31 +339,70 @@ static tn_status workers_status(const sweep *sw, int threads, long *failed, tn_e
     return TN_OK;
 }
 
-/* runs the falls in todo (n of them) in chunks; progress after each */
-static tn_status run_chunks(sweep *sw, tni_pool *pool, int threads, const long *todo, long n,
-                            tn_sweep_progress *pg, tn_sweep_callback cb, void *user,
-                            int *stopped, int *in_use, tn_error *err)
+/* the chunk falls[0..n): its variants prepared, then its pieces run; *failed the non-finite
+ * falls so far. Alone (no share), cb may stop the sweep after a chunk's preparing, which can
+ * take a while. */
+static tn_status run_chunk(sweep *sw, tni_pool *pool, int threads, const long *falls, long n,
+                           int *in_use, long *failed, tn_sweep_progress *pg, double t0,
+                           tn_sweep_callback cb, void *user, int *stopped, tn_error *err)
 {
-    long chunk = (long)sw->nvar, at;
-    double t0 = now();
     tn_status e;
-    for (at = 0; at < n; at += chunk) {
-        long count = n - at < chunk ? n - at : chunk;
-        plan_chunk(sw, todo + at, count, threads, in_use);
-        tni_pool_run(pool, sw->nprepare, prepare_job, sw);
-        if ((e = workers_status(sw, threads, &pg->failed, err)))
-            return e;
+    plan_chunk(sw, falls, n, threads, in_use);
+    tni_pool_run(pool, sw->nprepare, prepare_job, sw);
+    if ((e = workers_status(sw, threads, failed, err)))
+        return e;
+    if (!sw->sh && sw->nprepare && cb) {
+        pg->failed = *failed;
         pg->seconds = now() - t0;
-        if (sw->nprepare && cb && cb(pg, user)) { /* preparing can take a while: a stop too */
+        if (cb(pg, user)) {
             *stopped = 1;
             return TN_OK;
         }
-        tni_pool_run(pool, sw->npiece, piece_job, sw);
-        if ((e = workers_status(sw, threads, &pg->failed, err)))
+    }
+    tni_pool_run(pool, sw->npiece, piece_job, sw);
+    return workers_status(sw, threads, failed, err);
+}
+
+/* runs the falls in todo (n of them) in windows of `window` falls per process: this
+ * process's part of each (the j-th fall of a window to process j mod count; alone, the
+ * whole window) in chunks; then, shared, its files to the leader and the leader's verdict
+ * to all; progress after each window */
+static tn_status run_windows(sweep *sw, tni_pool *pool, int threads, long window,
+                             const long *todo, long n, tn_sweep_progress *pg,
+                             tn_sweep_callback cb, void *user, int *stopped, int *in_use,
+                             tn_error *err)
+{
+    const tn_sweep_share *sh = sw->sh;
+    int count = sh ? sh->count : 1, index = sh ? sh->index : 0;
+    long span = window * count, at;
+    double t0 = now();
+    for (at = 0; at < n; at += span) {
+        long size = n - at < span ? n - at : span, nmine = 0, failed = 0, c, j;
+        tn_status e = TN_OK;
+        int stop = 0;
+        for (j = index; j < size; j += count)
+            sw->mine[nmine++] = todo[at + j];
+        for (c = 0; !e && c < nmine; c += sw->nvar) {
+            long part = nmine - c < sw->nvar ? nmine - c : sw->nvar;
+            e = run_chunk(sw, pool, threads, sw->mine + c, part, in_use, &failed, pg, t0, cb,
+                          user, stopped, err);
+            if (*stopped)
+                return TN_OK;
+        }
+        if (sh)
+            e = tnl_share_window(sh, sw->st, sw->dir, sw->dir, sw->mine, nmine, e, err,
+                                 sw->sizes, &failed);
+        if (!e) {
+            pg->failed = failed;
+            pg->done += size;
+            pg->seconds = now() - t0;
+            stop = cb && cb(pg, user) && at + size < n;
+        }
+        if (sh)
+            e = tnl_share_verdict(sh, e, &stop, err);
+        if (e)
             return e;
-        pg->done += count;
-        pg->seconds = now() - t0;
-        if (cb && cb(pg, user) && at + count < n) {
+        if (stop) {
             *stopped = 1;
             return TN_OK;
         }
@@ -398,10 +446,47 @@ static void sweep_free(sweep *sw, int threads)
     free(sw->fall);
 }
 
+/* a share's scratch folder as make_dirs found it: its falls' files went to the leader */
+static void clear_scratch(const char *scratch)
+{
+    static const char *const subs[] = {"rows", "imu", "falls"};
+    char path[TN_PATH_MAX + 32];
+    size_t k;
+    for (k = 0; k < sizeof subs / sizeof subs[0]; k++) {
+        snprintf(path, sizeof path, "%s/%s", scratch, subs[k]);
+        remove_temporaries(path);
+        rmdir(path);
+    }
+}
+
+/* a share's fields make sense (the same answer on every process of a launch) */
+static tn_status check_share(const tn_sweep_share *sh, tn_error *err)
+{
+    if (sh->index < 0 || sh->index >= sh->count || !sh->broadcast || !sh->gather ||
+        (sh->index > 0 && !sh->scratch) || sh->window < 0)
+        return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0,
+                            "a shared sweep needs broadcast, gather, an index in 0 .. %d (got "
+                            "%d), a window of 0 or more falls and, but for the leader, a "
+                            "scratch folder",
+                            sh->count - 1, sh->index);
+    return TN_OK;
+}
+
 tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int resume,
                        tn_sweep_callback cb, void *user, int *stopped, tn_error *err)
 {
-    long *todo = NULL, n = 0, i, chunk;
+    return tn_sweep_run_shared(st, dir, threads, resume, NULL, cb, user, stopped, err);
+}
+
+tn_status tn_sweep_run_shared(const tn_study *st, const char *dir, int threads, int resume,
+                              const tn_sweep_share *share, tn_sweep_callback cb, void *user,
+                              int *stopped, tn_error *err)
+{
+    const tn_sweep_share *sh = share && share->count > 1 ? share : NULL;
+    int lead = !sh || sh->index == 0;
+    const char *out = lead ? dir : sh->scratch;
+    long *todo = NULL, n = 0, i, chunk, window;
+    size_t room = (size_t)(st->samples > 0 ? st->samples : 1);
     int *in_use = NULL;
     tni_pool *pool = NULL;
     tn_sweep_progress pg;
@@ -410,44 +495,61 @@ tn_status tn_sweep_run(const tn_study *st, const char *dir, int threads, int res
     *stopped = 0;
     if (threads < 1 || threads > 256)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "threads %d outside [1, 256]", threads);
-    if ((e = make_dirs(st, dir, err)) || (e = keep_study(st, dir, resume, err)))
+    if (sh && (e = check_share(sh, err)))
         return e;
     memset(&sw, 0, sizeof sw);
     sw.st = st;
-    sw.dir = dir;
+    sw.dir = out;
+    sw.sh = sh;
     chunk = CHUNK_PER_THREAD * (long)threads;
     if (chunk > st->samples)
         chunk = st->samples > 0 ? st->samples : 1;
+    window = sh && sh->window > 0 ? sh->window : chunk; /* shared: the leader's, below */
+    /* from here every process reaches tnl_share_start, where a failure of any one is all's */
+    if (!(e = make_dirs(st, out, err)) && lead)
+        e = keep_study(st, dir, resume, err);
     sw.fv = tn_study_falls(st);
-    todo = malloc(sizeof *todo * (size_t)(st->samples > 0 ? st->samples : 1));
+    todo = malloc(sizeof *todo * room);
+    sw.mine = malloc(sizeof *sw.mine * room);
     in_use = malloc(sizeof *in_use * (size_t)chunk);
-    if (!sw.fv || !todo || !in_use) {
+    if (sh)
+        sw.sizes = calloc((size_t)sh->count, sizeof *sw.sizes);
+    if (!e && (!sw.fv || !todo || !sw.mine || !in_use || (sh && !sw.sizes)))
         e = tn_error_set(err, TN_ERR_NOMEM, st->path, 0, 0, "out of memory");
-        goto out;
-    }
-    if ((e = sweep_alloc(&sw, threads, chunk, err)))
-        goto out;
-    for (i = 0; i < st->samples; i++) { /* the falls without a row yet */
+    if (!e)
+        e = sweep_alloc(&sw, threads, chunk, err);
+    for (i = 0; !e && lead && i < st->samples; i++) { /* the falls without a row yet */
         char row[TN_PATH_MAX + 32];
         tnl_fall_path(row, sizeof row, dir, "rows", i, ".csv");
         if (!row_done(row, i))
             todo[n++] = i;
     }
+    if (!e)
+        e = tni_pool_new(&pool, threads, err);
+    if (sh)
+        e = tnl_share_start(sh, e, err, sw.sizes, todo, &n, &window);
+    if (e)
+        goto out;
     memset(&pg, 0, sizeof pg);
     pg.total = st->samples;
     pg.resumed = pg.done = st->samples - n;
-    if ((e = tni_pool_new(&pool, threads, err)))
-        goto out;
     if (cb && n == 0)
         cb(&pg, user);
-    if ((e = run_chunks(&sw, pool, threads, todo, n, &pg, cb, user, stopped, in_use, err)) ||
+    if ((e = run_windows(&sw, pool, threads, window, todo, n, &pg, cb, user, stopped, in_use,
+                         err)) ||
         *stopped)
         goto out;
-    e = assemble(st, dir, err);
+    e = lead ? assemble(st, dir, err) : TN_OK;
+    if (sh) /* the table's fate is every process's */
+        e = tnl_share_verdict(sh, e, NULL, err);
 out:
+    if (!lead)
+        clear_scratch(out);
     tni_pool_free(pool);
     sweep_free(&sw, threads);
     free((void *)sw.fv);
+    free(sw.mine);
+    free(sw.sizes);
     free(in_use);
     free(todo);
     return e;
