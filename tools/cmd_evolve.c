@@ -207,6 +207,7 @@ typedef struct run_ctx {
 static int on_generation(const tn_ga_progress *g, void *user)
 {
     run_ctx *r = user;
+    tnt_mpi_unit("generation");
     if (!tnt_mpi_leader()) /* the leader writes; every rank stops where any one must */
         return tnt_mpi_any(stop_flag);
     if (g->generation == 0) {
@@ -420,6 +421,7 @@ int tnt_cmd_evolve(int argc, char **argv)
         goto out;
     fprintf(stderr, "evolve: %d worker%s, each evaluating %s\n", worker_count(&params),
             worker_count(&params) > 1 ? "s" : "", tn_fitness_path(fit));
+    tnt_mpi_begin();
     status = run_generations(&r, o.dir);
     if (r.csv)
         fclose(r.csv);
