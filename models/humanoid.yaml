@@ -339,7 +339,8 @@ links:
       com: {male: 0.4415, female: 0.4014}      # from the proximal end, de Leva 1996, Table 4 (from the heel)
       gyration: {male: [0.257, 0.245, 0.124], female: [0.299, 0.279, 0.139]}
                 # sag/trans/long over L, de Leva 1996, Table 4
-    box:                # Winter 2009 foot proportions (docs/model-format.md, "Body file"): the sole at the ankle height
+    geometry:           # Winter 2009 foot proportions (docs/model-format.md, "Body file"): the sole at the ankle height
+      type: box
       center: {male: [0.0445, 0, -0.0195], female: [0.0395, 0, -0.0195]}
               # x: heel + L/2; z: half the ankle height 0.039 H below the ankle
       size: {male: [0.1482, 0.055, 0.039], female: [0.1316, 0.055, 0.039]}
@@ -422,7 +423,8 @@ links:
       com: {male: 0.4415, female: 0.4014}      # from the proximal end, de Leva 1996, Table 4 (from the heel)
       gyration: {male: [0.257, 0.245, 0.124], female: [0.299, 0.279, 0.139]}
                 # sag/trans/long over L, de Leva 1996, Table 4
-    box:                # Winter 2009 foot proportions (docs/model-format.md, "Body file"): the sole at the ankle height
+    geometry:           # Winter 2009 foot proportions (docs/model-format.md, "Body file"): the sole at the ankle height
+      type: box
       center: {male: [0.0445, 0, -0.0195], female: [0.0395, 0, -0.0195]}
               # x: heel + L/2; z: half the ankle height 0.039 H below the ankle
       size: {male: [0.1482, 0.055, 0.039], female: [0.1316, 0.055, 0.039]}

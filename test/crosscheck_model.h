@@ -99,8 +99,8 @@ static tn_status xc_build_model(tn_model *m, tn_error *err)
         l = tn_model_add_link(m, d->name, parent, d->joint, d->offset, d->mass, d->com, I, err);
         if (l < 0)
             return err ? err->code : TN_ERR_MODEL;
-        memcpy(m->link_box_center[l], d->box_center, sizeof d->box_center);
-        memcpy(m->link_box_size[l], d->box_size, sizeof d->box_size);
+        if (tn_model_add_geom(m, l, TN_GEOM_BOX, d->box_center, NULL, d->box_size, err) < 0)
+            return err ? err->code : TN_ERR_MODEL;
         for (k = 0; k < d->ndof; k++) {
             int j = tn_model_add_dof(m, d->dof[k], (tn_axis)d->axis[k], d->sign[k], "test", err);
             if (j < 0)

@@ -11,6 +11,16 @@
 
 /* A tiny deterministic generator (xorshift64*) so tests do not depend on the C library's rand. */
 typedef struct { uint64_t s; } tt_rng;
+/* the first contact geometry of link l (-1: none) */
+static inline int tt_link_geom(const tn_model *m, int l)
+{
+    int g;
+    for (g = 0; g < m->ngeom; g++)
+        if (m->geom_link[g] == l)
+            return g;
+    return -1;
+}
+
 static inline double tt_uniform(tt_rng *r, double lo, double hi)
 {
     r->s ^= r->s >> 12; r->s ^= r->s << 25; r->s ^= r->s >> 27;

@@ -285,8 +285,7 @@ static void box_link(tn_model *m, const char *name, int parent, const char *join
     I[2] = mass * (a * a + b * b) / 12;
     l = tn_model_add_link(m, name, parent, joint, off, mass, box_c, I, NULL);
     assert_true(l >= 0);
-    memcpy(m->link_box_center[l], box_c, 3 * sizeof(double));
-    memcpy(m->link_box_size[l], box_s, 3 * sizeof(double));
+    assert_true(tn_model_add_geom(m, l, TN_GEOM_BOX, box_c, NULL, box_s, NULL) >= 0);
 }
 
 static void dof(tn_model *m, const char *name, tn_axis axis, double sign)

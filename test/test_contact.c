@@ -15,7 +15,29 @@ static void box_model(tn_model *m, double mass, double a)
     double I = mass * a * a / 6, inertia[6] = {I, I, I, 0, 0, 0}, zero[3] = {0, 0, 0};
     tn_model_init(m, "box", 1);
     tn_model_add_link(m, "box", -1, NULL, zero, mass, zero, inertia, NULL);
-    m->link_box_size[0][0] = m->link_box_size[0][1] = m->link_box_size[0][2] = a;
+    {
+        const double size[3] = {a, a, a};
+        assert_int_equal(tn_model_add_geom(m, 0, TN_GEOM_BOX, zero, NULL, size, NULL), 0);
+    }
+    m->opt.floor_enabled = 1;
+    assert_int_equal(tn_model_finish(m, NULL), TN_OK);
+}
+
+/* A free sphere of mass m and radius r (solid: I = 2/5 m r^2), or a capsule of radius r and
+ * segment length len lying along x (axis 0), y (1) or standing along z (2), with inertia I
+ * about each axis given (iso) -- its rolling speed depends only on I about its axis. */
+static void round_model(tn_model *m, int type, double mass, double r, double len, int axis,
+                        double iso)
+{
+    /* the capsule's z along the link's x, y or z (rotation columns: its x, y, z) */
+    static const double along[3][9] = {{0, 0, 1, 1, 0, 0, 0, 1, 0},
+                                       {0, 1, 0, 0, 0, 1, 1, 0, 0},
+                                       {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    double I = iso > 0 ? iso : 0.4 * mass * r * r, inertia[6] = {I, I, I, 0, 0, 0};
+    double zero[3] = {0, 0, 0}, size[3] = {r, len, 0};
+    tn_model_init(m, type == TN_GEOM_SPHERE ? "ball" : "capsule", 1);
+    tn_model_add_link(m, "body", -1, NULL, zero, mass, zero, inertia, NULL);
+    assert_int_equal(tn_model_add_geom(m, 0, (tn_geom_type)type, zero, along[axis], size, NULL), 0);
     m->opt.floor_enabled = 1;
     assert_int_equal(tn_model_finish(m, NULL), TN_OK);
 }
@@ -203,45 +225,60 @@ static void push_impulse_is_exact(void **ctx)
     tn_state_free(s);
 }
 
-/* With every damper off and no friction, contact creates no energy: a box dropped tumbling. */
-static void contact_creates_no_energy(void **ctx)
+/* Dropped tumbling from 0.6 m with every damper and friction off: kinetic + potential + the
+ * floor springs' energy never grows by more than 0.5 % of the start. */
+static void tumbles_without_energy_gain(const tn_model *m)
 {
-    static tn_model m;
     tn_state *s;
     double e0, k, p, worst = -1, n;
-    int i, l;
-    (void)ctx;
-    box_model(&m, 2.0, 0.2);
-    m.link_box_size[0][2] = 0.4; /* a brick, so it tumbles */
-    m.opt.floor_damping = 0;
-    m.opt.floor_friction = 0;
-    assert_int_equal(tn_model_finish(&m, NULL), TN_OK);
-    s = tn_state_new(&m);
+    int i, c;
+    s = tn_state_new(m);
     s->q[2] = 0.6;
     s->q[3] = 0.9; s->q[4] = 0.3; s->q[5] = -0.2; s->q[6] = 0.1;
     n = sqrt(0.81 + 0.09 + 0.04 + 0.01);
     for (i = 3; i < 7; i++)
         s->q[i] /= n;
     s->v[3] = 3.0; s->v[4] = -2.0; s->v[0] = 0.5;
-    tn_energy(&m, s, &k, &p);
+    tn_energy(m, s, &k, &p);
     e0 = k + p;
     for (i = 0; i < 4000; i++) {
         double elastic = 0;
-        int c;
-        assert_int_equal(tn_step(&m, NULL, s), TN_OK);
-        tn_energy(&m, s, &k, &p);
+        assert_int_equal(tn_step(m, NULL, s), TN_OK);
+        tn_energy(m, s, &k, &p);
         /* the floor's springs store energy too */
-        for (l = 0; l < m.nlink; l++)
-            for (c = 0; c < TN_BOX_CORNERS; c++) {
-                double f = s->contact_force[l][c][2];
-                elastic += 0.5 * f * f / m.opt.floor_stiffness;
-            }
+        for (c = 0; c < s->ncontact; c++) {
+            double f = s->contact[c].force[2];
+            elastic += 0.5 * f * f / m->opt.floor_stiffness;
+        }
         if ((k + p + elastic - e0) / fabs(e0) > worst)
             worst = (k + p + elastic - e0) / fabs(e0);
     }
-    printf("    largest energy gain %.3g of the start\n", worst);
+    printf(" largest energy gain %.3g of the start\n", worst);
     assert_true(worst < 0.005);
     tn_state_free(s);
+}
+
+/* With every damper off and no friction, contact creates no energy: a brick and a capsule
+ * dropped tumbling. The capsule's ends are light (about 0.6 kg of effective mass on 5e4 N/m
+ * each), so it takes a 0.5 ms step for the same bound (at 1 ms RK4 gains 1.3 %, at 0.2 ms
+ * 0.02 %: the integrator's error, not the contact's). */
+static void contact_creates_no_energy(void **ctx)
+{
+    static tn_model m;
+    (void)ctx;
+    box_model(&m, 2.0, 0.2);
+    m.geom_size[0][2] = 0.4; /* a brick, so it tumbles */
+    m.opt.floor_damping = 0;
+    m.opt.floor_friction = 0;
+    assert_int_equal(tn_model_finish(&m, NULL), TN_OK);
+    printf("    brick:");
+    tumbles_without_energy_gain(&m);
+    round_model(&m, TN_GEOM_CAPSULE, 2.0, 0.05, 0.3, 0, 0.02);
+    m.opt.floor_damping = 0;
+    m.opt.floor_friction = 0;
+    m.opt.timestep = 0.0005;
+    printf("    capsule:");
+    tumbles_without_energy_gain(&m);
 }
 
 /* The floor force on a box of edge 0.2 resting level 2 mm deep (100 N per corner, 400 N in all)
@@ -257,10 +294,10 @@ static void floor_force(double vx, double vy, int stuck, double dx, double dy, d
     s->v[0] = vx;
     s->v[1] = vy;
     tn_kinematics(&m, s);
-    for (k = 0; k < TN_BOX_CORNERS; k++) {
-        s->contact_stuck[0][k] = (unsigned char)stuck;
-        s->contact_anchor[0][k][0] = (k & 1 ? 0.1 : -0.1) - dx;
-        s->contact_anchor[0][k][1] = (k & 2 ? 0.1 : -0.1) - dy;
+    for (k = 0; k < TN_BOX_CORNERS; k++) { /* the box's corners are points 0 to 7 */
+        s->contact_stuck[k] = (unsigned char)stuck;
+        s->contact_anchor[k][0] = (k & 1 ? 0.1 : -0.1) - dx;
+        s->contact_anchor[k][1] = (k & 2 ? 0.1 : -0.1) - dy;
     }
     assert_int_equal(tn_contact_forces(&m, s), 4);
     memcpy(f, s->link_floor_force[0], 3 * sizeof(double));
@@ -305,6 +342,211 @@ static void friction_along_y_and_diagonally(void **ctx)
     assert_force(f, 0.0, -60.0, 400.0);
 }
 
+/* A sphere rests on one point, depth m g / k; a capsule lying down on its two ends, m g / (2 k)
+ * each; standing up, on its lower end, m g / k. The step's contact list says which geometry
+ * and point touch, how deep and with what force. */
+static void round_rests_at_static_penetration(void **ctx)
+{
+    static tn_model m;
+    const struct { int type, axis, points; double height; } cases[] = {
+        {TN_GEOM_SPHERE, 2, 1, 0.1}, {TN_GEOM_CAPSULE, 0, 2, 0.1}, {TN_GEOM_CAPSULE, 1, 2, 0.1},
+        {TN_GEOM_CAPSULE, 2, 1, 0.1 + 0.15}};
+    int c, i;
+    (void)ctx;
+    for (c = 0; c < 4; c++) {
+        tn_state *s;
+        double expected, depth, k;
+        round_model(&m, cases[c].type, 2.0, 0.1, 0.3, cases[c].axis, 0.05);
+        k = m.opt.floor_stiffness;
+        s = tn_state_new(&m);
+        s->q[2] = cases[c].height + 0.02;
+        settle(&m, s, 3.0);
+        expected = 2.0 * 9.81 / (cases[c].points * k);
+        depth = -(s->q[2] - cases[c].height);
+        printf("    %s along %c: penetration %.6g m, expected %.6g m, %d contacts\n",
+               cases[c].type == TN_GEOM_SPHERE ? "sphere" : "capsule", "xyz"[cases[c].axis],
+               depth, expected, s->ncontact);
+        assert_true(fabs(depth - expected) / expected < 0.01);
+        assert_true(fabs(s->link_floor_force[0][2] - 2.0 * 9.81) < 0.01 * 2.0 * 9.81);
+        assert_int_equal(s->ncontact, cases[c].points);
+        for (i = 0; i < s->ncontact; i++) {
+            const tn_contact *t = &s->contact[i];
+            assert_int_equal(t->geom, 0);
+            /* standing, the lower end (along -z) touches */
+            assert_int_equal(t->point, cases[c].points == 2 ? i : cases[c].axis == 2 ? 0 : 0);
+            assert_true(fabs(t->depth - expected) / expected < 0.01);
+            assert_true(fabs(t->pos[2] + t->depth) < 1e-12); /* the floor is at 0 */
+            assert_true(fabs(t->force[2] - k * t->depth) < 1e-6 * k * t->depth + 1e-9);
+        }
+        tn_state_free(s);
+    }
+}
+
+/* A ball sliding without spin at v0: friction mu m g slows it and spins it up until it rolls,
+ * at v0 / (1 + I / (m r^2)) (5/7 v0 for a solid ball), after sliding
+ * v0^2 (1 - (v/v0)^2) / (2 mu g); then it rolls on: a rolling ball does not stop. The same
+ * for a capsule rolling across its axis; along its axis it cannot roll and stops after
+ * v0^2 / (2 mu g), as the box does. */
+static void round_slides_then_rolls(void **ctx)
+{
+    static tn_model m;
+    const double v0 = 2.0, mu = 0.5, g = 9.81, mass = 2.0, r = 0.1;
+    const struct { int type, axis; double I; } cases[] = {
+        {TN_GEOM_SPHERE, 2, 0.4 * 2.0 * 0.1 * 0.1}, {TN_GEOM_SPHERE, 2, 2.0 * 0.1 * 0.1},
+        {TN_GEOM_CAPSULE, 1, 0.5 * 2.0 * 0.1 * 0.1}, {TN_GEOM_CAPSULE, 0, 0.02}};
+    int c, i;
+    (void)ctx;
+    for (c = 0; c < 4; c++) {
+        tn_state *s;
+        int rolls = cases[c].axis != 0;
+        double v1 = rolls ? v0 / (1 + cases[c].I / (mass * r * r)) : 0.0, x0, x1, vmid;
+        double slid = (v0 * v0 - v1 * v1) / (2 * mu * g), travelled, spin, speed;
+        round_model(&m, cases[c].type, mass, r, 0.3, cases[c].axis, cases[c].I);
+        m.opt.floor_friction = mu;
+        s = tn_state_new(&m);
+        s->q[2] = r - mass * g / ((rolls && cases[c].type == TN_GEOM_SPHERE ? 1 : 2) *
+                                  m.opt.floor_stiffness);
+        settle(&m, s, 0.5);
+        x0 = s->q[0];
+        s->v[0] = v0;
+        /* the slide lasts (v0 - v1) / (mu g): at most 0.41 s here */
+        for (i = 0; i < 1000; i++)
+            assert_int_equal(tn_step(&m, NULL, s), TN_OK);
+        vmid = s->link_vel[0][0]; /* world axes (v is in the turning body's) */
+        x1 = s->q[0];
+        for (i = 0; i < 1000; i++)
+            assert_int_equal(tn_step(&m, NULL, s), TN_OK);
+        /* distance slid: where the ball would be had it rolled at v1 since, less that */
+        travelled = x1 - x0 - v1 * (1.0 - (v0 - v1) / (mu * g));
+        speed = s->link_vel[0][0];
+        spin = s->link_vel[0][4] * r; /* rolling: the world spin about y times r is the speed */
+        printf("    %s I %.3g: speed %.4f m/s after 1 s, %.4f after 2 s, expected %.4f; "
+               "slid %.4f m, expected %.4f\n", cases[c].type == TN_GEOM_SPHERE ? "ball" :
+               rolls ? "capsule across" : "capsule along", cases[c].I, vmid, speed, v1,
+               travelled, slid);
+        assert_true(fabs(travelled - slid) < 0.02 * slid);
+        if (rolls) {
+            assert_true(fabs(vmid - v1) < 0.01 * v1);
+            assert_true(fabs(speed - v1) < 0.01 * v1); /* still rolling, as fast */
+            assert_true(fabs(spin - speed) < 0.01 * v1);
+            assert_true(fabs(s->link_vel[0][1]) < 1e-6 * v1);
+        } else
+            assert_true(fabs(speed) < 1e-3);
+        tn_state_free(s);
+    }
+}
+
+/* A horizontal force below mu m g does not move a capsule lying along it (it cannot roll
+ * that way), nor a box turned a quarter about z; 120 % of the limit slides them. */
+static void round_static_friction_holds(void **ctx)
+{
+    static tn_model m;
+    tn_state *s;
+    tn_input in;
+    double x1, x2;
+    int i;
+    (void)ctx;
+    round_model(&m, TN_GEOM_CAPSULE, 2.0, 0.1, 0.3, 0, 0.05);
+    m.opt.floor_friction = 0.5;
+    s = tn_state_new(&m);
+    s->q[2] = 0.1 - 2.0 * 9.81 / (2 * m.opt.floor_stiffness);
+    settle(&m, s, 0.5);
+    tn_input_clear(&in);
+    in.tau[0] = 0.8 * 0.5 * 2.0 * 9.81;
+    for (i = 0; i < 1000; i++)
+        assert_int_equal(tn_step(&m, &in, s), TN_OK);
+    x1 = s->q[0];
+    for (i = 0; i < 2000; i++)
+        assert_int_equal(tn_step(&m, &in, s), TN_OK);
+    x2 = s->q[0];
+    printf("    capsule held: moved %.3g m elastically, then %.3g m in 2 s\n", x1, x2 - x1);
+    assert_true(fabs(x1) < 1e-3);
+    assert_true(fabs(x2 - x1) < 1e-7);
+    in.tau[0] = 1.2 * 0.5 * 2.0 * 9.81;
+    for (i = 0; i < 1000; i++)
+        assert_int_equal(tn_step(&m, &in, s), TN_OK);
+    assert_true(s->q[0] - x2 > 0.05);
+    tn_state_free(s);
+}
+
+/* A box given turned a quarter about z (edges 0.4 x 0.2 x 0.2 along its own axes) is the box
+ * 0.2 x 0.4 x 0.2 of the link: the same corners, at rest the same depth m g / (4 k). */
+static void rotated_box_is_the_turned_box(void **ctx)
+{
+    static tn_model a, b;
+    static const double quarter[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};
+    const double zero[3] = {0, 0, 0}, sa[3] = {0.2, 0.4, 0.2}, sb[3] = {0.4, 0.2, 0.2};
+    double inertia[6] = {0.02, 0.01, 0.02, 0, 0, 0}, ca[TN_BOX_CORNERS][3];
+    tn_state *s;
+    int k, j, found;
+    (void)ctx;
+    tn_model_init(&a, "a", 1);
+    tn_model_add_link(&a, "box", -1, NULL, zero, 2.0, zero, inertia, NULL);
+    b = a;
+    assert_int_equal(tn_model_add_geom(&a, 0, TN_GEOM_BOX, zero, NULL, sa, NULL), 0);
+    assert_int_equal(tn_model_add_geom(&b, 0, TN_GEOM_BOX, zero, quarter, sb, NULL), 0);
+    a.opt.floor_enabled = b.opt.floor_enabled = 1;
+    assert_int_equal(tn_model_finish(&a, NULL), TN_OK);
+    assert_int_equal(tn_model_finish(&b, NULL), TN_OK);
+    assert_int_equal(b.geom_rotated[0], 1);
+    s = tn_state_new(&a);
+    s->q[2] = 0.1 - 0.002; /* level, 2 mm deep: four corners touch */
+    tn_kinematics(&a, s);
+    assert_int_equal(tn_contact_forces(&a, s), 4);
+    for (k = 0; k < 4; k++)
+        memcpy(ca[k], s->contact[k].pos, sizeof ca[k]);
+    tn_kinematics(&b, s);
+    assert_int_equal(tn_contact_forces(&b, s), 4);
+    for (k = 0; k < 4; k++) {
+        for (j = 0, found = 0; j < 4; j++)
+            found += fabs(ca[j][0] - s->contact[k].pos[0]) < 1e-12 &&
+                     fabs(ca[j][1] - s->contact[k].pos[1]) < 1e-12 &&
+                     fabs(ca[j][2] - s->contact[k].pos[2]) < 1e-12;
+        assert_int_equal(found, 1);
+    }
+    tn_state_reset(&b, s);
+    s->q[2] = 0.12;
+    settle(&b, s, 2.0);
+    printf("    turned box at rest %.6g m deep, expected %.6g m\n", 0.1 - s->q[2],
+           2.0 * 9.81 / (4 * b.opt.floor_stiffness));
+    assert_true(fabs((0.1 - s->q[2]) / (2.0 * 9.81 / (4 * b.opt.floor_stiffness)) - 1) < 0.01);
+    tn_state_free(s);
+}
+
+/* Geometry the model cannot use is refused when it is finished. */
+static void bad_geometry_is_refused(void **ctx)
+{
+    static tn_model m;
+    static const double mirror[9] = {-1, 0, 0, 0, 1, 0, 0, 0, 1}, skew[9] = {1, 0.1, 0, 0, 1, 0,
+                                                                             0, 0, 1};
+    const double zero[3] = {0, 0, 0}, neg[3] = {-0.1, 0.1, 0};
+    tn_error err;
+    (void)ctx;
+    round_model(&m, TN_GEOM_SPHERE, 1.0, 0.1, 0, 2, 0);
+    m.geom_type[0] = 7;
+    assert_int_equal(tn_model_finish(&m, &err), TN_ERR_MODEL);
+    printf("    %s\n", err.message);
+    assert_non_null(strstr(err.message, "unknown type 7"));
+    m.geom_type[0] = TN_GEOM_SPHERE;
+    m.geom_size[0][0] = 0;
+    assert_int_equal(tn_model_finish(&m, &err), TN_ERR_MODEL);
+    assert_non_null(strstr(err.message, "radius > 0"));
+    m.geom_size[0][0] = 0.1;
+    memcpy(m.geom_rot[0], mirror, sizeof mirror);
+    assert_int_equal(tn_model_finish(&m, &err), TN_ERR_MODEL);
+    assert_non_null(strstr(err.message, "mirrored"));
+    memcpy(m.geom_rot[0], skew, sizeof skew);
+    assert_int_equal(tn_model_finish(&m, &err), TN_ERR_MODEL);
+    assert_non_null(strstr(err.message, "not a rotation"));
+    assert_int_equal(tn_model_add_geom(&m, 3, TN_GEOM_BOX, zero, NULL, neg, &err), -1);
+    m.ngeom = 1;
+    memcpy(m.geom_rot[0], (double[9]){1, 0, 0, 0, 1, 0, 0, 0, 1}, sizeof mirror);
+    m.geom_type[0] = TN_GEOM_BOX;
+    memcpy(m.geom_size[0], neg, sizeof neg);
+    assert_int_equal(tn_model_finish(&m, &err), TN_ERR_MODEL);
+    assert_non_null(strstr(err.message, "edges >= 0"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -316,6 +558,11 @@ int main(void)
         cmocka_unit_test(push_impulse_is_exact),
         cmocka_unit_test(contact_creates_no_energy),
         cmocka_unit_test(friction_along_y_and_diagonally),
+        cmocka_unit_test(round_rests_at_static_penetration),
+        cmocka_unit_test(round_slides_then_rolls),
+        cmocka_unit_test(round_static_friction_holds),
+        cmocka_unit_test(rotated_box_is_the_turned_box),
+        cmocka_unit_test(bad_geometry_is_refused),
     };
     return cmocka_run_group_tests_name("contact", tests, NULL, NULL);
 }

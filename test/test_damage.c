@@ -223,7 +223,10 @@ static void drop_first_impact_is_free_fall(void **ctx)
     (void)ctx;
     tn_model_init(&m, "drop", 1);
     tn_model_add_link(&m, "box", -1, NULL, zero, 100.0, zero, inertia, NULL);
-    m.link_box_size[0][0] = m.link_box_size[0][1] = m.link_box_size[0][2] = a;
+    {
+        const double size[3] = {a, a, a};
+        tn_model_add_geom(&m, 0, TN_GEOM_BOX, zero, NULL, size, NULL);
+    }
     m.opt.floor_enabled = 1;
     m.opt.floor_damping = 0.0;
     assert_int_equal(tn_model_finish(&m, NULL), TN_OK);

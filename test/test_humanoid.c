@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "tentou.h"
+#include "models.h"
 
 #define BODY "models/humanoid.yaml"
 #define DEG (3.14159265358979323846 / 180.0)
@@ -124,6 +125,9 @@ static void test_segment_values(void **unused)
     tn_model *m = load(BODY, NULL);
     int pelvis = 0, torso = tn_model_link_index(m, "torso"), thigh = tn_model_link_index(m, "r_thigh");
     int foot = tn_model_link_index(m, "r_foot");
+    const double *torso_box = m->geom_size[tt_link_geom(m, torso)];
+    const double *foot_box = m->geom_size[tt_link_geom(m, foot)];
+    const double *foot_c = m->geom_pos[tt_link_geom(m, foot)];
     (void)unused;
     assert_near(m->link_mass[pelvis], 7.26, 0.01);
     assert_near(m->link_mass[torso], 20.99, 0.01);
@@ -137,12 +141,12 @@ static void test_segment_values(void **unused)
     assert_near(m->link_inertia[thigh][0], 0.169, 0.001);
     assert_near(m->link_inertia[thigh][2], 0.035, 0.001);
     /* torso box 326 x 173 mm (w x d) at 1.741 m, scaled to 1.70 m */
-    assert_near(m->link_box_size[torso][1], 0.326 * 1.70 / 1.741, 0.003);
-    assert_near(m->link_box_size[torso][0], 0.173 * 1.70 / 1.741, 0.003);
+    assert_near(torso_box[1], 0.326 * 1.70 / 1.741, 0.003);
+    assert_near(torso_box[0], 0.173 * 1.70 / 1.741, 0.003);
     /* foot box: length 0.1482 H, width 0.055 H, height 0.039 H, sole at the ankle height */
-    assert_near(m->link_box_size[foot][0], 0.1482 * 1.70, 1e-9);
-    assert_near(m->link_box_size[foot][1], 0.055 * 1.70, 1e-9);
-    assert_near(m->link_box_center[foot][2] - m->link_box_size[foot][2] / 2, -0.039 * 1.70, 1e-9);
+    assert_near(foot_box[0], 0.1482 * 1.70, 1e-9);
+    assert_near(foot_box[1], 0.055 * 1.70, 1e-9);
+    assert_near(foot_c[2] - foot_box[2] / 2, -0.039 * 1.70, 1e-9);
     /* joints: hips 0.093 H apart, shoulders 0.2401 H apart */
     assert_near(m->link_offset[thigh][1] - m->link_offset[tn_model_link_index(m, "l_thigh")][1],
                 -0.093 * 1.70, 1e-9);
@@ -320,8 +324,8 @@ static void flat_feet(const tn_model *m, tn_state *s, double *com_x, double *hee
     tn_kinematics(m, s);
     assert_near(s->link_rot[f][6], 0.0, 1e-9);
     tn_com(m, s, com);
-    h[0] = m->link_box_center[f][0] - m->link_box_size[f][0] / 2;
-    t[0] = m->link_box_center[f][0] + m->link_box_size[f][0] / 2;
+    h[0] = m->geom_pos[tt_link_geom(m, f)][0] - m->geom_size[tt_link_geom(m, f)][0] / 2;
+    t[0] = m->geom_pos[tt_link_geom(m, f)][0] + m->geom_size[tt_link_geom(m, f)][0] / 2;
     tn_point_world(m, s, f, h, heel);
     tn_point_world(m, s, f, t, toe);
     *com_x = com[0];

@@ -63,6 +63,16 @@ static const bad_case bad_cases[] = {
      "the file is empty (no YAML document)"},
     {"bad-four-dofs.yaml", NULL, TN_ERR_SCHEMA, 18, 9,
      "joint 'hinge' has more than 3 DOFs"},
+    {"bad-geometry-axis.yaml", NULL, TN_ERR_SCHEMA, 14, 59,
+     "expected one of x, y, z for 'axis'"},
+    {"bad-geometry-key.yaml", NULL, TN_ERR_SCHEMA, 14, 52,
+     "unknown key 'size'"},
+    {"bad-geometry-length.yaml", NULL, TN_ERR_SCHEMA, 14, 84,
+     "a capsule's length must be >= 0 (it is -0.1)"},
+    {"bad-geometry-radius.yaml", NULL, TN_ERR_SCHEMA, 14, 60,
+     "a sphere's radius must be > 0 (it is 0)"},
+    {"bad-geometry-type.yaml", NULL, TN_ERR_SCHEMA, 14, 22,
+     "expected one of box, sphere, capsule for 'type'"},
     {"bad-gyration.yaml", NULL, TN_ERR_SCHEMA, 13, 74,
      "radii of gyration break the triangle inequality"},
     {"bad-links-mapping.yaml", NULL, TN_ERR_SCHEMA, 6, 3,
@@ -218,9 +228,9 @@ static void test_mini_values(void **unused)
     assert_double_equal(m.link_inertia[0][1], 5.0 * 0.03 * 0.03, 1e-12);
     assert_double_equal(m.link_inertia[0][2], 5.0 * 0.02 * 0.02, 1e-12);
     /* box edges of the uniform box with those moments: e_x^2 = 6 (Iy + Iz - Ix) / m */
-    assert_double_equal(m.link_box_size[0][0], sqrt(6.0 * 0.0004), 1e-12);
-    assert_double_equal(m.link_box_size[0][2], sqrt(6.0 * (0.0009 + 0.0009 - 0.0004)), 1e-12);
-    assert_double_equal(m.link_box_center[0][2], -0.05, 1e-12);
+    assert_double_equal(m.geom_size[0][0], sqrt(6.0 * 0.0004), 1e-12);
+    assert_double_equal(m.geom_size[0][2], sqrt(6.0 * (0.0009 + 0.0009 - 0.0004)), 1e-12);
+    assert_double_equal(m.geom_pos[0][2], -0.05, 1e-12);
     /* arm: attached at the end of base, 0.1 below its origin */
     assert_int_equal(m.link_parent[1], 0);
     assert_string_equal(m.joint_name[1], "hinge");
@@ -243,6 +253,38 @@ static void test_mini_values(void **unused)
     /* no defaults section: passive gains and torque limits are zero */
     assert_double_equal(m.dof_damping[arm_y], 0.0, 0);
     assert_double_equal(m.dof_torque_limit[arm_y], 0.0, 0);
+}
+
+/* Each link picks its contact geometry (stature fractions, per sex); a link without one has
+ * the segment's box. */
+static void test_geometry_choice(void **unused)
+{
+    static const double along_x[9] = {0, 0, 1, 1, 0, 0, 0, 1, 0};
+    tn_model *m = test_malloc(sizeof *m);
+    tn_error err;
+    int k;
+    (void)unused;
+    assert_int_equal(tn_model_load(m, DATA "geometry.yaml", NULL, &err), TN_OK);
+    assert_int_equal(m->ngeom, 4);
+    assert_int_equal(m->npoint, 1 + 2 + 8 + 8);
+    assert_int_equal(m->geom_type[0], TN_GEOM_SPHERE);
+    assert_int_equal(m->geom_link[0], 0);
+    assert_double_equal(m->geom_pos[0][2], -0.05 * 2.0, 1e-15);
+    assert_double_equal(m->geom_size[0][0], 0.03 * 2.0, 1e-15); /* the female column */
+    assert_int_equal(m->geom_type[1], TN_GEOM_CAPSULE);
+    assert_int_equal(m->geom_link[1], 1);
+    assert_double_equal(m->geom_size[1][0], 0.04, 1e-15);
+    assert_double_equal(m->geom_size[1][1], 0.30, 1e-15);
+    for (k = 0; k < 9; k++)
+        assert_true(m->geom_rot[1][k] == along_x[k]);
+    assert_int_equal(m->geom_point_adr[1], 1);
+    assert_int_equal(m->geom_type[2], TN_GEOM_BOX);
+    assert_double_equal(m->geom_size[2][2], 0.06, 1e-15);
+    assert_int_equal(m->geom_rotated[2], 0);
+    assert_int_equal(m->geom_type[3], TN_GEOM_BOX); /* the tip's box from its segment */
+    assert_int_equal(m->geom_link[3], 3);
+    assert_double_equal(m->geom_pos[3][2], m->link_com[3][2], 1e-15);
+    test_free(m);
 }
 
 static void test_apply_ranges(void **unused)
@@ -360,6 +402,7 @@ int main(void)
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_mini_values),
+        cmocka_unit_test(test_geometry_choice),
         cmocka_unit_test(test_apply_ranges),
         cmocka_unit_test(test_good_models),
         cmocka_unit_test(test_many_keys),

@@ -25,16 +25,14 @@ static void build(tn_model *m)
     assert_int_equal(tn_model_add_dof(m, "r_hip_y", TN_AXIS_Y, 1, "flexion", &err), 0);
     assert_int_equal(tn_model_add_link(m, "l_thigh", 0, "l_hip", off_l, 5, com, I, &err), 2);
     assert_int_equal(tn_model_add_dof(m, "l_hip_y", TN_AXIS_Y, 1, "flexion", &err), 1);
+    {
+        const double c0[3] = {0, 0, 0.1}, s0[3] = {0.3, 0.2, 0.2}, c1[3] = {0, 0, -0.2};
+        const double s1[3] = {0.1, 0.1, 0.4};
+        assert_int_equal(tn_model_add_geom(m, 0, TN_GEOM_BOX, c0, NULL, s0, &err), 0);
+        assert_int_equal(tn_model_add_geom(m, 1, TN_GEOM_BOX, c1, NULL, s1, &err), 1);
+        assert_int_equal(tn_model_add_geom(m, 2, TN_GEOM_BOX, c1, NULL, s1, &err), 2);
+    }
     assert_int_equal(tn_model_finish(m, &err), TN_OK);
-    m->link_box_center[0][2] = 0.1;
-    m->link_box_size[0][0] = 0.3;
-    m->link_box_size[0][1] = 0.2;
-    m->link_box_size[0][2] = 0.2;
-    m->link_box_center[1][2] = -0.2;
-    m->link_box_center[2][2] = -0.2;
-    m->link_box_size[1][0] = m->link_box_size[2][0] = 0.1;
-    m->link_box_size[1][1] = m->link_box_size[2][1] = 0.1;
-    m->link_box_size[1][2] = m->link_box_size[2][2] = 0.4;
     m->opt.floor_height = -0.9;
 }
 
@@ -86,7 +84,7 @@ static void test_boxes(void **unused)
     assert_true(fabs(sc->com[1] - (10 * 2.0 + 5 * 1.9 + 5 * 2.1) / 20) < 1e-12);
     assert_true(fabs(sc->com[2] - (10 * 0.9 + 5 * 0.9 + 5 * 0.7) / 20) < 1e-12);
     /* a link with no box is skipped */
-    m.link_box_size[2][1] = 0;
+    m.geom_size[2][1] = 0;
     assert_int_equal(tn_scene_build(&m, s, sc, &err), TN_OK);
     assert_int_equal(sc->nbox, 2);
     assert_int_equal(tn_scene_build(&m, NULL, sc, &err), TN_ERR_ARG);

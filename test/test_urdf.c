@@ -122,10 +122,10 @@ static void test_round_trip_exact(void **state)
             assert_true(x[k] == m.link_inertia[l][k]);
         attr(strstr(e, "<collision>"), "</collision>", "xyz", x, 3);
         for (k = 0; k < 3; k++)
-            assert_true(x[k] == m.link_box_center[l][k]);
+            assert_true(x[k] == m.geom_pos[l][k]);
         attr(strstr(e, "<collision>"), "</collision>", "size", x, 3);
         for (k = 0; k < 3; k++)
-            assert_true(x[k] == m.link_box_size[l][k]);
+            assert_true(x[k] == m.geom_size[l][k]);
     }
     for (j = 0; j < m.ndof; j++) {
         const char *e;

@@ -84,18 +84,24 @@ static void test_small_robot(void **state)
 
     /* boxes: the base's box and the sensor's sphere under one box; the leg's cylinder and the
      * wheel's mesh (a 0.2 m cube's corners) by their bounding boxes */
-    near(m->link_box_center[base][0], 0.15);
-    near(m->link_box_center[base][2], 0.025);
-    near(m->link_box_size[base][0], 0.7);
-    near(m->link_box_size[base][1], 0.3);
-    near(m->link_box_size[base][2], 0.25);
-    near(m->link_box_center[leg][2], -0.2);
-    near(m->link_box_size[leg][0], 0.1);
-    near(m->link_box_size[leg][1], 0.1);
-    near(m->link_box_size[leg][2], 0.4);
-    near(m->link_box_size[wheel][0], 0.2);
-    near(m->link_box_size[wheel][2], 0.2);
-    near(m->link_box_center[wheel][0], 0.0);
+    {
+        double c[3][3], size[3][3];
+        tn_model_link_bounds(m, base, c[0], size[0]);
+        tn_model_link_bounds(m, leg, c[1], size[1]);
+        tn_model_link_bounds(m, wheel, c[2], size[2]);
+        near(c[0][0], 0.15);
+        near(c[0][2], 0.025);
+        near(size[0][0], 0.7);
+        near(size[0][1], 0.3);
+        near(size[0][2], 0.25);
+        near(c[1][2], -0.2);
+        near(size[1][0], 0.1);
+        near(size[1][1], 0.1);
+        near(size[1][2], 0.4);
+        near(size[2][0], 0.2);
+        near(size[2][2], 0.2);
+        near(c[2][0], 0.0);
+    }
     assert_int_equal(info.merged, 1);
     assert_int_equal(info.boxes, 1);
     assert_int_equal(info.spheres, 1);

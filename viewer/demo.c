@@ -80,8 +80,8 @@ int tnv_demo_model(tn_model *m)
             if (tn_model_add_dof(m, name, ax, d->sign[k], d->motion[k], &err) < 0)
                 return tnv_fail("demo body: %s", err.message);
         }
-        memcpy(m->link_box_center[l], d->center, sizeof d->center);
-        memcpy(m->link_box_size[l], d->size, sizeof d->size);
+        if (tn_model_add_geom(m, l, TN_GEOM_BOX, d->center, NULL, d->size, &err) < 0)
+            return tnv_fail("demo body: %s", err.message);
     }
     if (tn_model_finish(m, &err) != TN_OK)
         return tnv_fail("demo body: %s", err.message);
@@ -148,10 +148,11 @@ static void demo_pose(const tn_model *m, tn_state *s, double t)
     /* no corner deeper than 5 mm: the floor holds the body up */
     for (l = 0; l < m->nlink; l++)
         for (k = 0; k < 8; k++) {
-            double c[3], w[3];
+            double c[3], w[3], bc[3], bs[3];
             int a;
+            tn_model_link_bounds(m, l, bc, bs);
             for (a = 0; a < 3; a++)
-                c[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+                c[a] = bc[a] + ((k >> a) & 1 ? 0.5 : -0.5) * bs[a];
             tn_point_world(m, s, l, c, w);
             if (w[2] < lo)
                 lo = w[2];

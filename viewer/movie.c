@@ -188,19 +188,23 @@ int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevat
 
 /* ---- floor forces reconstructed from the poses ---- */
 
-/* every box corner of frame f, world coordinates */
+/* every corner of each link's box (tn_model_link_bounds: exact for a link with one box, the
+ * box around them for others) in frame f, world coordinates */
 static void corners(tnv_movie *mv, int f, double c[TN_MAX_LINKS][8][3])
 {
     const tn_model *m = &mv->model;
     int l, k, a;
     pose(mv, f);
-    for (l = 0; l < m->nlink; l++)
+    for (l = 0; l < m->nlink; l++) {
+        double bc[3], bs[3];
+        tn_model_link_bounds(m, l, bc, bs);
         for (k = 0; k < 8; k++) {
             double local[3];
             for (a = 0; a < 3; a++)
-                local[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+                local[a] = bc[a] + ((k >> a) & 1 ? 0.5 : -0.5) * bs[a];
             tn_point_world(m, mv->state, l, local, c[l][k]);
         }
+    }
 }
 
 /* calls out(link, corner point, normal force) for every corner in contact in frame f */
@@ -220,7 +224,8 @@ static void floor_forces(tnv_movie *mv, int f, void (*out)(void *, int, const do
     corners(mv, f, c);
     dt = mv->time[fn] - mv->time[fp];
     for (l = 0; l < m->nlink; l++) {
-        const double *sz = m->link_box_size[l];
+        double bc[3], sz[3];
+        tn_model_link_bounds(m, l, bc, sz);
         if (!(sz[0] > 0 && sz[1] > 0 && sz[2] > 0))
             continue;
         for (k = 0; k < 8; k++) {

@@ -319,15 +319,18 @@ static int stand_height(const tn_model *m, double *z)
     int l, k, a;
     if (!s)
         return tnv_fail("out of memory");
-    for (l = 0; l < m->nlink; l++)
-        for (k = 0; k < 8 && m->link_box_size[l][0] > 0; k++) {
+    for (l = 0; l < m->nlink; l++) {
+        double bc[3], bs[3];
+        tn_model_link_bounds(m, l, bc, bs);
+        for (k = 0; k < 8 && bs[0] > 0; k++) {
             double c[3], w[3];
             for (a = 0; a < 3; a++)
-                c[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a];
+                c[a] = bc[a] + ((k >> a) & 1 ? 0.5 : -0.5) * bs[a];
             tn_point_world(m, s, l, c, w);
             if (w[2] < lo)
                 lo = w[2];
         }
+    }
     tn_state_free(s);
     *z = lo < HUGE_VAL ? m->opt.floor_height - lo : 0;
     return 0;

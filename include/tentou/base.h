@@ -24,6 +24,8 @@ extern "C" {
 #define TN_MAX_BODIES (1 + TN_MAX_DOFS) /* internal bodies: root + one per joint DOF */
 #define TN_MAX_NQ (7 + TN_MAX_DOFS)     /* position coordinates */
 #define TN_MAX_NV (6 + TN_MAX_DOFS)     /* velocity coordinates */
+#define TN_MAX_GEOMS 128                /* contact geometries (tn_model: geom_*) */
+#define TN_MAX_CONTACT_POINTS 512       /* their points: 8 a box, 1 a sphere, 2 a capsule */
 #define TN_NAME_MAX 32                  /* bytes of a name, the terminating NUL included */
 
 /* ---- status codes: TN_OK is zero, everything else is a failure ---- */

@@ -26,7 +26,17 @@ typedef struct tn_link_force {
 
 #define TN_MAX_LINK_FORCES 16
 #define TN_MAX_PUSHES 4
-#define TN_BOX_CORNERS 8
+#define TN_BOX_CORNERS 8 /* the contact points of a box */
+
+/* One geometry point pressed into the floor (as an entry of MuJoCo's contact array). */
+typedef struct tn_contact {
+    int geom;          /* the model's contact geometry */
+    int point;         /* its point: a box's corner k (bit a set: the + half edge along the
+                        * box's axis a), 0 for a sphere, a capsule's end 0 (-z) or 1 (+z) */
+    double pos[3];     /* where it is, world (m) */
+    double depth;      /* how far below the floor (m), > 0 */
+    double force[3];   /* the floor's force on it, world (N); its z is > 0 */
+} tn_contact;
 
 /* A push: a world force at a point fixed on a link, during a time window. It acts on every
  * step whose start time lies in [start, start + duration), so its impulse is exactly
@@ -74,13 +84,13 @@ typedef struct tn_state {
     double qfrc[TN_MAX_NV];         /* generalized forces (nv) */
     double xfrc[TN_MAX_LINKS][6];   /* world force (3) and torque about the link origin (3) */
 
-    /* floor contact: friction anchors carried from step to step, and the forces of the last
-     * completed step (evaluated at its end state) */
-    double contact_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2]; /* stick point (x, y) on the floor */
-    unsigned char contact_stuck[TN_MAX_LINKS][TN_BOX_CORNERS]; /* 1: the anchor holds */
-    double contact_pos[TN_MAX_LINKS][TN_BOX_CORNERS][3];   /* corner positions (world), valid
-                                                           * where contact_force is not zero */
-    double contact_force[TN_MAX_LINKS][TN_BOX_CORNERS][3]; /* floor force per corner (N) */
+    /* floor contact: the contacts of the last completed step (evaluated at its end state), and
+     * the friction anchors carried from step to step, one per point of the model's contact
+     * geometries (point k of geometry g is entry geom_point_adr[g] + k) */
+    int ncontact;                   /* used entries of contact */
+    tn_contact contact[TN_MAX_CONTACT_POINTS]; /* in geometry order, then point order */
+    double contact_anchor[TN_MAX_CONTACT_POINTS][2]; /* stick point (x, y) on the floor */
+    unsigned char contact_stuck[TN_MAX_CONTACT_POINTS]; /* 1: the anchor holds */
     double link_floor_force[TN_MAX_LINKS][3];             /* total floor force per link (N) */
     double qfrc_passive[TN_MAX_NV];  /* joint friction and limit torques of the last evaluation */
     double qfrc_control[TN_MAX_NV];  /* PD torques of the last evaluation */
@@ -110,6 +120,8 @@ typedef struct tn_state {
         double sq[TN_MAX_NQ], sv[TN_MAX_NV]; /* RK4: their weighted sums */
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];
         double step_start;              /* time at the start of the step being taken */
+        double point_pos[TN_MAX_CONTACT_POINTS][3]; /* each geometry point in world, and ... */
+        double point_fz[TN_MAX_CONTACT_POINTS];     /* ... its normal force (0: not touching) */
         double kin_q[TN_MAX_NQ], kin_v[TN_MAX_NV]; /* q, v of the kinematics a step ended on */
         const struct tn_model *kin_model; /* ... and its model; NULL: none */
     } work;
@@ -163,10 +175,11 @@ TN_API void tn_passive_torques(const tn_model *m, const tn_state *s, double *tau
 /* PD torques (nv) at time t, bounded by dof_torque_limit. */
 TN_API void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *c, double t,
                                double *tau);
-/* Floor forces at every box corner below the floor (the paper's 3.6): a one-sided
+/* Floor forces at every geometry point below the floor (the paper's 3.6): a one-sided
  * spring-damper normal force plus Coulomb friction (a stick spring at the anchor, sliding past
- * mu * normal). Writes contact_pos, contact_force and link_floor_force of s; returns the number
- * of corners touching. A no-op returning 0 unless m->opt.floor_enabled. */
+ * mu * normal). Writes the contact list (ncontact, contact) and link_floor_force of s; returns
+ * the number of points touching. A no-op returning 0 (no contacts) unless
+ * m->opt.floor_enabled. */
 TN_API int tn_contact_forces(const tn_model *m, tn_state *s);
 /* Fills a control that holds the model's start pose (standing gains kp, kv on every DOF) and
  * reacts with the same gains toward it: a neutral controller to start from. */

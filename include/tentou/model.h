@@ -25,16 +25,24 @@ typedef enum tn_axis { TN_AXIS_X = 0, TN_AXIS_Y = 1, TN_AXIS_Z = 2 } tn_axis;
  * by dof_sign * q (m). Any other value is an error (tn_model_finish). */
 typedef enum tn_joint_type { TN_JOINT_REVOLUTE = 0, TN_JOINT_PRISMATIC = 1 } tn_joint_type;
 typedef enum tn_integrator { TN_RK4 = 0, TN_SEMI_IMPLICIT = 1 } tn_integrator;
+/* The shape of a contact geometry; any other value is an error (tn_model_finish). Against the
+ * floor a geometry touches at its points: a box at its 8 corners, a sphere at its lowest
+ * point, a capsule at the lowest points of the spheres that end its segment (2). */
+typedef enum tn_geom_type {
+    TN_GEOM_BOX = 0,     /* size: full edge lengths along the geometry's x, y, z (m) */
+    TN_GEOM_SPHERE = 1,  /* size: radius, -, - (m) */
+    TN_GEOM_CAPSULE = 2  /* size: radius, segment length along the geometry's z, - (m) */
+} tn_geom_type;
 
 /* Simulation options: how a step advances, and the floor it may hit. */
 typedef struct tn_options {
     double timestep;       /* fixed step (s); default 0.001 */
     int integrator;        /* tn_integrator; default TN_RK4 */
     double gravity[3];     /* world gravity (m/s^2); default (0, 0, -9.81) */
-    int floor_enabled;     /* 1: box corners below floor_height are pushed up; default 0 */
+    int floor_enabled;     /* 1: geometry points below floor_height are pushed up; default 0 */
     double floor_height;   /* floor plane z (m); default 0 */
-    double floor_stiffness;/* per-corner normal stiffness (N/m); default 5e4 */
-    double floor_damping;  /* per-corner normal damping (N s/m); default 150 */
+    double floor_stiffness;/* per-point normal stiffness (N/m); default 5e4 */
+    double floor_damping;  /* per-point normal damping (N s/m); default 150 */
     double floor_friction; /* Coulomb coefficient; default 0.8 */
     double floor_slip;     /* tangential speed at which friction saturates (m/s); default 0.01 */
 } tn_options;
@@ -59,8 +67,6 @@ typedef struct tn_model {
     double link_mass[TN_MAX_LINKS];             /* mass (kg), >= 0 */
     double link_com[TN_MAX_LINKS][3];           /* centre of mass in the link frame (m) */
     double link_inertia[TN_MAX_LINKS][6];       /* about the CoM, link axes: xx yy zz xy xz yz (kg m^2) */
-    double link_box_center[TN_MAX_LINKS][3];    /* contact box centre in the link frame (m) */
-    double link_box_size[TN_MAX_LINKS][3];      /* contact box full edge lengths (m); 0 = no box */
     double link_damage_weight[TN_MAX_LINKS];    /* w_i of the paper's damage sum (5.1); default 1 */
     int link_dof_adr[TN_MAX_LINKS];             /* first DOF of the link's joint */
     int link_dof_num[TN_MAX_LINKS];             /* DOFs of the link's joint: 0 (root) .. 3 */
@@ -79,6 +85,20 @@ typedef struct tn_model {
     double dof_limit_stiffness[TN_MAX_DOFS];    /* restoring spring past a limit (N m/rad) */
     double dof_limit_damping[TN_MAX_DOFS];      /* restoring damper past a limit (N m s/rad) */
     double dof_torque_limit[TN_MAX_DOFS];       /* |actuator torque| bound (N m); 0 = none */
+
+    /* contact geometries (ngeom), in the order added; a link may have none or several */
+    int ngeom;
+    int geom_type[TN_MAX_GEOMS];                /* tn_geom_type */
+    int geom_link[TN_MAX_GEOMS];                /* the link it is fixed to */
+    double geom_pos[TN_MAX_GEOMS][3];           /* its centre in the link frame (m) */
+    double geom_rot[TN_MAX_GEOMS][9];           /* its axes in the link frame: geometry to link
+                                                 * rotation, row-major (identity: the link's) */
+    double geom_size[TN_MAX_GEOMS][3];          /* by type, see tn_geom_type (m) */
+    /* derived by tn_model_finish */
+    int geom_rotated[TN_MAX_GEOMS];             /* 0: geom_rot is exactly the identity */
+    int geom_point_adr[TN_MAX_GEOMS];           /* its first contact point */
+    int geom_point_num[TN_MAX_GEOMS];           /* its contact points: 8, 1 or 2 */
+    int npoint;                                 /* contact points of all geometries */
 
     /* internal bodies (nbody), derived by tn_model_finish; body 0 is the root */
     int body_parent[TN_MAX_BODIES];             /* parent body, -1 for the root; parent < child */
@@ -115,6 +135,11 @@ TN_API int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double 
  * to [-1, 1] m. */
 TN_API int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type,
                                   tn_axis axis, double sign, const char *motion, tn_error *err);
+/* Appends a contact geometry of the given type to link `link`: centre pos and axes rot (row-
+ * major geometry-to-link rotation, NULL for the link's own) in the link frame, size by type
+ * (tn_geom_type). Returns its index or -1. */
+TN_API int tn_model_add_geom(tn_model *m, int link, tn_geom_type type, const double pos[3],
+                             const double rot[9], const double size[3], tn_error *err);
 /* Validates m and derives the internal bodies and totals; call it once after building. */
 TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
 
@@ -122,6 +147,9 @@ TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
  * revolute DOF (files give angles in degrees, the model radians), 1 for a prismatic one
  * (metres in both). */
 TN_API double tn_model_dof_unit(const tn_model *m, int dof);
+/* The box around link l's geometries in its own axes: centre and full edges (all 0 when it has
+ * none). A link with one box that is not rotated gets that box exactly. */
+TN_API void tn_model_link_bounds(const tn_model *m, int l, double center[3], double size[3]);
 TN_API int tn_model_link_index(const tn_model *m, const char *name); /* -1 when absent */
 TN_API int tn_model_dof_index(const tn_model *m, const char *name);  /* -1 when absent */
 /* Writes the start pose (root at rest at the origin, DOFs at dof_start) into q (nq). */

@@ -41,8 +41,8 @@ typedef struct tn_scenario {
      * tn_scenario_prepare), so that an episode starts in static equilibrium */
     int settled;
     double start_q[TN_MAX_NQ];
-    double start_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2];
-    unsigned char start_stuck[TN_MAX_LINKS][TN_BOX_CORNERS];
+    double start_anchor[TN_MAX_CONTACT_POINTS][2]; /* per geometry point (tn_state) */
+    unsigned char start_stuck[TN_MAX_CONTACT_POINTS];
     double reflex_kp_range[2]; /* evolution bounds of the reflex stiffness (N m/rad) */
     double reflex_kv;          /* reflex damping for every DOF (N m s/rad) */
 } tn_scenario;

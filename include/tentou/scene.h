@@ -20,8 +20,9 @@ extern "C" {
 typedef struct tn_scene_box {
     int link;          /* link index in the model */
     double center[3];  /* box centre in world (m) */
-    double rot[9];     /* box-to-world rotation, row-major (the link's rotation) */
-    double size[3];    /* full edge lengths along the box axes (m) */
+    double rot[9];     /* box-to-world rotation, row-major (the geometry's axes) */
+    double size[3];    /* full edge lengths along the box axes (m); a sphere or capsule is
+                        * drawn as the box around it */
     float color[3];    /* RGB in [0, 1] */
 } tn_scene_box;
 
@@ -35,7 +36,7 @@ typedef struct tn_scene_contact {
 typedef struct tn_scene {
     double time;                                  /* state time (s) */
     int nbox;                                     /* used entries of box */
-    tn_scene_box box[TN_MAX_LINKS];               /* links with a box, in link order */
+    tn_scene_box box[TN_MAX_GEOMS];               /* the contact geometries, in order */
     int ncontact;                                 /* used entries of contact */
     tn_scene_contact contact[TN_SCENE_MAX_CONTACTS];
     double floor_height;                          /* floor plane z (m) */

@@ -2,16 +2,21 @@
 #include "internal.h"
 #include "stages1.h"
 
-double tni_lowest_corner(const tn_model *m, const tn_state *s)
+double tni_lowest_point(const tn_model *m, const tn_state *s)
 {
-    double low = HUGE_VAL, centre[3], axis[3][3];
-    int l;
-    for (l = 0; l < m->nlink; l++)
-        if (m->link_box_size[l][0] > 0) {
-            double z = tw_box_in_world(m, s, l, centre, axis);
+    double low = HUGE_VAL, centre[3], axis[3][3], p[3];
+    int g, k;
+    for (g = 0; g < m->ngeom; g++)
+        if (m->geom_type[g] == TN_GEOM_BOX) {
+            double z = tw_box_in_world(m, s, g, centre, axis);
             if (z < low)
                 low = z;
-        }
+        } else
+            for (k = 0; k < m->geom_point_num[g]; k++) {
+                tw_round_point(m, s, g, k, p);
+                if (p[2] < low)
+                    low = p[2];
+            }
     return low;
 }
 

@@ -11,8 +11,9 @@ void tni_kinematics_bodies(const tn_model *m, tn_state *s);
 /* ABA on kinematics already computed by tn_kinematics for the same q, v. */
 void tni_aba_prepared(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],
                       double *qacc);
-/* The height of the lowest box corner of the whole body (from the body scratch). */
-double tni_lowest_corner(const tn_model *m, const tn_state *s);
+/* The height of the lowest point of the contact geometries (from the body scratch); HUGE_VAL
+ * when there are none. */
+double tni_lowest_point(const tn_model *m, const tn_state *s);
 /* Moves the friction anchors after a completed step (needs tn_contact_forces at its end). */
 void tni_contact_commit(const tn_model *m, tn_state *s);
 

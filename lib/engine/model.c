@@ -163,6 +163,81 @@ int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn
     return j;
 }
 
+int tn_model_add_geom(tn_model *m, int link, tn_geom_type type, const double pos[3],
+                      const double rot[9], const double size[3], tn_error *err)
+{
+    static const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    int g = m->ngeom;
+    if (g >= TN_MAX_GEOMS) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "too many contact geometries (at most %d)",
+                     TN_MAX_GEOMS);
+        return -1;
+    }
+    if (link < 0 || link >= m->nlink) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "a contact geometry on link %d: the model "
+                     "has links 0 to %d", link, m->nlink - 1);
+        return -1;
+    }
+    m->geom_type[g] = (int)type;
+    m->geom_link[g] = link;
+    memcpy(m->geom_pos[g], pos, sizeof m->geom_pos[g]);
+    memcpy(m->geom_rot[g], rot ? rot : identity, sizeof m->geom_rot[g]);
+    memcpy(m->geom_size[g], size, sizeof m->geom_size[g]);
+    m->ngeom++;
+    return g;
+}
+
+/* Checks geometry g and derives its points, after those of the geometries before it. */
+static tn_status finish_geom(tn_model *m, int g, tn_error *err)
+{
+    static const int points[3] = {8, 1, 2};
+    static const char *const names[3] = {"box", "sphere", "capsule"};
+    const double *R = m->geom_rot[g], *s = m->geom_size[g];
+    const char *link;
+    int t = m->geom_type[g], i, k, need;
+    if (m->geom_link[g] < 0 || m->geom_link[g] >= m->nlink)
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "contact geometry %d is on link %d: "
+                            "the model has links 0 to %d", g, m->geom_link[g], m->nlink - 1);
+    link = m->link_name[m->geom_link[g]];
+    if (t < TN_GEOM_BOX || t > TN_GEOM_CAPSULE)
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "contact geometry %d of link '%s' has "
+                            "an unknown type %d (box %d, sphere %d or capsule %d)", g, link, t,
+                            TN_GEOM_BOX, TN_GEOM_SPHERE, TN_GEOM_CAPSULE);
+    need = t == TN_GEOM_BOX ? 3 : t == TN_GEOM_SPHERE ? 1 : 2;
+    for (k = 0; k < need; k++)
+        if (!(s[k] >= 0) || !isfinite(s[k]) || (t != TN_GEOM_BOX && k == 0 && !(s[k] > 0)))
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the %s of link '%s' has a bad "
+                                "size %g (%s)", names[t], link, s[k], t == TN_GEOM_BOX ?
+                                "edges >= 0" : k == 0 ? "radius > 0" : "length >= 0");
+    for (k = 0; k < 3; k++)
+        if (!isfinite(m->geom_pos[g][k]))
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the %s of link '%s' has a "
+                                "non-finite centre", names[t], link);
+    /* a rotation: orthonormal rows, determinant +1 */
+    for (i = 0; i < 3; i++)
+        for (k = 0; k < 3; k++) {
+            double d = R[3 * i] * R[3 * k] + R[3 * i + 1] * R[3 * k + 1] + R[3 * i + 2] * R[3 * k + 2];
+            if (!(fabs(d - (i == k)) < 1e-9))
+                return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the %s of link '%s' has axes "
+                                    "that are not a rotation", names[t], link);
+        }
+    if (R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
+        R[2] * (R[3] * R[7] - R[4] * R[6]) < 0)
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the %s of link '%s' has mirrored "
+                            "axes", names[t], link);
+    m->geom_rotated[g] = 0;
+    for (k = 0; k < 9; k++)
+        if (R[k] != (k % 4 == 0 ? 1.0 : 0.0))
+            m->geom_rotated[g] = 1;
+    if (m->npoint + points[t] > TN_MAX_CONTACT_POINTS)
+        return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the contact geometries need more than "
+                            "%d points", TN_MAX_CONTACT_POINTS);
+    m->geom_point_adr[g] = m->npoint;
+    m->geom_point_num[g] = points[t];
+    m->npoint += points[t];
+    return TN_OK;
+}
+
 /* Inertia about the body origin from inertia about the CoM: I_o = I_c + m (c.c 1 - c c^T). */
 static void inertia_about_origin(double mass, const double c[3], const double Ic[6], double Io[6])
 {
@@ -211,6 +286,12 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
                             "the floating root '%s' needs a positive mass", m->link_name[0]);
     if (!(m->opt.timestep > 0))
         return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "timestep must be positive");
+    m->npoint = 0;
+    for (k = 0; k < m->ngeom; k++) {
+        tn_status st = finish_geom(m, k, err);
+        if (st)
+            return st;
+    }
 
     m->nbody = 1 + m->ndof;
     m->nq = 7 * m->floating + m->ndof;
@@ -258,6 +339,41 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
 double tn_model_dof_unit(const tn_model *m, int dof)
 {
     return m->dof_type[dof] == TN_JOINT_PRISMATIC ? 1.0 : TNI_PI / 180.0;
+}
+
+void tn_model_link_bounds(const tn_model *m, int l, double center[3], double size[3])
+{
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    int g, k, a, n = 0, last = -1;
+    for (g = 0; g < m->ngeom; g++) {
+        const double *R = m->geom_rot[g], *s = m->geom_size[g];
+        double half[3];
+        if (m->geom_link[g] != l)
+            continue;
+        n++;
+        last = g;
+        /* half extents along the link axes: a box's |R| h, a sphere's r, a capsule's r + |z| L/2 */
+        for (a = 0; a < 3; a++) {
+            if (m->geom_type[g] == TN_GEOM_BOX)
+                half[a] = 0.5 * (fabs(R[3 * a]) * s[0] + fabs(R[3 * a + 1]) * s[1] +
+                                 fabs(R[3 * a + 2]) * s[2]);
+            else if (m->geom_type[g] == TN_GEOM_SPHERE)
+                half[a] = s[0];
+            else
+                half[a] = s[0] + 0.5 * fabs(R[3 * a + 2]) * s[1];
+            if (m->geom_pos[g][a] - half[a] < lo[a]) lo[a] = m->geom_pos[g][a] - half[a];
+            if (m->geom_pos[g][a] + half[a] > hi[a]) hi[a] = m->geom_pos[g][a] + half[a];
+        }
+    }
+    if (n == 1 && m->geom_type[last] == TN_GEOM_BOX && !m->geom_rotated[last]) {
+        memcpy(center, m->geom_pos[last], 3 * sizeof(double));
+        memcpy(size, m->geom_size[last], 3 * sizeof(double));
+        return;
+    }
+    for (k = 0; k < 3; k++) {
+        center[k] = n ? 0.5 * (lo[k] + hi[k]) : 0.0;
+        size[k] = n ? hi[k] - lo[k] : 0.0;
+    }
 }
 
 int tn_model_link_index(const tn_model *m, const char *name)

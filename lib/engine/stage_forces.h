@@ -1,9 +1,12 @@
 /* Stage: the forces of one evaluation, written once for every width (width.h): joint passive
- * torques (the paper's 3.4, 3.5), PD control toward a keyframe (4.1), floor contact at the box
- * corners (3.6), the caller's torques and point forces, pushes. TW_STATE as in
- * stage_kinematics.h; the body scratch must be current.
+ * torques (the paper's 3.4, 3.5), PD control toward a keyframe (4.1), floor contact at the
+ * points of the contact geometries (3.6), the caller's torques and point forces, pushes.
+ * TW_STATE as in stage_kinematics.h, which also defines tw_contact_list_clear and
+ * tw_record_contact (the one-by-one state lists its contacts; the lanes keep none); the body
+ * scratch must be current.
  *
- * Floor contact: box corners below the floor get a one-sided spring-damper normal force and
+ * Floor contact: geometry points below the floor (a box's corners, the lowest point of a
+ * sphere or of each end of a capsule) get a one-sided spring-damper normal force and
  * Coulomb friction. Friction sticks through a tangential spring to an anchor on the floor, so
  * a resting foot holds still instead of creeping; past mu * normal the anchor slides. Anchors
  * change only between steps (tw_contact_commit), never inside RK4 stages. No link-link
@@ -74,48 +77,126 @@ TW_INLINE void tw_point_force(const tn_model *m, TW_STATE *s, int l, const tw p[
     TW_ADD_WHERE(mask, s->xfrc[l][5], t[2]);
 }
 
-/* Link l's box in world: its centre, its three half edges (axis[a] along the box's axis a);
+/* Box geometry g in world: its centre, its three half edges (axis[a] along the box's axis a);
  * returns the height of its lowest corner. */
-TW_INLINE tw tw_box_in_world(const tn_model *m, const TW_STATE *s, int l, tw centre[3],
+TW_INLINE tw tw_box_in_world(const tn_model *m, const TW_STATE *s, int g, tw centre[3],
                              tw axis[3][3])
 {
-    const tw *R = s->work.R[m->link_body[l]], *origin = s->work.p[m->link_body[l]];
-    int a;
-    tw_all3(m->link_box_center[l], centre);
+    int b = m->link_body[m->geom_link[g]], a;
+    const tw *R = s->work.R[b], *origin = s->work.p[b];
+    tw_all3(m->geom_pos[g], centre);
     tw_mat_vec(R, centre, centre);
     for (a = 0; a < 3; a++) {
-        double h = 0.5 * m->link_box_size[l][a];
+        double h = 0.5 * m->geom_size[g][a];
         centre[a] += origin[a];
-        axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
+        if (m->geom_rotated[g]) { /* the box's axis a in the link frame, then in world */
+            const double *Rg = m->geom_rot[g];
+            tw u[3];
+            u[0] = tw_all(Rg[a] * h); u[1] = tw_all(Rg[3 + a] * h); u[2] = tw_all(Rg[6 + a] * h);
+            tw_mat_vec(R, u, axis[a]);
+        } else {
+            axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
+        }
     }
     return centre[2] - tw_fabs(axis[0][2]) - tw_fabs(axis[1][2]) - tw_fabs(axis[2][2]);
 }
 
-/* the floor force at corner k of link l's box (centre, axis), given its anchor state */
-TW_INLINE void tw_corner_force(const tn_model *m, TW_STATE *s, int l, int k, const tw p[3],
-                               tw_mask *pushing, tw f[3])
+/* The centre of round geometry g's sphere k in the link frame: a sphere's own centre, or the
+ * end of a capsule's segment, k = 0 along its -z, 1 along +z. */
+static inline void tw_round_centre(const tn_model *m, int g, int k, double c[3])
+{
+    const double *Rg = m->geom_rot[g];
+    double half = m->geom_type[g] == TN_GEOM_CAPSULE ? (k ? 0.5 : -0.5) * m->geom_size[g][1] : 0;
+    int a;
+    for (a = 0; a < 3; a++)
+        c[a] = m->geom_pos[g][a] + half * Rg[3 * a + 2];
+}
+
+/* Point k of geometry g in the link frame: a box's corner k (bit a picks the -/+ half edge
+ * along its axis a), or the lowest point of a round geometry's sphere k. */
+TW_INLINE void tw_point_local(const tn_model *m, const TW_STATE *s, int g, int k, tw local[3])
+{
+    int a;
+    if (m->geom_type[g] == TN_GEOM_BOX) {
+        const double *Rg = m->geom_rot[g];
+        double u[3];
+        for (a = 0; a < 3; a++)
+            u[a] = ((k >> a) & 1 ? 0.5 : -0.5) * m->geom_size[g][a];
+        if (!m->geom_rotated[g])
+            for (a = 0; a < 3; a++)
+                local[a] = tw_all(m->geom_pos[g][a] + u[a]);
+        else
+            for (a = 0; a < 3; a++)
+                local[a] = tw_all(m->geom_pos[g][a] + (Rg[3 * a] * u[0] + Rg[3 * a + 1] * u[1] +
+                                                        Rg[3 * a + 2] * u[2]));
+    } else { /* the centre less the radius along the world's down, in link axes (R's row 2) */
+        const tw *R = s->work.R[m->link_body[m->geom_link[g]]];
+        double c[3], r = m->geom_size[g][0];
+        tw_round_centre(m, g, k, c);
+        for (a = 0; a < 3; a++)
+            local[a] = c[a] - r * R[6 + a];
+    }
+}
+
+/* Point k of round geometry g in world: the lowest point of its sphere k. */
+TW_INLINE void tw_round_point(const tn_model *m, const TW_STATE *s, int g, int k, tw p[3])
+{
+    int b = m->link_body[m->geom_link[g]];
+    const tw *R = s->work.R[b], *origin = s->work.p[b];
+    double c[3];
+    tw cw[3];
+    tw_round_centre(m, g, k, c);
+    tw_all3(c, cw);
+    tw_mat_vec(R, cw, cw);
+    p[0] = origin[0] + cw[0];
+    p[1] = origin[1] + cw[1];
+    p[2] = origin[2] + cw[2] - m->geom_size[g][0];
+}
+
+/* How far a round geometry's lowest point travels by rolling, per second of the step: its
+ * sphere's centre moves w x (r z) faster than the material point under it. The friction
+ * spring measures slip, so its anchor follows this (0 for a box, whose corners are material). */
+TW_INLINE void tw_roll_rate(const tn_model *m, const TW_STATE *s, int g, tw roll[2])
+{
+    int b = m->link_body[m->geom_link[g]];
+    const tw *R = s->work.R[b], *w = s->work.vel[b];
+    tw ww[3];
+    tw_mat_vec(R, w, ww); /* the link's angular velocity in world */
+    roll[0] = m->geom_size[g][0] * ww[1];
+    roll[1] = -m->geom_size[g][0] * ww[0];
+}
+
+/* the floor force at point k (world p, in slot) of geometry g, given its anchor state */
+TW_INLINE void tw_floor_point_force(const tn_model *m, TW_STATE *s, int g, int k, int slot,
+                                    const tw p[3], tw_mask *pushing, tw f[3])
 {
     const tn_options *o = &m->opt;
-    tw local[3], v[3], depth, fn, fx, fy, ft, cap, slide[2];
-    tw_mask touch, stuck = s->contact_stuck[l][k];
-    int a;
+    tw local[3], v[3], depth, fn, fx, fy, ft, cap, slide[2], ax, ay;
+    tw_mask touch, stuck = s->contact_stuck[slot];
+    int l = m->geom_link[g];
     depth = o->floor_height - p[2];
     touch = tw_not(TW_LE(depth, tw_all(0.0)));
     f[0] = f[1] = f[2] = tw_all(0.0);
     *pushing = touch;
     if (!tw_any(touch))
         return;
-    for (a = 0; a < 3; a++) /* bit a of k picks the -/+ half of the box's axis a */
-        local[a] = tw_all(m->link_box_center[l][a] +
-                          ((k >> a) & 1 ? 0.5 : -0.5) * m->link_box_size[l][a]);
+    tw_point_local(m, s, g, k, local);
     tw_link_point_velocity(m, s, l, local, v);
     fn = o->floor_stiffness * depth - o->floor_damping * v[2];
     *pushing = touch & tw_not(TW_LE(fn, tw_all(0.0))); /* the floor never pulls */
     if (!tw_any(*pushing))
         return;
+    ax = s->contact_anchor[slot][0];
+    ay = s->contact_anchor[slot][1];
+    if (m->geom_type[g] != TN_GEOM_BOX) { /* the anchor rolls along since the step began */
+        tw roll[2], since = s->time - s->work.step_start;
+        tw_roll_rate(m, s, g, roll);
+        ax = ax + since * roll[0];
+        ay = ay + since * roll[1];
+    }
     /* stuck: the spring to the anchor, saturating at mu fn */
-    fx = -o->floor_stiffness * (p[0] - s->contact_anchor[l][k][0]) - o->floor_damping * v[0];
-    fy = -o->floor_stiffness * (p[1] - s->contact_anchor[l][k][1]) - o->floor_damping * v[1];
+    fx = -o->floor_stiffness * (p[0] - ax) - o->floor_damping * v[0];
+    fy = -o->floor_stiffness * (p[1] - ay) - o->floor_damping * v[1];
     slide[0] = slide[1] = tw_all(0.0);
     if (tw_any(*pushing & stuck)) {
         tw_mask capped;
@@ -130,74 +211,87 @@ TW_INLINE void tw_corner_force(const tn_model *m, TW_STATE *s, int l, int k, con
     /* first touch: regularized Coulomb until the anchor is set (at the step's end) */
     if (tw_any(*pushing & tw_not(stuck))) {
         tw vt = tw_sqrt(v[0] * v[0] + v[1] * v[1]), slip = tw_all(o->floor_slip);
-        tw g = o->floor_friction * fn / tw_sel(TW_GT(vt, slip), vt, slip);
-        slide[0] = -g * v[0];
-        slide[1] = -g * v[1];
+        tw gain = o->floor_friction * fn / tw_sel(TW_GT(vt, slip), vt, slip);
+        slide[0] = -gain * v[0];
+        slide[1] = -gain * v[1];
     }
     f[0] = tw_sel(*pushing, tw_sel(stuck, fx, slide[0]), tw_all(0.0));
     f[1] = tw_sel(*pushing, tw_sel(stuck, fy, slide[1]), tw_all(0.0));
     f[2] = tw_sel(*pushing, fn, tw_all(0.0));
 }
 
-/* Floor forces at every box corner below the floor: contact_pos, contact_force and
- * link_floor_force of s, and with `apply` into xfrc as well. Returns the number of corners
- * pushing (with several lanes: of corners pushing in some lane). */
+/* Floor forces at every geometry point below the floor: the step's contacts (through
+ * tw_record_contact, which the state's width defines), each point's position and normal force
+ * in the scratch for tw_contact_commit, link_floor_force, and with `apply` into xfrc as well.
+ * Returns the number of points pushing (with several lanes: of points pushing in some lane). */
 static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
 {
-    int l, k, a, i, touching = 0;
+    int l, g, k, a, i, touching = 0;
+    tw_contact_list_clear(s);
     if (!m->opt.floor_enabled)
         return 0;
-    for (l = 0; l < m->nlink; l++) {
-        tw centre[3], axis[3][3], *total = s->link_floor_force[l];
-        total[0] = total[1] = total[2] = tw_all(0.0);
-        if (m->link_box_size[l][0] <= 0 ||
-            !tw_any(tw_not(TW_GE(tw_box_in_world(m, s, l, centre, axis),
-                                 tw_all(m->opt.floor_height))))) {
-            for (k = 0; k < TN_BOX_CORNERS; k++) /* no corner of it near the floor */
-                for (i = 0; i < 3; i++)
-                    s->contact_force[l][k][i] = tw_all(0.0);
+    for (l = 0; l < m->nlink; l++)
+        for (i = 0; i < 3; i++)
+            s->link_floor_force[l][i] = tw_all(0.0);
+    for (g = 0; g < m->ngeom; g++) {
+        tw centre[3], axis[3][3], *total = s->link_floor_force[m->geom_link[g]];
+        int box = m->geom_type[g] == TN_GEOM_BOX, first = m->geom_point_adr[g];
+        if (box && !tw_any(tw_not(TW_GE(tw_box_in_world(m, s, g, centre, axis),
+                                        tw_all(m->opt.floor_height))))) {
+            for (k = 0; k < m->geom_point_num[g]; k++) /* no corner of it near the floor */
+                s->work.point_fz[first + k] = tw_all(0.0);
             continue;
         }
-        for (k = 0; k < TN_BOX_CORNERS; k++) {
-            tw *p = s->contact_pos[l][k], f[3];
+        for (k = 0; k < m->geom_point_num[g]; k++) {
+            tw *p = s->work.point_pos[first + k], f[3];
             tw_mask pushing;
-            /* corner k: bit a picks the -/+ half edge along the box's axis a */
-            p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
-            for (a = 0; a < 3; a++) {
-                double sg = (k >> a) & 1 ? 1.0 : -1.0;
-                p[0] += sg * axis[a][0];
-                p[1] += sg * axis[a][1];
-                p[2] += sg * axis[a][2];
-            }
-            tw_corner_force(m, s, l, k, p, &pushing, f); /* 0 where not pushing */
-            for (i = 0; i < 3; i++)
-                s->contact_force[l][k][i] = f[i];
+            if (box) { /* corner k: bit a picks the -/+ half edge along the box's axis a */
+                p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
+                for (a = 0; a < 3; a++) {
+                    double sg = (k >> a) & 1 ? 1.0 : -1.0;
+                    p[0] += sg * axis[a][0];
+                    p[1] += sg * axis[a][1];
+                    p[2] += sg * axis[a][2];
+                }
+            } else
+                tw_round_point(m, s, g, k, p);
+            tw_floor_point_force(m, s, g, k, first + k, p, &pushing, f); /* 0 where not pushing */
+            s->work.point_fz[first + k] = f[2];
             if (!tw_any(pushing))
                 continue;
+            tw_record_contact(m, s, g, k, p, f, pushing);
             for (i = 0; i < 3; i++)
                 TW_ADD_WHERE(pushing, total[i], f[i]);
             if (apply)
-                tw_point_force(m, s, l, p, f, pushing);
+                tw_point_force(m, s, m->geom_link[g], p, f, pushing);
             touching++;
         }
     }
     return touching;
 }
 
-/* Moves the friction anchors after a completed step, from the floor forces at its end. */
+/* Moves the friction anchors after a completed step, from the floor forces at its end (the
+ * scratch of the last tw_contact). */
 static inline void tw_contact_commit(const tn_model *m, TW_STATE *s)
 {
     const tn_options *o = &m->opt;
-    int l, k;
+    int g, k;
     if (!o->floor_enabled)
         return;
-    for (l = 0; l < m->nlink; l++)
-        for (k = 0; k < TN_BOX_CORNERS; k++) {
-            const tw *p = s->contact_pos[l][k];
-            tw fz = s->contact_force[l][k][2], *a = s->contact_anchor[l][k], dx, dy, d, cap;
-            tw_mask off = TW_LE(fz, tw_all(0.0)), was = s->contact_stuck[l][k], move;
+    for (g = 0; g < m->ngeom; g++)
+        for (k = 0; k < m->geom_point_num[g]; k++) {
+            int slot = m->geom_point_adr[g] + k;
+            const tw *p = s->work.point_pos[slot];
+            tw fz = s->work.point_fz[slot], *a = s->contact_anchor[slot], dx, dy, d, cap;
+            tw_mask off = TW_LE(fz, tw_all(0.0)), was = s->contact_stuck[slot], move;
             if (!tw_any(tw_not(off) | was))
                 continue;
+            if (m->geom_type[g] != TN_GEOM_BOX) { /* the step's rolling: see tw_roll_rate */
+                tw roll[2], since = s->time - s->work.step_start;
+                tw_roll_rate(m, s, g, roll);
+                a[0] = tw_sel(tw_not(off) & was, a[0] + since * roll[0], a[0]);
+                a[1] = tw_sel(tw_not(off) & was, a[1] + since * roll[1], a[1]);
+            }
             dx = p[0] - a[0];
             dy = p[1] - a[1];
             d = tw_sqrt(dx * dx + dy * dy);
@@ -207,7 +301,7 @@ static inline void tw_contact_commit(const tn_model *m, TW_STATE *s)
              * sliding one drags its anchor so that the spring alone carries mu fn */
             a[0] = tw_sel(tw_not(off) & tw_not(was), p[0], tw_sel(move, p[0] - dx * cap / d, a[0]));
             a[1] = tw_sel(tw_not(off) & tw_not(was), p[1], tw_sel(move, p[1] - dy * cap / d, a[1]));
-            s->contact_stuck[l][k] = tw_not(off);
+            s->contact_stuck[slot] = tw_not(off);
         }
 }
 

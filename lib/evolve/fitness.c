@@ -299,10 +299,38 @@ static uint64_t hash_string(uint64_t h, const char *s)
     return tn_ga_hash(h, s, strlen(s) + 1);
 }
 
+/* The geometry of link l: the link's one unrotated box where it has one (or zeros where it
+ * has none), as models were hashed before the geometry table; else every field of each of its
+ * geometries. *g1 is then its box, or -1. */
+static uint64_t hash_link_geoms(uint64_t h, const tn_model *m, int l, int *g1)
+{
+    static const double none[3] = {0, 0, 0};
+    int g, n = 0;
+    *g1 = -1;
+    for (g = 0; g < m->ngeom; g++)
+        if (m->geom_link[g] == l && n++ == 0)
+            *g1 = g;
+    if (n <= 1 && (n == 0 || (m->geom_type[*g1] == TN_GEOM_BOX && !m->geom_rotated[*g1]))) {
+        HN(n ? m->geom_pos[*g1] : none, 3);
+        HN(n ? m->geom_size[*g1] : none, 3);
+        return h;
+    }
+    *g1 = -1;
+    H(n);
+    for (g = 0; g < m->ngeom; g++)
+        if (m->geom_link[g] == l) {
+            H(m->geom_type[g]);
+            HN(m->geom_pos[g], 3);
+            HN(m->geom_rot[g], 9);
+            HN(m->geom_size[g], 3);
+        }
+    return h;
+}
+
 /* the model, with the scenario's stance in place of its start angles */
 static uint64_t hash_model(uint64_t h, const tn_model *m, const double *stance)
 {
-    int l;
+    int l, g1;
     H(m->floating);
     H(m->nlink);
     H(m->ndof);
@@ -322,8 +350,7 @@ static uint64_t hash_model(uint64_t h, const tn_model *m, const double *stance)
         H(m->link_mass[l]);
         HN(m->link_com[l], 3);
         HN(m->link_inertia[l], 6);
-        HN(m->link_box_center[l], 3);
-        HN(m->link_box_size[l], 3);
+        h = hash_link_geoms(h, m, l, &g1);
         H(m->link_damage_weight[l]);
     }
     for (l = 0; l < m->ndof; l++) {
@@ -368,9 +395,22 @@ uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p)
     HN(sc->feet, 2);
     H(sc->settled);
     HN(sc->start_q, sc->model.nq);
-    for (i = 0; i < sc->model.nlink; i++) {
-        HN(sc->start_anchor[i][0], 2 * TN_BOX_CORNERS);
-        HN(sc->start_stuck[i], TN_BOX_CORNERS);
+    for (i = 0; i < sc->model.nlink; i++) { /* per link, as before the geometry table */
+        static const double none[2 * TN_BOX_CORNERS];
+        static const unsigned char loose[TN_BOX_CORNERS];
+        int g, g1, k, box;
+        hash_link_geoms(0, &sc->model, i, &g1);
+        box = g1 >= 0 && sc->model.geom_link[g1] == i;
+        k = box ? sc->model.geom_point_adr[g1] : 0;
+        HN(box ? sc->start_anchor[k] : none, 2 * TN_BOX_CORNERS);
+        HN(box ? sc->start_stuck + k : loose, TN_BOX_CORNERS);
+        if (g1 < 0)
+            for (g = 0; g < sc->model.ngeom; g++)
+                if (sc->model.geom_link[g] == i) {
+                    k = sc->model.geom_point_adr[g];
+                    HN(sc->start_anchor[k], 2 * sc->model.geom_point_num[g]);
+                    HN(sc->start_stuck + k, sc->model.geom_point_num[g]);
+                }
     }
     HN(sc->reflex_kp_range, 2);
     if (p) { /* the search, less what a resumed run may change */

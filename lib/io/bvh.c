@@ -95,9 +95,9 @@ static void link_rotation(const tn_model *m, const double *q, int l, double R[9]
 
 int tn_bvh_end_site(const tn_model *m, int link, double local[3])
 {
-    const double *c = m->link_box_center[link], *s = m->link_box_size[link];
+    double c[3], s[3], far = -1.0;
     int l, k, best = -1;
-    double far = -1.0;
+    tn_model_link_bounds(m, link, c, s);
     for (l = link + 1; l < m->nlink; l++)
         if (m->link_parent[l] == link)
             return 0;

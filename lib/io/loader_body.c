@@ -24,10 +24,14 @@ static const char *const body_keys[] = {"name", "stature", "mass", "sex", "float
 static const char *const default_keys[] = {"damage_weight", "damping", "limit_stiffness",
                                            "limit_damping", "torque_limit", NULL};
 static const char *const link_keys[] = {"name", "parent", "joint", "attach", "offset",
-                                        "segment", "box", "damage_weight", "dofs", NULL};
+                                        "segment", "geometry", "damage_weight", "dofs", NULL};
 static const char *const segment_keys[] = {"direction", "start", "proximal", "length",
                                            "mass", "com", "gyration", "sagittal", NULL};
-static const char *const box_keys[] = {"center", "size", NULL};
+/* the contact geometry: its type first, then the keys of that type */
+static const char *const geom_type_names[] = {"box", "sphere", "capsule", NULL};
+static const char *const geom_keys[][6] = {{"type", "center", "size", NULL},
+                                           {"type", "center", "radius", NULL},
+                                           {"type", "center", "axis", "radius", "length", NULL}};
 static const char *const joint_type_names[] = {"revolute", "prismatic", NULL};
 static const char *const dof_keys[] = {"name", "type", "axis", "sign", "motion", "range", "start",
                                        "damping", "limit_stiffness", "limit_damping",
@@ -192,23 +196,64 @@ static tn_status read_segment(body *b, const tni_ynode *seg, int l, double *mass
     return TN_OK;
 }
 
-/* an explicit contact box (stature fractions) replacing the one from the radii */
-static tn_status read_box(body *b, const tni_ynode *box, double c[3], double s[3])
+/* A link's contact geometry; sizes are stature fractions. */
+typedef struct geometry {
+    int type;                  /* tn_geom_type */
+    double center[3], rot[9], size[3];
+} geometry;
+
+/* one size of a round geometry: radius > 0 or length >= 0, per sex, in H */
+static tn_status round_size(body *b, const tni_ynode *map, int type, const char *key,
+                            int positive, double *out)
 {
     const tni_ynode *at;
     tn_status st;
-    int k;
-    if ((st = tni_yaml_map(b->f, box, box_keys, b->err)) ||
-        (st = sexed_key(b, box, "center", 1, 3, c, &at)))
+    if ((st = sexed_key(b, map, key, 1, 1, out, &at)))
         return st;
-    if ((st = sexed_key(b, box, "size", 1, 3, s, &at)))
+    if (!(positive ? *out > 0 : *out >= 0))
+        return tni_yaml_error(b->f, at, b->err, "a %s's %s must be %s 0 (it is %g)",
+                              geom_type_names[type], key, positive ? ">" : ">=", *out);
+    *out *= b->H;
+    return TN_OK;
+}
+
+/* an explicit contact geometry replacing the box from the radii (docs/model-format.md) */
+static tn_status read_geometry(body *b, const tni_ynode *n, geometry *g)
+{
+    /* the geometry's z along the link's x, y or z: capsule axes as rotations (columns: the
+     * geometry's x, y, z in link axes; cyclic, so never mirrored) */
+    static const double along[3][9] = {{0, 0, 1, 1, 0, 0, 0, 1, 0},
+                                       {0, 1, 0, 0, 0, 1, 1, 0, 0},
+                                       {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    const tni_ynode *at;
+    tn_status st;
+    int k, axis;
+    if ((st = tni_yaml_key_enum(b->f, n, "type", 1, geom_type_names, &g->type, b->err)) ||
+        (st = tni_yaml_map(b->f, n, geom_keys[g->type], b->err)) ||
+        (st = sexed_key(b, n, "center", 1, 3, g->center, &at)))
         return st;
-    for (k = 0; k < 3; k++) {
-        if (!(s[k] >= 0))
-            return tni_yaml_error(b->f, at, b->err, "box sizes must not be negative");
-        c[k] *= b->H;
-        s[k] *= b->H;
+    for (k = 0; k < 3; k++)
+        g->center[k] *= b->H;
+    memcpy(g->rot, along[2], sizeof g->rot);
+    memset(g->size, 0, sizeof g->size);
+    if (g->type == TN_GEOM_BOX) {
+        if ((st = sexed_key(b, n, "size", 1, 3, g->size, &at)))
+            return st;
+        for (k = 0; k < 3; k++) {
+            if (!(g->size[k] >= 0))
+                return tni_yaml_error(b->f, at, b->err, "box sizes must not be negative");
+            g->size[k] *= b->H;
+        }
+        return TN_OK;
     }
+    if ((st = round_size(b, n, g->type, "radius", 1, &g->size[0])))
+        return st;
+    if (g->type == TN_GEOM_SPHERE)
+        return TN_OK;
+    if ((st = tni_yaml_key_enum(b->f, n, "axis", 1, link_axis_names, &axis, b->err)) ||
+        (st = round_size(b, n, g->type, "length", 0, &g->size[1])))
+        return st;
+    memcpy(g->rot, along[axis], sizeof g->rot);
     return TN_OK;
 }
 
@@ -300,7 +345,8 @@ static tn_status read_link(body *b, const tni_ynode *links, const tni_ynode *ln)
     char name[TN_NAME_MAX], joint[TN_NAME_MAX] = "";
     double offset[3] = {0, 0, 0}, origin[3] = {0, 0, 0}, mass = 0, com[3] = {0, 0, 0};
     double inertia[6] = {0, 0, 0, 0, 0, 0};
-    double box_c[3] = {0, 0, 0}, box_s[3] = {0, 0, 0}, weight = b->damage_weight;
+    double weight = b->damage_weight;
+    geometry geom = {TN_GEOM_BOX, {0, 0, 0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
     int l = m->nlink, parent = -1, attach = 0, i, k, count;
     tn_status st;
 
@@ -338,9 +384,9 @@ static tn_status read_link(body *b, const tni_ynode *links, const tni_ynode *ln)
             origin[k] = (attach == 1 ? b->seg_end[parent][k] : 0.0) + offset[k] * b->H;
     }
     if ((st = tni_yaml_need(b->f, ln, "segment", &n, b->err)) ||
-        (st = read_segment(b, n, l, &mass, com, inertia, box_c, box_s)))
+        (st = read_segment(b, n, l, &mass, com, inertia, geom.center, geom.size)))
         return st;
-    if ((n = tni_yaml_get(ln, "box")) && (st = read_box(b, n, box_c, box_s)))
+    if ((n = tni_yaml_get(ln, "geometry")) && (st = read_geometry(b, n, &geom)))
         return st;
     if ((st = tni_yaml_key_nonnegative(b->f, ln, "damage_weight", 0, &weight, b->err)))
         return st;
@@ -348,8 +394,12 @@ static tn_status read_link(body *b, const tni_ynode *links, const tni_ynode *ln)
     if (tn_model_add_link(m, name, parent, l ? joint : NULL, origin, mass, com, inertia,
                           b->err) < 0)
         return at_node(b, ln, b->err ? b->err->code : TN_ERR_MODEL);
-    memcpy(m->link_box_center[l], box_c, sizeof box_c);
-    memcpy(m->link_box_size[l], box_s, sizeof box_s);
+    /* a box with no x edge is no geometry (docs: all 0) */
+    if ((geom.type != TN_GEOM_BOX || geom.size[0] > 0) &&
+        tn_model_add_geom(m, l, (tn_geom_type)geom.type, geom.center, geom.rot, geom.size,
+                          b->err) < 0)
+        return at_node(b, tni_yaml_get(ln, "geometry") ? tni_yaml_get(ln, "geometry") : ln,
+                       b->err ? b->err->code : TN_ERR_MODEL);
     m->link_damage_weight[l] = weight;
 
     if (l == 0)

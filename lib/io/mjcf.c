@@ -52,10 +52,47 @@ static void indent(FILE *f, int depth)
     fprintf(f, "%*s", 2 * depth, "");
 }
 
-static int has_box(const tn_model *m, int l)
+/* Link l's contact geometries as MuJoCo geoms: a box by its half sizes, a sphere by its
+ * radius, a capsule by its segment's ends (fromto) and radius. The first is named after the
+ * link, the others after it with their number. */
+static void put_geoms(FILE *f, const tn_model *m, int l, int depth)
 {
-    const double *size = m->link_box_size[l];
-    return size[0] > 0 && size[1] > 0 && size[2] > 0;
+    int g, n = 0;
+    for (g = 0; g < m->ngeom; g++) {
+        const double *s = m->geom_size[g], *R = m->geom_rot[g], *c = m->geom_pos[g];
+        if (m->geom_link[g] != l ||
+            (m->geom_type[g] == TN_GEOM_BOX && !(s[0] > 0 && s[1] > 0 && s[2] > 0)))
+            continue;
+        indent(f, depth);
+        fputs("<geom name=\"", f);
+        put_name(f, m->link_name[l]);
+        if (n++ > 0)
+            fprintf(f, "_%d", n);
+        if (m->geom_type[g] == TN_GEOM_CAPSULE) {
+            double ends[6];
+            int k;
+            for (k = 0; k < 3; k++) {
+                ends[k] = c[k] - 0.5 * s[1] * R[3 * k + 2];
+                ends[3 + k] = c[k] + 0.5 * s[1] * R[3 * k + 2];
+            }
+            fputs("\" type=\"capsule\" fromto=\"", f);
+            put_vec(f, ends, 6, 1.0);
+            fprintf(f, "\" size=\"%.17g", s[0]);
+        } else {
+            fprintf(f, "\" type=\"%s\" pos=\"", m->geom_type[g] == TN_GEOM_BOX ? "box" : "sphere");
+            put_vec(f, c, 3, 1.0);
+            if (m->geom_type[g] == TN_GEOM_BOX && m->geom_rotated[g]) {
+                /* MuJoCo's xyaxes: the box's x and y axes in the body frame */
+                double xy[6] = {R[0], R[3], R[6], R[1], R[4], R[7]};
+                fputs("\" xyaxes=\"", f);
+                put_vec(f, xy, 6, 1.0);
+            }
+            fputs("\" size=\"", f);
+            put_vec(f, s, m->geom_type[g] == TN_GEOM_BOX ? 3 : 1,
+                    m->geom_type[g] == TN_GEOM_BOX ? 0.5 : 1.0);
+        }
+        fputs("\"/>\n", f);
+    }
 }
 
 static void put_link(FILE *f, const tn_model *m, const tn_scenario *sc, int l, int depth)
@@ -89,16 +126,7 @@ static void put_link(FILE *f, const tn_model *m, const tn_scenario *sc, int l, i
     /* MuJoCo's fullinertia order (xx yy zz xy xz yz) is tentou's */
     fprintf(f, "\" mass=\"%.17g\" fullinertia=\"%.17g %.17g %.17g %.17g %.17g %.17g\"/>\n",
             m->link_mass[l], I[0], I[1], I[2], I[3], I[4], I[5]);
-    if (has_box(m, l)) {
-        indent(f, depth + 1);
-        fputs("<geom name=\"", f);
-        put_name(f, m->link_name[l]);
-        fputs("\" type=\"box\" pos=\"", f);
-        put_vec(f, m->link_box_center[l], 3, 1.0);
-        fputs("\" size=\"", f);
-        put_vec(f, m->link_box_size[l], 3, 0.5);
-        fputs("\"/>\n", f);
-    }
+    put_geoms(f, m, l, depth + 1);
     for (p = 0; sc && p < sc->npush; p++)
         if (sc->push[p].link == l) {
             indent(f, depth + 1);

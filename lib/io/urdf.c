@@ -3,6 +3,7 @@
 #include "tentou/urdf.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -69,9 +70,62 @@ static void out_vec(sink *s, const double v[3])
     out(s, "%.17g %.17g %.17g", v[0], v[1], v[2]);
 }
 
+/* roll, pitch, yaw of rotation R (row-major), URDF's fixed-axis X-Y-Z: R = Rz(y) Ry(p) Rx(r) */
+static void out_rpy(sink *s, const double R[9])
+{
+    double pitch = asin(R[6] < -1 ? 1 : R[6] > 1 ? -1 : -R[6]), roll, yaw;
+    if (fabs(R[6]) < 1 - 1e-12) {
+        roll = atan2(R[7], R[8]);
+        yaw = atan2(R[3], R[0]);
+    } else { /* gimbal lock: the roll folds into the yaw */
+        roll = 0.0;
+        yaw = atan2(-R[1], R[4]);
+    }
+    out(s, "%.17g %.17g %.17g", roll + 0.0, pitch + 0.0, yaw + 0.0); /* no -0 */
+}
+
+/* one <visual> or <collision> element: a shape at centre c with axes R in the link frame */
+static void out_shape(sink *s, const char *what, const double c[3], const double R[9],
+                      const char *shape)
+{
+    out(s, "    <%s>\n      <origin xyz=\"", what);
+    out_vec(s, c);
+    out(s, "\" rpy=\"");
+    out_rpy(s, R);
+    out(s, "\"/>\n      <geometry>%s</geometry>\n    </%s>\n", shape, what);
+}
+
+/* Geometry g as visual and collision elements. URDF has no capsule: a capsule is written as
+ * what it is, its cylinder and the two spheres that end it. */
+static void out_geom(sink *s, const tn_model *m, int g)
+{
+    const double *sz = m->geom_size[g], *R = m->geom_rot[g], *c = m->geom_pos[g];
+    char shape[160];
+    int v, k;
+    for (v = 0; v < 2; v++) {
+        const char *what = v == 0 ? "visual" : "collision";
+        if (m->geom_type[g] == TN_GEOM_BOX)
+            snprintf(shape, sizeof shape, "<box size=\"%.17g %.17g %.17g\"/>", sz[0], sz[1], sz[2]);
+        else if (m->geom_type[g] == TN_GEOM_SPHERE)
+            snprintf(shape, sizeof shape, "<sphere radius=\"%.17g\"/>", sz[0]);
+        else
+            snprintf(shape, sizeof shape, "<cylinder radius=\"%.17g\" length=\"%.17g\"/>", sz[0],
+                     sz[1]);
+        out_shape(s, what, c, R, shape);
+        if (m->geom_type[g] == TN_GEOM_CAPSULE) {
+            snprintf(shape, sizeof shape, "<sphere radius=\"%.17g\"/>", sz[0]);
+            for (k = -1; k <= 1; k += 2) {
+                double e[3] = {c[0] + 0.5 * k * sz[1] * R[2], c[1] + 0.5 * k * sz[1] * R[5],
+                               c[2] + 0.5 * k * sz[1] * R[8]};
+                out_shape(s, what, e, R, shape);
+            }
+        }
+    }
+}
+
 static void out_link(sink *s, const tn_model *m, int l)
 {
-    const double *I = m->link_inertia[l], *size = m->link_box_size[l];
+    const double *I = m->link_inertia[l];
     int g;
     out(s, "  <link name=\"");
     out_name(s, m->link_name[l]);
@@ -81,15 +135,12 @@ static void out_link(sink *s, const tn_model *m, int l)
     out(s, "      <inertia ixx=\"%.17g\" ixy=\"%.17g\" ixz=\"%.17g\" iyy=\"%.17g\" iyz=\"%.17g\" "
            "izz=\"%.17g\"/>\n    </inertial>\n",
         I[0], I[3], I[4], I[1], I[5], I[2]);
-    /* a box with any zero edge is "no box" (tn_model: link_box_size) */
-    if (size[0] > 0 && size[1] > 0 && size[2] > 0)
-        for (g = 0; g < 2; g++) {
-            out(s, "    <%s>\n      <origin xyz=\"", g == 0 ? "visual" : "collision");
-            out_vec(s, m->link_box_center[l]);
-            out(s, "\" rpy=\"0 0 0\"/>\n      <geometry><box size=\"");
-            out_vec(s, size);
-            out(s, "\"/></geometry>\n    </%s>\n", g == 0 ? "visual" : "collision");
-        }
+    /* a box with a zero edge is flat: not written */
+    for (g = 0; g < m->ngeom; g++)
+        if (m->geom_link[g] == l && (m->geom_type[g] != TN_GEOM_BOX ||
+                                     (m->geom_size[g][0] > 0 && m->geom_size[g][1] > 0 &&
+                                      m->geom_size[g][2] > 0)))
+            out_geom(s, m, g);
     out(s, "  </link>\n");
 }
 

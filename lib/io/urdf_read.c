@@ -570,11 +570,15 @@ static tn_status build(reader *r, tn_model *m)
                               r->err);
         if (l < 0)
             return tni_xml_error(&r->f, u->el, r->err, "%s", r->err ? r->err->message : "bad link");
-        if (u->ngeom > 0)
+        if (u->ngeom > 0) {
+            double c[3], size[3];
             for (i = 0; i < 3; i++) {
-                m->link_box_center[l][i] = 0.5 * (u->lo[i] + u->hi[i]);
-                m->link_box_size[l][i] = u->hi[i] - u->lo[i];
+                c[i] = 0.5 * (u->lo[i] + u->hi[i]);
+                size[i] = u->hi[i] - u->lo[i];
             }
+            if (tn_model_add_geom(m, l, TN_GEOM_BOX, c, NULL, size, r->err) < 0)
+                return tni_xml_error(&r->f, u->el, r->err, "%s", r->err ? r->err->message : "");
+        }
         if (u->ngeom > 1)
             r->info->unions++;
         if (j && (st = add_joint(r, m, j, u)))

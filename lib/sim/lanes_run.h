@@ -19,10 +19,8 @@ typedef struct tnl_state {
     tw time;
     tw q[TN_MAX_NQ], v[TN_MAX_NV], qacc[TN_MAX_NV], qfrc[TN_MAX_NV];
     tw xfrc[TN_MAX_LINKS][6];
-    tw contact_anchor[TN_MAX_LINKS][TN_BOX_CORNERS][2];
-    tw_mask contact_stuck[TN_MAX_LINKS][TN_BOX_CORNERS];
-    tw contact_pos[TN_MAX_LINKS][TN_BOX_CORNERS][3];
-    tw contact_force[TN_MAX_LINKS][TN_BOX_CORNERS][3];
+    tw contact_anchor[TN_MAX_CONTACT_POINTS][2];
+    tw_mask contact_stuck[TN_MAX_CONTACT_POINTS];
     tw link_floor_force[TN_MAX_LINKS][3];
     tw qfrc_passive[TN_MAX_NV], qfrc_control[TN_MAX_NV];
     struct {
@@ -32,6 +30,7 @@ typedef struct tnl_state {
         tw D[TN_MAX_BODIES], u[TN_MAX_BODIES], acc[TN_MAX_BODIES][6], fext[TN_MAX_BODIES][6];
         tw kq[TN_MAX_NQ], sq[TN_MAX_NQ], sv[TN_MAX_NV], q0[TN_MAX_NQ], v0[TN_MAX_NV];
         tw step_start;
+        tw point_pos[TN_MAX_CONTACT_POINTS][3], point_fz[TN_MAX_CONTACT_POINTS];
     } work;
     /* the genome's part of the control, the rest of the input as the one-by-one episode's */
     tw kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
@@ -50,6 +49,16 @@ typedef struct tnl_state {
 
 #define TW_STATE tnl_state
 #define TW_LANE_INPUT 1
+/* the lanes keep no contact list: the episode needs only the links' floor forces */
+static inline void tw_contact_list_clear(tnl_state *s)
+{
+    (void)s;
+}
+static inline void tw_record_contact(const tn_model *m, tnl_state *s, int g, int k,
+                                     const tw p[3], const tw f[3], tw_mask pushing)
+{
+    (void)m; (void)s; (void)g; (void)k; (void)p; (void)f; (void)pushing;
+}
 #include "engine/stage_step.h"
 
 /* One RK4 step (tn_step); the kinematics of s->q, s->v are current. Returns the lanes whose
@@ -111,12 +120,12 @@ static void lanes_load(const tn_scenario *sc, tnl_state *s, const tnl_source *sr
         s->kp[i][lane] = genes[i];
         s->target[i][lane] = genes[m->ndof + i];
     }
+    for (k = 0; k < m->npoint; k++) {
+        s->contact_anchor[k][0][lane] = sc->start_anchor[k][0];
+        s->contact_anchor[k][1][lane] = sc->start_anchor[k][1];
+        s->contact_stuck[k][lane] = sc->start_stuck[k] ? -1 : 0;
+    }
     for (l = 0; l < m->nlink; l++) {
-        for (k = 0; k < TN_BOX_CORNERS; k++) {
-            s->contact_anchor[l][k][0][lane] = sc->start_anchor[l][k][0];
-            s->contact_anchor[l][k][1][lane] = sc->start_anchor[l][k][1];
-            s->contact_stuck[l][k][lane] = sc->start_stuck[l][k] ? -1 : 0;
-        }
         for (k = 0; k < 3; k++)
             s->link_floor_force[l][k][lane] = 0.0;
         s->peak[l][lane] = 0.0;

@@ -55,14 +55,16 @@ static tn_status check_stability(const tn_scenario *sc, tn_error *err)
                                 "or the step", what, m->dof_name[j], h, kmax, cmax, I);
         }
     }
-    /* the floor: four corners on the lightest boxed link's own mass (a necessary condition; a
-     * box turning about its joint can be stiffer still, which the step reports as non-finite) */
+    /* the floor: four points on the lightest link with contact geometry, on its own mass (a
+     * necessary condition; a link turning about its joint can be stiffer still, which the
+     * step reports as non-finite) */
     if (m->opt.floor_enabled) {
-        int light = -1;
-        for (j = 0; j < m->nlink; j++)
-            if (m->link_box_size[j][0] > 0 && m->link_mass[j] > 0 &&
-                (light < 0 || m->link_mass[j] < m->link_mass[light]))
+        int light = -1, g;
+        for (g = 0; g < m->ngeom; g++) {
+            j = m->geom_link[g];
+            if (m->link_mass[j] > 0 && (light < 0 || m->link_mass[j] < m->link_mass[light]))
                 light = j;
+        }
         if (light >= 0) {
             double mass = m->link_mass[light];
             if (h * sqrt(4 * m->opt.floor_stiffness / mass) > 2.6 ||

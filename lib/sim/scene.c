@@ -32,9 +32,22 @@ void tn_scene_link_color(const tn_model *m, int link, float rgb[3])
     rgb[2] = c[2];
 }
 
+/* the full edges of geometry g's box along its own axes: a box's, or the box around a sphere
+ * or a capsule */
+static void geom_box(const tn_model *m, int g, double size[3])
+{
+    const double *s = m->geom_size[g];
+    if (m->geom_type[g] == TN_GEOM_BOX) {
+        memcpy(size, s, 3 * sizeof(double));
+        return;
+    }
+    size[0] = size[1] = 2 * s[0];
+    size[2] = 2 * s[0] + (m->geom_type[g] == TN_GEOM_CAPSULE ? s[1] : 0.0);
+}
+
 tn_status tn_scene_build(const tn_model *m, const tn_state *s, tn_scene *sc, tn_error *err)
 {
-    int l;
+    int g;
     double ext;
     if (!m || !s || !sc)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "scene: model, state and scene are required");
@@ -42,15 +55,20 @@ tn_status tn_scene_build(const tn_model *m, const tn_state *s, tn_scene *sc, tn_
     sc->time = s->time;
     sc->nbox = 0;
     sc->ncontact = 0;
-    for (l = 0; l < m->nlink; l++) {
+    for (g = 0; g < m->ngeom; g++) {
         tn_scene_box *b;
-        const double *sz = m->link_box_size[l];
+        double sz[3];
+        int l = m->geom_link[g];
+        geom_box(m, g, sz);
         if (!(sz[0] > 0 && sz[1] > 0 && sz[2] > 0))
-            continue; /* a link without a box (a massless connector) is not drawn */
+            continue; /* a flat box is not drawn */
         b = &sc->box[sc->nbox++];
         b->link = l;
-        tn_point_world(m, s, l, m->link_box_center[l], b->center);
-        memcpy(b->rot, s->link_rot[l], sizeof b->rot);
+        tn_point_world(m, s, l, m->geom_pos[g], b->center);
+        if (m->geom_rotated[g])
+            tni_mat_mul(s->link_rot[l], m->geom_rot[g], b->rot);
+        else
+            memcpy(b->rot, s->link_rot[l], sizeof b->rot);
         memcpy(b->size, sz, sizeof b->size);
         tn_scene_link_color(m, l, b->color);
     }
@@ -160,14 +178,15 @@ tn_status tn_bounds_add_trajectory(tn_bounds *b, const tn_model *m, tn_state *s,
         memset(s->v, 0, sizeof(double) * (size_t)m->nv);
         tn_kinematics(m, s);
         for (l = 0; l < m->nlink; l++) {
-            const double *sz = m->link_box_size[l];
+            double c[3], sz[3];
+            tn_model_link_bounds(m, l, c, sz);
             if (!(sz[0] > 0 && sz[1] > 0 && sz[2] > 0))
                 continue;
             for (k = 0; k < 8; k++) {
                 double local[3], w[3];
                 int a;
                 for (a = 0; a < 3; a++)
-                    local[a] = m->link_box_center[l][a] + ((k >> a) & 1 ? 0.5 : -0.5) * sz[a];
+                    local[a] = c[a] + ((k >> a) & 1 ? 0.5 : -0.5) * sz[a];
                 tn_point_world(m, s, l, local, w);
                 tn_bounds_add_point(b, w);
             }

@@ -98,15 +98,17 @@ void tni_stance_pose(const tn_scenario *sc, tn_state *s)
         return;
     if (sc->feet[0] >= 0 && sc->feet[1] >= 0) {
         /* centre the feet on the origin */
-        double c0[3], c1[3];
-        tn_point_world(m, s, sc->feet[0], m->link_box_center[sc->feet[0]], c0);
-        tn_point_world(m, s, sc->feet[1], m->link_box_center[sc->feet[1]], c1);
+        double b0[3], b1[3], c0[3], c1[3], size[3];
+        tn_model_link_bounds(m, sc->feet[0], b0, size);
+        tn_model_link_bounds(m, sc->feet[1], b1, size);
+        tn_point_world(m, s, sc->feet[0], b0, c0);
+        tn_point_world(m, s, sc->feet[1], b1, c1);
         s->q[0] -= 0.5 * (c0[0] + c1[0]);
         s->q[1] -= 0.5 * (c0[1] + c1[1]);
         tn_kinematics(m, s);
     }
-    if (m->opt.floor_enabled) {
-        s->q[2] += m->opt.floor_height - tni_lowest_corner(m, s);
+    if (m->opt.floor_enabled && m->ngeom > 0) {
+        s->q[2] += m->opt.floor_height - tni_lowest_point(m, s);
         tn_kinematics(m, s);
     }
 }

@@ -93,7 +93,8 @@ static void set_push(const tn_study *st, const tn_fall_values *fv, const tn_scen
     double az = fv->v[TN_VAR_PUSH_AZIMUTH] * DEG, mag = fv->v[TN_VAR_PUSH_MAGNITUDE];
     double dx = cos(az), dy = sin(az);
     int l = tn_model_link_index(m, st->text[(int)fv->v[TN_VAR_PUSH_LINK]]);
-    const double *c = m->link_box_center[l];
+    double c[3], size[3];
+    tn_model_link_bounds(m, l, c, size);
     if (st->base.npush == 0)
         p->start = 0.0;
     p->link = l;
@@ -108,7 +109,7 @@ static void set_push(const tn_study *st, const tn_fall_values *fv, const tn_scen
         p->point[0] = c[0] + ct * rx - sn * ry;
         p->point[1] = c[1] + sn * rx + ct * ry;
     } else { /* from the box centre against the force, out to the box's side */
-        double hx = 0.5 * m->link_box_size[l][0], hy = 0.5 * m->link_box_size[l][1], t = 0.0;
+        double hx = 0.5 * size[0], hy = 0.5 * size[1], t = 0.0;
         if (hx > 0 && hy > 0)
             t = fabs(dx) * hy > fabs(dy) * hx ? hx / fabs(dx) : hy / fabs(dy);
         p->point[0] = c[0] - t * dx;

@@ -13,7 +13,7 @@ PyObject *tnp_field_view(PyObject *owner, void *base, const tn_model *m, const t
         if (strcmp(f->name, name))
             continue;
         dims[0] = f->rows == ROWS_LINK ? m->nlink : f->rows == ROWS_DOF ? m->ndof
-                : f->rows == ROWS_NQ ? m->nq : m->nv;
+                : f->rows == ROWS_NQ ? m->nq : f->rows == ROWS_GEOM ? m->ngeom : m->nv;
         if (f->cols)
             dims[ndim++] = f->cols;
         if (f->cols2)

@@ -8,7 +8,7 @@
 #include "core.h"
 
 /* rows of a field: by the model's counts */
-enum { ROWS_LINK, ROWS_DOF, ROWS_NQ, ROWS_NV };
+enum { ROWS_LINK, ROWS_DOF, ROWS_NQ, ROWS_NV, ROWS_GEOM };
 
 typedef struct tnp_field {
     const char *name;

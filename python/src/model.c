@@ -12,8 +12,6 @@ static const tnp_field model_fields[] = {
     MODEL_FIELD(link_mass, 'd', ROWS_LINK, 0, 0),
     MODEL_FIELD(link_com, 'd', ROWS_LINK, 3, 0),
     MODEL_FIELD(link_inertia, 'd', ROWS_LINK, 6, 0),
-    MODEL_FIELD(link_box_center, 'd', ROWS_LINK, 3, 0),
-    MODEL_FIELD(link_box_size, 'd', ROWS_LINK, 3, 0),
     MODEL_FIELD(link_damage_weight, 'd', ROWS_LINK, 0, 0),
     MODEL_FIELD(link_dof_adr, 'i', ROWS_LINK, 0, 0),
     MODEL_FIELD(link_dof_num, 'i', ROWS_LINK, 0, 0),
@@ -26,6 +24,11 @@ static const tnp_field model_fields[] = {
     MODEL_FIELD(dof_limit_stiffness, 'd', ROWS_DOF, 0, 0),
     MODEL_FIELD(dof_limit_damping, 'd', ROWS_DOF, 0, 0),
     MODEL_FIELD(dof_torque_limit, 'd', ROWS_DOF, 0, 0),
+    MODEL_FIELD(geom_type, 'i', ROWS_GEOM, 0, 0),
+    MODEL_FIELD(geom_link, 'i', ROWS_GEOM, 0, 0),
+    MODEL_FIELD(geom_pos, 'd', ROWS_GEOM, 3, 0),
+    MODEL_FIELD(geom_rot, 'd', ROWS_GEOM, 3, 3),
+    MODEL_FIELD(geom_size, 'd', ROWS_GEOM, 3, 0),
     {NULL, 0, 0, 0, 0, 0},
 };
 
