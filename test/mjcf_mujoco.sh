@@ -70,6 +70,23 @@ for name in ("pelvis", "head"):
 assert float(mj["pelvis"]) < float(mj["head"])
 PYEOF
 
+# spheres and capsules as MuJoCo's own: a body choosing its geometry per link
+"$T" mjcf test/data/geometry.yaml -o "$dir/shapes.xml" || fail "mjcf of geometry.yaml"
+"$PY" - "$dir/shapes.xml" <<'PYEOF' || fail "shapes"
+import sys, mujoco, numpy as np
+m = mujoco.MjModel.from_xml_path(sys.argv[1])
+g = {m.geom(i).name: i for i in range(m.ngeom)}
+T = mujoco.mjtGeom
+assert m.geom_type[g["base"]] == T.mjGEOM_SPHERE and np.isclose(m.geom_size[g["base"]][0], 0.06)
+# the capsule along the link's x: half length 0.15, radius 0.04, its axis turned onto x
+assert m.geom_type[g["arm"]] == T.mjGEOM_CAPSULE
+assert np.allclose(m.geom_size[g["arm"]][:2], [0.04, 0.15])
+R = np.zeros(9); mujoco.mju_quat2Mat(R, m.geom_quat[g["arm"]])
+assert np.allclose(abs(R.reshape(3, 3)[:, 2]), [1, 0, 0]), R
+assert m.geom_type[g["hand"]] == T.mjGEOM_BOX and np.allclose(m.geom_size[g["hand"]], [0.01, 0.02, 0.03])
+print("shapes: a sphere, a capsule and boxes as MuJoCo geoms")
+PYEOF
+
 # bad use leaves no file
 "$T" mjcf models/humanoid.yaml 2> "$dir/err" && fail "no -o accepted"
 grep -q "needs an output file" "$dir/err" || fail "no -o: $(cat "$dir/err")"

@@ -155,6 +155,48 @@ static void test_round_trip_exact(void **state)
     free(u);
 }
 
+/* Boxes turned in their link, spheres and capsules (written as their cylinders) read back as
+ * the same geometry table. */
+static void test_geometry_round_trip(void **state)
+{
+    static tn_model m, back;
+    /* a quarter turn about z, then 0.3 rad about x; a capsule's z along (0, 0.6, 0.8) */
+    const double c3 = cos(0.3), s3 = sin(0.3);
+    const double turned[9] = {0, -c3, s3, 1, 0, 0, 0, s3, c3};
+    const double tilted[9] = {1, 0, 0, 0, 0.8, 0.6, 0, -0.6, 0.8};
+    const double zero[3] = {0, 0, 0}, I[6] = {0.1, 0.1, 0.1, 0, 0, 0}, off[3] = {0, 0, -0.3};
+    const double pb[3] = {0.01, 0.02, 0.03}, sb[3] = {0.3, 0.2, 0.1}, ps[3] = {0.1, 0, 0.05};
+    const double ss[3] = {0.04, 0, 0}, pc[3] = {0, 0, -0.15}, sc[3] = {0.03, 0.2, 0};
+    char path[] = "/tmp/tn_urdf_geomXXXXXX";
+    tn_error err;
+    int fd = mkstemp(path), g, k;
+    (void)state;
+    assert_true(fd >= 0);
+    close(fd);
+    tn_model_init(&m, "shapes", 1);
+    assert_int_equal(tn_model_add_link(&m, "base", -1, NULL, zero, 2, zero, I, &err), 0);
+    assert_int_equal(tn_model_add_link(&m, "arm", 0, "shoulder", off, 1, pc, I, &err), 1);
+    assert_int_equal(tn_model_add_dof(&m, "shoulder_y", TN_AXIS_Y, 1, "flexion", &err), 0);
+    assert_int_equal(tn_model_add_geom(&m, 0, TN_GEOM_BOX, pb, turned, sb, &err), 0);
+    assert_int_equal(tn_model_add_geom(&m, 0, TN_GEOM_SPHERE, ps, NULL, ss, &err), 1);
+    assert_int_equal(tn_model_add_geom(&m, 1, TN_GEOM_CAPSULE, pc, tilted, sc, &err), 2);
+    assert_int_equal(tn_model_finish(&m, &err), TN_OK);
+    assert_int_equal(tn_urdf_write(&m, path, &err), TN_OK);
+    assert_int_equal(tn_urdf_load(&back, path, NULL, NULL, &err), TN_OK);
+    unlink(path);
+    assert_int_equal(back.ngeom, 3);
+    for (g = 0; g < 3; g++) {
+        assert_int_equal(back.geom_type[g], m.geom_type[g]);
+        assert_int_equal(back.geom_link[g], m.geom_link[g]);
+        for (k = 0; k < 3; k++) {
+            assert_true(fabs(back.geom_pos[g][k] - m.geom_pos[g][k]) < 1e-15);
+            assert_true(back.geom_size[g][k] == m.geom_size[g][k]);
+        }
+        for (k = 0; k < 9; k++)
+            assert_true(fabs(back.geom_rot[g][k] - m.geom_rot[g][k]) < 1e-15);
+    }
+}
+
 static void test_buffer_sizing(void **state)
 {
     static tn_model m;
@@ -288,6 +330,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_structure),
         cmocka_unit_test(test_round_trip_exact),
+        cmocka_unit_test(test_geometry_round_trip),
         cmocka_unit_test(test_buffer_sizing),
         cmocka_unit_test(test_name_clash_and_escaping),
         cmocka_unit_test(test_file_output),

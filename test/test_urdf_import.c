@@ -26,6 +26,8 @@ static void near(double got, double want)
     }
 }
 
+static void expect(const char *file, tn_status code, int line, const char *words);
+
 static void test_small_robot(void **state)
 {
     tn_model *m = &model;
@@ -82,34 +84,72 @@ static void test_small_robot(void **state)
     near(m->dof_range[spin][1], 3.141592653589793);
     near(m->dof_torque_limit[spin], 0.0);
 
-    /* boxes: the base's box and the sensor's sphere under one box; the leg's cylinder and the
-     * wheel's mesh (a 0.2 m cube's corners) by their bounding boxes */
-    {
-        double c[3][3], size[3][3];
-        tn_model_link_bounds(m, base, c[0], size[0]);
-        tn_model_link_bounds(m, leg, c[1], size[1]);
-        tn_model_link_bounds(m, wheel, c[2], size[2]);
-        near(c[0][0], 0.15);
-        near(c[0][2], 0.025);
-        near(size[0][0], 0.7);
-        near(size[0][1], 0.3);
-        near(size[0][2], 0.25);
-        near(c[1][2], -0.2);
-        near(size[1][0], 0.1);
-        near(size[1][1], 0.1);
-        near(size[1][2], 0.4);
-        near(size[2][0], 0.2);
-        near(size[2][2], 0.2);
-        near(c[2][0], 0.0);
-    }
+    /* geometry: the base's box and the sensor's sphere (carried over with it) exactly, the
+     * leg's cylinder as a capsule along its own z (the root's z), the wheel's mesh (a 0.2 m
+     * cube's corners) as its bounding box */
+    assert_int_equal(m->ngeom, 4);
+    assert_int_equal(m->geom_type[0], TN_GEOM_BOX);
+    assert_int_equal(m->geom_link[0], base);
+    near(m->geom_size[0][0], 0.4);
+    near(m->geom_size[0][1], 0.3);
+    near(m->geom_size[0][2], 0.2);
+    assert_int_equal(m->geom_rotated[0], 0);
+    assert_int_equal(m->geom_type[1], TN_GEOM_SPHERE);
+    assert_int_equal(m->geom_link[1], base);
+    near(m->geom_pos[1][0], 0.45);
+    near(m->geom_pos[1][2], 0.1);
+    near(m->geom_size[1][0], 0.05);
+    assert_int_equal(m->geom_type[2], TN_GEOM_CAPSULE);
+    assert_int_equal(m->geom_link[2], leg);
+    near(m->geom_pos[2][2], -0.2);
+    near(m->geom_size[2][0], 0.05);
+    near(m->geom_size[2][1], 0.4);
+    near(m->geom_rot[2][2], 0.0); /* its axis, the third column: the root's z */
+    near(m->geom_rot[2][5], 0.0);
+    near(m->geom_rot[2][8], 1.0);
+    assert_int_equal(m->geom_type[3], TN_GEOM_BOX);
+    assert_int_equal(m->geom_link[3], wheel);
+    near(m->geom_size[3][0], 0.2);
+    near(m->geom_size[3][2], 0.2);
+    near(m->geom_pos[3][0], 0.0);
     assert_int_equal(info.merged, 1);
     assert_int_equal(info.boxes, 1);
     assert_int_equal(info.spheres, 1);
     assert_int_equal(info.cylinders, 1);
     assert_int_equal(info.meshes, 1);
-    assert_int_equal(info.unions, 1);
+    assert_int_equal(info.prismatic, 0);
+    printf("    %s\n", info.note);
     assert_non_null(strstr(info.note, "1 fixed joint merged into its parent;"));
-    assert_non_null(strstr(info.note, "bounding boxes: 1 mesh, 1 sphere, 1 cylinder"));
+    assert_non_null(strstr(info.note, "1 cylinder approximated by the capsule of the same radius "
+                                      "and length"));
+    assert_non_null(strstr(info.note, "1 mesh approximated by its bounding box"));
+}
+
+/* A prismatic joint slides: its axis turned by the joint's rpy onto the root's -y, limits in
+ * metres, effort in newtons, damping in N s/m; a slide without limits is refused. */
+static void test_prismatic(void **state)
+{
+    tn_model *m = &model;
+    tn_urdf_import info;
+    tn_error err;
+    int d;
+    (void)state;
+    assert_int_equal(tn_urdf_load(m, DIR "ok-slide.urdf", NULL, &info, &err), TN_OK);
+    assert_int_equal(m->ndof, 2);
+    d = tn_model_dof_index(m, "slide");
+    assert_true(d >= 0);
+    assert_int_equal(m->dof_type[d], TN_JOINT_PRISMATIC);
+    assert_int_equal(m->dof_axis[d], TN_AXIS_Y);
+    near(m->dof_sign[d], -1.0);
+    near(m->dof_range[d][0], -0.1);
+    near(m->dof_range[d][1], 0.25);
+    near(m->dof_start[d], 0.0);
+    near(m->dof_torque_limit[d], 120.0);
+    near(m->dof_damping[d], 3.0);
+    assert_int_equal(m->dof_type[tn_model_dof_index(m, "turn")], TN_JOINT_REVOLUTE);
+    assert_int_equal(info.prismatic, 1);
+    assert_non_null(strstr(info.note, "1 prismatic joint"));
+    expect(DIR "bad-slide.urdf", TN_ERR_SCHEMA, 9, "prismatic joint 'slide' needs a <limit>");
 }
 
 /* Each bad file: the status, the line and a column, and words of the message. */
@@ -171,6 +211,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_small_robot),
+        cmocka_unit_test(test_prismatic),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_too_many_links),
     };

@@ -1,8 +1,9 @@
 /* tentou: URDF import of a robot and export of a model, so that other tools (Pinocchio, MuJoCo, ROS) see the same body.
  *
  * Mapping. Every link becomes a URDF link with an inertial (mass, centre of mass, inertia about
- * the centre of mass in link axes) and, when it has a contact box, the same box as visual and
- * collision geometry. Every DOF becomes one revolute joint named after the DOF, about
+ * the centre of mass in link axes) and its contact geometries as visual and collision
+ * geometry (a capsule, which URDF lacks, as its cylinder, which tn_urdf_load reads back as
+ * the same capsule). Every DOF becomes one revolute joint named after the DOF, about
  * dof_sign * (unit X, Y or Z), with limits from dof_range. A joint of n > 1 DOFs becomes a chain
  * of n revolute joints through n - 1 massless intermediate links named "LINK__DOF" (the link
  * and the DOF that ends at it); only the first joint of the chain carries the offset, exactly
@@ -39,28 +40,31 @@ extern "C" {
 /* What an import merged and approximated, for the caller to tell the user. */
 typedef struct tn_urdf_import {
     int merged;      /* fixed joints whose child was merged into its parent */
-    int boxes;       /* box collision geometries (kept exactly, when one per link) */
-    int spheres;     /* sphere, cylinder and mesh collision geometries, each approximated ... */
-    int cylinders;   /* ... by its bounding box */
-    int meshes;
-    int unions;      /* links whose several geometries became one box around them all */
+    int prismatic;   /* prismatic joints (sliding DOFs) */
+    int boxes;       /* box collision geometries, kept exactly */
+    int spheres;     /* sphere collision geometries, kept exactly */
+    int cylinders;   /* cylinders, each approximated by the capsule of its radius and length */
+    int meshes;      /* meshes, each approximated by its bounding box */
     char note[400];  /* all of it in one sentence, e.g. "3 fixed joints merged into their
-                      * parents; approximated by their bounding boxes: 12 meshes" */
+                      * parents; 12 meshes approximated by their bounding boxes" */
 } tn_urdf_import;
 
 /* Reads the URDF at path into m (finished, floating root = the URDF's root link) and applies
- * the range table ranges_path (may be NULL). Mapping: every link below a revolute or
- * continuous joint becomes a tentou link with one DOF named after the joint; a fixed joint's
- * child is merged into its parent (masses, centres of mass and inertias combined exactly).
- * tentou's link frames are the URDF's turned to the root's axes at the zero pose, so every
- * joint axis must lie along the root's X, Y or Z axis there (most humanoids' do); q is the
- * URDF's joint angle. Joint limits give the range (a continuous joint gets [-pi, pi]), the
- * start angle is 0 clamped into it, effort gives dof_torque_limit, <dynamics damping> the
- * joint friction; limit springs are 0. Collision geometry becomes one contact box per link:
- * a box exactly, a sphere, a cylinder or a mesh (STL, OBJ or Collada, package:// names looked
- * up at and above the URDF's folder) by its bounding box, several geometries by the box around
- * them all; info (may be NULL) counts what was merged and approximated. Errors name the file,
- * line and column of the element at fault. On failure m is left empty. */
+ * the range table ranges_path (may be NULL). Mapping: every link below a revolute,
+ * continuous or prismatic joint becomes a tentou link with one DOF named after the joint (a
+ * prismatic one slides: TN_JOINT_PRISMATIC); a fixed joint's child is merged into its parent
+ * (masses, centres of mass and inertias combined exactly, its collision geometry carried
+ * over). tentou's link frames are the URDF's turned to the root's axes at the zero pose, so
+ * every joint axis must lie along the root's X, Y or Z axis there (most humanoids' do); q is
+ * the URDF's joint angle or slide. Joint limits give the range (a continuous joint gets
+ * [-pi, pi]; a prismatic one's are metres), the start is 0 clamped into it, effort gives
+ * dof_torque_limit (N m, or N for a slide), <dynamics damping> the joint friction; limit
+ * springs are 0. Each <collision> becomes a contact geometry of its link: a box (turned as
+ * the URDF turns it) and a sphere exactly, a cylinder as the capsule of the same radius and
+ * length (the cylinder capped by two half spheres), a mesh (STL, OBJ or Collada, package://
+ * names looked up at and above the URDF's folder) as its bounding box in the link's axes; info
+ * (may be NULL) counts what was merged and approximated. Errors name the file, line and
+ * column of the element at fault. On failure m is left empty. */
 TN_API tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
                               tn_urdf_import *info, tn_error *err);
 

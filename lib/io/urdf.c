@@ -96,12 +96,15 @@ static void out_shape(sink *s, const char *what, const double c[3], const double
 }
 
 /* Geometry g as visual and collision elements. URDF has no capsule: a capsule is written as
- * what it is, its cylinder and the two spheres that end it. */
+ * its cylinder (the same radius and length), which tentou's reader takes back as the same
+ * capsule; the comment says so to other readers. */
 static void out_geom(sink *s, const tn_model *m, int g)
 {
     const double *sz = m->geom_size[g], *R = m->geom_rot[g], *c = m->geom_pos[g];
     char shape[160];
-    int v, k;
+    int v;
+    if (m->geom_type[g] == TN_GEOM_CAPSULE)
+        out(s, "    <!-- a capsule: this cylinder capped by two half spheres of its radius -->\n");
     for (v = 0; v < 2; v++) {
         const char *what = v == 0 ? "visual" : "collision";
         if (m->geom_type[g] == TN_GEOM_BOX)
@@ -112,14 +115,6 @@ static void out_geom(sink *s, const tn_model *m, int g)
             snprintf(shape, sizeof shape, "<cylinder radius=\"%.17g\" length=\"%.17g\"/>", sz[0],
                      sz[1]);
         out_shape(s, what, c, R, shape);
-        if (m->geom_type[g] == TN_GEOM_CAPSULE) {
-            snprintf(shape, sizeof shape, "<sphere radius=\"%.17g\"/>", sz[0]);
-            for (k = -1; k <= 1; k += 2) {
-                double e[3] = {c[0] + 0.5 * k * sz[1] * R[2], c[1] + 0.5 * k * sz[1] * R[5],
-                               c[2] + 0.5 * k * sz[1] * R[8]};
-                out_shape(s, what, e, R, shape);
-            }
-        }
     }
 }
 

@@ -23,9 +23,14 @@ typedef struct ulink {
     int owner;          /* the tentou link that carries it */
     /* mass properties gathered into an owner: mass, first moment, inertia about P_owner */
     double mass, h[3], I[6];
-    double lo[3], hi[3]; /* bounding box of the owner's collision geometry (owner frame) */
-    int ngeom;
 } ulink;
+
+/* a collision geometry, in its owner's frame, until the owner is a tentou link */
+typedef struct ugeom {
+    int owner;                        /* the ulink that carries it */
+    int type;                         /* tn_geom_type */
+    double pos[3], rot[9], size[3];
+} ugeom;
 
 typedef struct ujoint {
     const tni_xel *el;
@@ -42,6 +47,8 @@ typedef struct reader {
     ulink *link;
     ujoint *joint;
     int *order;         /* links in depth-first order from the root */
+    int ngeom;
+    ugeom geom[TN_MAX_GEOMS];
 } reader;
 
 /* ---- numbers and poses ---- */
@@ -344,60 +351,56 @@ static int resolve_mesh(const reader *r, const char *uri, char *out, size_t size
     }
 }
 
-static void grow_box(ulink *o, const double Rg[9], const double pg[3], const double half[3])
+/* A collision element of link u as a geometry of its owner o: a box, a sphere exactly; a
+ * cylinder as the capsule of its radius and length (its cylinder capped by two half spheres);
+ * a mesh as its bounding box in o's frame. */
+static tn_status add_collision(reader *r, const ulink *u, const tni_xel *col, int owner)
 {
-    int c, i;
-    for (c = 0; c < 8; c++) {
-        double v[3], w[3];
-        for (i = 0; i < 3; i++)
-            v[i] = (c >> i & 1) ? half[i] : -half[i];
-        mat_vec(Rg, v, w);
-        for (i = 0; i < 3; i++) {
-            if (w[i] + pg[i] < o->lo[i]) o->lo[i] = w[i] + pg[i];
-            if (w[i] + pg[i] > o->hi[i]) o->hi[i] = w[i] + pg[i];
-        }
-    }
-}
-
-static tn_status add_collision(reader *r, const ulink *u, const tni_xel *col, ulink *o)
-{
+    static const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     const tni_xel *g = tni_xml_child(col, "geometry"), *s;
-    double Rc[9], pc[3], Rg[9], pg[3], half[3], v[3];
+    const ulink *o = &r->link[owner];
+    double Rc[9], pc[3];
+    ugeom *out;
     tn_status st;
     int i;
     if (!g || !g->child)
         return tni_xml_error(&r->f, col, r->err, "<collision> of link '%s' needs a <geometry>",
                              u->name);
     s = g->child;
+    if (r->ngeom >= TN_MAX_GEOMS)
+        return tni_xml_error(&r->f, col, r->err, "more than %d collision geometries "
+                             "(TN_MAX_GEOMS)", TN_MAX_GEOMS);
+    out = &r->geom[r->ngeom];
+    out->owner = owner;
     if ((st = origin(r, col, Rc, pc)))
         return st;
-    mat_mul(u->R, Rc, Rg);
-    mat_vec(u->R, pc, pg);
+    mat_mul(u->R, Rc, out->rot);
+    mat_vec(u->R, pc, out->pos);
     for (i = 0; i < 3; i++)
-        pg[i] += u->P[i] - o->P[i];
+        out->pos[i] += u->P[i] - o->P[i];
+    memset(out->size, 0, sizeof out->size);
     if (!strcmp(s->name, "box")) {
-        if ((st = numbers(r, s, "size", 3, 1, NULL, v)))
+        if ((st = numbers(r, s, "size", 3, 1, NULL, out->size)))
             return st;
-        for (i = 0; i < 3; i++)
-            half[i] = 0.5 * v[i];
+        out->type = TN_GEOM_BOX;
         r->info->boxes++;
     } else if (!strcmp(s->name, "sphere")) {
-        if ((st = numbers(r, s, "radius", 1, 1, NULL, v)))
+        if ((st = numbers(r, s, "radius", 1, 1, NULL, out->size)))
             return st;
-        half[0] = half[1] = half[2] = v[0];
+        out->type = TN_GEOM_SPHERE;
         r->info->spheres++;
     } else if (!strcmp(s->name, "cylinder")) {
-        if ((st = numbers(r, s, "radius", 1, 1, NULL, v)) ||
-            (st = numbers(r, s, "length", 1, 1, NULL, v + 1)))
+        if ((st = numbers(r, s, "radius", 1, 1, NULL, out->size)) ||
+            (st = numbers(r, s, "length", 1, 1, NULL, out->size + 1)))
             return st;
-        half[0] = half[1] = v[0];
-        half[2] = 0.5 * v[1];
+        out->type = TN_GEOM_CAPSULE; /* along the cylinder's own z, rot's third column */
         r->info->cylinders++;
     } else if (!strcmp(s->name, "mesh")) {
         static const double one[3] = {1, 1, 1};
         const char *uri = tni_xml_attr(s, "filename");
         char path[1024];
-        double scale[3];
+        double scale[3], lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+        double hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
         tn_error merr;
         if (!uri)
             return tni_xml_error(&r->f, s, r->err, "<mesh> needs a filename");
@@ -406,25 +409,33 @@ static tn_status add_collision(reader *r, const ulink *u, const tni_xel *col, ul
         if (!resolve_mesh(r, uri, path, sizeof path))
             return tni_xml_error(&r->f, s, r->err, "mesh '%s' not found (a package:// name "
                                  "is looked for at and above the URDF's folder)", uri);
-        if ((st = tni_mesh_bounds(path, scale, Rg, pg, o->lo, o->hi, &merr)))
+        if ((st = tni_mesh_bounds(path, scale, out->rot, out->pos, lo, hi, &merr)))
             /* a fault inside the mesh file is shown where it is */
             return merr.line > 0 ? tn_error_set(r->err, st, merr.file, merr.line, merr.column,
                                                 "%s (the mesh of link '%s', URDF line %d)",
                                                 merr.message, u->name, s->line)
                                  : tni_xml_error(&r->f, s, r->err, "mesh '%s': %s", uri,
                                                  merr.message);
+        for (i = 0; i < 3; i++) {
+            out->pos[i] = 0.5 * (lo[i] + hi[i]);
+            out->size[i] = hi[i] - lo[i];
+        }
+        memcpy(out->rot, identity, sizeof out->rot);
+        out->type = TN_GEOM_BOX;
         r->info->meshes++;
-        o->ngeom++;
-        return TN_OK;
     } else {
         return tni_xml_error(&r->f, s, r->err, "unknown geometry <%s> (box, sphere, cylinder "
                              "or mesh)", s->name);
     }
     for (i = 0; i < 3; i++)
-        if (!(half[i] >= 0))
+        if (!(out->size[i] >= 0) || !isfinite(out->size[i]))
             return tni_xml_error(&r->f, s, r->err, "<%s> has a negative size", s->name);
-    grow_box(o, Rg, pg, half);
-    o->ngeom++;
+    if (out->type != TN_GEOM_BOX && !(out->size[0] > 0))
+        return tni_xml_error(&r->f, s, r->err, "<%s> needs a positive radius", s->name);
+    /* a box of no extent at all (a mesh of one point) is nothing to touch with */
+    if (out->type == TN_GEOM_BOX && !(out->size[0] > 0 || out->size[1] > 0 || out->size[2] > 0))
+        return TN_OK;
+    r->ngeom++;
     return TN_OK;
 }
 
@@ -436,7 +447,7 @@ static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink 
     const tni_xel *dyn = tni_xml_child(j->el, "dynamics");
     static const double xaxis[3] = {1, 0, 0};
     double a[3], w[3], n, lo = -TNI_PI, hi = TNI_PI, effort = 0, damping = 0;
-    int k, best = 0, d;
+    int k, best = 0, d, prismatic = !strcmp(j->type, "prismatic");
     tn_status st;
     if (ax && (st = numbers(r, ax, "xyz", 3, 0, xaxis, a)))
         return st;
@@ -453,12 +464,13 @@ static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink 
             best = k;
     if (fabs(w[best]) < 1 - AXIS_TOLERANCE)
         return tni_xml_error(&r->f, ax ? ax : j->el, r->err,
-                             "joint '%s' turns about (%.6g, %.6g, %.6g) in the root's frame at "
-                             "the zero pose: tentou's joints turn about its X, Y or Z axis",
-                             j->name, w[0], w[1], w[2]);
-    if (!strcmp(j->type, "revolute")) {
+                             "joint '%s' %s (%.6g, %.6g, %.6g) in the root's frame at the zero "
+                             "pose: tentou's joints %s its X, Y or Z axis", j->name,
+                             prismatic ? "slides along" : "turns about", w[0], w[1], w[2],
+                             prismatic ? "slide along" : "turn about");
+    if (!strcmp(j->type, "revolute") || prismatic) {
         if (!lim)
-            return tni_xml_error(&r->f, j->el, r->err, "revolute joint '%s' needs a <limit>",
+            return tni_xml_error(&r->f, j->el, r->err, "%s joint '%s' needs a <limit>", j->type,
                                  j->name);
         if ((st = numbers(r, lim, "lower", 1, 1, NULL, &lo)) ||
             (st = numbers(r, lim, "upper", 1, 1, NULL, &hi)))
@@ -474,7 +486,9 @@ static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink 
         return st;
     if (damping < 0)
         return tni_xml_error(&r->f, dyn, r->err, "joint '%s' has a negative damping", j->name);
-    d = tn_model_add_dof(m, j->name, (tn_axis)best, w[best] > 0 ? 1.0 : -1.0, j->type, r->err);
+    /* a slide's limits are metres, its effort newtons and its damping N s/m: tentou's units */
+    d = tn_model_add_joint_dof(m, j->name, prismatic ? TN_JOINT_PRISMATIC : TN_JOINT_REVOLUTE,
+                               (tn_axis)best, w[best] > 0 ? 1.0 : -1.0, j->type, r->err);
     if (d < 0)
         return tni_xml_error(&r->f, j->el, r->err, "%s", r->err ? r->err->message : "bad joint");
     m->dof_range[d][0] = lo;
@@ -500,15 +514,14 @@ static tn_status assign_owners(reader *r, int *nown)
         } else if (!strcmp(j->type, "fixed")) {
             u->owner = r->link[j->parent].owner;
             r->info->merged++;
-        } else if (!strcmp(j->type, "revolute") || !strcmp(j->type, "continuous")) {
+        } else if (!strcmp(j->type, "revolute") || !strcmp(j->type, "continuous") ||
+                   !strcmp(j->type, "prismatic")) {
             u->owner = r->order[k];
             ++*nown;
-        } else if (!strcmp(j->type, "prismatic")) {
-            return tni_xml_error(&r->f, j->el, r->err, "joint '%s' is prismatic: tentou reads "
-                                 "revolute, continuous and fixed joints", j->name);
+            r->info->prismatic += !strcmp(j->type, "prismatic");
         } else {
             return tni_xml_error(&r->f, j->el, r->err, "joint '%s' has type '%s' (revolute, "
-                                 "continuous or fixed)", j->name, j->type);
+                                 "continuous, prismatic or fixed)", j->name, j->type);
         }
     }
     if (*nown > TN_MAX_LINKS)
@@ -525,19 +538,12 @@ static tn_status build(reader *r, tn_model *m)
     if ((st = assign_owners(r, &nown)))
         return st;
     for (k = 0; k < r->nlink; k++) {
-        ulink *u = &r->link[r->order[k]];
-        for (i = 0; i < 3; i++) {
-            u->lo[i] = HUGE_VAL;
-            u->hi[i] = -HUGE_VAL;
-        }
-    }
-    for (k = 0; k < r->nlink; k++) {
         ulink *u = &r->link[r->order[k]], *o = &r->link[u->owner];
         const tni_xel *c;
         if ((st = add_inertial(r, u, o)))
             return st;
         for (c = tni_xml_child(u->el, "collision"); c; c = tni_xml_next(c))
-            if ((st = add_collision(r, u, c, o)))
+            if ((st = add_collision(r, u, c, u->owner)))
                 return st;
     }
     tn_model_init(m, rname ? rname : "", 1);
@@ -570,17 +576,14 @@ static tn_status build(reader *r, tn_model *m)
                               r->err);
         if (l < 0)
             return tni_xml_error(&r->f, u->el, r->err, "%s", r->err ? r->err->message : "bad link");
-        if (u->ngeom > 0) {
-            double c[3], size[3];
-            for (i = 0; i < 3; i++) {
-                c[i] = 0.5 * (u->lo[i] + u->hi[i]);
-                size[i] = u->hi[i] - u->lo[i];
+        for (i = 0; i < r->ngeom; i++)
+            if (r->geom[i].owner == li) {
+                const ugeom *g = &r->geom[i];
+                if (tn_model_add_geom(m, l, (tn_geom_type)g->type, g->pos, g->rot, g->size,
+                                      r->err) < 0)
+                    return tni_xml_error(&r->f, u->el, r->err, "%s",
+                                         r->err ? r->err->message : "bad geometry");
             }
-            if (tn_model_add_geom(m, l, TN_GEOM_BOX, c, NULL, size, r->err) < 0)
-                return tni_xml_error(&r->f, u->el, r->err, "%s", r->err ? r->err->message : "");
-        }
-        if (u->ngeom > 1)
-            r->info->unions++;
         if (j && (st = add_joint(r, m, j, u)))
             return st;
     }
@@ -591,30 +594,25 @@ static tn_status build(reader *r, tn_model *m)
 
 static void write_note(tn_urdf_import *in)
 {
-    int n = 0, k = 0;
+    int n = 0;
     n = snprintf(in->note, sizeof in->note, "%d fixed joint%s merged into %s parent%s",
                  in->merged, in->merged == 1 ? "" : "s", in->merged == 1 ? "its" : "their",
                  in->merged == 1 ? "" : "s");
     if (in->boxes + in->meshes + in->spheres + in->cylinders == 0)
         n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; no collision geometry: no "
                       "link touches the floor");
-    if (in->meshes + in->spheres + in->cylinders > 0) {
-        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; approximated by their "
-                      "bounding boxes:");
-        if (in->meshes)
-            n += snprintf(in->note + n, sizeof in->note - (size_t)n, "%s %d mesh%s", k++ ? "," : "",
-                          in->meshes, in->meshes == 1 ? "" : "es");
-        if (in->spheres)
-            n += snprintf(in->note + n, sizeof in->note - (size_t)n, "%s %d sphere%s",
-                          k++ ? "," : "", in->spheres, in->spheres == 1 ? "" : "s");
-        if (in->cylinders)
-            n += snprintf(in->note + n, sizeof in->note - (size_t)n, "%s %d cylinder%s",
-                          k++ ? "," : "", in->cylinders, in->cylinders == 1 ? "" : "s");
-    }
-    if (in->unions > 0 && (size_t)n < sizeof in->note)
-        snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d link%s with several collision "
-                 "geometries get%s one box around them all", in->unions,
-                 in->unions == 1 ? "" : "s", in->unions == 1 ? "s" : "");
+    if (in->prismatic > 0 && (size_t)n < sizeof in->note)
+        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d prismatic joint%s",
+                      in->prismatic, in->prismatic == 1 ? "" : "s");
+    if (in->cylinders > 0 && (size_t)n < sizeof in->note)
+        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d cylinder%s approximated "
+                      "by the capsule%s of the same radius and length (the cylinder capped by "
+                      "half spheres)", in->cylinders, in->cylinders == 1 ? "" : "s",
+                      in->cylinders == 1 ? "" : "s");
+    if (in->meshes > 0 && (size_t)n < sizeof in->note)
+        snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d mesh%s approximated by %s "
+                 "bounding box%s", in->meshes, in->meshes == 1 ? "" : "es",
+                 in->meshes == 1 ? "its" : "their", in->meshes == 1 ? "" : "es");
 }
 
 tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
