@@ -20,7 +20,42 @@
 #define SCENARIO "models/scenarios/paper-push.yaml"
 #define MAXG 40
 
-static tn_scenario elderly, adult, coarse;
+static tn_scenario elderly, adult, coarse, round_body;
+
+/* The elderly scenario's body with round limbs: the head a sphere, each arm and leg segment
+ * the capsule along its box's longest edge (the feet stay boxes, to stand on), settled anew. */
+static tn_status make_round(tn_error *err)
+{
+    static const double along[3][9] = {{0, 0, 1, 1, 0, 0, 0, 1, 0},
+                                       {0, 1, 0, 0, 0, 1, 1, 0, 0},
+                                       {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+    tn_model *m = &round_body.model;
+    tn_status st;
+    int g;
+    round_body = elderly;
+    for (g = 0; g < m->ngeom; g++) {
+        const char *name = m->link_name[m->geom_link[g]];
+        double *s = m->geom_size[g];
+        int a = s[0] > s[1] ? (s[0] > s[2] ? 0 : 2) : (s[1] > s[2] ? 1 : 2);
+        double r = 0.5 * (s[(a + 1) % 3] > s[(a + 2) % 3] ? s[(a + 1) % 3] : s[(a + 2) % 3]);
+        if (strstr(name, "foot") || !strcmp(name, "pelvis") || !strcmp(name, "torso"))
+            continue;
+        if (!strcmp(name, "head")) {
+            m->geom_type[g] = TN_GEOM_SPHERE;
+            s[0] = 0.5 * s[a];
+            s[1] = s[2] = 0;
+            continue;
+        }
+        m->geom_type[g] = TN_GEOM_CAPSULE;
+        memcpy(m->geom_rot[g], along[a], sizeof along[a]);
+        s[1] = s[a] > 2 * r ? s[a] - 2 * r : 0;
+        s[0] = r;
+        s[2] = 0;
+    }
+    if ((st = tn_model_finish(m, err)))
+        return st;
+    return tn_scenario_prepare(&round_body, err);
+}
 
 static int setup(void **ctx)
 {
@@ -29,7 +64,7 @@ static int setup(void **ctx)
     if (tn_scenario_load(&elderly, SCENARIO, "models/ranges/elderly-65-85.yaml", &err) != TN_OK ||
         tn_scenario_prepare(&elderly, &err) != TN_OK ||
         tn_scenario_load(&adult, SCENARIO, "models/ranges/adult-30-50.yaml", &err) != TN_OK ||
-        tn_scenario_prepare(&adult, &err) != TN_OK) {
+        tn_scenario_prepare(&adult, &err) != TN_OK || make_round(&err) != TN_OK) {
         char buf[600];
         tn_error_format(&err, buf, sizeof buf);
         fprintf(stderr, "%s\n", buf);
@@ -126,6 +161,30 @@ static void match_scalar(void **ctx)
     printf("    13 falls, D from %.1f to %.1f, identical to the one-by-one path (%s)\n", d[0],
            d[12], tn_fitness_path(f));
     assert_int_equal(distinct, 12);
+    tn_fitness_free(f);
+}
+
+/* the same with spheres and capsules, whose friction anchors roll: 13 genomes, every one
+ * falling onto round limbs */
+static void match_scalar_round(void **ctx)
+{
+    static double g[13 * 2 * TN_MAX_DOFS];
+    double d[13];
+    tn_fitness *f;
+    int i, w[3], round = 0;
+    (void)ctx;
+    for (i = 0; i < round_body.model.ngeom; i++)
+        round += round_body.model.geom_type[i] != TN_GEOM_BOX;
+    assert_int_equal(round, 11); /* the head and ten limb segments */
+    assert_int_equal(compare(&round_body, 13, 13), 0);
+    widths(w);
+    f = evaluator(&round_body, w[0]);
+    random_genomes(&round_body, 13, 13, g);
+    tn_fitness_eval_many(f, g, 13, d, 0);
+    for (i = 0; i < 13; i++)
+        assert_true(d[i] > 1000.0 && isfinite(d[i]));
+    printf("    13 falls on round limbs, D from %.1f to %.1f, identical to the one-by-one path "
+           "(%s)\n", d[0], d[12], tn_fitness_path(f));
     tn_fitness_free(f);
 }
 
@@ -313,6 +372,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(match_scalar),
+        cmocka_unit_test(match_scalar_round),
         cmocka_unit_test(any_count),
         cmocka_unit_test(blown_lane),
         cmocka_unit_test(ga_paths_identical),

@@ -86,18 +86,21 @@ TW_INLINE tw tw_box_in_world(const tn_model *m, const TW_STATE *s, int g, tw cen
     const tw *R = s->work.R[b], *origin = s->work.p[b];
     tw_all3(m->geom_pos[g], centre);
     tw_mat_vec(R, centre, centre);
-    for (a = 0; a < 3; a++) {
-        double h = 0.5 * m->geom_size[g][a];
-        centre[a] += origin[a];
-        if (m->geom_rotated[g]) { /* the box's axis a in the link frame, then in world */
-            const double *Rg = m->geom_rot[g];
-            tw u[3];
-            u[0] = tw_all(Rg[a] * h); u[1] = tw_all(Rg[3 + a] * h); u[2] = tw_all(Rg[6 + a] * h);
-            tw_mat_vec(R, u, axis[a]);
-        } else {
+    if (!m->geom_rotated[g])
+        for (a = 0; a < 3; a++) {
+            double h = 0.5 * m->geom_size[g][a];
+            centre[a] += origin[a];
             axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
         }
-    }
+    else /* the box's axis a in the link frame, then in world */
+        for (a = 0; a < 3; a++) {
+            const double *Rg = m->geom_rot[g];
+            double h = 0.5 * m->geom_size[g][a];
+            tw u[3];
+            centre[a] += origin[a];
+            u[0] = tw_all(Rg[a] * h); u[1] = tw_all(Rg[3 + a] * h); u[2] = tw_all(Rg[6 + a] * h);
+            tw_mat_vec(R, u, axis[a]);
+        }
     return centre[2] - tw_fabs(axis[0][2]) - tw_fabs(axis[1][2]) - tw_fabs(axis[2][2]);
 }
 
@@ -117,18 +120,17 @@ static inline void tw_round_centre(const tn_model *m, int g, int k, double c[3])
 TW_INLINE void tw_point_local(const tn_model *m, const TW_STATE *s, int g, int k, tw local[3])
 {
     int a;
-    if (m->geom_type[g] == TN_GEOM_BOX) {
+    if (m->geom_type[g] == TN_GEOM_BOX && !m->geom_rotated[g]) {
+        for (a = 0; a < 3; a++)
+            local[a] = tw_all(m->geom_pos[g][a] + ((k >> a) & 1 ? 0.5 : -0.5) * m->geom_size[g][a]);
+    } else if (m->geom_type[g] == TN_GEOM_BOX) { /* the corner along the box's own axes */
         const double *Rg = m->geom_rot[g];
         double u[3];
         for (a = 0; a < 3; a++)
             u[a] = ((k >> a) & 1 ? 0.5 : -0.5) * m->geom_size[g][a];
-        if (!m->geom_rotated[g])
-            for (a = 0; a < 3; a++)
-                local[a] = tw_all(m->geom_pos[g][a] + u[a]);
-        else
-            for (a = 0; a < 3; a++)
-                local[a] = tw_all(m->geom_pos[g][a] + (Rg[3 * a] * u[0] + Rg[3 * a + 1] * u[1] +
-                                                        Rg[3 * a + 2] * u[2]));
+        for (a = 0; a < 3; a++)
+            local[a] = tw_all(m->geom_pos[g][a] + (Rg[3 * a] * u[0] + Rg[3 * a + 1] * u[1] +
+                                                    Rg[3 * a + 2] * u[2]));
     } else { /* the centre less the radius along the world's down, in link axes (R's row 2) */
         const tw *R = s->work.R[m->link_body[m->geom_link[g]]];
         double c[3], r = m->geom_size[g][0];
@@ -220,6 +222,27 @@ TW_INLINE void tw_floor_point_force(const tn_model *m, TW_STATE *s, int g, int k
     f[2] = tw_sel(*pushing, fn, tw_all(0.0));
 }
 
+/* Point k of geometry g at world p (in slot): its floor force, recorded for the commit and the
+ * contact list, added to its link's total and with `apply` into xfrc. Returns whether it
+ * pushes (in some lane). */
+TW_INLINE int tw_floor_point(const tn_model *m, TW_STATE *s, int g, int k, int slot,
+                             const tw p[3], tw *total, int apply)
+{
+    tw f[3];
+    tw_mask pushing;
+    int i;
+    tw_floor_point_force(m, s, g, k, slot, p, &pushing, f); /* 0 where not pushing */
+    s->work.point_fz[slot] = f[2];
+    if (!tw_any(pushing))
+        return 0;
+    tw_record_contact(m, s, g, k, p, f, pushing);
+    for (i = 0; i < 3; i++)
+        TW_ADD_WHERE(pushing, total[i], f[i]);
+    if (apply)
+        tw_point_force(m, s, m->geom_link[g], p, f, pushing);
+    return 1;
+}
+
 /* Floor forces at every geometry point below the floor: the step's contacts (through
  * tw_record_contact, which the state's width defines), each point's position and normal force
  * in the scratch for tw_contact_commit, link_floor_force, and with `apply` into xfrc as well.
@@ -235,36 +258,32 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
             s->link_floor_force[l][i] = tw_all(0.0);
     for (g = 0; g < m->ngeom; g++) {
         tw centre[3], axis[3][3], *total = s->link_floor_force[m->geom_link[g]];
-        int box = m->geom_type[g] == TN_GEOM_BOX, first = m->geom_point_adr[g];
-        if (box && !tw_any(tw_not(TW_GE(tw_box_in_world(m, s, g, centre, axis),
-                                        tw_all(m->opt.floor_height))))) {
-            for (k = 0; k < m->geom_point_num[g]; k++) /* no corner of it near the floor */
+        int first = m->geom_point_adr[g];
+        if (m->geom_type[g] != TN_GEOM_BOX) {
+            for (k = 0; k < m->geom_point_num[g]; k++) {
+                tw *p = s->work.point_pos[first + k];
+                tw_round_point(m, s, g, k, p);
+                touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
+            }
+            continue;
+        }
+        if (!tw_any(tw_not(TW_GE(tw_box_in_world(m, s, g, centre, axis),
+                                 tw_all(m->opt.floor_height))))) {
+            for (k = 0; k < TN_BOX_CORNERS; k++) /* no corner of it near the floor */
                 s->work.point_fz[first + k] = tw_all(0.0);
             continue;
         }
-        for (k = 0; k < m->geom_point_num[g]; k++) {
-            tw *p = s->work.point_pos[first + k], f[3];
-            tw_mask pushing;
-            if (box) { /* corner k: bit a picks the -/+ half edge along the box's axis a */
-                p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
-                for (a = 0; a < 3; a++) {
-                    double sg = (k >> a) & 1 ? 1.0 : -1.0;
-                    p[0] += sg * axis[a][0];
-                    p[1] += sg * axis[a][1];
-                    p[2] += sg * axis[a][2];
-                }
-            } else
-                tw_round_point(m, s, g, k, p);
-            tw_floor_point_force(m, s, g, k, first + k, p, &pushing, f); /* 0 where not pushing */
-            s->work.point_fz[first + k] = f[2];
-            if (!tw_any(pushing))
-                continue;
-            tw_record_contact(m, s, g, k, p, f, pushing);
-            for (i = 0; i < 3; i++)
-                TW_ADD_WHERE(pushing, total[i], f[i]);
-            if (apply)
-                tw_point_force(m, s, m->geom_link[g], p, f, pushing);
-            touching++;
+        for (k = 0; k < TN_BOX_CORNERS; k++) {
+            /* corner k: bit a picks the -/+ half edge along the box's axis a */
+            tw *p = s->work.point_pos[first + k];
+            p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
+            for (a = 0; a < 3; a++) {
+                double sg = (k >> a) & 1 ? 1.0 : -1.0;
+                p[0] += sg * axis[a][0];
+                p[1] += sg * axis[a][1];
+                p[2] += sg * axis[a][2];
+            }
+            touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
         }
     }
     return touching;
