@@ -176,6 +176,28 @@ static PyObject *state_energy(PyObject *self, PyObject *noarg)
     return Py_BuildValue("(dd)", kinetic, potential);
 }
 
+/* the step's contact list as tuples (geom, point, (x, y, z), depth, (fx, fy, fz)) */
+static PyObject *state_contacts(PyObject *self, PyObject *unused)
+{
+    const tn_state *s = ((tnp_state *)self)->s;
+    PyObject *list = PyList_New(s->ncontact);
+    int i;
+    (void)unused;
+    if (!list)
+        return NULL;
+    for (i = 0; i < s->ncontact; i++) {
+        const tn_contact *c = &s->contact[i];
+        PyObject *t = Py_BuildValue("(ii(ddd)d(ddd))", c->geom, c->point, c->pos[0], c->pos[1],
+                                    c->pos[2], c->depth, c->force[0], c->force[1], c->force[2]);
+        if (!t) {
+            Py_DECREF(list);
+            return NULL;
+        }
+        PyList_SET_ITEM(list, i, t);
+    }
+    return list;
+}
+
 static PyObject *state_get_time(PyObject *self, void *unused)
 {
     (void)unused;
@@ -216,6 +238,8 @@ static PyMethodDef state_methods[] = {
      "steps(n, tau=None, pushes=None, forces=None, control=None, damage=None) -> int"},
     {"com", state_com, METH_NOARGS, "whole-body centre of mass (needs kinematics)"},
     {"energy", state_energy, METH_NOARGS, "(kinetic, potential) energy (J)"},
+    {"contacts", state_contacts, METH_NOARGS,
+     "the last step's contacts: [(geom, point, (x, y, z), depth, (fx, fy, fz))]"},
     {NULL, NULL, 0, NULL},
 };
 

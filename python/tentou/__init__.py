@@ -16,13 +16,13 @@ from ._core import (ArgumentError, Error, FileError, ModelError, NonFiniteError,
 from ._core import version as __version__
 from .evolution import (Evolution, Generation, control_to_genes, evolve, gene_bounds,
                         genes_to_control)
-from .model import Control, Damage, Force, Model, Push, State
+from .model import Contact, Control, Damage, Force, Model, Push, State
 from .scenario import Fall, Scenario, fall
 from .study import Sweep, sweep
 
 __all__ = [
-    "ArgumentError", "Control", "Damage", "Error", "Evolution", "Fall", "FileError", "Force",
-    "Generation", "Model", "ModelError", "NonFiniteError", "OutOfMemoryError", "ParseError",
+    "ArgumentError", "Contact", "Control", "Damage", "Error", "Evolution", "Fall", "FileError",
+    "Force", "Generation", "Model", "ModelError", "NonFiniteError", "OutOfMemoryError", "ParseError",
     "Push", "Scenario", "SchemaError", "State", "Sweep", "control_to_genes", "evolve", "fall",
     "gene_bounds", "genes_to_control", "sweep", "__version__",
 ]

@@ -54,6 +54,23 @@ class Force:
         return (int(self.link), tuple(map(float, self.point)), tuple(map(float, self.force)))
 
 
+@dataclass(frozen=True)
+class Contact:
+    """One geometry point pressed into the floor in the last step (tn_contact)."""
+
+    geom: int
+    """the model's contact geometry (a row of ``Model.array("geom_type")`` and the rest)"""
+    point: int
+    """its point: a box's corner k (bit a: the + half edge along axis a), 0 for a sphere, a
+    capsule's end 0 (-z) or 1 (+z)"""
+    pos: np.ndarray
+    """where it is, world (m)"""
+    depth: float
+    """how far below the floor (m)"""
+    force: np.ndarray
+    """the floor's force on it, world (N)"""
+
+
 class Model:
     """An immutable body: links, joints and DOFs (tn_model). Load one with :meth:`load`, or take
     a scenario's with ``Scenario.model``."""
@@ -385,6 +402,14 @@ class State:
     def link_floor_force(self) -> np.ndarray:
         """Total floor force on each link after the last step (N), (nlink, 3)."""
         return _view(self._core, "link_floor_force")
+
+    @property
+    def contacts(self) -> List[Contact]:
+        """The last step's contacts, one per geometry point pressed into the floor (as
+        MuJoCo's contact array): which geometry (the model's ``geom_*`` rows) and point, where
+        (world, m), how deep (m) and the floor's force on it (world, N)."""
+        return [Contact(g, k, np.array(p), d, np.array(f))
+                for g, k, p, d, f in self._core.contacts()]
 
     @property
     def qacc(self) -> np.ndarray:

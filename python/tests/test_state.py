@@ -104,3 +104,23 @@ def test_bodies_ranges_and_preparation():
     raw.prepare()
     assert raw.fingerprint == ready.fingerprint
     assert np.array_equal(raw.start().q, ready.start().q)
+
+
+def test_contacts_are_the_step_list(scenario):
+    """The settled stance stands on the feet's bottom corners: the contact list names them, and
+    its forces sum to the links' floor forces."""
+    s = scenario.start()
+    s.step(n=1)
+    m = scenario.model
+    contacts = s.contacts
+    feet = {m.link("r_foot"), m.link("l_foot")}
+    links = m.array("geom_link")
+    assert len(contacts) == 8
+    for c in contacts:
+        assert links[c.geom] in feet and m.array("geom_type")[c.geom] == 0  # boxes
+        assert c.point in (0, 1, 2, 3)  # the -z half: the soles' corners
+        assert c.depth > 0 and c.force[2] > 0
+        assert c.pos[2] == pytest.approx(-c.depth, abs=1e-15)
+    for link in feet:
+        total = sum(c.force for c in contacts if links[c.geom] == link)
+        assert total == pytest.approx(s.link_floor_force[link], rel=1e-12)
