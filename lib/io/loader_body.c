@@ -27,7 +27,9 @@ static const char *const link_keys[] = {"name", "parent", "joint", "attach", "of
                                         "segment", "geometry", "damage_weight", "dofs", NULL};
 static const char *const segment_keys[] = {"direction", "start", "proximal", "length",
                                            "mass", "com", "gyration", "sagittal", NULL};
-/* the contact geometry: its type first, then the keys of that type */
+/* the contact geometry: a mapping of these keys, its type first, then the keys of that type */
+static const char *const geom_all_keys[] = {"type", "center", "size", "axis", "radius", "length",
+                                            NULL};
 static const char *const geom_type_names[] = {"box", "sphere", "capsule", NULL};
 static const char *const geom_keys[][6] = {{"type", "center", "size", NULL},
                                            {"type", "center", "radius", NULL},
@@ -196,7 +198,7 @@ static tn_status read_segment(body *b, const tni_ynode *seg, int l, double *mass
     return TN_OK;
 }
 
-/* A link's contact geometry; sizes are stature fractions. */
+/* A link's contact geometry as the model takes it (metres, link frame). */
 typedef struct geometry {
     int type;                  /* tn_geom_type */
     double center[3], rot[9], size[3];
@@ -228,7 +230,8 @@ static tn_status read_geometry(body *b, const tni_ynode *n, geometry *g)
     const tni_ynode *at;
     tn_status st;
     int k, axis;
-    if ((st = tni_yaml_key_enum(b->f, n, "type", 1, geom_type_names, &g->type, b->err)) ||
+    if ((st = tni_yaml_map(b->f, n, geom_all_keys, b->err)) ||
+        (st = tni_yaml_key_enum(b->f, n, "type", 1, geom_type_names, &g->type, b->err)) ||
         (st = tni_yaml_map(b->f, n, geom_keys[g->type], b->err)) ||
         (st = sexed_key(b, n, "center", 1, 3, g->center, &at)))
         return st;
