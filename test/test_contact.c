@@ -68,20 +68,32 @@ static void box_rests_at_static_penetration(void **ctx)
     tn_state_free(s);
 }
 
-/* With light damping a dropped box bounces, each apex lower than the one before. */
+static void bounces_lower(tn_model *m);
+static void round_model(tn_model *m, int type, double mass, double r, double len, int axis,
+                        double iso);
+
+/* With light damping a dropped box bounces, each apex lower than the one before; so does a
+ * ball. */
 static void damped_box_bounces_lower(void **ctx)
 {
     static tn_model m;
+    (void)ctx;
+    box_model(&m, 2.0, 0.2);
+    bounces_lower(&m);
+    round_model(&m, TN_GEOM_SPHERE, 2.0, 0.1, 0, 2, 0);
+    bounces_lower(&m);
+}
+
+static void bounces_lower(tn_model *m)
+{
     tn_state *s;
     double apex[8], prev_v = 0;
     int n = 0, i;
-    (void)ctx;
-    box_model(&m, 2.0, 0.2);
-    m.opt.floor_damping = 4.0;
-    s = tn_state_new(&m);
+    m->opt.floor_damping = 4.0;
+    s = tn_state_new(m);
     s->q[2] = 0.6;
     for (i = 0; i < 6000 && n < 4; i++) {
-        assert_int_equal(tn_step(&m, NULL, s), TN_OK);
+        assert_int_equal(tn_step(m, NULL, s), TN_OK);
         if (prev_v > 0 && s->v[2] <= 0 && s->time > 0.1)
             apex[n++] = s->q[2];
         prev_v = s->v[2];
@@ -382,6 +394,47 @@ static void round_rests_at_static_penetration(void **ctx)
     }
 }
 
+/* The floor force on a ball of radius 0.1 resting 2 mm deep (one point: 100 N) and moving at
+ * (vx, vy), its anchor (dx, dy) behind when stuck: as a box corner's. */
+static void ball_force(double vx, double vy, int stuck, double dx, double dy, double f[3])
+{
+    static tn_model m;
+    tn_state *s;
+    round_model(&m, TN_GEOM_SPHERE, 2.0, 0.1, 0, 2, 0);
+    s = tn_state_new(&m);
+    s->q[2] = 0.1 - 0.002;
+    s->v[0] = vx;
+    s->v[1] = vy;
+    tn_kinematics(&m, s);
+    s->contact_stuck[0] = (unsigned char)stuck;
+    s->contact_anchor[0][0] = -dx;
+    s->contact_anchor[0][1] = -dy;
+    assert_int_equal(tn_contact_forces(&m, s), 1);
+    memcpy(f, s->link_floor_force[0], 3 * sizeof(double));
+    assert_int_equal(s->ncontact, 1);
+    assert_true(s->contact[0].force[0] == f[0] && s->contact[0].force[2] == f[2]);
+    assert_true(fabs(s->contact[0].depth - 0.002) < 1e-15);
+    tn_state_free(s);
+}
+
+/* mu N against the sliding velocity (mu 0.8, N 100 N), regularized below v_slip on first touch,
+ * the stick spring k per metre up to mu N, the tangential damper */
+static void ball_friction(void **ctx)
+{
+    double f[3];
+    (void)ctx;
+    ball_force(0.3, 0.4, 0, 0, 0, f);
+    assert_force(f, -48.0, -64.0, 100.0);
+    ball_force(0.003, -0.004, 0, 0, 0, f); /* 0.8 * 100 / 0.01 = 8000 N s/m times v */
+    assert_force(f, -24.0, 32.0, 100.0);
+    ball_force(0.0, 0.0, 1, 0.0, 1e-4, f); /* 5e4 N/m * 1e-4 m */
+    assert_force(f, 0.0, -5.0, 100.0);
+    ball_force(0.0, 0.0, 1, 0.003, 0.004, f); /* 250 N of spring capped at 80 N */
+    assert_force(f, -48.0, -64.0, 100.0);
+    ball_force(0.0, 0.1, 1, 0.0, 0.0, f); /* -c v = -150 * 0.1 */
+    assert_force(f, 0.0, -15.0, 100.0);
+}
+
 /* A ball sliding without spin at v0: friction mu m g slows it and spins it up until it rolls,
  * at v0 / (1 + I / (m r^2)) (5/7 v0 for a solid ball), after sliding
  * v0^2 (1 - (v/v0)^2) / (2 mu g); then it rolls on: a rolling ball does not stop. The same
@@ -559,6 +612,7 @@ int main(void)
         cmocka_unit_test(contact_creates_no_energy),
         cmocka_unit_test(friction_along_y_and_diagonally),
         cmocka_unit_test(round_rests_at_static_penetration),
+        cmocka_unit_test(ball_friction),
         cmocka_unit_test(round_slides_then_rolls),
         cmocka_unit_test(round_static_friction_holds),
         cmocka_unit_test(rotated_box_is_the_turned_box),

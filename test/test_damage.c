@@ -209,44 +209,49 @@ static void scenario_weights_reach_damage(void **ctx)
     tn_state_free(s);
 }
 
-/* A box dropped from rest: its first touch and impact speed are free fall's, t = sqrt(2h/g) and
- * v = g t, to within the step at which the touch is seen. The box is heavy and the floor
- * undamped here, so that within that step the floor (at most 4 k v dt) slows it by < 0.01 m/s. */
+/* A box, a sphere and a capsule lying down dropped from rest: the first touch and impact
+ * speed are free fall's, t = sqrt(2h/g) and v = g t, to within the step at which the touch is
+ * seen. The body is heavy and the floor undamped here, so that within that step the floor (at
+ * most 4 k v dt) slows it by < 0.01 m/s. */
 static void drop_first_impact_is_free_fall(void **ctx)
 {
     static tn_model m;
     static tn_damage d;
-    double inertia[6] = {0.7, 0.7, 0.7, 0, 0, 0}, zero[3] = {0, 0, 0}, a = 0.2, h = 0.5;
+    static const double along_x[9] = {0, 0, 1, 1, 0, 0, 0, 1, 0};
+    const struct { int type; double size[3], bottom; const char *name; } shapes[] = {
+        {TN_GEOM_BOX, {0.2, 0.2, 0.2}, 0.1, "box"}, {TN_GEOM_SPHERE, {0.1, 0, 0}, 0.1, "sphere"},
+        {TN_GEOM_CAPSULE, {0.05, 0.3, 0}, 0.05, "capsule"}};
+    double inertia[6] = {0.7, 0.7, 0.7, 0, 0, 0}, zero[3] = {0, 0, 0}, h = 0.5;
     double g = 9.81, t_fall = sqrt(2 * h / g), t;
     tn_state *s;
-    int i;
+    int i, k;
     (void)ctx;
-    tn_model_init(&m, "drop", 1);
-    tn_model_add_link(&m, "box", -1, NULL, zero, 100.0, zero, inertia, NULL);
-    {
-        const double size[3] = {a, a, a};
-        tn_model_add_geom(&m, 0, TN_GEOM_BOX, zero, NULL, size, NULL);
-    }
-    m.opt.floor_enabled = 1;
-    m.opt.floor_damping = 0.0;
-    assert_int_equal(tn_model_finish(&m, NULL), TN_OK);
-    s = tn_state_new(&m);
-    s->q[2] = a / 2 + h; /* the bottom face h above the floor */
-    tn_kinematics(&m, s);
-    tn_damage_init(&d, &m, 0);
-    tn_damage_record(&d, &m, s);
-    for (i = 0; i < 600; i++) {
-        assert_int_equal(tn_step(&m, NULL, s), TN_OK);
+    for (k = 0; k < 3; k++) {
+        tn_model_init(&m, "drop", 1);
+        tn_model_add_link(&m, "body", -1, NULL, zero, 100.0, zero, inertia, NULL);
+        tn_model_add_geom(&m, 0, (tn_geom_type)shapes[k].type, zero,
+                          shapes[k].type == TN_GEOM_CAPSULE ? along_x : NULL, shapes[k].size, NULL);
+        m.opt.floor_enabled = 1;
+        m.opt.floor_damping = 0.0;
+        assert_int_equal(tn_model_finish(&m, NULL), TN_OK);
+        s = tn_state_new(&m);
+        s->q[2] = shapes[k].bottom + h; /* the lowest point h above the floor */
+        tn_kinematics(&m, s);
+        tn_damage_init(&d, &m, 0);
         tn_damage_record(&d, &m, s);
+        for (i = 0; i < 600; i++) {
+            assert_int_equal(tn_step(&m, NULL, s), TN_OK);
+            tn_damage_record(&d, &m, s);
+        }
+        t = d.link_first_impact[0];
+        printf("    %s: first impact %.6f s (free fall %.6f s), speed %.5f m/s (g t %.5f m/s)\n",
+               shapes[k].name, t, t_fall, d.link_impact_speed[0], g * t_fall);
+        assert_true(t >= t_fall && t <= t_fall + m.opt.timestep + 1e-12);
+        /* at the first step past the touch the spring has acted for less than a step */
+        assert_true(fabs(d.link_impact_speed[0] - g * t_fall) < g * m.opt.timestep + 0.01);
+        assert_true(d.link_peak_force[0] > 2 * 100.0 * g); /* the landing is harder than standing */
+        tn_state_free(s);
     }
-    t = d.link_first_impact[0];
-    printf("    first impact %.6f s (free fall %.6f s), speed %.5f m/s (g t %.5f m/s)\n", t, t_fall,
-           d.link_impact_speed[0], g * t_fall);
-    assert_true(t >= t_fall && t <= t_fall + m.opt.timestep + 1e-12);
-    /* at the first step past the touch the spring has acted for less than a step */
-    assert_true(fabs(d.link_impact_speed[0] - g * t_fall) < g * m.opt.timestep + 0.01);
-    assert_true(d.link_peak_force[0] > 2 * 100.0 * g); /* the landing is harder than standing */
-    tn_state_free(s);
 }
 
 int main(void)
