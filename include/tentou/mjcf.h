@@ -2,7 +2,8 @@
  * steps the same falling body.
  *
  * Mapping. Every link becomes one MuJoCo body nested under its parent at link_offset, with the
- * link's inertial (mass, centre of mass, full inertia about it) and its contact box; every DOF
+ * link's inertial (mass, centre of mass, full inertia about it) and its contact geometries
+ * (box, sphere, capsule: MuJoCo's own shapes); every DOF
  * becomes one hinge joint of that body, named after the DOF, about dof_sign * (unit X, Y or Z).
  * MuJoCo composes the joints of one body in the order they are listed, each about the frame the
  * ones before it turned, exactly as tentou composes DOFs, so a joint of several DOFs needs no

@@ -161,7 +161,7 @@ static void put_header(FILE *f, const tn_model *m, const tn_scenario *sc)
         if (sc->control.onset > 0)
             fprintf(f, " from the onset\n     at %g s: the standing gains before it are not "
                        "expressed here", sc->control.onset);
-        fprintf(f, ".\n     Floor stiffness %g N/m and damping %g N s/m per box corner in tentou "
+        fprintf(f, ".\n     Floor stiffness %g N/m and damping %g N s/m per contact point in tentou "
                    "(MuJoCo's default solref here).\n",
                 m->opt.floor_stiffness, m->opt.floor_damping);
         if (sc->npush > 0)
