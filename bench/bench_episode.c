@@ -100,11 +100,11 @@ static int group(const char *scenario, const char *ranges, int falls)
 /* the least gravity potential of link l, its corner sunk as far as gravity alone can push it */
 static double least_gravity(const tn_model *m, int l, double g)
 {
-    double h = INFINITY, w = m->link_mass[l] * g;
+    double h = INFINITY, w = m->link_mass[l] * g, c[3], size[3];
     int a;
+    tn_model_link_bounds(m, l, c, size);
     for (a = 0; a < 3; a++)
-        h = fmin(h, 0.5 * m->link_box_size[l][a] -
-                        fabs(m->link_com[l][a] - m->link_box_center[l][a]));
+        h = fmin(h, 0.5 * size[a] - fabs(m->link_com[l][a] - c[a]));
     return w * (m->opt.floor_height + h) - w * w / (2.0 * m->opt.floor_stiffness);
 }
 
@@ -142,13 +142,10 @@ static int at_rest(const char *scenario)
         energy += lim > 0 && kp * e > lim ? lim * e - lim * lim / (2 * kp) : 0.5 * kp * e * e;
         energy += 0.5 * m->dof_limit_stiffness[j] * past * past;
     }
+    for (corner = 0; corner < s->ncontact; corner++) /* the floor springs' energy */
+        energy += 0.5 * k * s->contact[corner].depth * s->contact[corner].depth;
     for (l = 0; l < m->nlink; l++) {
         energy -= least_gravity(m, l, g);
-        for (corner = 0; corner < TN_BOX_CORNERS; corner++) {
-            double depth = m->opt.floor_height - s->contact_pos[l][corner][2];
-            if (s->contact_force[l][corner][2] > 0.0)
-                energy += 0.5 * k * depth * depth;
-        }
         if (m->link_damage_weight[l] > 0)
             smallest = fmin(smallest, d.link_peak_force[l]);
     }

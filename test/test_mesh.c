@@ -215,14 +215,17 @@ static void test_urdf(void **state)
     assert_int_equal(tn_urdf_load(&m, "test/data/urdf/ok-dae.urdf", NULL, &info, &err), TN_OK);
     l = tn_model_link_index(&m, "base");
     assert_true(l >= 0);
-    near(m.link_box_center[l][0], 0.98, 1e-15);
-    near(m.link_box_center[l][1], -0.03, 1e-15);
-    near(m.link_box_center[l][2], 1.02, 1e-15);
-    near(m.link_box_size[l][0], 0.04, 1e-15);
-    near(m.link_box_size[l][1], 0.06, 1e-15);
-    near(m.link_box_size[l][2], 0.04, 1e-15);
+    assert_int_equal(m.ngeom, 1);
+    assert_int_equal(m.geom_type[0], TN_GEOM_BOX);
+    assert_int_equal(m.geom_link[0], l);
+    near(m.geom_pos[0][0], 0.98, 1e-15);
+    near(m.geom_pos[0][1], -0.03, 1e-15);
+    near(m.geom_pos[0][2], 1.02, 1e-15);
+    near(m.geom_size[0][0], 0.04, 1e-15);
+    near(m.geom_size[0][1], 0.06, 1e-15);
+    near(m.geom_size[0][2], 0.04, 1e-15);
     assert_int_equal(info.meshes, 1);
-    assert_non_null(strstr(info.note, "approximated by their bounding boxes: 1 mesh"));
+    assert_non_null(strstr(info.note, "1 mesh approximated by its bounding box"));
     /* a fault inside the mesh is shown in the mesh, at its line and column */
     assert_int_equal(tn_urdf_load(&m, "test/data/urdf/bad-dae.urdf", NULL, NULL, &err),
                      TN_ERR_PARSE);

@@ -76,7 +76,7 @@ grep -q FAIL "$dir/hyq.txt" && fail "hyq differs from Pinocchio"
 grep -q "aba " "$dir/hyq.txt" || fail "hyq: no comparison ran"
 "$B/bin/tentou" mjcf "$robots/$hyq" -o "$dir/hyq.xml" 2> "$dir/err" \
     || fail "tentou mjcf hyq: $(cat "$dir/err")"
-grep -q "approximated by their bounding boxes: 9 meshes" "$dir/err" || fail "the note: $(cat "$dir/err")"
+grep -q "9 meshes approximated by their bounding boxes" "$dir/err" || fail "the note: $(cat "$dir/err")"
 
 # the links' contact boxes of HyQ and of Kinova's arm (11 Collada meshes), placed in the robot,
 # against Pinocchio's collision geometry (test/urdf_boxes.py)
