@@ -2,7 +2,7 @@
  * by side in SIMD lanes give, genome by genome, the bit-identical damage of the one-by-one
  * path (tn_fitness_eval), whatever their neighbours, the number of genomes, a lane that blows
  * up, or the GA that asks -- at every width the processor has (8 with AVX-512, 4 with AVX2),
- * on the humanoid and on the humanoid with prismatic DOFs. */
+ * on the humanoid, on the humanoid with prismatic DOFs and on one with tilted axes. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -258,35 +258,52 @@ static int track_slides(const tn_model *m, const tn_state *s, void *user)
     return 0;
 }
 
+/* The humanoid with n body edits and `ranges` appended to the elderly range table, as a
+ * prepared scenario in a fresh folder (dir; files body.yaml, ranges.yaml, scenario.yaml). */
+static void load_edited(edit *e, int n, const char *ranges_append, char dir[256], tn_scenario *sc)
+{
+    char body[300], ranges[300], scenario[300];
+    const char *base = getenv("TMPDIR");
+    tn_error err;
+    snprintf(dir, 256, "%s/tentou-lanes-XXXXXX", base && *base ? base : "/tmp");
+    assert_non_null(mkdtemp(dir));
+    snprintf(body, sizeof body, "%s/body.yaml", dir);
+    snprintf(ranges, sizeof ranges, "%s/ranges.yaml", dir);
+    snprintf(scenario, sizeof scenario, "%s/scenario.yaml", dir);
+    assert_int_equal(copy_edited("models/humanoid.yaml", body, e, n, NULL), n);
+    assert_int_equal(copy_edited("models/ranges/elderly-65-85.yaml", ranges, NULL, 0,
+                                 ranges_append), 0);
+    assert_int_equal(copy_edited(SCENARIO, scenario, scenario_edits, 2, NULL), 2);
+    if (tn_scenario_load(sc, scenario, NULL, &err) != TN_OK ||
+        tn_scenario_prepare(sc, &err) != TN_OK) {
+        char buf[600];
+        tn_error_format(&err, buf, sizeof buf);
+        fail_msg("%s", buf);
+    }
+}
+
+static void remove_edited(const char *dir)
+{
+    char body[300], ranges[300], scenario[300];
+    snprintf(body, sizeof body, "%s/body.yaml", dir);
+    snprintf(ranges, sizeof ranges, "%s/ranges.yaml", dir);
+    snprintf(scenario, sizeof scenario, "%s/scenario.yaml", dir);
+    assert_int_equal(unlink(body) | unlink(ranges) | unlink(scenario) | rmdir(dir), 0);
+}
+
 /* 9 genomes (more than the widest lanes, so lanes are refilled) on the body with slides */
 static void prismatic(void **ctx)
 {
     static tn_scenario sc;
     static double g[2 * TN_MAX_DOFS];
     static tn_damage d;
-    char dir[256], body[300], ranges[300], scenario[300];
-    const char *base = getenv("TMPDIR");
+    char dir[256];
     slide_travel travel = {{-1, -1}, {0, 0}, 0.0};
-    tn_error err;
     tn_state *s;
     int j;
     (void)ctx;
-    snprintf(dir, sizeof dir, "%s/tentou-lanes-XXXXXX", base && *base ? base : "/tmp");
-    assert_non_null(mkdtemp(dir));
-    snprintf(body, sizeof body, "%s/body.yaml", dir);
-    snprintf(ranges, sizeof ranges, "%s/ranges.yaml", dir);
-    snprintf(scenario, sizeof scenario, "%s/scenario.yaml", dir);
-    assert_int_equal(copy_edited("models/humanoid.yaml", body, body_edits, 2, NULL), 2);
-    assert_int_equal(copy_edited("models/ranges/elderly-65-85.yaml", ranges, NULL, 0,
-                                 "  r_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n"
-                                 "  l_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n"), 0);
-    assert_int_equal(copy_edited(SCENARIO, scenario, scenario_edits, 2, NULL), 2);
-    if (tn_scenario_load(&sc, scenario, NULL, &err) != TN_OK ||
-        tn_scenario_prepare(&sc, &err) != TN_OK) {
-        char buf[600];
-        tn_error_format(&err, buf, sizeof buf);
-        fail_msg("%s", buf);
-    }
+    load_edited(body_edits, 2, "  r_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n"
+                               "  l_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n", dir, &sc);
     for (j = 0; j < sc.model.ndof; j++)
         if (sc.model.dof_type[j] == TN_JOINT_PRISMATIC) {
             assert_true(travel.dof[1] < 0);
@@ -306,7 +323,43 @@ static void prismatic(void **ctx)
            1e3 * travel.most);
     assert_true(travel.most > 1e-3);
     tn_state_free(s);
-    assert_int_equal(unlink(body) | unlink(ranges) | unlink(scenario) | rmdir(dir), 0);
+    remove_edited(dir);
+}
+
+/* ---- tilted axes: a hinge at the right hip and one at the right elbow, a slide at the left
+ * elbow, each about or along a direction off the link's X, Y and Z ---- */
+static edit tilted_edits[] = {
+    {"      - name: r_hip_x\n",
+     "      - name: r_hip_tilt\n        axis: [0.2, -0.1, 1]\n        motion: rotation\n"
+     "        range: [-30, 30]\n        limit_stiffness: 500\n        limit_damping: 30\n"
+     "      - name: r_hip_x\n"},
+    {"      - name: r_elbow_y\n",
+     "      - name: r_elbow_tilt\n        axis: [0.6, 0, 0.8]\n        sign: -1\n"
+     "        motion: twist\n        range: [-40, 40]\n        limit_stiffness: 100\n"
+     "        limit_damping: 2\n      - name: r_elbow_y\n"},
+    {"      - name: l_elbow_y\n",
+     "      - name: l_elbow_slide\n        type: prismatic\n        axis: [0.6, 0.8, 0]\n"
+     "        motion: forward\n        range: [-0.03, 0.03]\n        limit_stiffness: 20000\n"
+     "        limit_damping: 100\n      - name: l_elbow_y\n"},
+};
+
+/* 9 genomes on the body with tilted axes: the lanes take the tilted path of the same lines */
+static void tilted(void **ctx)
+{
+    static tn_scenario sc;
+    char dir[256];
+    int j, ntilted = 0;
+    (void)ctx;
+    load_edited(tilted_edits, 3, "  r_hip_tilt: {min: -20, max: 20, start: 0}\n"
+                                 "  r_elbow_tilt: {min: -30, max: 30, start: 0}\n"
+                                 "  l_elbow_slide: {min: -0.02, max: 0.02, start: 0}\n", dir, &sc);
+    for (j = 0; j < sc.model.ndof; j++)
+        ntilted += sc.model.dof_axis[j] == TN_AXIS_TILTED;
+    assert_int_equal(ntilted, 3);
+    assert_int_equal(sc.model.ndof, 24);
+    assert_int_equal(compare(&sc, 43, 9), 0);
+    printf("    9 falls on tilted axes, identical to the one-by-one path\n");
+    remove_edited(dir);
 }
 
 int main(void)
@@ -317,6 +370,7 @@ int main(void)
         cmocka_unit_test(blown_lane),
         cmocka_unit_test(ga_paths_identical),
         cmocka_unit_test(prismatic),
+        cmocka_unit_test(tilted),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }

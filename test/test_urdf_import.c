@@ -126,12 +126,28 @@ static void test_bad_files(void **state)
     (void)state;
     expect(DIR "bad-xml.urdf", TN_ERR_PARSE, 4, "not well-formed XML");
     expect(DIR "bad-parent.urdf", TN_ERR_SCHEMA, 6, "no link 'torso'");
-    expect(DIR "bad-axis.urdf", TN_ERR_SCHEMA, 7, "X, Y or Z axis");
+    expect(DIR "bad-axis.urdf", TN_ERR_SCHEMA, 7, "has a zero axis");
     expect(DIR "bad-number.urdf", TN_ERR_SCHEMA, 4, "expected 1 number");
     expect(DIR "bad-loop.urdf", TN_ERR_SCHEMA, 2, "loop");
     expect(DIR "bad-mesh.urdf", TN_ERR_SCHEMA, 5, "not found");
     expect(DIR "bad-limit.urdf", TN_ERR_SCHEMA, 5, "needs a <limit>");
     assert_int_equal(tn_urdf_load(&model, DIR "missing.urdf", NULL, NULL, &err), TN_ERR_IO);
+}
+
+/* A joint axis off the root's X, Y and Z is kept as it is: a tilted DOF of unit direction. */
+static void test_tilted_axis(void **state)
+{
+    tn_error err;
+    int d;
+    (void)state;
+    assert_int_equal(tn_urdf_load(&model, DIR "tilted.urdf", NULL, NULL, &err), TN_OK);
+    d = tn_model_dof_index(&model, "tilted");
+    assert_true(d >= 0);
+    assert_int_equal(model.dof_axis[d], TN_AXIS_TILTED);
+    assert_true(model.dof_sign[d] == 1.0);
+    near(model.dof_dir[d][0], 0.0);
+    near(model.dof_dir[d][1], sqrt(0.5));
+    near(model.dof_dir[d][2], sqrt(0.5));
 }
 
 /* A chain longer than TN_MAX_LINKS is refused by name, not truncated. */
@@ -166,6 +182,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_small_robot),
         cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_tilted_axis),
         cmocka_unit_test(test_too_many_links),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

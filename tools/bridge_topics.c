@@ -107,10 +107,13 @@ static void transform(tn_msg *m, unsigned seq, double t, const char *parent, con
 
 /* one revolute joint: a rotation by angle about a unit axis, after a translation */
 static void axis_transform(tn_msg *m, unsigned seq, double t, const char *parent,
-                           const char *child, const double p[3], int axis, double angle)
+                           const char *child, const double p[3], const double axis[3],
+                           double angle)
 {
-    double q[4] = {0, 0, 0, 0};
-    q[axis] = sin(0.5 * angle);
+    double q[4], s = sin(0.5 * angle);
+    q[0] = axis[0] * s;
+    q[1] = axis[1] * s;
+    q[2] = axis[2] * s;
     q[3] = cos(0.5 * angle);
     transform_q(m, seq, t, parent, child, p, q);
 }
@@ -173,7 +176,7 @@ static void publish_tf(tnt_node *x, double t)
             else
                 snprintf(child, sizeof child, "%s", m->link_name[i]);
             axis_transform(g, x->seq, t, parent, child, k ? zero : m->link_offset[i],
-                           m->dof_axis[d], m->dof_sign[d] * s->q[q0 + d]);
+                           m->dof_dir[d], m->dof_sign[d] * s->q[q0 + d]);
             memcpy(parent, child, sizeof parent);
         }
     }

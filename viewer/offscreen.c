@@ -447,7 +447,11 @@ static int run_dof_sheet(const tnv_options *o)
             }
         tnv_view_caption(&v, "%s +20 deg", m.dof_name[j]);
         tnv_view_caption(&v, "%s", m.dof_motion[j][0] ? m.dof_motion[j] : "(no motion name)");
-        tnv_view_caption(&v, "axis %c sign %+d", "XYZ"[m.dof_axis[j]], (int)m.dof_sign[j]);
+        if (m.dof_axis[j] == TN_AXIS_TILTED)
+            tnv_view_caption(&v, "axis (%.3f %.3f %.3f)", m.dof_dir[j][0], m.dof_dir[j][1],
+                             m.dof_dir[j][2]);
+        else
+            tnv_view_caption(&v, "axis %c sign %+d", "XYZ"[m.dof_axis[j]], (int)m.dof_sign[j]);
         tnv_draw(sc, &v);
         tnv_read_rgb(w, h, tile.rgb);
         for (y = 0; y < h; y++)

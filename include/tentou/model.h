@@ -1,9 +1,9 @@
 /* tentou: the model -- everything a simulation reads and never changes.
  *
  * A model is a tree of links rooted at link 0. Each other link hangs from its parent by one
- * joint of 1 to 3 DOFs, each turning about (revolute) or sliding along (prismatic) the link's
- * own X, Y or Z axis, composed in the order they were added (the first is nearest the
- * parent). At q = 0 every link frame is parallel to
+ * joint of 1 to 3 DOFs, each turning about (revolute) or sliding along (prismatic) a unit axis
+ * of the link's frame -- its X, Y or Z axis, or any other (tilted) direction --, composed in the
+ * order they were added (the first is nearest the parent). At q = 0 every link frame is parallel to
  * the root frame; a joint's centre is the child's frame origin. The generalized coordinate of
  * a DOF is its anatomical angle: the joint rotates by dof_sign * q about dof_axis, so a range
  * table written in anatomical signs maps onto q directly.
@@ -20,7 +20,9 @@
 extern "C" {
 #endif
 
-typedef enum tn_axis { TN_AXIS_X = 0, TN_AXIS_Y = 1, TN_AXIS_Z = 2 } tn_axis;
+/* The axis of a DOF: a coordinate axis, or TN_AXIS_TILTED for any other unit direction (then
+ * dof_dir holds it). The coordinate axes take the engine's own shorter path. */
+typedef enum tn_axis { TN_AXIS_X = 0, TN_AXIS_Y = 1, TN_AXIS_Z = 2, TN_AXIS_TILTED = 3 } tn_axis;
 /* How a DOF moves its link: turning about its axis by dof_sign * q (rad), or sliding along it
  * by dof_sign * q (m). Any other value is an error (tn_model_finish). */
 typedef enum tn_joint_type { TN_JOINT_REVOLUTE = 0, TN_JOINT_PRISMATIC = 1 } tn_joint_type;
@@ -72,7 +74,10 @@ typedef struct tn_model {
     int dof_link[TN_MAX_DOFS];                  /* link whose joint this DOF belongs to */
     int dof_type[TN_MAX_DOFS];                  /* tn_joint_type: revolute or prismatic */
     int dof_axis[TN_MAX_DOFS];                  /* tn_axis in the link frame */
-    double dof_sign[TN_MAX_DOFS];               /* +1 or -1: rotation = dof_sign * q about dof_axis */
+    double dof_dir[TN_MAX_DOFS][3];             /* its unit vector in the link frame (e_k for
+                                                 * axis k, any unit vector when tilted) */
+    double dof_sign[TN_MAX_DOFS];               /* +1 or -1: rotation = dof_sign * q about
+                                                 * dof_dir (+1 when tilted) */
     double dof_range[TN_MAX_DOFS][2];           /* movable range [min, max] of q (rad) */
     double dof_start[TN_MAX_DOFS];              /* start pose (rad), inside the range */
     double dof_damping[TN_MAX_DOFS];            /* viscous friction inside the range (N m s/rad) */
@@ -85,6 +90,7 @@ typedef struct tn_model {
     int body_link[TN_MAX_BODIES];               /* link the body belongs to */
     int body_type[TN_MAX_BODIES];               /* tn_joint_type of its DOF */
     int body_axis[TN_MAX_BODIES];               /* tn_axis of its DOF (unused for the root) */
+    double body_dir[TN_MAX_BODIES][3];          /* its dof_dir */
     double body_sign[TN_MAX_BODIES];            /* its dof_sign */
     double body_offset[TN_MAX_BODIES][3];       /* origin in the parent body frame at q = 0 (m) */
     int body_shifted[TN_MAX_BODIES];            /* 1 when its origin may be off its parent's
@@ -115,6 +121,11 @@ TN_API int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double 
  * to [-1, 1] m. */
 TN_API int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type,
                                   tn_axis axis, double sign, const char *motion, tn_error *err);
+/* The same about or along any direction axis (of the link frame, so of the root frame at the
+ * zero pose; normalized here, finite and non-zero): a direction exactly along +-X, Y or Z
+ * becomes that coordinate axis with its sign, any other a TN_AXIS_TILTED DOF of sign +1. */
+TN_API int tn_model_add_dof_along(tn_model *m, const char *name, tn_joint_type type,
+                                  const double axis[3], const char *motion, tn_error *err);
 /* Validates m and derives the internal bodies and totals; call it once after building. */
 TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
 
@@ -122,6 +133,9 @@ TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
  * revolute DOF (files give angles in degrees, the model radians), 1 for a prismatic one
  * (metres in both). */
 TN_API double tn_model_dof_unit(const tn_model *m, int dof);
+/* DOF dof's signed axis dof_sign * dof_dir (a positive q turns right-handed about it, or
+ * slides along it), with +0 for its zero components: what the URDF and MJCF writers write. */
+TN_API void tn_model_dof_axis(const tn_model *m, int dof, double v[3]);
 TN_API int tn_model_link_index(const tn_model *m, const char *name); /* -1 when absent */
 TN_API int tn_model_dof_index(const tn_model *m, const char *name);  /* -1 when absent */
 /* Writes the start pose (root at rest at the origin, DOFs at dof_start) into q (nq). */

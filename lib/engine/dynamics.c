@@ -61,12 +61,12 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
     for (b = 0; b < m->nbody; b++) {
         double I[21], Ia[6], Iv[6], vf[6], *a = s->work.acc[b];
         if (b > 0) {
-            TW_AXIS_DISPATCH(m->body_axis[b], tw_motion_to_child, s->work.cs[b][0],
-                             s->work.cs[b][1], s->work.r[b], s->work.acc[m->body_parent[b]],
-                             a);
+            TW_AXIS_DISPATCH(m->body_axis[b], tw_motion_to_child, m->body_dir[b],
+                             s->work.cs[b][0], s->work.cs[b][1], s->work.r[b],
+                             s->work.acc[m->body_parent[b]], a);
             for (i = 0; i < 6; i++)
                 a[i] += s->work.c[b][i];
-            a[tw_subspace(m, b)] += m->body_sign[b] * qacc[rv + b - 1];
+            tw_subspace_add(m, b, a, m->body_sign[b] * qacc[rv + b - 1]);
         }
         tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], I);
         tni_inertia_mul(I, a, Ia);
@@ -79,8 +79,8 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
     for (b = m->nbody - 1; b >= 1; b--) {
         double fp[6];
         int p = m->body_parent[b];
-        tau[rv + b - 1] = m->body_sign[b] * s->work.f[b][tw_subspace(m, b)];
-        TW_AXIS_DISPATCH(m->body_axis[b], tw_force_to_parent, s->work.cs[b][0],
+        tau[rv + b - 1] = m->body_sign[b] * tw_subspace_dot(m, b, s->work.f[b]);
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_force_to_parent, m->body_dir[b], s->work.cs[b][0],
                          s->work.cs[b][1], s->work.r[b], s->work.f[b], fp);
         for (i = 0; i < 6; i++)
             s->work.f[p][i] += fp[i];
@@ -99,8 +99,8 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
     for (b = m->nbody - 1; b >= 1; b--) {
         double I[21]; /* turned on the way: Ic[b] is needed again below */
         memcpy(I, Ic[b], sizeof I);
-        TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, s->work.cs[b][0],
-                         s->work.cs[b][1], s->work.r[b], m->body_shifted[b], I,
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, m->body_dir[b],
+                         s->work.cs[b][0], s->work.cs[b][1], s->work.r[b], m->body_shifted[b], I,
                          Ic[m->body_parent[b]]);
     }
     memset(M, 0, sizeof(double) * (size_t)nv * (size_t)nv);
@@ -108,18 +108,19 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
     for (b = 1; b < m->nbody; b++) {
         double F[6], e[6] = {0, 0, 0, 0, 0, 0};
         int col = rv + b - 1, k = b;
-        e[tw_subspace(m, b)] = m->body_sign[b];
+        tw_subspace_add(m, b, e, m->body_sign[b]);
         tni_inertia_mul(Ic[b], e, F);
-        M[col * nv + col] = m->body_sign[b] * F[tw_subspace(m, b)];
+        M[col * nv + col] = m->body_sign[b] * tw_subspace_dot(m, b, F);
         while (m->body_parent[k] >= 0) {
             double Fp[6];
-            TW_AXIS_DISPATCH(m->body_axis[k], tw_force_to_parent, s->work.cs[k][0],
-                             s->work.cs[k][1], s->work.r[k], F, Fp);
+            TW_AXIS_DISPATCH(m->body_axis[k], tw_force_to_parent, m->body_dir[k],
+                             s->work.cs[k][0], s->work.cs[k][1], s->work.r[k], F, Fp);
             memcpy(F, Fp, sizeof F);
             k = m->body_parent[k];
             if (k > 0) {
                 int row = rv + k - 1;
-                M[row * nv + col] = M[col * nv + row] = m->body_sign[k] * F[tw_subspace(m, k)];
+                M[row * nv + col] = M[col * nv + row] =
+                    m->body_sign[k] * tw_subspace_dot(m, k, F);
             } else if (m->floating) {
                 double g[6];
                 root_from_spatial(F, g);

@@ -108,8 +108,10 @@ int tn_model_add_dof(tn_model *m, const char *name, tn_axis axis, double sign,
     return tn_model_add_joint_dof(m, name, TN_JOINT_REVOLUTE, axis, sign, motion, err);
 }
 
-int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn_axis axis,
-                           double sign, const char *motion, tn_error *err)
+/* Appends DOF name about or along the unit direction dir: axis k (0..2) when dir is e_k,
+ * TN_AXIS_TILTED otherwise. Checks everything but the axis itself. */
+static int add_dof(tn_model *m, const char *name, tn_joint_type type, int axis,
+                   const double dir[3], double sign, const char *motion, tn_error *err)
 {
     int l = m->nlink - 1, j = m->ndof;
     if (!name_ok(name, err, "DOF"))
@@ -127,23 +129,24 @@ int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn
         tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "too many DOFs (at most %d)", TN_MAX_DOFS);
         return -1;
     }
-    if ((int)axis < 0 || (int)axis > 2 || (sign != 1.0 && sign != -1.0)) {
-        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs axis X, Y or Z and sign +1 or -1",
-                     name);
-        return -1;
-    }
     if ((int)type != TN_JOINT_REVOLUTE && (int)type != TN_JOINT_PRISMATIC) {
         tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' has an unknown joint type %d "
                      "(revolute %d or prismatic %d)", name, (int)type, TN_JOINT_REVOLUTE,
                      TN_JOINT_PRISMATIC);
         return -1;
     }
-    if (m->link_dof_num[l] > 0 && m->dof_axis[j - 1] == (int)axis &&
-        m->dof_type[j - 1] == (int)type) {
+    if (m->link_dof_num[l] > 0 && m->dof_type[j - 1] == (int)type) {
         /* two coaxial hinges (or slides) at one point make the mass matrix singular */
-        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' repeats the axis of the DOF before it",
-                     name);
-        return -1;
+        const double *u = m->dof_dir[j - 1];
+        double c[3];
+        c[0] = u[1] * dir[2] - u[2] * dir[1];
+        c[1] = u[2] * dir[0] - u[0] * dir[2];
+        c[2] = u[0] * dir[1] - u[1] * dir[0];
+        if (c[0] * c[0] + c[1] * c[1] + c[2] * c[2] < 1e-12) {
+            tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                         "DOF '%s' repeats the axis of the DOF before it", name);
+            return -1;
+        }
     }
     if (tn_model_dof_index(m, name) >= 0) {
         tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' is defined twice", name);
@@ -153,7 +156,8 @@ int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn
     snprintf(m->dof_motion[j], TN_NAME_MAX, "%s", motion ? motion : "");
     m->dof_link[j] = l;
     m->dof_type[j] = (int)type;
-    m->dof_axis[j] = (int)axis;
+    m->dof_axis[j] = axis;
+    memcpy(m->dof_dir[j], dir, sizeof m->dof_dir[j]);
     m->dof_sign[j] = sign;
     m->dof_range[j][0] = type == TN_JOINT_PRISMATIC ? -1.0 : -TNI_PI;
     m->dof_range[j][1] = type == TN_JOINT_PRISMATIC ? 1.0 : TNI_PI;
@@ -161,6 +165,38 @@ int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn
     m->link_dof_num[l]++;
     m->ndof++;
     return j;
+}
+
+int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn_axis axis,
+                           double sign, const char *motion, tn_error *err)
+{
+    double dir[3] = {0, 0, 0};
+    if ((int)axis < 0 || (int)axis > 2 || (sign != 1.0 && sign != -1.0)) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs axis X, Y or Z and sign +1 or -1",
+                     name ? name : "");
+        return -1;
+    }
+    dir[axis] = 1.0;
+    return add_dof(m, name, type, (int)axis, dir, sign, motion, err);
+}
+
+int tn_model_add_dof_along(tn_model *m, const char *name, tn_joint_type type,
+                           const double axis[3], const char *motion, tn_error *err)
+{
+    double n = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]), dir[3];
+    int k;
+    if (!(n > 0) || !isfinite(n)) {
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs a finite, non-zero axis",
+                     name ? name : "");
+        return -1;
+    }
+    for (k = 0; k < 3; k++) /* exactly along a coordinate axis: that axis and its sign */
+        if (axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0)
+            return tn_model_add_joint_dof(m, name, type, (tn_axis)k, axis[k] > 0 ? 1.0 : -1.0,
+                                          motion, err);
+    for (k = 0; k < 3; k++)
+        dir[k] = axis[k] / n;
+    return add_dof(m, name, type, TN_AXIS_TILTED, dir, 1.0, motion, err);
 }
 
 /* Inertia about the body origin from inertia about the CoM: I_o = I_c + m (c.c 1 - c c^T). */
@@ -194,6 +230,13 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
         m->total_mass += m->link_mass[l];
     }
     for (j = 0; j < m->ndof; j++) {
+        const double *u = m->dof_dir[j];
+        double n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        if (m->dof_axis[j] < 0 || m->dof_axis[j] > TN_AXIS_TILTED ||
+            (m->dof_axis[j] < TN_AXIS_TILTED && u[m->dof_axis[j]] != 1.0) || !(fabs(n2 - 1) < 1e-12))
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs a unit axis "
+                                "(X, Y, Z or tilted, with dof_dir its unit vector)",
+                                m->dof_name[j]);
         if (m->dof_type[j] != TN_JOINT_REVOLUTE && m->dof_type[j] != TN_JOINT_PRISMATIC)
             return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' has an unknown joint "
                                 "type %d (revolute %d or prismatic %d)", m->dof_name[j],
@@ -230,6 +273,7 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             m->body_link[b] = l;
             m->body_type[b] = m->dof_type[j];
             m->body_axis[b] = m->dof_axis[j];
+            memcpy(m->body_dir[b], m->dof_dir[j], sizeof m->body_dir[b]);
             m->body_sign[b] = m->dof_sign[j];
             if (k == 0)
                 memcpy(m->body_offset[b], m->link_offset[l], sizeof m->body_offset[b]);
@@ -258,6 +302,13 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
 double tn_model_dof_unit(const tn_model *m, int dof)
 {
     return m->dof_type[dof] == TN_JOINT_PRISMATIC ? 1.0 : TNI_PI / 180.0;
+}
+
+void tn_model_dof_axis(const tn_model *m, int dof, double v[3])
+{
+    int k;
+    for (k = 0; k < 3; k++)
+        v[k] = m->dof_dir[dof][k] != 0.0 ? m->dof_sign[dof] * m->dof_dir[dof][k] : 0.0;
 }
 
 int tn_model_link_index(const tn_model *m, const char *name)

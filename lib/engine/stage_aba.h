@@ -78,16 +78,25 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     tw *A = IA, *B = IA + 6, *C = IA + 15;
     const tw *r = s->work.r[b];
     tw pa[6], Ic[6], w[6], fp[6], D, u, inv;
+    const double *dir = m->body_dir[b];
     int sd = tw_subspace(m, b);
-    if (sd == k) { /* U = IA S, S = e_k angular: A's column k over B's row k */
+    if (k == TW_TILTED) { /* U = IA S, the whole product */
+        tw S[6];
+        tw_subspace_vec(m, b, S);
+        tw_inertia_mul(IA, S, U);
+        D = tw_subspace_dot(m, b, U);
+        u = m->body_sign[b] * tau - tw_subspace_dot(m, b, pA);
+    } else if (sd == k) { /* U = IA S, S = e_k angular: A's column k over B's row k */
         U[0] = A[col[k][0]]; U[1] = A[col[k][1]]; U[2] = A[col[k][2]];
         U[3] = B[3 * k]; U[4] = B[3 * k + 1]; U[5] = B[3 * k + 2];
     } else { /* S = e_k linear: B's column k over C's column k */
         U[0] = B[k]; U[1] = B[3 + k]; U[2] = B[6 + k];
         U[3] = C[col[k][0]]; U[4] = C[col[k][1]]; U[5] = C[col[k][2]];
     }
-    D = U[sd];
-    u = m->body_sign[b] * tau - pA[sd];
+    if (k != TW_TILTED) {
+        D = U[sd];
+        u = m->body_sign[b] * tau - pA[sd];
+    }
     s->work.D[b] = D;
     s->work.u[b] = u;
     inv = 1.0 / D;
@@ -105,9 +114,9 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     tw_inertia_mul(IA, s->work.c[b], Ic);
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
-    tw_inertia_to_parent_add(k, s->work.cs[b][0], s->work.cs[b][1], r, m->body_shifted[b], IA,
-                             s->work.IA[p]);
-    tw_force_to_parent(k, s->work.cs[b][0], s->work.cs[b][1], r, pa, fp);
+    tw_inertia_to_parent_add(k, dir, s->work.cs[b][0], s->work.cs[b][1], r, m->body_shifted[b],
+                             IA, s->work.IA[p]);
+    tw_force_to_parent(k, dir, s->work.cs[b][0], s->work.cs[b][1], r, pa, fp);
     for (i = 0; i < 6; i++)
         s->work.pA[p][i] += fp[i];
 }
@@ -118,12 +127,13 @@ TW_INLINE void tw_accelerate(int k, const tn_model *m, TW_STATE *s, int b, tw *q
     int p = m->body_parent[b], i;
     tw *a = s->work.acc[b], qdd;
     const tw *U = s->work.U[b], *r = s->work.r[b];
-    tw_motion_to_child(k, s->work.cs[b][0], s->work.cs[b][1], r, s->work.acc[p], a);
+    tw_motion_to_child(k, m->body_dir[b], s->work.cs[b][0], s->work.cs[b][1], r, s->work.acc[p],
+                       a);
     for (i = 0; i < 6; i++)
         a[i] += s->work.c[b][i];
     qdd = (s->work.u[b] - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] +
                            U[4] * a[4] + U[5] * a[5])) / s->work.D[b];
-    a[tw_subspace(m, b)] += qdd;
+    tw_subspace_add(m, b, a, qdd);
     *qacc = m->body_sign[b] * qdd;
 }
 

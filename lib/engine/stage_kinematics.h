@@ -7,24 +7,68 @@
 #include "tentou/model.h"
 #include "stage_spatial.h"
 
-/* The joint's motion subspace S of body b: the index of its unit vector in [angular;
- * linear] -- e_k for a turn about axis k, e_{3+k} for a slide along it. Kinematics, ABA, RNEA
- * and CRBA all ask this (with tw_jcalc, the joint routine of Featherstone 4.4 / RBDL's jcalc). */
+/* The joint's motion subspace S of body b about a coordinate axis k: the index of its unit
+ * vector in [angular; linear] -- e_k for a turn about axis k, e_{3+k} for a slide along it.
+ * Kinematics, ABA, RNEA and CRBA all ask this or, for any axis, the three below (with
+ * tw_jcalc, the joint routine of Featherstone 4.4 / RBDL's jcalc). */
 TW_INLINE int tw_subspace(const tn_model *m, int b)
 {
     return m->body_axis[b] + (m->body_type[b] == TN_JOINT_PRISMATIC ? 3 : 0);
 }
 
+/* S of body b as a 6-vector: [u; 0] for a turn about the unit direction u, [0; u] for a slide */
+TW_INLINE void tw_subspace_vec(const tn_model *m, int b, tw S[6])
+{
+    int i, lin = m->body_type[b] == TN_JOINT_PRISMATIC ? 3 : 0;
+    for (i = 0; i < 6; i++)
+        S[i] = tw_all(0.0);
+    for (i = 0; i < 3; i++)
+        S[lin + i] = tw_all(m->body_dir[b][i]);
+}
+
+/* S^T f (f a force); a plain pick for a coordinate axis */
+TW_INLINE tw tw_subspace_dot(const tn_model *m, int b, const tw f[6])
+{
+    const double *u = m->body_dir[b];
+    const tw *g = f + (m->body_type[b] == TN_JOINT_PRISMATIC ? 3 : 0);
+    if (m->body_axis[b] != TW_TILTED)
+        return f[tw_subspace(m, b)];
+    return u[0] * g[0] + u[1] * g[1] + u[2] * g[2];
+}
+
+/* a += S x (a a motion); a plain add for a coordinate axis */
+TW_INLINE void tw_subspace_add(const tn_model *m, int b, tw a[6], tw x)
+{
+    const double *u = m->body_dir[b];
+    tw *g = a + (m->body_type[b] == TN_JOINT_PRISMATIC ? 3 : 0);
+    if (m->body_axis[b] != TW_TILTED) {
+        a[tw_subspace(m, b)] += x;
+        return;
+    }
+    g[0] += u[0] * x;
+    g[1] += u[1] * x;
+    g[2] += u[2] * x;
+}
+
 /* The joint routine: body b's transform from its parent for coordinate x = sign q about or
  * along axis k -- the cosine and sine of its turn (1, 0 for a slide) into work.cs, its origin
- * in the parent frame into work.r (body_offset, plus x along k for a slide). */
+ * in the parent frame into work.r (body_offset, plus x along k for a slide). A tilted axis
+ * (TW_TILTED, direction u = body_dir) turns by Rodrigues' formula from the same cosine and
+ * sine (stage_spatial.h) and slides by x u. */
 TW_INLINE void tw_jcalc(int k, const tn_model *m, TW_STATE *s, int b, tw x)
 {
     tw_all3(m->body_offset[b], s->work.r[b]);
     if (m->body_type[b] == TN_JOINT_PRISMATIC) {
         s->work.cs[b][0] = tw_all(1.0);
         s->work.cs[b][1] = tw_all(0.0);
-        s->work.r[b][k] += x;
+        if (k == TW_TILTED) {
+            const double *u = m->body_dir[b];
+            s->work.r[b][0] += u[0] * x;
+            s->work.r[b][1] += u[1] * x;
+            s->work.r[b][2] += u[2] * x;
+        } else {
+            s->work.r[b][k] += x;
+        }
     } else {
         tw_sincos(x, &s->work.cs[b][1], &s->work.cs[b][0]);
     }
@@ -37,14 +81,26 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
     tw qd = m->body_sign[b] * s->v[rv + b - 1];
     tw c, sn, *vel = s->work.vel[b], *cc = s->work.c[b], *R = s->work.R[b];
     const tw *Rp = s->work.R[p];
+    const double *u = m->body_dir[b];
     tw_jcalc(k, m, s, b, m->body_sign[b] * s->q[rq + b - 1]);
     c = s->work.cs[b][0];
     sn = s->work.cs[b][1];
-    /* R = Rp Rk(th): columns i and j turn, column k stays */
-    for (a = 0; a < 3; a++) {
-        R[3 * a + k] = Rp[3 * a + k];
-        R[3 * a + i] = c * Rp[3 * a + i] + sn * Rp[3 * a + j];
-        R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
+    if (k == TW_TILTED) { /* R = Rp Q(th), Q Rodrigues' matrix about u */
+        tw Q[9];
+        tw_tilted_rot(u, c, sn, Q);
+        for (a = 0; a < 3; a++) {
+            int e;
+            for (e = 0; e < 3; e++)
+                R[3 * a + e] = Rp[3 * a] * Q[e] + Rp[3 * a + 1] * Q[3 + e] +
+                               Rp[3 * a + 2] * Q[6 + e];
+        }
+    } else {
+        /* R = Rp Rk(th): columns i and j turn, column k stays */
+        for (a = 0; a < 3; a++) {
+            R[3 * a + k] = Rp[3 * a + k];
+            R[3 * a + i] = c * Rp[3 * a + i] + sn * Rp[3 * a + j];
+            R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
+        }
     }
     if (m->body_shifted[b]) {
         const tw *r = s->work.r[b];
@@ -53,13 +109,30 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
         s->work.p[b][0] = s->work.p[p][0] + rw[0];
         s->work.p[b][1] = s->work.p[p][1] + rw[1];
         s->work.p[b][2] = s->work.p[p][2] + rw[2];
-        tw_motion_to_child(k, c, sn, r, s->work.vel[p], vel);
+        tw_motion_to_child(k, u, c, sn, r, s->work.vel[p], vel);
     } else {
         s->work.p[b][0] = s->work.p[p][0];
         s->work.p[b][1] = s->work.p[p][1];
         s->work.p[b][2] = s->work.p[p][2];
-        tw_rot_axis(k, c, -sn, s->work.vel[p], vel);
-        tw_rot_axis(k, c, -sn, s->work.vel[p] + 3, vel + 3);
+        tw_rot_axis(k, u, c, -sn, s->work.vel[p], vel);
+        tw_rot_axis(k, u, c, -sn, s->work.vel[p] + 3, vel + 3);
+    }
+    if (k == TW_TILTED) {
+        /* vel += S qd; c = vel x S qd with S qd = [d; 0] (turn) or [0; d] (slide), d = u qd */
+        tw d[3], t[3];
+        int lin = m->body_type[b] == TN_JOINT_PRISMATIC;
+        d[0] = u[0] * qd; d[1] = u[1] * qd; d[2] = u[2] * qd;
+        for (a = 0; a < 3; a++)
+            vel[3 * lin + a] += d[a];
+        tw_cross(vel, d, t); /* w x d */
+        if (lin) {
+            cc[0] = cc[1] = cc[2] = tw_all(0.0);
+            cc[3] = t[0]; cc[4] = t[1]; cc[5] = t[2];
+        } else {
+            cc[0] = t[0]; cc[1] = t[1]; cc[2] = t[2];
+            tw_cross(vel + 3, d, cc + 3); /* v x d */
+        }
+        return;
     }
     if (m->body_type[b] == TN_JOINT_PRISMATIC) {
         /* c = vel x S qd, S = e_k linear: [0; w x qd e_k] */

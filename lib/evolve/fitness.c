@@ -332,6 +332,8 @@ static uint64_t hash_model(uint64_t h, const tn_model *m, const double *stance)
         if (m->dof_type[l] != TN_JOINT_REVOLUTE) /* revolute: the fingerprints of before */
             H(m->dof_type[l]);
         H(m->dof_axis[l]);
+        if (m->dof_axis[l] == TN_AXIS_TILTED) /* X, Y, Z: the fingerprints of before */
+            HN(m->dof_dir[l], 3);
         H(m->dof_sign[l]);
         HN(m->dof_range[l], 2);
         H(stance[l]);

@@ -268,6 +268,11 @@ static tn_status write_bvh(const char *path, const tn_model *m, frame_fn frame, 
             return tn_error_set(err, TN_ERR_MODEL, path, 0, 0, "DOF '%s' is not revolute: a BVH "
                                 "joint below the root has rotation channels only",
                                 m->dof_name[k]);
+        else if (m->dof_axis[k] == TN_AXIS_TILTED) /* channels turn about X, Y, Z only */
+            return tn_error_set(err, TN_ERR_MODEL, path, 0, 0, "DOF '%s' turns about a tilted "
+                                "axis (%.6g, %.6g, %.6g): a BVH joint's rotation channels turn "
+                                "about its X, Y or Z axis only", m->dof_name[k],
+                                m->dof_dir[k][0], m->dof_dir[k][1], m->dof_dir[k][2]);
     if (nframe < 1 || nframe > MAX_FRAMES)
         return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "%ld frames (expected 1 to %ld)",
                             nframe, MAX_FRAMES);

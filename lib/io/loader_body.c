@@ -217,8 +217,8 @@ static tn_status read_dof(body *b, const tni_ynode *d)
     tn_model *m = b->m;
     const tni_ynode *n;
     char name[TN_NAME_MAX], motion[TN_NAME_MAX];
-    double sign, range[2], start = 0.0, unit;
-    int type = TN_JOINT_REVOLUTE, axis, j, k;
+    double sign, range[2], start = 0.0, unit, dir[3];
+    int type = TN_JOINT_REVOLUTE, axis = 0, along, j, k;
     dof_params p = b->def;
     tn_status st;
 
@@ -229,18 +229,29 @@ static tn_status read_dof(body *b, const tni_ynode *d)
     if ((j = tn_model_dof_index(m, name)) >= 0)
         return tni_yaml_error(b->f, n, b->err, "DOF '%s' is defined twice (first at line %d)",
                               name, b->dof_node[j]->line);
+    /* the axis: X, Y or Z with a sign, or a direction [x, y, z] (the sign then optional) */
+    n = tni_yaml_get(d, "axis");
+    along = n && n->kind == TNI_YSEQ;
+    sign = 1.0;
     if ((st = tni_yaml_key_enum(b->f, d, "type", 0, joint_type_names, &type, b->err)) ||
-        (st = tni_yaml_key_enum(b->f, d, "axis", 1, axis_names, &axis, b->err)) ||
-        (st = tni_yaml_key_number(b->f, d, "sign", 1, &sign, b->err)))
+        (!along && (st = tni_yaml_key_enum(b->f, d, "axis", 1, axis_names, &axis, b->err))) ||
+        (along && (st = tni_yaml_vector(b->f, n, 3, dir, b->err))) ||
+        (st = tni_yaml_key_number(b->f, d, "sign", !along, &sign, b->err)))
         return st;
     if (sign != 1.0 && sign != -1.0)
         return tni_yaml_error(b->f, tni_yaml_get(d, "sign"), b->err,
                               "expected +1 or -1 for 'sign'");
+    if (along && dir[0] == 0.0 && dir[1] == 0.0 && dir[2] == 0.0)
+        return tni_yaml_error(b->f, n, b->err, "the axis [x, y, z] must not be zero");
     if ((st = tni_yaml_key_name(b->f, d, "motion", 1, motion, sizeof motion, b->err)) ||
         (st = read_dof_params(b, d, &p)))
         return st;
-    if ((j = tn_model_add_joint_dof(m, name, (tn_joint_type)type, (tn_axis)axis, sign, motion,
-                                    b->err)) < 0)
+    for (k = 0; along && k < 3; k++)
+        dir[k] *= sign;
+    j = along ? tn_model_add_dof_along(m, name, (tn_joint_type)type, dir, motion, b->err)
+              : tn_model_add_joint_dof(m, name, (tn_joint_type)type, (tn_axis)axis, sign, motion,
+                                       b->err);
+    if (j < 0)
         return at_node(b, d, b->err ? b->err->code : TN_ERR_MODEL);
     b->dof_node[j] = n;
 

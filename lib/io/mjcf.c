@@ -73,8 +73,8 @@ static void put_link(FILE *f, const tn_model *m, const tn_scenario *sc, int l, i
         fputs("<freejoint name=\"root\"/>\n", f);
     }
     for (j = m->link_dof_adr[l]; l > 0 && j < m->link_dof_adr[l] + m->link_dof_num[l]; j++) {
-        double axis[3] = {0, 0, 0};
-        axis[m->dof_axis[j]] = m->dof_sign[j];
+        double axis[3];
+        tn_model_dof_axis(m, j, axis);
         indent(f, depth + 1);
         fputs("<joint name=\"", f);
         put_name(f, m->dof_name[j]);

@@ -109,9 +109,9 @@ static void out_joint(sink *s, const tn_model *m, int l, int j)
 {
     static const double zero[3] = {0, 0, 0};
     int first = j == m->link_dof_adr[l];
-    double axis[3] = {0, 0, 0};
+    double axis[3];
     double effort = m->dof_torque_limit[j] > 0 ? m->dof_torque_limit[j] : TN_URDF_EFFORT_UNBOUNDED;
-    axis[m->dof_axis[j]] = m->dof_sign[j];
+    tn_model_dof_axis(m, j, axis);
     out(s, "  <joint name=\"");
     out_name(s, m->dof_name[j]);
     out(s, "\" type=\"%s\">\n    <parent link=\"",

@@ -12,8 +12,10 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* a joint axis counts as the root's X, Y or Z when it is this close to it (cosine) */
-#define AXIS_TOLERANCE 1e-9
+/* a joint axis counts as the root's X, Y or Z when its other two components are this small
+ * (the rounding a chain of rotated joint frames leaves; 1e-12 rad moves nothing measurable);
+ * any other is a tilted axis, which costs the engine a little more */
+#define AXIS_TOLERANCE 1e-12
 
 typedef struct ulink {
     const tni_xel *el;
@@ -451,11 +453,12 @@ static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink 
     for (k = 1; k < 3; k++)
         if (fabs(w[k]) > fabs(w[best]))
             best = k;
-    if (fabs(w[best]) < 1 - AXIS_TOLERANCE)
-        return tni_xml_error(&r->f, ax ? ax : j->el, r->err,
-                             "joint '%s' turns about (%.6g, %.6g, %.6g) in the root's frame at "
-                             "the zero pose: tentou's joints turn about its X, Y or Z axis",
-                             j->name, w[0], w[1], w[2]);
+    if (fabs(w[(best + 1) % 3]) <= AXIS_TOLERANCE && fabs(w[(best + 2) % 3]) <= AXIS_TOLERANCE) {
+        /* snapped onto that axis exactly */
+        double sign = w[best] > 0 ? 1.0 : -1.0;
+        w[0] = w[1] = w[2] = 0.0;
+        w[best] = sign;
+    }
     if (!strcmp(j->type, "revolute")) {
         if (!lim)
             return tni_xml_error(&r->f, j->el, r->err, "revolute joint '%s' needs a <limit>",
@@ -474,7 +477,7 @@ static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink 
         return st;
     if (damping < 0)
         return tni_xml_error(&r->f, dyn, r->err, "joint '%s' has a negative damping", j->name);
-    d = tn_model_add_dof(m, j->name, (tn_axis)best, w[best] > 0 ? 1.0 : -1.0, j->type, r->err);
+    d = tn_model_add_dof_along(m, j->name, TN_JOINT_REVOLUTE, w, j->type, r->err);
     if (d < 0)
         return tni_xml_error(&r->f, j->el, r->err, "%s", r->err ? r->err->message : "bad joint");
     m->dof_range[d][0] = lo;

@@ -4,7 +4,7 @@
   <link name="arm"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
   <joint name="tilted" type="revolute">
     <parent link="base"/><child link="arm"/>
-    <axis xyz="0 1 1"/>
+    <axis xyz="0 0 0"/>
     <limit lower="0" upper="1"/>
   </joint>
 </robot>
