@@ -963,6 +963,22 @@ static void errors_leave_no_file(void **ctx)
     tt_random_model(&other, 5, 1, 3);
     assert_int_equal(tn_bvh_write(out, &other, &t, 30, &err), TN_ERR_ARG);
     assert_non_null(strstr(err.message, "coordinates"));
+    /* a DOF about a tilted axis: BVH channels turn about X, Y and Z only */
+    {
+        static const double dir[3] = {0.6, 0.8, 0}, mass_i[6] = {0.1, 0.1, 0.1, 0, 0, 0};
+        double q[8] = {0, 0, 1, 1, 0, 0, 0, 0.3};
+        tn_model_init(&other, "tilted", 1);
+        assert_int_equal(tn_model_add_link(&other, "base", -1, NULL, NULL, 1, NULL, mass_i, &err),
+                         0);
+        assert_int_equal(tn_model_add_link(&other, "arm", 0, "hinge", NULL, 1, NULL, mass_i, &err),
+                         1);
+        assert_int_equal(tn_model_add_dof_along(&other, "tilt", TN_JOINT_REVOLUTE, dir, "x", &err),
+                         0);
+        assert_int_equal(tn_model_finish(&other, &err), TN_OK);
+        assert_int_equal(tn_bvh_write_frames(out, &other, q, 1, 1.0 / 30, &err), TN_ERR_MODEL);
+        assert_non_null(strstr(err.message, "DOF 'tilt' turns about a tilted axis (0.6, 0.8, 0)"));
+        tt_random_model(&other, 5, 1, 3);
+    }
     /* a trajectory of this body for another model does not load */
     {
         tn_trajectory t2;

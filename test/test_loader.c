@@ -43,6 +43,8 @@ static const bad_case bad_cases[] = {
      "anchors are not supported"},
     {"bad-axis.yaml", NULL, TN_ERR_SCHEMA, 16, 29,
      "expected one of X, Y, Z for 'axis'"},
+    {"bad-axis-zero.yaml", NULL, TN_ERR_SCHEMA, 16, 29,
+     "the axis [x, y, z] must not be zero"},
     {"bad-joint-type.yaml", NULL, TN_ERR_SCHEMA, 16, 29,
      "expected one of revolute, prismatic for 'type'"},
     {"bad-com.yaml", NULL, TN_ERR_SCHEMA, 13, 59,

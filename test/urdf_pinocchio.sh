@@ -2,8 +2,8 @@
 # URDF import against Pinocchio on real humanoids from the example-robot-data package
 # (scripts/setup.sh installs it): PAL's Talos (talos_reduced: 32 revolute joints, 27 fixed
 # ones merged, STL meshes, rotated joint frames), the simple humanoid, the ISB human model, and
-# two robots with joint axes tilted in the root's frame: Unitree's G1 (29 DOFs, the hips' roll
-# and yaw tilted) and Aldebaran's Romeo (61 DOFs, shoulders, wrists and fingers tilted; its 24
+# two robots with joint axes tilted in the root's frame: Unitree's G1 (29 DOFs, 18 of them
+# tilted) and Aldebaran's Romeo (55 DOFs, 38 of them tilted; its 24
 # massless finger and hand links get a small mass in a copy, as a singular mass matrix has no
 # forward dynamics in either engine). tentou reads each file (tn_urdf_load), Pinocchio the same
 # file with a free flyer; ABA, ABA with link forces, CRBA and RNEA agree to 1e-9 at 200 random

@@ -3,7 +3,8 @@
  *
  * Mapping. Every link becomes one MuJoCo body nested under its parent at link_offset, with the
  * link's inertial (mass, centre of mass, full inertia about it) and its contact box; every DOF
- * becomes one hinge joint of that body, named after the DOF, about tn_model_dof_axis (dof_sign * dof_dir).
+ * becomes one hinge joint of that body, named after the DOF, about tn_model_dof_axis
+ * (dof_sign * dof_dir).
  * MuJoCo composes the joints of one body in the order they are listed, each about the frame the
  * ones before it turned, exactly as tentou composes DOFs, so a joint of several DOFs needs no
  * in-between bodies. The root gets a free joint named "root" when the model is floating.

@@ -3,7 +3,8 @@
  * Mapping. Every link becomes a URDF link with an inertial (mass, centre of mass, inertia about
  * the centre of mass in link axes) and, when it has a contact box, the same box as visual and
  * collision geometry. Every DOF becomes one revolute joint named after the DOF, about
- * dof_sign * (unit X, Y or Z), with limits from dof_range. A joint of n > 1 DOFs becomes a chain
+ * tn_model_dof_axis (dof_sign * dof_dir: a unit X, Y or Z, or a tilted direction), with limits
+ * from dof_range. A joint of n > 1 DOFs becomes a chain
  * of n revolute joints through n - 1 massless intermediate links named "LINK__DOF" (the link
  * and the DOF that ends at it); only the first joint of the chain carries the offset, exactly
  * as tentou composes DOFs. The root link comes first. The root joint (floating or fixed) is not
@@ -52,9 +53,10 @@ typedef struct tn_urdf_import {
  * the range table ranges_path (may be NULL). Mapping: every link below a revolute or
  * continuous joint becomes a tentou link with one DOF named after the joint; a fixed joint's
  * child is merged into its parent (masses, centres of mass and inertias combined exactly).
- * tentou's link frames are the URDF's turned to the root's axes at the zero pose, so every
- * joint axis must lie along the root's X, Y or Z axis there (most humanoids' do); q is the
- * URDF's joint angle. Joint limits give the range (a continuous joint gets [-pi, pi]), the
+ * tentou's link frames are the URDF's turned to the root's axes at the zero pose, and so is
+ * every joint axis: one within 1e-12 of the root's X, Y or Z axis becomes that axis, any other
+ * a TN_AXIS_TILTED DOF about its unit vector (dof_dir); q is the URDF's joint angle.
+ * Joint limits give the range (a continuous joint gets [-pi, pi]), the
  * start angle is 0 clamped into it, effort gives dof_torque_limit, <dynamics damping> the
  * joint friction; limit springs are 0. Collision geometry becomes one contact box per link:
  * a box exactly, a sphere, a cylinder or a mesh (STL, OBJ or Collada, package:// names looked

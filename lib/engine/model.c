@@ -172,8 +172,8 @@ int tn_model_add_joint_dof(tn_model *m, const char *name, tn_joint_type type, tn
 {
     double dir[3] = {0, 0, 0};
     if ((int)axis < 0 || (int)axis > 2 || (sign != 1.0 && sign != -1.0)) {
-        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs axis X, Y or Z and sign +1 or -1",
-                     name ? name : "");
+        tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
+                     "DOF '%s' needs axis X, Y or Z and sign +1 or -1", name ? name : "");
         return -1;
     }
     dir[axis] = 1.0;
@@ -233,7 +233,8 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
         const double *u = m->dof_dir[j];
         double n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
         if (m->dof_axis[j] < 0 || m->dof_axis[j] > TN_AXIS_TILTED ||
-            (m->dof_axis[j] < TN_AXIS_TILTED && u[m->dof_axis[j]] != 1.0) || !(fabs(n2 - 1) < 1e-12))
+            (m->dof_axis[j] < TN_AXIS_TILTED && u[m->dof_axis[j]] != 1.0) ||
+            !(fabs(n2 - 1) < 1e-12))
             return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "DOF '%s' needs a unit axis "
                                 "(X, Y, Z or tilted, with dof_dir its unit vector)",
                                 m->dof_name[j]);
