@@ -4,7 +4,7 @@
  * the centre of mass in link axes) and its contact geometries as visual and collision
  * geometry (a capsule, which URDF lacks, as its cylinder, which tn_urdf_load reads back as
  * the same capsule). Every DOF becomes one revolute joint named after the DOF, about
- * dof_sign * (unit X, Y or Z), with limits from dof_range. A joint of n > 1 DOFs becomes a chain
+ * tn_model_dof_axis (dof_sign * dof_dir: a unit X, Y or Z, or a tilted direction), with limits from dof_range. A joint of n > 1 DOFs becomes a chain
  * of n revolute joints through n - 1 massless intermediate links named "LINK__DOF" (the link
  * and the DOF that ends at it); only the first joint of the chain carries the offset, exactly
  * as tentou composes DOFs. The root link comes first. The root joint (floating or fixed) is not
@@ -54,9 +54,10 @@ typedef struct tn_urdf_import {
  * continuous or prismatic joint becomes a tentou link with one DOF named after the joint (a
  * prismatic one slides: TN_JOINT_PRISMATIC); a fixed joint's child is merged into its parent
  * (masses, centres of mass and inertias combined exactly, its collision geometry carried
- * over). tentou's link frames are the URDF's turned to the root's axes at the zero pose, so
- * every joint axis must lie along the root's X, Y or Z axis there (most humanoids' do); q is
- * the URDF's joint angle or slide. Joint limits give the range (a continuous joint gets
+ * over). tentou's link frames are the URDF's turned to the root's axes at the zero pose, and so is
+ * every joint axis: one within 1e-12 of the root's X, Y or Z axis becomes that axis, any other
+ * a TN_AXIS_TILTED DOF about (or along) its unit vector (dof_dir); q is the URDF's joint angle
+ * or slide. Joint limits give the range (a continuous joint gets
  * [-pi, pi]; a prismatic one's are metres), the start is 0 clamped into it, effort gives
  * dof_torque_limit (N m, or N for a slide), <dynamics damping> the joint friction; limit
  * springs are 0. Each <collision> becomes a contact geometry of its link: a box (turned as
