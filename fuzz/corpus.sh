@@ -22,7 +22,7 @@ cp models/scenarios/*.yaml "$OUT/scenario/"
 for f in test/data/scenario/*.yaml; do
     case $f in */keyframe-*) cp "$f" "$OUT/keyframe/" ;; *) cp "$f" "$OUT/scenario/" ;; esac
 done
-for n in ga_settings trajectory ws http rosbridge server; do
+for n in ga_settings trajectory ws http rosbridge server collada; do
     cp fuzz/seeds/$n/* "$OUT/$n/"
 done
 i=0

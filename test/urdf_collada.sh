@@ -9,8 +9,9 @@
 # with link forces, CRBA, RNEA at 200 random states, 1e-9); its links' contact boxes and those
 # of Kinova's arm (11 Collada meshes) equal to 1e-6 m the boxes around Pinocchio's placed
 # collision geometry (test/urdf_boxes.py); and Romeo's three URDFs refused for
-# what they are, not for their meshes: tilted joint axes (romeo, romeo_laas_small) and an
-# inertia that breaks the triangle inequality (romeo_small). About 5 s.
+# what they are, not for their meshes: romeo.urdf (its tilted axes taken, its 44 Collada meshes
+# as boxes) and romeo_laas_small read; romeo_small is refused for an inertia that breaks the
+# triangle inequality. About 5 s.
 set -u
 B=${B:-build}
 PY=${TN_PYTHON:-.venv/bin/python}
@@ -90,15 +91,17 @@ for urdf in $hyq kinova_description/robots/kinova.urdf; do
     grep -q "boxes equal" "$dir/boxes.txt" || fail "$urdf: no comparison ran"
 done
 
-# Romeo: refused at the line at fault, for its joints and inertia, not its meshes
-romeo() { # URDF, then the words of the refusal
-    "$B/bin/tentou" mjcf "$robots/romeo_description/urdf/$1" -o "$dir/romeo.xml" 2> "$dir/err" \
-        && fail "$1 accepted"
-    grep -q "$1:[0-9]*:[0-9]*: error: $2" "$dir/err" || fail "$1: $(cat "$dir/err")"
-    [ ! -e "$dir/romeo.xml" ] || fail "a refused robot left a file"
-}
-romeo romeo.urdf "joint 'LShoulderPitch' turns about"
-romeo romeo_laas_small.urdf "joint 'NeckYaw_joint' turns about"
-romeo romeo_small.urdf "link 'RShoulderYawLink' has a non-physical inertia"
+# Romeo: its meshes read (the dynamics are checked in urdf_pinocchio.sh); romeo_small refused
+# at the line at fault, for its inertia, not its meshes
+"$B/bin/tentou" mjcf "$robots/romeo_description/urdf/romeo.urdf" -o "$dir/romeo.xml" 2> "$dir/err" \
+    || fail "romeo.urdf: $(cat "$dir/err")"
+grep -q "44 meshes approximated by their bounding boxes" "$dir/err" || fail "romeo.urdf: $(cat "$dir/err")"
+"$B/bin/tentou" mjcf "$robots/romeo_description/urdf/romeo_laas_small.urdf" -o "$dir/rls.xml" \
+    2> "$dir/err" || fail "romeo_laas_small.urdf: $(cat "$dir/err")"
+"$B/bin/tentou" mjcf "$robots/romeo_description/urdf/romeo_small.urdf" -o "$dir/rs.xml" 2> "$dir/err" \
+    && fail "romeo_small.urdf accepted"
+grep -q "romeo_small.urdf:[0-9]*:[0-9]*: error: link 'RShoulderYawLink' has a non-physical inertia" \
+    "$dir/err" || fail "romeo_small.urdf: $(cat "$dir/err")"
+[ ! -e "$dir/rs.xml" ] || fail "a refused robot left a file"
 echo "urdf_collada: ok"
 exit 0

@@ -55,7 +55,7 @@ typedef struct tn_urdf_import {
  * prismatic one slides: TN_JOINT_PRISMATIC); a fixed joint's child is merged into its parent
  * (masses, centres of mass and inertias combined exactly, its collision geometry carried
  * over). tentou's link frames are the URDF's turned to the root's axes at the zero pose, and so is
- * every joint axis: one within 1e-12 of the root's X, Y or Z axis becomes that axis, any other
+ * every joint axis: one within 1e-10 of the root's X, Y or Z axis becomes that axis, any other
  * a TN_AXIS_TILTED DOF about (or along) its unit vector (dof_dir); q is the URDF's joint angle
  * or slide. Joint limits give the range (a continuous joint gets
  * [-pi, pi]; a prismatic one's are metres), the start is 0 clamped into it, effort gives

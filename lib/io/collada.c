@@ -474,6 +474,10 @@ static void start_layout(tni_xstream *s, reader *r, kind k, const char *name,
     } else if (k == ACCESSOR && r->source >= 0 && r->depth >= 2 &&
                r->stack[r->depth - 2] == SOURCE) {
         source *c = (source *)r->sources.item + r->source;
+        if (c->accessor_at.line) {
+            tni_xml_stream_fail(s, 0, 0, TN_ERR_SCHEMA, "a <source> with two <accessor>s");
+            return;
+        }
         c->accessor_at = at;
         if (copy_id(s, attr_of(attr, "source"), &c->accessor_url) &&
             count_attr(s, "count", attr, 0, -1, &c->count) &&

@@ -13,9 +13,10 @@
 #include <sys/stat.h>
 
 /* a joint axis counts as the root's X, Y or Z when its other two components are this small
- * (the rounding a chain of rotated joint frames leaves; 1e-12 rad moves nothing measurable);
+ * (the rounding a chain of rotated joint frames leaves, e.g. 1e-11 in Talos's grippers; 1e-10
+ * rad moves nothing measurable);
  * any other is a tilted axis, which costs the engine a little more */
-#define AXIS_TOLERANCE 1e-12
+#define AXIS_TOLERANCE 1e-10
 
 typedef struct ulink {
     const tni_xel *el;
