@@ -10,7 +10,7 @@
 #   scripts/sensitivity.sh [--seeds N] [--gens N] [--pop N] [--jobs N] [--only NAME]
 #                          [--full PAPERDIR] [-o DIR]
 #
-# Default: 10 seeds x 150 generations of 30 per group and variant, into out/sensitivity. Runs
+# Default: 10 seeds x 100 generations of 30 per group and variant, into out/sensitivity. Runs
 # already there are reused or resumed, as paper.sh does, so a stopped study continues where it
 # was. --only runs one variant (a file name without .yaml, or "baseline"). --full names a longer
 # run of the baseline (a scripts/paper.sh folder, e.g. of `--full --seeds 20`): the report then
@@ -18,7 +18,7 @@
 set -u
 OUT=out/sensitivity
 SEEDS=10
-GENS=150
+GENS=100
 POP=30
 JOBS=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 ONLY=""
