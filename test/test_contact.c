@@ -132,37 +132,45 @@ static void sliding_block_stops(void **ctx)
     tn_state_free(s);
 }
 
-/* A horizontal force below mu m g does not move a resting block: no creep. */
-static void static_friction_holds(void **ctx)
+/* A 2 kg body at rest on a floor of friction 0.5, settled from the depth its weight gives:
+ * 80 % of the friction limit at its centre of mass moves it only elastically (no creep over
+ * 2 s), 120 % slides it. */
+static void holds_then_slides(const char *what, tn_model *m, double depth)
 {
-    static tn_model m;
     tn_state *s;
     tn_input in;
     double x1, x2;
     int i;
-    (void)ctx;
-    box_model(&m, 2.0, 0.2);
-    m.opt.floor_friction = 0.5;
-    s = tn_state_new(&m);
-    s->q[2] = 0.1 - 2.0 * 9.81 / (4 * m.opt.floor_stiffness);
-    settle(&m, s, 0.5);
+    m->opt.floor_friction = 0.5;
+    s = tn_state_new(m);
+    s->q[2] = 0.1 - depth;
+    settle(m, s, 0.5);
     tn_input_clear(&in);
     in.tau[0] = 0.8 * 0.5 * 2.0 * 9.81; /* 80 % of the friction limit, at the centre of mass */
     for (i = 0; i < 1000; i++)
-        assert_int_equal(tn_step(&m, &in, s), TN_OK);
+        assert_int_equal(tn_step(m, &in, s), TN_OK);
     x1 = s->q[0];
     for (i = 0; i < 2000; i++)
-        assert_int_equal(tn_step(&m, &in, s), TN_OK);
+        assert_int_equal(tn_step(m, &in, s), TN_OK);
     x2 = s->q[0];
-    printf("    held: moved %.3g m elastically, then %.3g m in 2 s\n", x1, x2 - x1);
+    printf("    %s held: moved %.3g m elastically, then %.3g m in 2 s\n", what, x1, x2 - x1);
     assert_true(fabs(x1) < 1e-3);
     assert_true(fabs(x2 - x1) < 1e-7);
     /* and 120 % of the limit does slide */
     in.tau[0] = 1.2 * 0.5 * 2.0 * 9.81;
     for (i = 0; i < 1000; i++)
-        assert_int_equal(tn_step(&m, &in, s), TN_OK);
+        assert_int_equal(tn_step(m, &in, s), TN_OK);
     assert_true(s->q[0] - x2 > 0.05);
     tn_state_free(s);
+}
+
+/* A horizontal force below mu m g does not move a resting block: no creep. */
+static void static_friction_holds(void **ctx)
+{
+    static tn_model m;
+    (void)ctx;
+    box_model(&m, 2.0, 0.2);
+    holds_then_slides("box", &m, 2.0 * 9.81 / (4 * m.opt.floor_stiffness));
 }
 
 /* Past a limit the joint is pushed back; inside the range only the viscous torque acts. */
@@ -490,36 +498,13 @@ static void round_slides_then_rolls(void **ctx)
 }
 
 /* A horizontal force below mu m g does not move a capsule lying along it (it cannot roll
- * that way), nor a box turned a quarter about z; 120 % of the limit slides them. */
+ * that way); 120 % of the limit slides it. */
 static void round_static_friction_holds(void **ctx)
 {
     static tn_model m;
-    tn_state *s;
-    tn_input in;
-    double x1, x2;
-    int i;
     (void)ctx;
     round_model(&m, TN_GEOM_CAPSULE, 2.0, 0.1, 0.3, 0, 0.05);
-    m.opt.floor_friction = 0.5;
-    s = tn_state_new(&m);
-    s->q[2] = 0.1 - 2.0 * 9.81 / (2 * m.opt.floor_stiffness);
-    settle(&m, s, 0.5);
-    tn_input_clear(&in);
-    in.tau[0] = 0.8 * 0.5 * 2.0 * 9.81;
-    for (i = 0; i < 1000; i++)
-        assert_int_equal(tn_step(&m, &in, s), TN_OK);
-    x1 = s->q[0];
-    for (i = 0; i < 2000; i++)
-        assert_int_equal(tn_step(&m, &in, s), TN_OK);
-    x2 = s->q[0];
-    printf("    capsule held: moved %.3g m elastically, then %.3g m in 2 s\n", x1, x2 - x1);
-    assert_true(fabs(x1) < 1e-3);
-    assert_true(fabs(x2 - x1) < 1e-7);
-    in.tau[0] = 1.2 * 0.5 * 2.0 * 9.81;
-    for (i = 0; i < 1000; i++)
-        assert_int_equal(tn_step(&m, &in, s), TN_OK);
-    assert_true(s->q[0] - x2 > 0.05);
-    tn_state_free(s);
+    holds_then_slides("capsule", &m, 2.0 * 9.81 / (2 * m.opt.floor_stiffness));
 }
 
 /* A box given turned a quarter about z (edges 0.4 x 0.2 x 0.2 along its own axes) is the box
