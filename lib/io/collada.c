@@ -522,8 +522,8 @@ static void start_layout(tni_xstream *s, reader *r, kind k, const char *name,
         const geometry *g = (const geometry *)r->geometries.item + r->geometry;
         int c = find(&r->sources, sizeof(source), offsetof(source, id), g->positions);
         const source *src = c >= 0 ? (const source *)r->sources.item + c : NULL;
-        if (r->prim_vertex < 0)
-            return;
+        if (r->prim_vertex < 0 || r->prim_vertex >= r->prim_inputs)
+            return; /* no VERTEX input of this primitive's own (one outside a <mesh>) */
         if (!src || src->geometry != r->geometry) {
             tni_xml_stream_fail(s, 0, 0, TN_ERR_SCHEMA, "the <vertices> of this <mesh> name "
                                 "no POSITION <source> before its primitives");
