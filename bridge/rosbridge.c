@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int level_of(const char *s)
@@ -143,6 +144,16 @@ static void op_subscribe(tn_bridge *b, tni_client *c, const tn_json *msg, const 
             bad(b, c, id, "subscribe: too many subscriptions on this connection%s", NULL);
             return;
         }
+        if (c->nsub == c->subcap) {
+            int cap = c->subcap ? 2 * c->subcap : 4;
+            tni_sub *grown = realloc(c->subs, (size_t)cap * sizeof *grown);
+            if (!grown) {
+                bad(b, c, id, "subscribe: out of memory%s", NULL);
+                return;
+            }
+            c->subs = grown;
+            c->subcap = cap;
+        }
         c->nsub++;
     }
     s = &c->subs[j];
@@ -250,7 +261,7 @@ static void op_publish(tn_bridge *b, tni_client *c, const tn_json *msg, const tn
         tn_jw_init(&w);
         tn_jw_value(&w, m);
         tni_cbor_value(&cb, m);
-        for (i = 0; i < b->nslot; i++) {
+        for (i = 0; i < b->nused; i++) {
             tni_client *o = &b->clients[i];
             for (j = 0; o->state == TNI_C_OPEN && j < o->nsub; j++) {
                 tni_sub *s = &o->subs[j];

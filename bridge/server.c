@@ -196,11 +196,14 @@ static void client_free(tn_bridge *b, tni_client *c)
     for (i = 0; i < c->qcount; i++)
         tni_frame_unref(c->q[i].f);
     free(c->q);
+    free(c->subs);
     tn_bytes_free(&c->in);
     tn_bytes_free(&c->frag);
     tni_ws_rx_free(&c->rx);
     memset(c, 0, sizeof *c);
     c->fd = -1;
+    while (b->nused > 0 && b->clients[b->nused - 1].state == TNI_C_FREE)
+        b->nused--;
 }
 
 /* ---- creation ---- */
@@ -306,7 +309,7 @@ void tn_bridge_free(tn_bridge *b)
     int i;
     if (!b)
         return;
-    for (i = 0; b->clients && i < b->nslot; i++) {
+    for (i = 0; b->clients && i < b->nused; i++) {
         tni_client *c = &b->clients[i];
         if (c->state == TNI_C_OPEN) {
             tni_close(b, c, 1001, "server shutting down");
@@ -354,7 +357,7 @@ void tn_bridge_set_time(tn_bridge *b, double t) { b->sim_time = t; }
 static int open_clients(const tn_bridge *b)
 {
     int i, n = 0;
-    for (i = 0; i < b->nslot; i++)
+    for (i = 0; i < b->nused; i++)
         n += b->clients[i].opened;
     return n;
 }
@@ -371,7 +374,7 @@ static int leaves_first(const tni_client *a, const tni_client *b)
 static void make_pending_room(tn_bridge *b)
 {
     int i, n = 0, first = -1;
-    for (i = 0; i < b->nslot; i++) {
+    for (i = 0; i < b->nused; i++) {
         const tni_client *c = &b->clients[i];
         if (c->state == TNI_C_FREE || c->opened)
             continue;
@@ -425,6 +428,8 @@ static tni_client *client_start(tn_bridge *b, int fd)
         c->fd = -1;
         return NULL;
     }
+    if (c - b->clients >= b->nused)
+        b->nused = (int)(c - b->clients) + 1;
     return c;
 }
 
@@ -461,9 +466,14 @@ tni_client *tni_adopt(tn_bridge *b, int fd, int open)
 static void handshake(tn_bridge *b, tni_client *c)
 {
     char resp[1024], why[256];
-    size_t head = tni_http_head_length((const char *)c->in.data, c->in.len);
+    /* only what came since the last call is searched, from 3 bytes before it (an end may
+     * straddle the two) */
+    size_t from = c->head_seen > 3 ? c->head_seen - 3 : 0;
+    size_t head = tni_http_head_length((const char *)c->in.data + from, c->in.len - from);
     int status;
     tni_frame *f;
+    head = head ? from + head : 0;
+    c->head_seen = c->in.len;
     if (!head) {
         if (c->in.len >= TNI_HTTP_MAX_HEADER) {
             tni_http_refusal(400, resp, sizeof resp);
@@ -642,13 +652,13 @@ int tn_bridge_poll(tn_bridge *b, int timeout_ms)
     struct pollfd *p = b->pollfds;
     int i, n, rc;
     double now;
-    for (i = 0; i < b->nslot; i++)
+    for (i = 0; i < b->nused; i++)
         if (b->clients[i].state != TNI_C_FREE && b->clients[i].qcount)
             flush(b, &b->clients[i]);
     p[0].fd = b->lfd;
     p[0].events = POLLIN;
     p[0].revents = 0;
-    for (i = 0, n = 1; i < b->nslot; i++) {
+    for (i = 0, n = 1; i < b->nused; i++) {
         tni_client *c = &b->clients[i];
         p[n].fd = c->state == TNI_C_FREE ? -1 : c->fd;
         p[n].events = (short)(POLLIN | (c->qcount ? POLLOUT : 0));
@@ -658,7 +668,7 @@ int tn_bridge_poll(tn_bridge *b, int timeout_ms)
     rc = poll(p, (nfds_t)n, timeout_ms < 0 ? 0 : timeout_ms);
     if (rc < 0)
         return errno == EINTR ? 0 : -1;
-    for (i = 0; i < b->nslot; i++) {
+    for (i = 0; i < b->nused; i++) {
         tni_client *c = &b->clients[i];
         short re = p[i + 1].revents;
         if (c->state == TNI_C_FREE || p[i + 1].fd != c->fd)
@@ -672,7 +682,7 @@ int tn_bridge_poll(tn_bridge *b, int timeout_ms)
     if (p[0].revents & POLLIN)
         accept_all(b);
     now = tni_now();
-    for (i = 0; i < b->nslot; i++)
+    for (i = 0; i < b->nused; i++)
         if (b->clients[i].state != TNI_C_FREE)
             timers(b, &b->clients[i], now);
     return 0;
@@ -821,7 +831,7 @@ int tn_bridge_subscribers(const tn_bridge *b, const char *topic)
     int i, j, t, n = 0;
     if (tni_name_normalize(topic, norm, sizeof norm) || (t = tni_topic_find(b, norm)) < 0)
         return 0;
-    for (i = 0; i < b->nslot; i++)
+    for (i = 0; i < b->nused; i++)
         if (b->clients[i].state == TNI_C_OPEN)
             for (j = 0; j < b->clients[i].nsub; j++)
                 n += b->clients[i].subs[j].topic == t;
@@ -851,7 +861,7 @@ int tn_bridge_publish(tn_bridge *b, const char *topic, const tn_msg *m, double s
         tp->has_latched = !(tp->latched_json.failed || tp->latched_cbor.failed ||
                             tp->latched_raw.failed);
     }
-    for (i = 0; i < b->nslot; i++) {
+    for (i = 0; i < b->nused; i++) {
         tni_client *c = &b->clients[i];
         if (c->state != TNI_C_OPEN)
             continue;
@@ -897,7 +907,7 @@ void tn_bridge_status(tn_bridge *b, const char *level, const char *msg)
     int lv = !strcmp(level, "error") ? TNI_LEVEL_ERROR
              : !strcmp(level, "warning") ? TNI_LEVEL_WARNING : TNI_LEVEL_INFO;
     int i;
-    for (i = 0; i < b->nslot; i++)
+    for (i = 0; i < b->nused; i++)
         if (b->clients[i].state == TNI_C_OPEN)
             tni_rb_status(b, &b->clients[i], lv, msg, NULL);
 }

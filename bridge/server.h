@@ -51,6 +51,8 @@ typedef struct tni_client {
     double t_ping;                /* last ping sent, 0 when none is pending */
     double t_closing;             /* when the close frame was queued */
     tn_bytes in;                  /* unparsed input */
+    size_t head_seen;             /* handshake: bytes of in searched for the head's end, so
+                                     that a head sent a byte at a time costs linear time */
     tni_ws_rx rx;
     tni_qent *q;                  /* output FIFO; q[0] is being written */
     int qcount;
@@ -61,8 +63,9 @@ typedef struct tni_client {
     char frag_id[TNI_NAME_MAX];   /* its id's JSON text */
     int frag_next, frag_total;    /* the fragment expected next, and how many make it */
     int in_fragment;              /* 1 while a reassembled message is being handled */
-    tni_sub subs[TNI_MAX_SUBS];
-    int nsub;
+    tni_sub *subs;                /* grown on demand up to TNI_MAX_SUBS: most clients have a
+                                     few, and a slot costs its size at every bridge's start */
+    int nsub, subcap;
 } tni_client;
 
 typedef struct tni_topic {
@@ -92,6 +95,8 @@ struct tn_bridge {
     int port;
     tni_client *clients;          /* max_clients + TNI_PENDING slots */
     int nslot;
+    int nused;                    /* every client in use is in clients[0..nused): the loops
+                                     over clients cost what is connected, not the maximum */
     tni_topic topics[TNI_MAX_TOPICS];
     int ntopic;
     tni_service services[TNI_MAX_SERVICES];

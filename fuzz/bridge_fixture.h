@@ -77,7 +77,7 @@ static tn_bridge *fx_bridge(int open, tni_client **c, int *peer)
 /* reads and drops what the server sent, so that its queues drain */
 static void fx_drain(tn_bridge *b, int peer, int rounds)
 {
-    char buf[65536];
+    static char buf[65536]; /* not on the stack: ASan would clear its 8 KB shadow at each call */
     int i;
     for (i = 0; i < rounds; i++) {
         tn_bridge_poll(b, 0);

@@ -447,6 +447,60 @@ static void test_fragments(void **st)
     pump(fx, -1, buf, sizeof buf, 1, 5);
 }
 
+/* a request head a byte at a time: the server's search for its end resumes where it stopped,
+ * and finds the end whichever poll splits it */
+static void test_handshake_byte_at_a_time(void **st)
+{
+    fixture *fx = *st;
+    const char *req = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\n"
+                      "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                      "Sec-WebSocket-Version: 13\r\n\r\n";
+    unsigned char buf[2048];
+    int fd = dial(tn_bridge_port(fx->b));
+    size_t i, n;
+    for (i = 0; req[i + 1]; i++) {
+        assert_int_equal(send(fd, req + i, 1, 0), 1);
+        assert_int_equal(pump(fx, fd, buf, sizeof buf, 1, 2), 0); /* the head is not whole */
+    }
+    assert_int_equal(send(fd, req + i, 1, 0), 1);
+    n = pump(fx, fd, buf, sizeof buf - 1, 129, 500);
+    buf[n] = 0;
+    assert_non_null(strstr((char *)buf, "101 Switching Protocols"));
+    close(fd);
+    pump(fx, -1, buf, sizeof buf, 1, 5);
+}
+
+/* subscriptions grow on demand up to their bound: 64 on one topic all receive, the 65th is
+ * refused, and an unsubscribe without an id ends them all */
+static void test_many_subscriptions(void **st)
+{
+    fixture *fx = *st;
+    unsigned char buf[65536];
+    char sub[128];
+    int fd = open_client(fx), i;
+    size_t n;
+    tn_msg m;
+    for (i = 0; i < 65; i++) {
+        snprintf(sub, sizeof sub, "{\"op\":\"subscribe\",\"topic\":\"/clock\",\"id\":\"s%d\"}", i);
+        send_text(fd, sub);
+    }
+    n = pump(fx, fd, buf, sizeof buf, 1, 300);
+    assert_true(contains(buf, n, "too many subscriptions on this connection"));
+    assert_int_equal(tn_bridge_subscribers(fx->b, "/clock"), 64);
+    tn_msg_init(&m);
+    tn_msg_struct_begin(&m, NULL);
+    tn_msg_time(&m, "clock", 1.0);
+    tn_msg_struct_end(&m);
+    assert_int_equal(tn_bridge_publish(fx->b, "/clock", &m, 1.0), 64);
+    tn_msg_free(&m);
+    pump(fx, fd, buf, sizeof buf, sizeof buf, 50);
+    send_text(fd, "{\"op\":\"unsubscribe\",\"topic\":\"/clock\"}");
+    pump(fx, fd, buf, sizeof buf, 1, 30);
+    assert_int_equal(tn_bridge_subscribers(fx->b, "/clock"), 0);
+    close(fd);
+    pump(fx, -1, buf, sizeof buf, 1, 5);
+}
+
 /* rosapi/message_details: the typedefs of a type and of what it contains, as rosapi gives them */
 static void test_message_details(void **st)
 {
@@ -532,6 +586,8 @@ int main(void)
         cmocka_unit_test(test_slow_client),
         cmocka_unit_test(test_slowloris),
         cmocka_unit_test(test_fragments),
+        cmocka_unit_test(test_handshake_byte_at_a_time),
+        cmocka_unit_test(test_many_subscriptions),
         cmocka_unit_test(test_message_details),
         cmocka_unit_test(test_ipv6),
     };
