@@ -34,6 +34,10 @@ static int fx_service(void *user, const char *service, const tn_json *args, tn_j
         return 0;
     }
     tn_json_number(tn_json_get(args, "steps"), &steps);
+    if (!(steps >= 0 && steps <= 1000)) { /* bounded, as `tentou bridge` bounds it */
+        snprintf(error, n, "bad steps");
+        return 0;
+    }
     tn_msg_init(&m);
     tn_msg_struct_begin(&m, NULL);
     tn_msg_time(&m, "clock", steps * 0.001);
