@@ -254,12 +254,18 @@ static const struct rosapi_service {
     {"/rosapi/message_details", "rosapi/MessageDetails", get_message_details},
 };
 #define NROSAPI (sizeof rosapi / sizeof rosapi[0])
+typedef char tni_rosapi_fits[NROSAPI <= TNI_MAX_SERVICES ? 1 : -1];
 
 void tni_rosapi_register(tn_bridge *b)
 {
     size_t i;
-    for (i = 0; i < NROSAPI; i++)
-        tn_bridge_add_service(b, rosapi[i].name, rosapi[i].type, NULL);
+    /* into the bridge's empty table, at its start: the names are distinct and normalized, so
+     * none needs the lookup tn_bridge_add_service does */
+    for (i = 0; i < NROSAPI; i++) {
+        snprintf(b->services[i].name, sizeof b->services[i].name, "%s", rosapi[i].name);
+        snprintf(b->services[i].type, sizeof b->services[i].type, "%s", rosapi[i].type);
+    }
+    b->nservice = (int)NROSAPI;
 }
 
 int tni_rosapi_call(tn_bridge *b, const char *name, const tn_json *args, tn_jw *w, char *error,

@@ -269,7 +269,9 @@ tn_bridge *tn_bridge_new(const tn_bridge_config *cfg, tn_error *err)
     b->nslot = b->cfg.max_clients + TNI_PENDING;
     b->clients = calloc((size_t)b->nslot, sizeof *b->clients);
     b->pollfds = calloc((size_t)b->nslot + 1, sizeof(struct pollfd));
-    if (!b->clients || !b->pollfds) {
+    b->topics = malloc(TNI_MAX_TOPICS * sizeof *b->topics);
+    b->services = malloc(TNI_MAX_SERVICES * sizeof *b->services);
+    if (!b->clients || !b->pollfds || !b->topics || !b->services) {
         tn_error_set(err, TN_ERR_NOMEM, "", 0, 0, "bridge: out of memory");
         tn_bridge_free(b);
         return NULL;
@@ -342,6 +344,8 @@ void tn_bridge_free(tn_bridge *b)
     tn_bytes_free(&b->raw_types);
     free(b->clients);
     free(b->pollfds);
+    free(b->topics);
+    free(b->services);
     free(b);
 }
 

@@ -97,9 +97,11 @@ struct tn_bridge {
     int nslot;
     int nused;                    /* every client in use is in clients[0..nused): the loops
                                      over clients cost what is connected, not the maximum */
-    tni_topic topics[TNI_MAX_TOPICS];
+    /* TNI_MAX_TOPICS and TNI_MAX_SERVICES entries, each written whole when added and not
+     * cleared before: a bridge touches the memory of what it has, not of its bounds */
+    tni_topic *topics;
     int ntopic;
-    tni_service services[TNI_MAX_SERVICES];
+    tni_service *services;
     int nservice;
     tni_param params[TNI_MAX_PARAMS];
     int nparam;
