@@ -78,15 +78,22 @@ static tn_bridge *fx_bridge(int open, tni_client **c, int *peer)
     return b;
 }
 
-/* reads and drops what the server sent, so that its queues drain */
+/* Polls the server up to rounds times, reading and dropping what it sent so that its queues
+ * drain. A round after one in which nothing arrived and nothing is left queued would find the
+ * server as the last left it (its input read, no output, no timer due within a run), so the
+ * rounds stop there: the syscalls of such rounds were most of a run's time. */
 static void fx_drain(tn_bridge *b, int peer, int rounds)
 {
     static char buf[65536]; /* not on the stack: ASan would clear its 8 KB shadow at each call */
-    int i;
+    int i, k, got;
     for (i = 0; i < rounds; i++) {
         tn_bridge_poll(b, 0);
-        while (recv(peer, buf, sizeof buf, MSG_DONTWAIT) > 0)
+        for (got = 0; recv(peer, buf, sizeof buf, MSG_DONTWAIT) > 0; got = 1)
             ;
+        for (k = 0; k < b->nused && !b->clients[k].qcount; k++)
+            ;
+        if (!got && k == b->nused)
+            return;
     }
 }
 
