@@ -12,21 +12,61 @@
 
 #define TNI_YAML_MAX_FILE (16L * 1024 * 1024) /* larger files are refused, not read */
 
-/* every allocation of a tree is one block on this list, freed together */
+/* The nodes and strings of a tree are cut from blocks of YBLOCK bytes (a larger one gets a
+ * block of its own), all freed together: one malloc for a hundred nodes rather than one each,
+ * which is most of a small file's load time under a checking allocator. Under AddressSanitizer
+ * each piece is followed by YRED poisoned bytes and a block's unused tail stays poisoned, so a
+ * read past a string or a node is caught as it would be with one malloc each. */
+#if defined(__SANITIZE_ADDRESS__)
+#define TNI_YAML_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TNI_YAML_ASAN 1
+#endif
+#endif
+#ifdef TNI_YAML_ASAN
+#include <sanitizer/asan_interface.h>
+#define YRED 16
+#else
+#define ASAN_POISON_MEMORY_REGION(p, n) ((void)(p), (void)(n))
+#define ASAN_UNPOISON_MEMORY_REGION(p, n) ((void)(p), (void)(n))
+#define YRED 0
+#endif
+#define YBLOCK 8192
+
 struct tni_yblock {
     struct tni_yblock *next;
+    size_t used, cap;                           /* payload bytes taken, and in all */
     union { double d; long l; void *p; } align; /* keeps the payload aligned */
 };
 
 static void *yalloc(tni_yfile *f, size_t n)
 {
-    struct tni_yblock *b = malloc(sizeof *b + n);
-    if (!b)
-        return NULL;
-    b->next = f->mem;
-    f->mem = b;
-    memset(b + 1, 0, n);
-    return b + 1;
+    struct tni_yblock *b = f->mem;
+    size_t unit = sizeof b->align, need = (n + YRED + unit - 1) / unit * unit;
+    char *p;
+    if (!b || b->cap - b->used < need) {
+        size_t cap = need > YBLOCK ? need : YBLOCK;
+        struct tni_yblock *nb = malloc(sizeof *nb + cap);
+        if (!nb)
+            return NULL;
+        nb->used = 0;
+        nb->cap = cap;
+        ASAN_POISON_MEMORY_REGION(nb + 1, cap);
+        if (b && need > YBLOCK) { /* behind the current block, which keeps its room */
+            nb->next = b->next;
+            b->next = nb;
+        } else {
+            nb->next = b;
+            f->mem = nb;
+        }
+        b = nb;
+    }
+    p = (char *)(b + 1) + b->used;
+    b->used += need;
+    ASAN_UNPOISON_MEMORY_REGION(p, n);
+    memset(p, 0, n);
+    return p;
 }
 
 static char *ystrdup(tni_yfile *f, const char *s, size_t len)
