@@ -132,7 +132,9 @@ static tn_status read_line(reader *r, int *eof, tn_error *err)
     if (!r->line && !(r->line = malloc(r->cap = 4096)))
         return tn_error_set(err, TN_ERR_NOMEM, r->path, 0, 0, "out of memory");
     r->lineno++;
-    while ((c = fgetc(r->f)) != EOF) {
+    /* getc_unlocked: the reader's FILE is its own, and a lock per character was a tenth of a
+     * trajectory's read time */
+    while ((c = getc_unlocked(r->f)) != EOF) {
         if (++r->bytes > TN_TRAJECTORY_MAX_FILE)
             return tn_error_set(err, TN_ERR_PARSE, r->path, r->lineno, 0,
                                 "the trajectory is larger than %ld bytes",
