@@ -55,12 +55,20 @@ TN_API void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, doub
 /* How many episodes f runs side by side: the lane width (8 with AVX-512, 4 with AVX2, chosen
  * from the processor), or 1 without lanes. */
 TN_API int tn_fitness_lanes(const tn_fitness *f);
-/* The same in words, for a program to say which path runs: "8 lanes (AVX-512)",
+/* The same in words, for a program to say which path runs: "8 lanes (AVX-512)", with ", a
+ * batch's last 4 episodes in 4 lanes (AVX2)" when it hands them over (tn_fitness_narrow_tail),
  * "4 lanes (AVX2)" or "one by one". */
 TN_API const char *tn_fitness_path(const tn_fitness *f);
 /* Runs at most `most` episodes side by side from now on (1: one by one; the widest the
  * processor has otherwise, not above most): to compare the paths. Results do not change. */
 TN_API tn_status tn_fitness_use_lanes(tn_fitness *f, int most, tn_error *err);
+/* On (the default): 8 lanes hand a batch's (a GA generation's) last 4 or fewer episodes to 4
+ * lanes where the processor has AVX2, whose step costs about 0.6 of the 8 lanes', instead of
+ * stepping the idle lanes along. Off: every episode to its end in the 8. Results do not
+ * change: this is to compare the paths. */
+TN_API void tn_fitness_narrow_tail(tn_fitness *f, int on);
+/* Episodes the 4 lanes have finished for the 8 so far (every worker; 0 without a hand-over). */
+TN_API long tn_fitness_narrowed(const tn_fitness *f);
 /* Runs the genome's episode once more on caller-owned s and d (either from the worker-free
  * path, for writing out a best fall), with frames through frame (may be NULL). */
 TN_API tn_status tn_fitness_episode(const tn_scenario *sc, const double *genes, tn_state *s,

@@ -16,6 +16,8 @@ struct tn_fitness {
     tn_control *control;    /* (workers): the scenario's control, kp/target rewritten per call */
     int width;              /* episodes side by side: 8, 4 (the lanes) or 1 (one by one) */
     void **lanes;           /* (workers) lane states when width > 1, else NULL */
+    int whole_width;        /* 1: the lanes never hand a batch's last episodes to narrower
+                               ones (tn_fitness_narrow_tail) */
     double lo[2 * TN_MAX_DOFS], hi[2 * TN_MAX_DOFS];
     unsigned char logs[2 * TN_MAX_DOFS];
     double center[2 * TN_MAX_DOFS]; /* the stance's genome: the scenario's kp and targets */
@@ -99,7 +101,18 @@ tn_status tn_fitness_use_lanes(tn_fitness *f, int most, tn_error *err)
             free_lanes(f);
             return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "fitness: out of memory");
         }
+    tn_fitness_narrow_tail(f, !f->whole_width);
     return TN_OK;
+}
+
+void tn_fitness_narrow_tail(tn_fitness *f, int on)
+{
+    int w;
+    if (!f)
+        return;
+    f->whole_width = !on;
+    for (w = 0; f->lanes && w < f->workers; w++)
+        tni_lanes_narrow(f->lanes[w], on);
 }
 
 void tn_fitness_free(tn_fitness *f)
@@ -244,6 +257,15 @@ void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out
     }
 }
 
+long tn_fitness_narrowed(const tn_fitness *f)
+{
+    long n = 0;
+    int w;
+    for (w = 0; f && f->lanes && w < f->workers; w++)
+        n += tni_lanes_handed(f->lanes[w]);
+    return n;
+}
+
 int tn_fitness_lanes(const tn_fitness *f)
 {
     return f ? f->width : 1;
@@ -251,7 +273,7 @@ int tn_fitness_lanes(const tn_fitness *f)
 
 const char *tn_fitness_path(const tn_fitness *f)
 {
-    return tni_lanes_name(tn_fitness_lanes(f));
+    return f && f->lanes ? tni_lanes_set_name(f->lanes[0]) : tni_lanes_name(1);
 }
 
 static void fitness_many(tn_ga_queue *q, void *user, int worker)

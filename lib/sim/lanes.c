@@ -29,45 +29,100 @@ const char *tni_lanes_name(int width)
     return width == 8 ? "8 lanes (AVX-512)" : width == 4 ? "4 lanes (AVX2)" : "one by one";
 }
 
+/* what tni_lanes_new gives: a width's state, and for 8 lanes the 4 that finish a run */
+typedef struct lanes_set {
+    int width, narrow;      /* narrow: 4, or 0 when the processor lacks AVX2 or width is 4 */
+    int hand_over;          /* the 8 lanes hand their last episodes to the 4 (tni_lanes_narrow) */
+    void *wide, *tail;      /* their states, aligned */
+    void *wide_raw, *tail_raw;
+    long handed;            /* episodes the 4 lanes finished for the 8 */
+    tnl_handoff handoff;
+} lanes_set;
+
+/* a state of `size` bytes, aligned for the vectors, into *at; its block, or NULL */
+static void *aligned_state(size_t size, void **at)
+{
+    unsigned char *raw = size ? malloc(size + LANES_ALIGN) : NULL;
+    if (!raw)
+        return NULL;
+    *at = raw + (LANES_ALIGN - (uintptr_t)raw % LANES_ALIGN) % LANES_ALIGN;
+    memset(*at, 0, size);
+    return raw;
+}
+
 void *tni_lanes_new(int width)
 {
-    size_t size = 0;
-    unsigned char *raw, *at;
+    lanes_set *set = calloc(1, sizeof *set);
+    size_t size = 0, tail = 0;
+    if (!set)
+        return NULL;
 #if TNI_LANES_X86
     size = width == 8 ? tni_lanes8_size() : width == 4 ? tni_lanes4_size() : 0;
-#else
-    (void)width;
+    if (width == 8 && __builtin_cpu_supports("avx2"))
+        tail = tni_lanes4_size();
 #endif
-    if (!size || !(raw = malloc(size + LANES_ALIGN + sizeof(void *))))
+    set->width = width;
+    if (!(set->wide_raw = aligned_state(size, &set->wide)) ||
+        (tail && !(set->tail_raw = aligned_state(tail, &set->tail)))) {
+        tni_lanes_free(set);
         return NULL;
-    /* the vectors need more alignment than malloc promises: the block's start sits before */
-    at = raw + sizeof(void *);
-    at += (LANES_ALIGN - (uintptr_t)at % LANES_ALIGN) % LANES_ALIGN;
-    memcpy(at - sizeof(void *), &raw, sizeof(void *));
-    memset(at, 0, size);
-    return at;
+    }
+    set->narrow = tail ? TNL_NARROW : 0;
+    set->hand_over = 1;
+    return set;
+}
+
+int tni_lanes_narrow(void *s, int on)
+{
+    lanes_set *set = s;
+    set->hand_over = on != 0;
+    return set->narrow && set->hand_over ? set->narrow : 0;
+}
+
+long tni_lanes_handed(const void *s)
+{
+    return ((const lanes_set *)s)->handed;
+}
+
+const char *tni_lanes_set_name(const void *s)
+{
+    const lanes_set *set = s;
+    if (set && set->width == 8 && set->narrow && set->hand_over)
+        return "8 lanes (AVX-512), a batch's last 4 episodes in 4 lanes (AVX2)";
+    return tni_lanes_name(set ? set->width : 1);
 }
 
 void tni_lanes_free(void *s)
 {
-    void *raw;
-    if (!s)
+    lanes_set *set = s;
+    if (!set)
         return;
-    memcpy(&raw, (unsigned char *)s - sizeof(void *), sizeof(void *));
-    free(raw);
+    free(set->wide_raw);
+    free(set->tail_raw);
+    free(set);
 }
 
 void tni_lanes_run(int width, const tn_scenario *sc, void *s, const tnl_source *src)
 {
+    lanes_set *set = s;
+    tnl_handoff *h = &set->handoff;
+    h->n = 0;
+    h->narrow = 0;
 #if TNI_LANES_X86
-    if (width == 8)
-        tni_lanes8_run(sc, s, src);
-    else if (width == 4)
-        tni_lanes4_run(sc, s, src);
+    if (width == 8 && set->width == 8) {
+        h->narrow = set->hand_over ? set->narrow : 0;
+        tni_lanes8_run(sc, set->wide, src, h);
+        if (h->n > 0) { /* the last few episodes, in 4 lanes */
+            set->handed += h->n;
+            h->narrow = 0;
+            tni_lanes4_run(sc, set->tail, src, h);
+        }
+    } else if (width == 4 && set->width == 4) {
+        tni_lanes4_run(sc, set->wide, src, h);
+    }
 #else
     (void)width;
     (void)sc;
-    (void)s;
     (void)src;
 #endif
 }

@@ -41,22 +41,59 @@ typedef struct tnl_source {
     const tnl_watch *watch; /* NULL: the scenario's pushes and onset, nothing watched */
 } tnl_source;
 
+/* One lane's episode in flight, in no width's layout: what a narrower width needs to go on
+ * with it bit for bit (its kinematics follow from q and v, as after every step). */
+typedef struct tnl_lane {
+    int ticket;
+    long steps;
+    double time, still, onset, quiet_from;
+    double q[TN_MAX_NQ], v[TN_MAX_NV];
+    double anchor[TN_MAX_CONTACT_POINTS][2];
+    unsigned char stuck[TN_MAX_CONTACT_POINTS];
+    double floor_force[TN_MAX_LINKS][3], peak[TN_MAX_LINKS];
+    double kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
+    double push_from[TN_MAX_PUSHES], push_until[TN_MAX_PUSHES];
+    double push_point[TN_MAX_PUSHES][3], push_force[TN_MAX_PUSHES][3];
+} tnl_lane;
+
+/* The episodes a width hands to a narrower one at a generation's end. */
+#define TNL_NARROW 4
+typedef struct tnl_handoff {
+    int narrow;               /* in: hand the lanes over once the source gave its last genome
+                                 and at most this many lanes run (0: never) */
+    int n;                    /* in: episodes to go on with first; out: those handed over */
+    tnl_lane lane[TNL_NARROW];
+} tnl_handoff;
+
 /* The widest lanes that can run scenario sc on this processor, at most `most`: 8, 4, or 1
  * (none: rk4, a floating root and a settled start are needed, and the instructions). */
 int tni_lanes_width(const tn_scenario *sc, int most);
 /* What runs at that width, in words ("8 lanes (AVX-512)", "one by one"). */
 const char *tni_lanes_name(int width);
-/* A lane state of that width (4 or 8), aligned for its vectors; NULL when out of memory. */
+/* The lane states of that width (4 or 8), aligned for their vectors: 8 lanes come with 4
+ * for the end of a run; NULL when out of memory. */
 void *tni_lanes_new(int width);
 void tni_lanes_free(void *s);
-/* Runs the episode of every genome src gives, `width` at a time on state s, refilling a lane
- * as soon as its episode ends. */
+/* Runs the episode of every genome src gives, `width` at a time on states s, refilling a lane
+ * as soon as its episode ends. On 8 lanes, once src has no genome left and at most 4 episodes
+ * still run, they go on in 4 lanes, whose step costs about 0.6 of the 8 lanes' on processors
+ * that have both: the same bits, less work for the lanes left idle. */
 void tni_lanes_run(int width, const tn_scenario *sc, void *s, const tnl_source *src);
 
-/* the two widths (lanes4.c, lanes8.c): the size of their state, their run */
+/* Whether the 8 lanes of s hand their last episodes to its 4 (on by default); returns how
+ * many they hand over then: 4, or 0 (off, 4 lanes already, or no AVX2). Results do not change:
+ * this is to compare the paths. */
+int tni_lanes_narrow(void *s, int on);
+/* Episodes s's 4 lanes have finished for its 8 so far. */
+long tni_lanes_handed(const void *s);
+/* What runs on s, in words: tni_lanes_name, and the hand-over when there is one. */
+const char *tni_lanes_set_name(const void *s);
+
+/* the two widths (lanes4.c, lanes8.c): the size of their state, their run; the run goes on
+ * first with the h->n episodes handed over, and hands its own over as h->narrow says */
 size_t tni_lanes4_size(void);
-void tni_lanes4_run(const tn_scenario *sc, void *s, const tnl_source *src);
+void tni_lanes4_run(const tn_scenario *sc, void *s, const tnl_source *src, tnl_handoff *h);
 size_t tni_lanes8_size(void);
-void tni_lanes8_run(const tn_scenario *sc, void *s, const tnl_source *src);
+void tni_lanes8_run(const tn_scenario *sc, void *s, const tnl_source *src, tnl_handoff *h);
 
 #endif

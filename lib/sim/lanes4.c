@@ -18,9 +18,9 @@ size_t tni_lanes4_size(void)
     return sizeof(tnl_state);
 }
 
-void tni_lanes4_run(const tn_scenario *sc, void *s, const tnl_source *src)
+void tni_lanes4_run(const tn_scenario *sc, void *s, const tnl_source *src, tnl_handoff *hand)
 {
-    lanes_run(sc, s, src);
+    lanes_run(sc, s, src, hand);
 }
 #else
 typedef int tni_no_lanes4; /* not on this processor family: tni_lanes_width never gives 4 */

@@ -143,6 +143,84 @@ static void lanes_refill(const tn_scenario *sc, tnl_state *s, const tnl_source *
     lanes_load(sc, s, src, lane, genes);
 }
 
+/* lane's episode in flight into out (tnl_lane), to go on in another width */
+static void lanes_save(const tn_scenario *sc, const tnl_state *s, int lane, tnl_lane *out)
+{
+    const tn_model *m = &sc->model;
+    int i, k;
+    out->ticket = s->ticket[lane];
+    out->steps = s->steps[lane];
+    out->time = s->time[lane];
+    out->still = s->still[lane];
+    out->onset = s->onset[lane];
+    out->quiet_from = s->quiet_from[lane];
+    for (i = 0; i < m->nq; i++)
+        out->q[i] = s->q[i][lane];
+    for (i = 0; i < m->nv; i++)
+        out->v[i] = s->v[i][lane];
+    for (k = 0; k < m->npoint; k++) {
+        out->anchor[k][0] = s->contact_anchor[k][0][lane];
+        out->anchor[k][1] = s->contact_anchor[k][1][lane];
+        out->stuck[k] = s->contact_stuck[k][lane] != 0;
+    }
+    for (i = 0; i < m->nlink; i++) {
+        for (k = 0; k < 3; k++)
+            out->floor_force[i][k] = s->link_floor_force[i][k][lane];
+        out->peak[i] = s->peak[i][lane];
+    }
+    for (i = 0; i < m->ndof; i++) {
+        out->kp[i] = s->kp[i][lane];
+        out->target[i] = s->target[i][lane];
+    }
+    for (i = 0; i < sc->npush; i++) {
+        out->push_from[i] = s->push_from[i][lane];
+        out->push_until[i] = s->push_until[i][lane];
+        for (k = 0; k < 3; k++) {
+            out->push_point[i][k] = s->push_point[i][k][lane];
+            out->push_force[i][k] = s->push_force[i][k][lane];
+        }
+    }
+}
+
+/* lane goes on with the episode in (lanes_save); its kinematics are to be made current */
+static void lanes_resume(const tn_scenario *sc, tnl_state *s, int lane, const tnl_lane *in)
+{
+    const tn_model *m = &sc->model;
+    int i, k;
+    s->ticket[lane] = in->ticket;
+    s->steps[lane] = in->steps;
+    s->time[lane] = in->time;
+    s->still[lane] = in->still;
+    s->onset[lane] = in->onset;
+    s->quiet_from[lane] = in->quiet_from;
+    for (i = 0; i < m->nq; i++)
+        s->q[i][lane] = in->q[i];
+    for (i = 0; i < m->nv; i++)
+        s->v[i][lane] = in->v[i];
+    for (k = 0; k < m->npoint; k++) {
+        s->contact_anchor[k][0][lane] = in->anchor[k][0];
+        s->contact_anchor[k][1][lane] = in->anchor[k][1];
+        s->contact_stuck[k][lane] = in->stuck[k] ? -1 : 0;
+    }
+    for (i = 0; i < m->nlink; i++) {
+        for (k = 0; k < 3; k++)
+            s->link_floor_force[i][k][lane] = in->floor_force[i][k];
+        s->peak[i][lane] = in->peak[i];
+    }
+    for (i = 0; i < m->ndof; i++) {
+        s->kp[i][lane] = in->kp[i];
+        s->target[i][lane] = in->target[i];
+    }
+    for (i = 0; i < sc->npush; i++) {
+        s->push_from[i][lane] = in->push_from[i];
+        s->push_until[i][lane] = in->push_until[i];
+        for (k = 0; k < 3; k++) {
+            s->push_point[i][k][lane] = in->push_point[i][k];
+            s->push_force[i][k][lane] = in->push_force[i][k];
+        }
+    }
+}
+
 static double lanes_damage(const tn_model *m, const tnl_state *s, int lane)
 {
     double d = 0.0;
@@ -213,8 +291,10 @@ static int lanes_start(const tn_scenario *sc, tnl_state *s, const tnl_source *sr
     return reloaded;
 }
 
-/* Runs the episode of every genome src gives, TNI_W at a time. */
-static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src)
+/* Runs the episode of every genome src gives, TNI_W at a time: first the hand->n handed over
+ * (lanes_save), and hands its own over once src is drained and at most hand->narrow run. */
+static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src,
+                      tnl_handoff *hand)
 {
     const tn_model *m = &sc->model;
     double h = m->opt.timestep;
@@ -233,10 +313,13 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
             s->control.target_vel[j] = 0.0;
     s->in.control = &s->control;
     for (lane = 0, active = 0; lane < TNI_W; lane++) {
-        lanes_refill(sc, s, src, lane, genes);
+        if ((fresh[lane] = lane >= hand->n))
+            lanes_refill(sc, s, src, lane, genes);
+        else
+            lanes_resume(sc, s, lane, &hand->lane[lane]);
         active += s->ticket[lane] >= 0;
-        fresh[lane] = 1;
     }
+    hand->n = 0;
     tw_kinematics_bodies(m, s);
     if (nstep < 1) { /* no step: nothing can touch, D = 0; the start alone is watched */
         for (lane = 0; lane < TNI_W; lane++)
@@ -287,6 +370,13 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
             if (lanes_start(sc, s, src, fresh, genes))
                 for (lane = 0, active = 0; lane < TNI_W; lane++)
                     active += s->ticket[lane] >= 0;
+        }
+        /* a lane idles only once src has no genome left: the rest in narrower lanes */
+        if (active > 0 && active <= hand->narrow) {
+            for (lane = 0; lane < TNI_W; lane++)
+                if (s->ticket[lane] >= 0)
+                    lanes_save(sc, s, lane, &hand->lane[hand->n++]);
+            return;
         }
     }
 }
