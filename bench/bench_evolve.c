@@ -1,6 +1,7 @@
 /* Evolution benchmark: falling-fitness evaluations per second per core, side by side in 8
- * lanes (AVX-512), in 4 (AVX2) and one by one, as far as the processor has them, and the
- * widest on 2 threads; then the paper's whole experiment run for real.
+ * lanes (AVX-512) handing a generation's last episodes to 4 lanes (what every GA runs), in 8
+ * to the end, in 4 (AVX2) and one by one, as far as the processor has them, and the widest on
+ * 2 threads; then the paper's whole experiment run for real.
  *
  *   bench_evolve [--quick] [SCENARIO [RANGES RANGES]]
  *
@@ -14,8 +15,8 @@
  *
  * The whole experiment (skipped with --quick): both groups, population 30, 500 generations,
  * seed 1, as `make paper` runs them -- both groups at once, one GA per core, each on one
- * thread (no barrier between the cores at every generation). Its wall time is the target's
- * number (<= 5 min on 2 cores). */
+ * thread (no barrier between the cores at every generation), on the path tentou evolve takes
+ * (printed). Its wall time is the target's number (<= 60 s on 2 cores). */
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,6 +27,7 @@
 #include "timing.h"
 
 #define ROUNDS 3
+#define CONFIGS 5
 
 static double now_s(void)
 {
@@ -39,10 +41,11 @@ static int count_inherited(const tn_ga_progress *p, void *user)
     return 0;
 }
 
-/* seconds of a GA run of pop x gens on `threads` workers, at most `lanes` side by side; the
- * evaluations, of them the inherited ones (may be NULL), and the best D */
+/* seconds of a GA run of pop x gens on `threads` workers, at most `lanes` side by side,
+ * handing a generation's last episodes to narrower lanes or not (narrow); the evaluations, of
+ * them the inherited ones (may be NULL), and the best D */
 static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int lanes,
-                     long *evals, long *inherited, double *best)
+                     int narrow, long *evals, long *inherited, double *best)
 {
     tn_fitness *f;
     tn_ga_problem pb;
@@ -63,6 +66,7 @@ static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int 
         tn_fitness_free(f);
         return -1.0;
     }
+    tn_fitness_narrow_tail(f, narrow);
     tn_fitness_problem(f, &p, &pb);
     if (tn_ga_new(&ga, &pb, &p, &err) == TN_OK) {
         memset(&o, 0, sizeof o);
@@ -92,7 +96,7 @@ typedef struct group_run {
 static void *full_run(void *arg)
 {
     group_run *g = arg;
-    g->seconds = run_ga(g->sc, 30, 500, 1, 8, &g->evals, &g->inherited, &g->best);
+    g->seconds = run_ga(g->sc, 30, 500, 1, 8, 1, &g->evals, &g->inherited, &g->best);
     return NULL;
 }
 
@@ -107,11 +111,13 @@ int main(int argc, char **argv)
     static tn_scenario sc[2];
     const char *scenario = "models/scenarios/paper-push.yaml";
     const char *ranges[2] = {"models/ranges/elderly-65-85.yaml", "models/ranges/adult-30-50.yaml"};
-    static const int most[4] = {8, 4, 1, 8}, threads[4] = {1, 1, 1, 2};
-    double secs[4][ROUNDS], rate[4], t0;
+    /* the configurations: at most this many side by side, on threads, handing over or not */
+    static const int most[CONFIGS] = {8, 8, 4, 1, 8}, threads[CONFIGS] = {1, 1, 1, 1, 2};
+    static const int narrow[CONFIGS] = {1, 0, 1, 1, 1};
+    double secs[CONFIGS][ROUNDS], rate[CONFIGS], t0;
     tn_error err;
-    char buf[600];
-    int i, r, c, quick = 0, npos = 0, width[4];
+    char buf[600], path[CONFIGS][120];
+    int i, r, c, quick = 0, npos = 0, width[CONFIGS];
     long evals = 0;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
@@ -130,41 +136,45 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench_evolve: %s\n", buf);
             return 1;
         }
-    for (c = 0; c < 4; c++) { /* the width each configuration gets on this processor */
+    for (c = 0; c < CONFIGS; c++) { /* the path each configuration gets on this processor */
         tn_fitness *f;
         if (tn_fitness_new(&f, &sc[0], 1, &err) != TN_OK ||
             tn_fitness_use_lanes(f, most[c], &err) != TN_OK)
             return 1;
+        tn_fitness_narrow_tail(f, narrow[c]);
         width[c] = tn_fitness_lanes(f);
+        snprintf(path[c], sizeof path[c], "%s", tn_fitness_path(f));
         if (c == 0)
-            printf("evolve: %s, %s (GA evaluations: %s)\n", scenario, ranges[0],
-                   tn_fitness_path(f));
+            printf("evolve: %s, %s (GA evaluations: %s)\n", scenario, ranges[0], path[c]);
         tn_fitness_free(f);
     }
     for (r = 0; r < ROUNDS; r++)
-        for (c = 0; c < 4; c++) {
-            if (c > 0 && c < 3 && width[c] == width[c - 1]) {
+        for (c = 0; c < CONFIGS; c++) {
+            if (c > 0 && c < 4 && !strcmp(path[c], path[c - 1])) {
                 secs[c][r] = secs[c - 1][r]; /* not on this processor: the same path again */
                 continue;
             }
-            secs[c][r] = run_ga(&sc[0], 30, 1, threads[c], most[c], &evals, NULL, NULL);
+            secs[c][r] = run_ga(&sc[0], 30, 1, threads[c], most[c], narrow[c], &evals, NULL,
+                                NULL);
             if (!(secs[c][r] > 0.0)) {
                 fprintf(stderr, "bench_evolve: the GA failed\n");
                 return 1;
             }
         }
-    for (c = 0; c < 4; c++) {
+    for (c = 0; c < CONFIGS; c++) {
         rate[c] = (double)evals / median3(secs[c]);
-        snprintf(buf, sizeof buf, "%d side by side, %d thread%s%s", width[c], threads[c],
-                 threads[c] > 1 ? "s" : "", c > 0 && c < 3 && width[c] == width[c - 1] ?
+        snprintf(buf, sizeof buf, "%d side by side%s, %d thread%s%s", width[c],
+                 width[c] == 8 ? (narrow[c] ? ", tail in 4" : " to the end") : "", threads[c],
+                 threads[c] > 1 ? "s" : "", c > 0 && c < 4 && !strcmp(path[c], path[c - 1]) ?
                  " (again)" : "");
         printf("evolve: %-38s %8.2f eval/s  (median of %d x %ld evaluations)\n", buf, rate[c],
                ROUNDS, evals);
     }
-    printf("evolve: %-38s %8.2f x\n", "8 lanes / one by one, per core", rate[0] / rate[2]);
-    printf("evolve: %-38s %8.2f x\n", "4 lanes / one by one, per core", rate[1] / rate[2]);
+    printf("evolve: %-38s %8.2f x\n", "tail in 4 / 8 to the end, per core", rate[0] / rate[1]);
+    printf("evolve: %-38s %8.2f x\n", "8 lanes / one by one, per core", rate[0] / rate[3]);
+    printf("evolve: %-38s %8.2f x\n", "4 lanes / one by one, per core", rate[2] / rate[3]);
     printf("evolve: %-38s %8.2f x  (%ld online cores)\n", "scaling 2 / 1 threads, widest",
-           rate[3] / rate[0], sysconf(_SC_NPROCESSORS_ONLN));
+           rate[4] / rate[0], sysconf(_SC_NPROCESSORS_ONLN));
     if (quick)
         return 0;
     {
@@ -191,8 +201,9 @@ int main(int argc, char **argv)
                    g[i].seconds, g[i].evals, g[i].inherited, (double)g[i].evals / g[i].seconds,
                    g[i].best);
         }
-        printf("evolve: %-38s %8.1f s = %.2f min  (both groups at once, a core each; target "
-               "<= 5 min)\n", "the paper's whole experiment, seed 1", t0, t0 / 60.0);
+        printf("evolve: %-38s %8.1f s = %.2f min  (both groups at once, a core each, GA "
+               "evaluations: %s; target <= 60 s)\n", "the paper's whole experiment, seed 1", t0,
+               t0 / 60.0, path[0]);
     }
     return 0;
 }
