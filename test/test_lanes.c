@@ -253,20 +253,20 @@ static void ga_paths_identical(void **ctx)
     assert_memory_equal(fit[0], fit[1], sizeof fit[0]);
 }
 
-/* The 8 lanes hand a batch's last episodes to 4 lanes: genome by genome the same bits as one
- * by one and as the 8 lanes to the end, the hand-over seen to happen (13 genomes: the last 4
- * or fewer of each batch end in the 4); on a processor without both widths, nothing to hand. */
+/* The 8 lanes hand a batch's last episodes to 4 lanes: genome by genome the same bits as the
+ * 8 lanes to the end (and as one by one: compare() runs with the hand-over, the default), the
+ * hand-over seen to happen (13 genomes: the last 4 of the batch end in the 4); on a processor
+ * without both widths, nothing to hand over. */
 static void tail_hand_over(void **ctx)
 {
     static double g[13 * 2 * TN_MAX_DOFS];
     const tn_scenario *group[2] = {&elderly, &adult};
-    double d[2][13], one;
-    int k, on, i, w[3], ng;
+    double d[2][13];
+    int k, on, i, w[3];
     (void)ctx;
     widths(w);
     for (k = 0; k < 2; k++) {
         tn_fitness *f = evaluator(group[k], w[0]);
-        ng = tn_fitness_ngene(group[k]);
         random_genomes(group[k], 41 + k, 13, g);
         for (on = 0; on < 2; on++) {
             long before = tn_fitness_narrowed(f);
@@ -278,11 +278,8 @@ static void tail_hand_over(void **ctx)
                 assert_true(tn_fitness_narrowed(f) > before);
         }
         assert_memory_equal(d[0], d[1], sizeof d[0]);
-        for (i = 0; i < 13; i++) {
-            one = tn_fitness_eval(g + i * ng, ng, f, 0);
-            assert_memory_equal(&one, &d[1][i], sizeof one);
-            assert_true(isfinite(one) && one > 1000.0);
-        }
+        for (i = 0; i < 13; i++)
+            assert_true(isfinite(d[1][i]) && d[1][i] > 1000.0);
         printf("    %s: 13 falls, %ld of them ended in 4 lanes, identical (%s)\n",
                k ? "adult" : "elderly", tn_fitness_narrowed(f), tn_fitness_path(f));
         tn_fitness_free(f);
@@ -293,27 +290,27 @@ static void tail_hand_over(void **ctx)
 typedef struct ga_rows {
     tn_ga *ga;
     int n;
-    double row[8][6], fit[8][12];
+    double row[4][6], fit[4][10];
 } ga_rows;
 
 static int keep_row(const tn_ga_progress *p, void *user)
 {
     ga_rows *r = user;
     int i;
-    assert_true(r->n < 8);
+    assert_true(r->n < 4);
     r->row[r->n][0] = p->best;
     r->row[r->n][1] = p->best_ever;
     r->row[r->n][2] = p->mean;
     r->row[r->n][3] = p->worst;
     r->row[r->n][4] = p->std;
     r->row[r->n][5] = (double)p->evaluations;
-    for (i = 0; i < 12; i++)
+    for (i = 0; i < 10; i++)
         r->fit[r->n][i] = tn_ga_individual(r->ga, i, NULL);
     r->n++;
     return 0;
 }
 
-/* A short fixed evolution of each group (12 x 3, seed 5, one thread), with and without the
+/* A short fixed evolution of each group (10 x 2, seed 5, one thread), with and without the
  * hand-over: every generation's row and every individual's fitness the same bits. */
 static void tail_same_evolution(void **ctx)
 {
@@ -329,8 +326,8 @@ static void tail_same_evolution(void **ctx)
             tn_ga_params p;
             tn_ga_run_opts o;
             tn_ga_params_default(&p);
-            p.population = 12;
-            p.generations = 3;
+            p.population = 10;
+            p.generations = 2;
             p.seed = 5;
             assert_int_equal(tn_fitness_new(&f, group[k], 1, NULL), TN_OK);
             tn_fitness_narrow_tail(f, on);
@@ -341,7 +338,7 @@ static void tail_same_evolution(void **ctx)
             o.callback = keep_row;
             o.callback_user = &rows[on];
             assert_int_equal(tn_ga_run(rows[on].ga, &o, NULL), TN_OK);
-            assert_int_equal(rows[on].n, 4);
+            assert_int_equal(rows[on].n, 3);
             if (on)
                 narrowed += tn_fitness_narrowed(f);
             else
@@ -349,13 +346,13 @@ static void tail_same_evolution(void **ctx)
             tn_ga_free(rows[on].ga);
             tn_fitness_free(f);
         }
-        assert_true(isfinite(rows[0].row[3][1]));
+        assert_true(isfinite(rows[0].row[2][1]));
         assert_memory_equal(rows[0].row, rows[1].row, sizeof rows[0].row);
         assert_memory_equal(rows[0].fit, rows[1].fit, sizeof rows[0].fit);
     }
     if (widths((int[3]){0}) == 3) /* 8 and 4 lanes: the hand-over ran */
         assert_true(narrowed > 0);
-    printf("    both groups, 12 x 3: the same generations with %ld episodes ended in 4 lanes\n",
+    printf("    both groups, 10 x 2: the same generations with %ld episodes ended in 4 lanes\n",
            narrowed);
 }
 

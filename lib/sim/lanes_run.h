@@ -8,7 +8,11 @@
  * tn_episode_run's for the same genome, whatever its neighbours (test/test_lanes.c).
  *
  * A lane may have its own pushes and onset, and its state watched after every step
- * (tnl_watch, lanes.h): the sweep's falls of one body run so (lib/study/piece.c). */
+ * (tnl_watch, lanes.h): the sweep's falls of one body run so (lib/study/piece.c).
+ *
+ * Once the genomes run out, the few episodes still running may go on in a narrower width
+ * (tnl_handoff: the 8 lanes hand 4 or fewer to the 4, lanes.c): each leaves as lanes_save
+ * writes it and goes on from lanes_resume, to the same bits. */
 #ifndef TENTOU_LANES_RUN_H
 #define TENTOU_LANES_RUN_H
 
