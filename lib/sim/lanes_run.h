@@ -338,8 +338,16 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
     for (lane = 0, active = 0; lane < TNI_W; lane++)
         active += s->ticket[lane] >= 0;
     while (active > 0) {
-        tw_mask finite = lanes_step(m, s), rest = TW_NONE;
+        tw_mask finite, rest = TW_NONE;
         int reloaded = 0;
+        /* a lane idles only once src has no genome left: the rest in narrower lanes */
+        if (active <= hand->narrow) {
+            for (lane = 0; lane < TNI_W; lane++)
+                if (s->ticket[lane] >= 0)
+                    lanes_save(sc, s, lane, &hand->lane[hand->n++]);
+            return;
+        }
+        finite = lanes_step(m, s);
         for (l = 0; l < m->nlink; l++) {
             tw fz = s->link_floor_force[l][2];
             s->peak[l] = tw_sel(TW_GT(fz, s->peak[l]), fz, s->peak[l]);
@@ -374,13 +382,6 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
             if (lanes_start(sc, s, src, fresh, genes))
                 for (lane = 0, active = 0; lane < TNI_W; lane++)
                     active += s->ticket[lane] >= 0;
-        }
-        /* a lane idles only once src has no genome left: the rest in narrower lanes */
-        if (active > 0 && active <= hand->narrow) {
-            for (lane = 0; lane < TNI_W; lane++)
-                if (s->ticket[lane] >= 0)
-                    lanes_save(sc, s, lane, &hand->lane[hand->n++]);
-            return;
         }
     }
 }
