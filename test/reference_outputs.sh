@@ -1,7 +1,8 @@
 #!/bin/sh
 # Results that no refactoring may change: the paper's push on the elderly table (report.yaml),
-# and a short fixed evolution (fitness.csv without its wall-clock column), byte for byte
-# against the files kept in test/ref/. Regenerate them only for a change meant to alter
+# and a short fixed evolution of each group (fitness.csv without its wall-clock column), byte
+# for byte against the files kept in test/ref/ (made before the lanes handed a generation's
+# last falls to narrower lanes, so they hold that path to the old one's bits too). Regenerate them only for a change meant to alter
 # results, and say why in the commit.
 set -u
 B=${B:-build}
@@ -17,13 +18,18 @@ cmp "$tmp/fall/report.yaml" test/ref/fall-elderly-report.yaml || {
     diff "$tmp/fall/report.yaml" test/ref/fall-elderly-report.yaml | head -20
     fail "the fall's report.yaml changed"
 }
-for threads in 1 2; do
-    $T evolve $S --ranges $R --gens 3 --pop 8 --seed 7 --threads $threads -o "$tmp/evo$threads" \
-        > /dev/null 2>&1 || fail "evolve failed ($threads threads)"
-    cut -d, -f1-6 "$tmp/evo$threads/fitness.csv" > "$tmp/fitness$threads.csv"
-    cmp "$tmp/fitness$threads.csv" test/ref/evolve-elderly-fitness.csv || {
-        diff "$tmp/fitness$threads.csv" test/ref/evolve-elderly-fitness.csv | head -20
-        fail "the evolution's fitness.csv changed ($threads threads)"
-    }
+for group in elderly-65-85 adult-30-50; do
+    ref=test/ref/evolve-${group%%-*}-fitness.csv
+    for threads in 1 2; do
+        out="$tmp/evo-$group-$threads"
+        $T evolve $S --ranges models/ranges/$group.yaml --gens 3 --pop 8 --seed 7 \
+            --threads $threads -o "$out" > /dev/null 2>&1 ||
+            fail "evolve failed ($group, $threads threads)"
+        cut -d, -f1-6 "$out/fitness.csv" > "$out.csv"
+        cmp "$out.csv" "$ref" || {
+            diff "$out.csv" "$ref" | head -20
+            fail "the evolution's fitness.csv changed ($group, $threads threads)"
+        }
+    done
 done
 echo "report.yaml and fitness.csv match test/ref/"
