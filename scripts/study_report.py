@@ -258,7 +258,8 @@ def main():
         lines += ["## One of them", "", f"![filmstrip]({a.filmstrip})", ""]
     lines += ["Files: `falls.csv` (the table), `falls.schema.json` (its columns), `imu/NNNNNN.csv` "
               "(each fall's IMU: waist, chest, wrist, thigh and head at 100 Hz), `falls/NNNNNN/` "
-              "(trajectory, report, BVH and filmstrip of the falls the study keeps).", "",
+              "(trajectory, report, BVH, filmstrip and the body file of the falls the study keeps, "
+              "each drawn with its own body).", "",
               "Reproduce: `make study` (runs `tentou sweep models/studies/push-directions.yaml -o out/study`, "
               "then this report).", ""]
     with open(f"{a.dir}/report.md", "w") as f:

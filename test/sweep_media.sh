@@ -2,15 +2,21 @@
 # tentou sweep's per-fall filmstrip and video (outputs: filmstrip, video): drawn by tentou-view
 # from the kept trajectory into DIR/falls/NNNNNN/filmstrip.png and fall.mp4 for the falls
 # asked only; a resumed sweep draws only what is missing and leaves the rest as it was; a
-# trajectory the viewer cannot read fails the sweep with the file named. About 3 s (more under
-# the sanitizers). ffmpeg is optional for users; scripts/setup.sh installs it for the suite.
+# trajectory the viewer cannot read fails the sweep with the file named. Each fall is drawn
+# with its own body (body.yaml, the study's body scaled to the fall's subject): for a 1.45 m
+# and a 1.95 m subject the drawn bodies stand as high as their statures say, the pictures are
+# those tentou-view draws from the trajectory alone (its header names body.yaml), another
+# subject's body is refused, and a resume redraws only the missing picture. About 5 s (more
+# under the sanitizers). ffmpeg is optional for users; scripts/setup.sh installs it for the
+# suite.
 B=${B:-build}
 T="$B/bin/tentou"
+V="$B/bin/tentou-view"
 command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1 \
     || { echo "skipped: ffmpeg is not installed (scripts/setup.sh installs it)"; exit 77; }
 [ -x "$B/bin/tentou-view" ] || { echo "$B/bin/tentou-view was not built"; exit 1; }
 dir=$(mktemp -d "${TMPDIR:-/tmp}/tentou-media-XXXXXX") || exit 1
-trap 'rm -rf "$dir"; rm -f test/data/study/.media-$$.yaml' EXIT
+trap 'rm -rf "$dir"; rm -f test/data/study/.media-$$.yaml test/data/study/.media-body-$$.yaml' EXIT
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/test/lsan.supp:print_suppressions=0}
 fails=0
@@ -50,5 +56,45 @@ grep -q "000002/filmstrip.png: error: tentou-view could not draw it" "$dir/c.err
     { cat "$dir/c.err"; fail "no reason for the broken trajectory"; }
 ls "$dir/a/falls/000002" | grep -q '\.tmp' && fail "a temporary was left"
 
+# two subjects far apart, each drawn with the body its fall ran (test_study.c checks that
+# body.yaml loads as that model to the bit)
+S2=test/data/study/.media-body-$$.yaml
+printf 'scenario: ../../../models/scenarios/paper-push.yaml\ndesign: grid\nduration: 0.3\nvariables:\n  body:\n    stature: [1.45, 1.95]\noutputs: [filmstrip]\n' >"$S2"
+"$T" sweep "$S2" -o "$dir/s" --threads 1 >/dev/null 2>"$dir/s.err" || { cat "$dir/s.err"; exit 1; }
+for i in 0 1; do
+    f="$dir/s/falls/00000$i"
+    [ -f "$f/body.yaml" ] || fail "fall $i has no body.yaml"
+    grep -qx "# body: body.yaml" "$f/trajectory.csv" || fail "fall $i: the trajectory does not name its body.yaml"
+    # the trajectory alone (its header's body.yaml, beside it) draws the sweep's very picture
+    "$V" --offscreen "$f/trajectory.csv" --filmstrip "$dir/again$i.png" --every 250 >"$dir/v$i.out" 2>&1 ||
+        { cat "$dir/v$i.out"; fail "fall $i: tentou-view cannot draw the trajectory with its body"; }
+    cmp -s "$dir/again$i.png" "$f/filmstrip.png" || fail "fall $i: the sweep's filmstrip is not drawn with body.yaml"
+done
+grep -q "body humanoid of 1.45 m" "$dir/v0.out" && grep -q "body humanoid of 1.95 m" "$dir/v1.out" ||
+    fail "the viewer did not draw the fall's statures: $(cat "$dir/v0.out" "$dir/v1.out")"
+h0=$(sed -n 's/.*, \([0-9.]*\) m high at .*/\1/p' "$dir/v0.out")
+h1=$(sed -n 's/.*, \([0-9.]*\) m high at .*/\1/p' "$dir/v1.out")
+# the drawn boxes' height in the first pose: stature less the bent knees, so in proportion
+awk -v a="${h0:-0}" -v b="${h1:-0}" 'BEGIN { r = b / (a > 0 ? a : 1); exit !(a > 1.3 && a < 1.45 && r > 0.99 * 1.95 / 1.45 && r < 1.01 * 1.95 / 1.45) }' ||
+    fail "drawn heights $h0 m and $h1 m do not scale as 1.45 m to 1.95 m"
+cmp -s "$dir/s/falls/000000/filmstrip.png" "$dir/s/falls/000001/filmstrip.png" && fail "the two subjects' filmstrips are the same"
+# another subject's body, or the study's own body file, does not fit the trajectory: refused
+"$V" --offscreen "$dir/s/falls/000000/trajectory.csv" --model "$dir/s/falls/000001/body.yaml" \
+    --filmstrip "$dir/x.png" --every 250 >/dev/null 2>"$dir/x.err" && fail "the 1.95 m body drew the 1.45 m fall"
+grep -q "does not match the model" "$dir/x.err" || { cat "$dir/x.err"; fail "no reason for the wrong body"; }
+"$V" --offscreen "$dir/s/falls/000000/trajectory.csv" --model models/humanoid.yaml \
+    --filmstrip "$dir/x.png" --every 250 >/dev/null 2>&1 && fail "the 1.70 m body file drew the 1.45 m fall"
+# resumed: only the missing filmstrip drawn, the kept one and both bodies as they were
+cp "$dir/s/falls/000000/filmstrip.png" "$dir/s0-before.png"
+cp "$dir/s/falls/000000/body.yaml" "$dir/b0-before.yaml"
+touch -d '2000-01-01' "$dir/s/falls/000000/filmstrip.png" "$dir/s/falls/000000/body.yaml"
+rm "$dir/s/falls/000001/filmstrip.png"
+"$T" sweep "$S2" -o "$dir/s" --resume >/dev/null 2>"$dir/s2.err" || { cat "$dir/s2.err"; fail "the resume of the two subjects failed"; }
+grep -q "drew 1 filmstrip and video files" "$dir/s2.err" || { cat "$dir/s2.err"; fail "the resume did not draw exactly the missing filmstrip"; }
+cmp -s "$dir/again1.png" "$dir/s/falls/000001/filmstrip.png" || fail "the redrawn filmstrip differs"
+[ "$(find "$dir/s/falls/000000" -newer "$dir/s0-before.png" -name '*.png' -o -newer "$dir/s0-before.png" -name body.yaml)" ] &&
+    fail "the resume rewrote a finished fall's filmstrip or body"
+cmp -s "$dir/b0-before.yaml" "$dir/s/falls/000000/body.yaml" || fail "the kept body changed"
+
 [ "$fails" -eq 0 ] || exit 1
-echo "sweep media: filmstrips and videos per fall, resumed, errors named"
+echo "sweep media: filmstrips and videos per fall with the fall's own body, resumed, errors named"

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "tentou.h"
 #include "io/loader_yaml.h"
@@ -398,6 +399,69 @@ static void test_many_keys(void **unused)
     assert_true(s < 1.5);
 }
 
+/* a body file for another subject: loads as tn_model_load_sized's model to the bit, for the
+ * humanoid and for a one-link body written in flow style on one line after a UTF-8 name, with
+ * CR LF line ends and a quoted sex; what cannot load for the subject is refused, nothing
+ * written */
+static void sized_model_of(const char *body, const tn_body_size *size, tn_model *got,
+                           tn_model *want)
+{
+    char path[] = "/tmp/tentou-sized-XXXXXX";
+    int fd = mkstemp(path);
+    tn_error err;
+    assert_true(fd >= 0);
+    close(fd);
+    assert_int_equal(tn_body_write_sized(body, size, path, &err), TN_OK);
+    assert_int_equal(tn_model_load(got, path, NULL, &err), TN_OK);
+    assert_int_equal(tn_model_load_sized(want, body, NULL, size, &err), TN_OK);
+    assert_memory_equal(got, want, sizeof *got);
+    unlink(path);
+}
+
+static void test_write_sized(void **unused)
+{
+    static const char flow[] =
+        "# one link\r\n"
+        "{name: \"b\xC3\xB6\xC3\xB6" "dy\", stature: 1.7, mass: 60, sex: 'male', links: [{name: trunk,\r\n"
+        "  segment: {direction: +z, length: {male: 0.3, female: 0.25}, mass: 1, com: 0.5,\r\n"
+        "  gyration: [0.3, 0.3, 0.2]}}]}\r\n";
+    tn_model *got = malloc(sizeof *got), *want = malloc(sizeof *want);
+    tn_body_size size = {1.4499999999999999556, 52.5, 1}, none = {0, 0, -1};
+    char path[] = "/tmp/tentou-flow-XXXXXX";
+    FILE *f;
+    tn_error err;
+    int fd;
+    (void)unused;
+    assert_non_null(got);
+    assert_non_null(want);
+    sized_model_of("models/humanoid.yaml", &size, got, want);
+    assert_true(got->stature == 1.45);
+    assert_double_equal(got->total_mass, 52.5, 0.01); /* de Leva sums to 1 within 1e-4 */
+    sized_model_of("models/humanoid.yaml", &none, got, want);
+    assert_true(got->stature == 1.70);
+    fd = mkstemp(path);
+    assert_true(fd >= 0 && (f = fdopen(fd, "wb")) != NULL);
+    fputs(flow, f);
+    fclose(f);
+    size.stature = 2.1;
+    size.mass = 0.1 + 0.2; /* 0.30000000000000004: all 17 digits */
+    sized_model_of(path, &size, got, want);
+    assert_true(got->total_mass == 0.1 + 0.2 && got->stature == 2.1);
+    assert_double_equal(got->link_com[0][2], 0.5 * 0.25 * 2.1, 1e-15); /* the female column */
+    unlink(path);
+    /* refused: no body, a size out of range; nothing left behind */
+    assert_int_equal(tn_body_write_sized("test/data/none.yaml", &size, "/tmp/tentou-none.yaml", &err),
+                     TN_ERR_IO);
+    assert_int_equal(tn_body_write_sized("test/data/urdf/ok-dae.urdf", NULL,
+                                         "/tmp/tentou-none.yaml", &err), TN_ERR_ARG);
+    size.stature = 7;
+    assert_int_equal(tn_body_write_sized("models/humanoid.yaml", &size, "/tmp/tentou-none.yaml",
+                                         &err), TN_ERR_ARG);
+    assert_true(access("/tmp/tentou-none.yaml", F_OK) != 0);
+    free(got);
+    free(want);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -408,6 +472,7 @@ int main(void)
         cmocka_unit_test(test_apply_ranges),
         cmocka_unit_test(test_good_models),
         cmocka_unit_test(test_many_keys),
+        cmocka_unit_test(test_write_sized),
     };
     return cmocka_run_group_tests_name("loader", tests, NULL, NULL);
 }

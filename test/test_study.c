@@ -1,7 +1,7 @@
 /* Study files and designs: bad files fail at their file:line:column with the reason; the grid
  * runs the first variable slowest; a Latin hypercube uses every stratum of every variable once;
  * random designs repeat for a seed and change with it; a body mass index pairs the mass with
- * the stature. About 0.2 s. */
+ * the stature; each kept fall's body.yaml is the model the fall ran, to the bit. About 0.5 s. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -10,6 +10,9 @@
 #include <string.h>
 #include <math.h>
 #include <cmocka.h>
+
+#include <dirent.h>
+#include <unistd.h>
 
 #include "tentou.h"
 
@@ -179,6 +182,156 @@ static void mass_follows_stature(void **ctx)
     tn_study_free(st);
 }
 
+/* a number of falls.csv's first data row after the header row: column `name` of row `row` */
+static double table_value(const char *path, long row, const char *name)
+{
+    FILE *f = fopen(path, "r");
+    char line[16384], *tok, *save = NULL;
+    int col = -1, k = 0;
+    long r = -1;
+    assert_non_null(f);
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#')
+            continue;
+        line[strcspn(line, "\n")] = 0;
+        if (col < 0) { /* the header row */
+            for (tok = strtok_r(line, ",", &save); tok; tok = strtok_r(NULL, ",", &save), k++)
+                if (!strcmp(tok, name))
+                    col = k;
+            assert_true(col >= 0);
+            continue;
+        }
+        if (++r < row)
+            continue;
+        /* fields may be empty: walk the commas */
+        for (tok = line, k = 0; k < col; k++) {
+            tok = strchr(tok, ',');
+            assert_non_null(tok);
+            tok++;
+        }
+        fclose(f);
+        return strtod(tok, NULL);
+    }
+    fclose(f);
+    fail_msg("%s has no row %ld", path, row);
+    return 0;
+}
+
+/* the largest distance (m) between the link positions recorded in trajectory path and those
+ * of model m's kinematics at the recorded poses (columns: time, q, then x y z per link) */
+static double recorded_off(const char *path, const tn_model *m)
+{
+    FILE *f = fopen(path, "r");
+    static char line[65536];
+    tn_state *s = tn_state_new(m);
+    double worst = 0;
+    int header = 1, rows = 0;
+    assert_non_null(f);
+    assert_non_null(s);
+    while (fgets(line, sizeof line, f)) {
+        char *p = line;
+        int k, l, a;
+        if (line[0] == '#')
+            continue;
+        if (header) {
+            header = 0;
+            continue;
+        }
+        strtod(p, &p); /* time */
+        for (k = 0; k < m->nq; k++)
+            s->q[k] = strtod(p + 1, &p);
+        tn_kinematics(m, s);
+        for (l = 0; l < m->nlink; l++) {
+            double d = 0;
+            for (a = 0; a < 3; a++) {
+                double e = strtod(p + 1, &p) - s->link_pos[l][a];
+                d += e * e;
+            }
+            worst = sqrt(d) > worst ? sqrt(d) : worst;
+        }
+        rows++;
+    }
+    fclose(f);
+    tn_state_free(s);
+    assert_true(rows >= 10);
+    return worst;
+}
+
+/* statures.yaml: a 1.45 m and a 1.95 m subject. Each fall's body.yaml loads, bit for bit, as
+ * the body file scaled to its subject (what the sweep prepares the fall on), its kinematics
+ * give the link positions the fall recorded (to their printed digits; the study's own body
+ * file is centimetres off), and its stature and mass are the table's */
+static void kept_body_is_the_model_run(void **ctx)
+{
+    tn_study *st = load("test/data/study/statures.yaml");
+    tn_fall_values *fv = tn_study_falls(st);
+    char dir[64] = "/tmp/tentou-statures-XXXXXX", path[256], table[128];
+    tn_model *kept = malloc(sizeof *kept), *run = malloc(sizeof *run), *plain = malloc(sizeof *plain);
+    tn_error err;
+    int stopped = 0;
+    long i;
+    (void)ctx;
+    assert_non_null(fv);
+    assert_non_null(kept);
+    assert_non_null(run);
+    assert_non_null(plain);
+    assert_non_null(mkdtemp(dir));
+    assert_int_equal(tn_sweep_run(st, dir, 1, 0, NULL, NULL, &stopped, &err), TN_OK);
+    snprintf(table, sizeof table, "%s/falls.csv", dir);
+    for (i = 0; i < 2; i++) {
+        const char *ranges = st->text[(int)fv[i].v[TN_VAR_GROUP]];
+        tn_body_size size;
+        size.stature = fv[i].v[TN_VAR_STATURE];
+        size.mass = fv[i].v[TN_VAR_MASS];
+        size.sex = 1;
+        snprintf(path, sizeof path, "%s/falls/%06ld/body.yaml", dir, i);
+        assert_int_equal(tn_model_load(kept, path, ranges[0] ? ranges : NULL, &err), TN_OK);
+        assert_int_equal(tn_model_load_sized(run, st->base.body_path, ranges[0] ? ranges : NULL,
+                                             &size, &err), TN_OK);
+        assert_memory_equal(kept, run, sizeof *kept); /* every length, mass and box */
+        assert_true(kept->stature == (i ? 1.95 : 1.45));
+        assert_true(fabs(kept->stature - table_value(table, i, "stature")) < 1e-9);
+        assert_true(fabs(kept->total_mass - table_value(table, i, "mass")) < 1e-5);
+        /* de Leva's segment fractions sum to 1 within their printed digits */
+        assert_true(size.mass == 24 * (size.stature * size.stature));
+        assert_true(fabs(kept->total_mass / size.mass - 1) < 1e-2);
+        snprintf(path, sizeof path, "%s/falls/%06ld/trajectory.csv", dir, i);
+        assert_true(recorded_off(path, kept) < 1e-7);
+        assert_int_equal(tn_model_load(plain, st->base.body_path, ranges[0] ? ranges : NULL,
+                                       &err), TN_OK);
+        assert_true(recorded_off(path, plain) > 0.02);
+    }
+    /* the dataset cleaned away */
+    for (i = 0; i < 2; i++) {
+        static const char *const files[] = {"body.yaml", "trajectory.csv"};
+        int k;
+        for (k = 0; k < 2; k++) {
+            snprintf(path, sizeof path, "%s/falls/%06ld/%s", dir, i, files[k]);
+            unlink(path);
+        }
+        snprintf(path, sizeof path, "%s/falls/%06ld", dir, i);
+        rmdir(path);
+        snprintf(path, sizeof path, "%s/rows/%06ld.csv", dir, i);
+        unlink(path);
+    }
+    {
+        static const char *const rest[] = {"falls", "rows", "falls.csv", "falls.schema.json",
+                                           "study.yaml"};
+        int k;
+        for (k = 0; k < 5; k++) {
+            snprintf(path, sizeof path, "%s/%s", dir, rest[k]);
+            if (remove(path) != 0)
+                fail_msg("cannot remove %s", path);
+        }
+    }
+    assert_int_equal(rmdir(dir), 0);
+    free(kept);
+    free(run);
+    free(plain);
+    free(fv);
+    tn_study_free(st);
+}
+
 static void risk_curve_values(void **ctx)
 {
     (void)ctx;
@@ -197,6 +350,7 @@ int main(void)
         cmocka_unit_test(lhs_uses_every_stratum_once),
         cmocka_unit_test(random_repeats_for_a_seed),
         cmocka_unit_test(mass_follows_stature),
+        cmocka_unit_test(kept_body_is_the_model_run),
         cmocka_unit_test(risk_curve_values),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

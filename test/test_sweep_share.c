@@ -272,9 +272,9 @@ static void shared_is_one_process(void **state)
     same_file(fx->alone, dir, "falls.schema.json");
     assert_int_equal(same_folder(fx->alone, dir, "rows"), 12);
     assert_int_equal(same_folder(fx->alone, dir, "imu"), 12);
-    /* every fall keeps its report, trajectory and BVH: fall 4 ran on process 1, 5 on 2 */
-    assert_int_equal(same_folder(fx->alone, dir, "falls/000004"), 3);
-    assert_int_equal(same_folder(fx->alone, dir, "falls/000005"), 3);
+    /* every fall keeps its body, report, trajectory and BVH: fall 4 ran on process 1, 5 on 2 */
+    assert_int_equal(same_folder(fx->alone, dir, "falls/000004"), 4);
+    assert_int_equal(same_folder(fx->alone, dir, "falls/000005"), 4);
     assert_int_equal(count_entries(dir), count_entries(fx->alone));
     for (k = 1; k < NPROC; k++) /* the scratch folders end empty */
         assert_int_equal(count_entries(procs[k].scratch), 0);

@@ -29,10 +29,15 @@ static int readable(const char *path)
 }
 
 /* A path from the trajectory's header: as written (relative to where the run started), else
- * relative to the trajectory's own folder. */
+ * relative to the trajectory's own folder; a bare name (a sweep's "body.yaml") there first. */
 static void header_path(const char *traj, const char *p, char *out, size_t size)
 {
     const char *slash = strrchr(traj, '/');
+    if (slash && !strchr(p, '/')) {
+        snprintf(out, size, "%.*s/%s", (int)(slash - traj), traj, p);
+        if (readable(out))
+            return;
+    }
     snprintf(out, size, "%s", p);
     if (readable(out) || p[0] == '/' || !slash)
         return;

@@ -1,6 +1,7 @@
 /* The pictures and videos of a sweep's falls: each fall that asks for them (outputs:
- * filmstrip, video) drawn from its kept trajectory by tentou-view's offscreen renderer (its
- * video through ffmpeg) into DIR/falls/NNNNNN/filmstrip.png and fall.mp4. The library never
+ * filmstrip, video) drawn from its kept trajectory with its own body file (body.yaml: the
+ * study's body scaled to the fall's subject, the model it ran) by tentou-view's offscreen
+ * renderer (its video through ffmpeg) into DIR/falls/NNNNNN/filmstrip.png and fall.mp4. The library never
  * draws, so the command does, after the sweep. The viewer writes each file atomically: one
  * that exists is whole, and a resumed sweep draws only the missing ones. */
 #include "sweep_media.h"
@@ -37,18 +38,20 @@ static void viewer_path(char *out, size_t size)
     snprintf(out, size, "tentou-view");
 }
 
-/* runs the viewer on trajectory traj with the option and value given, out to `out`; its own
- * messages go to stderr, its report line nowhere. 0 when it wrote out. */
-static int draw(const char *viewer, const char *traj, const char *opt, const char *out,
-                const char *extra, const char *value)
+/* runs the viewer on trajectory traj with the fall's body file, the option and value given,
+ * out to `out`; its own messages go to stderr, its report line nowhere. 0 when it wrote out. */
+static int draw(const char *viewer, const char *traj, const char *body, const char *opt,
+                const char *out, const char *extra, const char *value)
 {
-    char *argv[9];
+    char *argv[11];
     posix_spawn_file_actions_t fa;
     pid_t pid;
     int status, e, k = 0;
     argv[k++] = (char *)"tentou-view";
     argv[k++] = (char *)"--offscreen";
     argv[k++] = (char *)traj;
+    argv[k++] = (char *)"--model";
+    argv[k++] = (char *)body;
     argv[k++] = (char *)opt;
     argv[k++] = (char *)out;
     if (extra) {
@@ -90,9 +93,10 @@ int tnt_sweep_media(const tn_study *st, const char *dir, const volatile sig_atom
     viewer_path(viewer, sizeof viewer);
     setenv("GALLIUM_DRIVER", "llvmpipe", 0); /* Mesa's software renderer, unless chosen */
     for (i = 0; i < st->samples && !*stop; i++) {
-        char traj[TN_PATH_MAX + 64], out[TN_PATH_MAX + 64];
+        char traj[TN_PATH_MAX + 64], body[TN_PATH_MAX + 64], out[TN_PATH_MAX + 64];
         int want = tn_study_outputs(st, i);
         snprintf(traj, sizeof traj, "%s/falls/%06ld/trajectory.csv", dir, i);
+        snprintf(body, sizeof body, "%s/falls/%06ld/body.yaml", dir, i);
         if (!(want & (TN_OUT_FILMSTRIP | TN_OUT_VIDEO)) || access(traj, R_OK) != 0)
             continue; /* not asked, or no trajectory: the fall blew up (its row says so) */
         for (k = 0; k < sizeof kind / sizeof kind[0]; k++) {
@@ -101,7 +105,7 @@ int tnt_sweep_media(const tn_study *st, const char *dir, const volatile sig_atom
             snprintf(out, sizeof out, "%s/falls/%06ld/%s", dir, i, kind[k].file);
             if (access(out, F_OK) == 0)
                 continue; /* drawn by an earlier run */
-            if (draw(viewer, traj, kind[k].opt, out, kind[k].extra, kind[k].value))
+            if (draw(viewer, traj, body, kind[k].opt, out, kind[k].extra, kind[k].value))
                 return 1;
             drawn++;
         }

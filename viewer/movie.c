@@ -59,6 +59,14 @@ int tnv_movie_load(tnv_movie *mv, const char *path, const char *model_path)
     if (tn_trajectory_read_info(path, &info, &err) != TN_OK)
         return tnv_fail_error(&err);
     snprintf(mv->body, sizeof mv->body, "%s", model_path ? model_path : info.body);
+    if (!model_path && info.body[0] && !strchr(info.body, '/') && strrchr(path, '/')) {
+        /* a bare name (a sweep's "body.yaml") is the file beside the trajectory first */
+        char beside[sizeof mv->body];
+        struct stat st;
+        if (snprintf(beside, sizeof beside, "%.*s/%s", (int)(strrchr(path, '/') - path), path,
+                     info.body) < (int)sizeof beside && stat(beside, &st) == 0)
+            memcpy(mv->body, beside, sizeof beside);
+    }
     snprintf(mv->ranges, sizeof mv->ranges, "%s", info.ranges);
     snprintf(mv->scenario, sizeof mv->scenario, "%s", info.scenario);
     if (!mv->body[0])

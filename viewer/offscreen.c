@@ -104,10 +104,26 @@ static int run_frames(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_imag
     return 0;
 }
 
+/* the body as drawn, for the report line: its name, stature and mass, and how high its
+ * boxes stand in the first frame (m) */
+static const char *drawn_body(tnv_movie *mv, char *out, size_t size)
+{
+    tn_scene *sc = malloc(sizeof *sc);
+    tn_bounds b;
+    tn_bounds_reset(&b);
+    if (sc && tnv_movie_scene(mv, 0, sc) == 0)
+        tn_bounds_add_scene(&b, sc);
+    free(sc);
+    snprintf(out, size, "body %s of %.4g m, %.4g kg, %.4f m high at %.3f s", mv->model.name,
+             mv->model.stature, mv->model.total_mass, b.hi[2] - b.lo[2], mv->time[0]);
+    return out;
+}
+
 static int run_filmstrip(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *tile)
 {
     double t0 = mv->time[0], t1 = mv->time[mv->nframe - 1], step = o->every_ms / 1000.0;
     int n = (int)floor((t1 - t0) / step + 1e-6) + 1, k, y, rc;
+    char body[TN_NAME_MAX + 96];
     tnv_image strip;
     if (n > TNV_MAX_SIZE / v->width)
         return tnv_fail("--every %g ms gives %d tiles: too wide an image; take a larger step",
@@ -140,8 +156,8 @@ static int run_filmstrip(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_i
     memcpy(strip.version, tile->version, sizeof strip.version);
     rc = tnv_png_write(o->filmstrip, &strip);
     if (!rc)
-        printf("wrote %s: %d poses every %g ms (%dx%d)\n", o->filmstrip, n, o->every_ms,
-               strip.width, strip.height);
+        printf("wrote %s: %d poses every %g ms (%dx%d); %s\n", o->filmstrip, n, o->every_ms,
+               strip.width, strip.height, drawn_body(mv, body, sizeof body));
     tnv_image_free(&strip);
     return rc;
 }
@@ -187,7 +203,7 @@ static int shell_quote(const char *s, char *out, size_t n)
 static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *img)
 {
     const char *ext = strrchr(o->video, '.');
-    char qtmp[8300], cmd[9000];
+    char qtmp[8300], cmd[9000], body[TN_NAME_MAX + 96];
     int gif, n = frame_count(mv, o->fps), k, ok = 1;
     tn_atomic_file out;
     tn_error err;
@@ -232,7 +248,8 @@ static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image
     }
     if (tn_atomic_commit(&out, &err) != TN_OK)
         return tnv_fail_error(&err);
-    printf("wrote %s: %d frames at %.4g fps\n", o->video, n, o->fps);
+    printf("wrote %s: %d frames at %.4g fps; %s\n", o->video, n, o->fps,
+           drawn_body(mv, body, sizeof body));
     return 0;
 }
 

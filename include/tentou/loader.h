@@ -8,6 +8,8 @@
 #ifndef TENTOU_LOADER_H
 #define TENTOU_LOADER_H
 
+#include <stdio.h>
+
 #include "model.h"
 
 #ifdef __cplusplus
@@ -35,6 +37,21 @@ typedef struct tn_body_size {
 TN_API tn_status tn_model_load_sized(tn_model *m, const char *body_path,
                                      const char *ranges_path, const tn_body_size *size,
                                      tn_error *err);
+
+/* Writes to the open stream f the body file body_path for the subject size (NULL: the
+ * file's): its text as it is, comments included, but for the top-level stature, mass and sex
+ * that size replaces (as tn_model_load_sized replaces them), under a first comment line naming
+ * the file and the subject. Numbers are written in the fewest digits that read back to the
+ * same doubles, so tn_model_load of the written file builds, bit for bit, the model that
+ * tn_model_load_sized(body_path, ranges, size) builds: the file of a scaled body that other
+ * programs (tentou-view, tentou bvh, Python) load as any body file. body_path must load for
+ * size (the errors are tn_model_load_sized's; a URDF cannot be scaled), and each replaced value
+ * must be a plain or quoted scalar (TN_ERR_PARSE at its line otherwise). */
+TN_API tn_status tn_body_fwrite_sized(const char *body_path, const tn_body_size *size, FILE *f,
+                                      tn_error *err);
+/* The same into path, atomically (tn_atomic_open / tn_atomic_commit). */
+TN_API tn_status tn_body_write_sized(const char *body_path, const tn_body_size *size,
+                                     const char *path, tn_error *err);
 
 /* Applies the range table ranges_path to the finished model m: every DOF's [min, max] and
  * start angle (degrees in the file). The table must name exactly the DOFs of m, each start

@@ -164,7 +164,8 @@ typedef int (*tn_sweep_callback)(const tn_sweep_progress *p, void *user);
 
 /* Runs every fall of st into dir (created if missing) with threads workers: dir/falls.csv
  * and dir/falls.schema.json at the end, dir/imu/NNNNNN.csv per fall when the study has an
- * IMU, dir/falls/NNNNNN/ per fall for the extra outputs. Each finished fall's row is kept in
+ * IMU, dir/falls/NNNNNN/ per fall for the extra outputs, with body.yaml there: the fall's body
+ * (tn_body_write_sized), which its trajectory's header names. Each finished fall's row is kept in
  * dir/rows/ as it ends, so that resume (nonzero) continues a stopped or killed sweep of the
  * same study file; the table is the same bytes for any thread count and any interruptions.
  * Returns TN_OK also when cb stopped it (*stopped = 1). */

@@ -355,16 +355,15 @@ tn_status tni_yaml_parse(tni_yfile *f, const char *name, const char *text, size_
     return TN_OK;
 }
 
-tn_status tni_yaml_load(tni_yfile *f, const char *path, tn_error *err)
+tn_status tni_yaml_read(const char *path, char **text, size_t *size, tn_error *err)
 {
     FILE *fp;
     char *buf = NULL;
     size_t len = 0, cap = 0;
-    tn_status st;
-    memset(f, 0, sizeof *f);
+    *text = NULL;
+    *size = 0;
     if (!path)
         return tn_error_set(err, TN_ERR_ARG, NULL, 0, 0, "no file name given");
-    snprintf(f->path, sizeof f->path, "%s", path);
     if (!(fp = fopen(path, "rb")))
         return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot open: %s", strerror(errno));
     for (;;) {
@@ -396,6 +395,21 @@ tn_status tni_yaml_load(tni_yfile *f, const char *path, tn_error *err)
         return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot read: %s", strerror(errno));
     }
     fclose(fp);
+    *text = buf;
+    *size = len;
+    return TN_OK;
+}
+
+tn_status tni_yaml_load(tni_yfile *f, const char *path, tn_error *err)
+{
+    char *buf;
+    size_t len;
+    tn_status st;
+    memset(f, 0, sizeof *f);
+    if (path)
+        snprintf(f->path, sizeof f->path, "%s", path);
+    if ((st = tni_yaml_read(path, &buf, &len, err)))
+        return st;
     st = tni_yaml_parse(f, path, buf, len, err);
     free(buf);
     return st;

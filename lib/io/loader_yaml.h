@@ -65,6 +65,9 @@ typedef struct tni_yfile {
  * (not YAML, empty, several documents, aliases, too deep, too many keys in a mapping),
  * TN_ERR_NOMEM. On failure f holds nothing and needs no tni_yaml_free (calling it is harmless). */
 tn_status tni_yaml_load(tni_yfile *f, const char *path, tn_error *err);
+/* The bytes of the file at path (16 MB at most, as the loaders take) into *text (malloc'ed, not
+ * NUL-terminated; free() it) and *size. Errors: TN_ERR_IO, TN_ERR_NOMEM. */
+tn_status tni_yaml_read(const char *path, char **text, size_t *size, tn_error *err);
 /* The same from a buffer of len bytes; name is the file name used in error reports. */
 tn_status tni_yaml_parse(tni_yfile *f, const char *name, const char *text, size_t len,
                          tn_error *err);

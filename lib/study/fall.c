@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #define DEG (3.14159265358979323846 / 180.0)
+#define FALL_BODY "body.yaml" /* the fall's own body, in its folder */
 
 void tnl_fall_path(char *out, size_t size, const char *dir, const char *sub, long i,
                    const char *ext)
@@ -39,7 +40,6 @@ tn_status tnl_variant_prepare(const tn_study *st, const tn_fall_values *fv, tnl_
     tn_scenario *sc = &var->sc;
     const char *ranges = st->text[(int)fv->v[TN_VAR_GROUP]];
     double key[TNL_KEY];
-    tn_body_size size;
     tn_status e;
     tnl_variant_key(fv, key);
     if (var->valid && !memcmp(key, var->key, sizeof key))
@@ -50,11 +50,11 @@ tn_status tnl_variant_prepare(const tn_study *st, const tn_fall_values *fv, tnl_
         sc->npush = 1;
         memset(&sc->push[0], 0, sizeof sc->push[0]);
     }
-    size.stature = key[2];
-    size.mass = key[3];
-    size.sex = strcmp(st->text[(int)key[1]], "female") ? 0 : 1;
-    if ((e = tn_model_load_sized(&sc->model, base->body_path, ranges[0] ? ranges : NULL, &size,
-                                 err)))
+    var->size.stature = key[2];
+    var->size.mass = key[3];
+    var->size.sex = strcmp(st->text[(int)key[1]], "female") ? 0 : 1;
+    if ((e = tn_model_load_sized(&sc->model, base->body_path, ranges[0] ? ranges : NULL,
+                                 &var->size, err)))
         return e;
     snprintf(sc->ranges_path, sizeof sc->ranges_path, "%s", ranges);
     /* the scenario's options and damage weights, over the body file's */
@@ -217,28 +217,50 @@ static tn_status write_report(const char *path, const tn_scenario *sc, const tnl
     if ((e = tn_atomic_open(&af, path, err)))
         return e;
     fprintf(af.fp, "# tentou fall report (one fall of a study)\nscenario: %s\nbody: %s\n"
-                   "ranges: %s\nend: %s\n", sc->path, sc->body_path,
+                   "ranges: %s\nend: %s\n", sc->path, FALL_BODY,
             sc->ranges_path[0] ? sc->ranges_path : "null",
             f->end == TN_END_REST ? "rest" : "duration");
     tn_damage_print_yaml(&f->damage, &sc->model, af.fp);
     return tn_atomic_commit(&af, err);
 }
 
-/* the fall's folder dir/falls/NNNNNN, its trajectory opened and its BVH frames allocated */
+/* the fall's body file: the study's body file scaled to the fall's subject, which loads as
+ * the very model the fall ran (tn_body_fwrite_sized), for the viewer and other programs */
+static tn_status write_body(const tnl_variant *var, const char *path, tn_error *err)
+{
+    tn_atomic_file af;
+    tn_status e;
+    if ((e = tn_atomic_open(&af, path, err)))
+        return e;
+    af.no_sync = 1; /* rewritten on resume unless its row, written after it, is whole */
+    if ((e = tn_body_fwrite_sized(var->sc.body_path, &var->size, af.fp, err))) {
+        tn_atomic_abort(&af);
+        return e;
+    }
+    return tn_atomic_commit(&af, err);
+}
+
+/* the fall's folder dir/falls/NNNNNN with its body file, its trajectory opened and its BVH
+ * frames allocated */
 static tn_status open_outputs(tnl_live *lv, tn_error *err)
 {
     const tn_scenario *sc = &lv->var->sc;
     char fdir[TN_PATH_MAX + 32], path[TN_PATH_MAX + 64];
     double h = sc->model.opt.timestep;
+    tn_status e;
     snprintf(fdir, sizeof fdir, "%s/falls/%06ld", lv->dir, lv->i);
     if (mkdir(fdir, 0777) != 0 && errno != EEXIST)
         return tn_error_set(err, TN_ERR_IO, fdir, 0, 0, "cannot create the folder: %s",
                             strerror(errno));
+    snprintf(path, sizeof path, "%s/" FALL_BODY, fdir);
+    if ((e = write_body(lv->var, path, err)))
+        return e;
     if (lv->outputs & TN_OUT_TRAJECTORY) {
         tn_trajectory_info info;
-        tn_status e;
         memset(&info, 0, sizeof info);
-        snprintf(info.body, sizeof info.body, "%s", sc->body_path);
+        /* named beside the trajectory, wherever the dataset goes (tentou-view and tentou bvh
+         * look for a bare name there first) */
+        snprintf(info.body, sizeof info.body, "%s", FALL_BODY);
         snprintf(info.ranges, sizeof info.ranges, "%s", sc->ranges_path);
         snprintf(info.scenario, sizeof info.scenario, "%s", sc->path);
         snprintf(path, sizeof path, "%s/trajectory.csv", fdir);

@@ -15,6 +15,7 @@ typedef struct tnl_variant {
     int valid;
     tn_status status; /* TN_OK, or why tn_scenario_prepare refused this variant */
     double key[TNL_KEY];
+    tn_body_size size; /* the subject the body file is scaled to (its falls' body.yaml) */
     tn_scenario sc;  /* prepared: balanced and settled; the study's duration and record rate */
 } tnl_variant;
 
