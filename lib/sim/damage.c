@@ -1,6 +1,7 @@
 /* Damage (the paper's 5.1) and injury measures, accumulated step by step. */
 #include "tentou/damage.h"
 #include "engine/spatial.h"
+#include "sim.h"
 
 #include <stdlib.h>
 
@@ -66,6 +67,23 @@ static void hic_sample(tn_damage *d, double t, double accel_g, double dt)
         d->hic_count++;
 }
 
+/* link l's touch at s is its first impact: its speed is taken then */
+static int first_impact(const tn_damage *d, const tn_state *s, int l)
+{
+    return s->link_floor_force[l][2] > 0.0 && !d->link_touching[l] && d->started &&
+           d->link_first_impact[l] < 0;
+}
+
+uint64_t tni_damage_reads(const tn_damage *d, const tn_model *m, const tn_state *s)
+{
+    uint64_t links = d->head_link >= 0 ? (uint64_t)1 << d->head_link : 0;
+    int l;
+    for (l = 0; l < m->nlink; l++)
+        if (first_impact(d, s, l))
+            links |= (uint64_t)1 << l;
+    return links;
+}
+
 void tn_damage_record(tn_damage *d, const tn_model *m, const tn_state *s)
 {
     double dt = m->opt.timestep;
@@ -79,7 +97,7 @@ void tn_damage_record(tn_damage *d, const tn_model *m, const tn_state *s)
         }
         d->link_impulse[l] += fz * dt;
         /* a touch counts as an impact when the link was clear of the floor before it */
-        if (touching && !d->link_touching[l] && d->started && d->link_first_impact[l] < 0) {
+        if (first_impact(d, s, l)) {
             double v[3];
             com_velocity(m, s, l, v);
             d->link_first_impact[l] = s->time;

@@ -2,6 +2,7 @@
 #include "tentou/imu.h"
 #include "base/format.h"
 #include "engine/spatial.h"
+#include "sim.h"
 
 #include <stdlib.h>
 
@@ -79,6 +80,15 @@ static void read_site(const tn_imu *imu, const tn_model *m, const tn_state *s, i
         out[3 + k] = R[k] * s->link_vel[site->link][3] + R[3 + k] * s->link_vel[site->link][4] +
                      R[6 + k] * s->link_vel[site->link][5];
     }
+}
+
+uint64_t tni_imu_reads(const tn_imu *imu)
+{
+    uint64_t links = 0;
+    int i;
+    for (i = 0; i < imu->cfg.nsite; i++)
+        links |= (uint64_t)1 << imu->cfg.site[i].link;
+    return links;
 }
 
 void tn_imu_record(tn_imu *imu, const tn_model *m, const tn_state *s)

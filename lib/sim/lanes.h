@@ -6,6 +6,7 @@
 #define TENTOU_LANES_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "tentou/scenario.h"
 
@@ -31,6 +32,13 @@ typedef struct tnl_watch {
      * state as step saw it (NULL after a blow-up) */
     void (*end)(void *user, int ticket, tn_status status, tn_episode_end why,
                 const tn_state *last);
+    /* what the coming step reads of the state it will see, asked with that state holding its
+     * time and vertical floor forces (link_floor_force[l][2]): the links whose link_pos,
+     * link_rot and link_vel it reads (a bit per link), and *coords (0 on entry) set when it
+     * reads q, v or the horizontal floor forces. Only that is copied out of the lanes, the
+     * rest of the state is stale; NULL: the whole state. end always sees the whole state. */
+    uint64_t (*reads)(void *user, int ticket, const tn_model *m, const tn_state *s,
+                      int *coords);
 } tnl_watch;
 
 /* Where a lane's genomes come from and its damages go (the GA's queue, through fitness.c). */

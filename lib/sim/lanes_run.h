@@ -152,46 +152,75 @@ static double lanes_damage(const tn_model *m, const tnl_state *s, int lane)
     return d;
 }
 
-/* lane's state into s->view as tn_step leaves a state (tn_kinematics' link outputs) */
+/* lane's time and vertical floor forces into s->view as tn_step leaves a state */
 static void lanes_view(const tn_model *m, tnl_state *s, int lane)
 {
     tn_state *v = &s->view;
-    int i, l, k;
+    int l;
     v->time = s->time[lane];
-    for (i = 0; i < m->nq; i++)
-        v->q[i] = s->q[i][lane];
-    for (i = 0; i < m->nv; i++)
-        v->v[i] = s->v[i][lane];
+    for (l = 0; l < m->nlink; l++)
+        v->link_floor_force[l][2] = s->link_floor_force[l][2][lane];
+}
+
+/* the rest of lane's state into s->view as far as asked: q, v and the horizontal floor forces
+ * (coords), tn_kinematics' link outputs for the links in `links` (a bit per link) */
+static void lanes_view_more(const tn_model *m, tnl_state *s, int lane, int coords,
+                            uint64_t links)
+{
+    tn_state *v = &s->view;
+    int i, l, k;
+    if (coords) {
+        for (i = 0; i < m->nq; i++)
+            v->q[i] = s->q[i][lane];
+        for (i = 0; i < m->nv; i++)
+            v->v[i] = s->v[i][lane];
+        for (l = 0; l < m->nlink; l++)
+            for (k = 0; k < 2; k++)
+                v->link_floor_force[l][k] = s->link_floor_force[l][k][lane];
+    }
     for (l = 0; l < m->nlink; l++) {
         int b = m->link_body[l];
         double R[9], vel[6];
+        if (!(links >> l & 1))
+            continue;
         for (k = 0; k < 9; k++)
             R[k] = s->work.R[b][k][lane];
         for (k = 0; k < 6; k++)
             vel[k] = s->work.vel[b][k][lane];
         memcpy(v->link_rot[l], R, sizeof R);
-        for (k = 0; k < 3; k++) {
+        for (k = 0; k < 3; k++)
             v->link_pos[l][k] = s->work.p[b][k][lane];
-            v->link_floor_force[l][k] = s->link_floor_force[l][k][lane];
-        }
         tni_mat_vec(R, vel + 3, v->link_vel[l]);
         tni_mat_vec(R, vel, v->link_vel[l] + 3);
     }
 }
 
-/* the watch's look at lane after a step (or at its start): non-zero ends it */
+/* the watch's look at lane after a step (or at its start): non-zero ends it. The view holds
+ * what the watch reads of it (tnl_watch.reads) */
 static int lanes_watch(const tn_model *m, tnl_state *s, const tnl_source *src, int lane)
 {
-    if (!src->watch || !src->watch->step)
+    const tnl_watch *w = src->watch;
+    uint64_t links = ~(uint64_t)0;
+    int coords = 1;
+    if (!w || !w->step)
         return 0;
     lanes_view(m, s, lane);
-    return src->watch->step(src->user, s->ticket[lane], m, &s->view);
+    if (w->reads) {
+        coords = 0;
+        links = w->reads(src->user, s->ticket[lane], m, &s->view, &coords);
+    }
+    lanes_view_more(m, s, lane, coords, links);
+    return w->step(src->user, s->ticket[lane], m, &s->view);
 }
 
-/* lane's episode over: the watch told, the damage given */
+/* lane's episode over: the watch told (its last state whole), the damage given */
 static void lanes_end(const tn_model *m, tnl_state *s, const tnl_source *src, int lane,
                       tn_episode_end why, int finite)
 {
+    if (src->watch && src->watch->end && finite) {
+        lanes_view(m, s, lane);
+        lanes_view_more(m, s, lane, 1, ~(uint64_t)0);
+    }
     if (src->watch && src->watch->end)
         src->watch->end(src->user, s->ticket[lane], finite ? TN_OK : TN_ERR_NONFINITE, why,
                         finite ? &s->view : NULL);

@@ -2,7 +2,18 @@
 #ifndef TENTOU_SIM_H
 #define TENTOU_SIM_H
 
+#include <stdint.h>
+
+#include "tentou/damage.h"
+#include "tentou/imu.h"
 #include "tentou/scenario.h"
+
+/* The links whose link_pos, link_rot and link_vel (a bit per link) the next tn_damage_record
+ * of d reads at s (its floor forces current): the head's, and those of links touching for
+ * the first time; what tn_imu_record of imu reads: its sites' links. A watcher of the lanes
+ * copies only those out of them (lanes.h, tnl_watch.reads). */
+uint64_t tni_damage_reads(const tn_damage *d, const tn_model *m, const tn_state *s);
+uint64_t tni_imu_reads(const tn_imu *imu);
 
 /* When an episode's rest test may begin: once every push (npush of push) has ended and the
  * reaction has begun (at onset); episode.c and the lanes share it. */

@@ -1,6 +1,7 @@
 /* One fall of a study: its scenario variant prepared (or reused), its push, reflex and onset
  * set, the episode run with the damage record, the labels and the IMU, its files written. */
 #include "sweep.h"
+#include "sim/sim.h"
 #include "tentou/bvh.h"
 #include "tentou/rng.h"
 #include "tentou/trajectory.h"
@@ -169,8 +170,19 @@ static void add_noise(const tn_study *st, long i, tn_imu *imu)
         }
 }
 
+uint64_t tnl_fall_reads(const tn_model *m, const tn_state *s, const void *live, int *coords)
+{
+    const tnl_live *lv = live;
+    if (lv->step == 0 || ((lv->traj_open || lv->q) && lv->step % lv->every == 0)) {
+        *coords = 1; /* the start's centre of mass; the trajectory's and BVH's frames */
+        return ~(uint64_t)0;
+    }
+    return tni_damage_reads(&lv->f->damage, m, s) |
+           (lv->st->has_imu ? tni_imu_reads(&lv->f->imu) : 0);
+}
+
 /* every state: the damage record (after a step), the IMU; every `every`th: the trajectory and
- * the BVH frames */
+ * the BVH frames (tnl_fall_reads says which links' kinematics that reads) */
 int tnl_fall_step(const tn_model *m, const tn_state *s, void *live)
 {
     tnl_live *lv = live;

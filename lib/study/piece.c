@@ -86,6 +86,11 @@ static int step(void *user, int k, const tn_model *m, const tn_state *s)
     return tnl_fall_step(m, s, &((source *)user)->r->live[k]);
 }
 
+static uint64_t reads(void *user, int k, const tn_model *m, const tn_state *s, int *coords)
+{
+    return tnl_fall_reads(m, s, &((source *)user)->r->live[k], coords);
+}
+
 static void end(void *user, int k, tn_status status, tn_episode_end why, const tn_state *last)
 {
     source *src = user;
@@ -114,7 +119,7 @@ static void put(void *user, int ticket, double damage)
 static tn_status run_lanes(const tnl_piece *p, tnl_runner *r, int width, long *failed,
                            tn_error *err)
 {
-    static const tnl_watch watch = {input, step, end};
+    static const tnl_watch watch = {input, step, end, reads};
     source src;
     tnl_source lanes;
     memset(&src, 0, sizeof src);

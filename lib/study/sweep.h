@@ -2,6 +2,7 @@
 #ifndef TENTOU_SWEEP_H
 #define TENTOU_SWEEP_H
 
+#include <stdint.h>
 #include <stdio.h>
 
 #include "tentou/labels.h"
@@ -68,6 +69,11 @@ tn_status tnl_fall_begin(const tn_study *st, long i, const tn_fall_values *fv, c
                          const tnl_variant *var, tnl_live *lv, tnl_fall *f, tn_error *err);
 /* The fall's state at its start and after every step (tn_frame_fn): non-zero stops it. */
 int tnl_fall_step(const tn_model *m, const tn_state *s, void *live);
+/* What the coming tnl_fall_step reads of s, which holds its time and vertical floor forces:
+ * the links whose link_pos, link_rot and link_vel it reads (a bit per link), *coords set
+ * when it reads q, v or the horizontal floor forces (tnl_watch.reads: the lanes copy only
+ * that). */
+uint64_t tnl_fall_reads(const tn_model *m, const tn_state *s, const void *live, int *coords);
 /* Its end: status (TN_OK or TN_ERR_NONFINITE), why, and its last state (with the link
  * kinematics; unused, and may be NULL, after a blow-up); the labels, the IMU file and the
  * outputs. Frees what begin took. */
