@@ -440,7 +440,9 @@ static void test_write_sized(void **unused)
     sized_model_of("models/humanoid.yaml", &none, got, want);
     assert_true(got->stature == 1.70);
     fd = mkstemp(path);
-    assert_true(fd >= 0 && (f = fdopen(fd, "wb")) != NULL);
+    assert_true(fd >= 0);
+    f = fdopen(fd, "wb");
+    assert_non_null(f);
     fputs(flow, f);
     fclose(f);
     size.stature = 2.1;
