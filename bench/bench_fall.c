@@ -2,6 +2,11 @@
  * PD control), timed over whole falls.
  *
  *   bench_fall [SCENARIO]
+ *   bench_fall --steps N [SCENARIO]
+ *
+ * With --steps it only steps the scenario N times from its start, untimed, and prints the
+ * end state's checksum: a fixed workload for instruction counts (valgrind --tool=callgrind),
+ * whose printed sum must not change when the step is made faster.
  *
  * Prints the median over REPS falls of ns per step and of wall time per simulated second, for
  * the whole fall (to rest) and for the first 0.7 s (standing, pushed, falling: the part that
@@ -17,17 +22,50 @@
 
 #define REPS 9
 
+/* the --steps workload: n bare steps from the start, then a sum of the end state's bits */
+static int fixed_steps(tn_scenario *sc, tn_state *s, long n)
+{
+    tn_input in;
+    unsigned long long sum = 0;
+    long i;
+    int j;
+    tn_input_clear(&in);
+    in.npush = sc->npush;
+    memcpy(in.push, sc->push, sizeof in.push);
+    in.control = &sc->control;
+    tn_scenario_start(sc, s, NULL);
+    for (i = 0; i < n; i++)
+        if (tn_step(&sc->model, &in, s) != TN_OK)
+            break;
+    for (j = 0; j < sc->model.nq + sc->model.nv; j++) {
+        unsigned long long u;
+        double x = j < sc->model.nq ? s->q[j] : s->v[j - sc->model.nq];
+        memcpy(&u, &x, sizeof u);
+        sum = sum * 1000003ULL + u;
+    }
+    printf("tentou fall: %ld steps, state sum %016llx\n", i, sum);
+    tn_state_free(s);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     static tn_scenario sc;
-    const char *path = argc > 1 ? argv[1] : "models/scenarios/paper-push.yaml";
+    const char *path = "models/scenarios/paper-push.yaml";
     const char *dir = getenv("TN_BENCH_DIR");
     double per_step[REPS], per_second[REPS], t_end = 0;
     tn_error err;
     tn_state *s;
     tn_input in;
-    long steps = 0;
+    long steps = 0, fixed = 0;
     int r;
+    if (argc > 2 && !strcmp(argv[1], "--steps")) {
+        fixed = strtol(argv[2], NULL, 10);
+        argc -= 2;
+        argv += 2;
+    }
+    if (argc > 1)
+        path = argv[1];
     if (tn_scenario_load(&sc, path, NULL, &err) != TN_OK ||
         tn_scenario_prepare(&sc, &err) != TN_OK) {
         char buf[600];
@@ -36,6 +74,8 @@ int main(int argc, char **argv)
         return 1;
     }
     s = tn_state_new(&sc.model);
+    if (fixed > 0)
+        return fixed_steps(&sc, s, fixed);
     for (r = 0; r < REPS; r++) {
         double t0;
         tn_scenario_start(&sc, s, NULL);

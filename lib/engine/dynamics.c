@@ -43,8 +43,9 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
              double *tau)
 {
     int rv = m->floating ? 6 : 0, b, i;
+    unsigned char forced[TN_MAX_BODIES];
     tn_kinematics(m, s);
-    tw_external_forces(m, s, xfrc);
+    tw_external_forces(m, s, xfrc, forced);
 
     /* forward: accelerations and body forces f = I a + v x* I v - f_ext */
     if (m->floating) {
@@ -73,7 +74,7 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
         tni_inertia_mul(I, s->work.vel[b], Iv);
         tni_force_cross(s->work.vel[b], Iv, vf);
         for (i = 0; i < 6; i++)
-            s->work.f[b][i] = Ia[i] + vf[i] - s->work.fext[b][i];
+            s->work.f[b][i] = forced[b] ? Ia[i] + vf[i] - s->work.fext[b][i] : Ia[i] + vf[i];
     }
     /* backward: joint forces, leaves to root */
     for (b = m->nbody - 1; b >= 1; b--) {

@@ -8,14 +8,15 @@
 #include "tentou/model.h"
 #include "stage_kinematics.h"
 
-/* Link forces (world force, world torque about the link origin) in body coordinates. A link
- * whose six numbers are all zero -- most links, most of the time -- is skipped and gets +0. */
-TW_INLINE void tw_external_forces(const tn_model *m, TW_STATE *s, const tw (*xfrc)[6])
+/* Link forces (world force, world torque about the link origin) in body coordinates, into
+ * work.fext of the bodies that have one (forced[b] set); a link whose six numbers are all zero
+ * -- most links, most of the time -- is skipped, and its body's fext, not written, counts as
+ * +0 (x - (+0) is x to the bit, so the users skip the subtraction). */
+TW_INLINE void tw_external_forces(const tn_model *m, TW_STATE *s, const tw (*xfrc)[6],
+                                  unsigned char forced[TN_MAX_BODIES])
 {
     int l, i, b;
-    for (b = 0; b < m->nbody; b++)
-        for (i = 0; i < 6; i++)
-            s->work.fext[b][i] = tw_all(0.0);
+    memset(forced, 0, (size_t)m->nbody);
     if (!xfrc)
         return;
     for (l = 0; l < m->nlink; l++) {
@@ -26,6 +27,7 @@ TW_INLINE void tw_external_forces(const tn_model *m, TW_STATE *s, const tw (*xfr
         if (!tw_any(tw_not(none)))
             continue;
         b = m->link_body[l];
+        forced[b] = 1;
         tw_mat_t_vec(s->work.R[b], f + 3, t);
         tw_mat_t_vec(s->work.R[b], f, t + 3);
         for (i = 0; i < 6; i++)
@@ -147,24 +149,26 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
     int rv = m->floating ? 6 : 0, b, i;
     tw a0[6];
 
-    tw_external_forces(m, s, xfrc);
+    unsigned char forced[TN_MAX_BODIES];
+
+    tw_external_forces(m, s, xfrc, forced);
     /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext (massless bodies inside a
      * joint start empty) */
     for (b = 0; b < m->nbody; b++) {
         tw *IA = s->work.IA[b], *pA = s->work.pA[b];
+        const tw *fext = s->work.fext[b];
         if (m->body_mass[b] > 0.0) {
-            tw Iv[6], vf[6];
-            for (i = 0; i < 21; i++)
-                IA[i] = tw_all(m->body_inertia[b][i]);
+            tw Iv[6];
+            tw_all_n(m->body_inertia[b], IA, 21);
             tw_inertia_mul(IA, s->work.vel[b], Iv);
-            tw_force_cross(s->work.vel[b], Iv, vf);
-            for (i = 0; i < 6; i++)
-                pA[i] = vf[i] - s->work.fext[b][i];
+            tw_force_cross(s->work.vel[b], Iv, pA);
+            if (forced[b])
+                for (i = 0; i < 6; i++)
+                    pA[i] = pA[i] - fext[i];
         } else {
-            for (i = 0; i < 21; i++)
-                IA[i] = tw_all(0.0);
+            tw_zero_n(IA, 21);
             for (i = 0; i < 6; i++)
-                pA[i] = -s->work.fext[b][i];
+                pA[i] = forced[b] ? -fext[i] : tw_all(-0.0);
         }
     }
     /* pass 2: articulated inertias, leaves to root */

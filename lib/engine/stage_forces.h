@@ -249,13 +249,11 @@ TW_INLINE int tw_floor_point(const tn_model *m, TW_STATE *s, int g, int k, int s
  * Returns the number of points pushing (with several lanes: of points pushing in some lane). */
 static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
 {
-    int l, g, k, a, i, touching = 0;
+    int g, k, a, touching = 0;
     tw_contact_list_clear(s);
     if (!m->opt.floor_enabled)
         return 0;
-    for (l = 0; l < m->nlink; l++)
-        for (i = 0; i < 3; i++)
-            s->link_floor_force[l][i] = tw_all(0.0);
+    tw_zero_n(s->link_floor_force[0], 3 * m->nlink);
     for (g = 0; g < m->ngeom; g++) {
         tw centre[3], axis[3][3], *total = s->link_floor_force[m->geom_link[g]];
         int first = m->geom_point_adr[g];
@@ -360,10 +358,8 @@ TW_INLINE void tw_push_of(const TW_STATE *s, int i, const tn_push *p, double h, 
 static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, const tw *kp,
                             const tw *target)
 {
-    int i, j, nv = m->nv, linked;
-    for (i = 0; i < m->nlink; i++)
-        for (j = 0; j < 6; j++)
-            s->xfrc[i][j] = tw_all(0.0);
+    int i, nv = m->nv, linked;
+    tw_zero_n(s->xfrc[0], 6 * m->nlink);
     tw_passive(m, s->q, s->v, s->qfrc_passive);
     for (i = 0; i < nv; i++)
         s->qfrc[i] = s->qfrc_passive[i];

@@ -131,6 +131,24 @@ TW_INLINE void tw_all3(const double x[3], tw out[3])
     out[2] = tw_all(x[2]);
 }
 
+/* n constants (the model's) into every lane: a plain copy with one lane */
+TW_INLINE void tw_all_n(const double *x, tw *out, int n)
+{
+#if TNI_W == 1
+    memcpy(out, x, sizeof(double) * (size_t)n);
+#else
+    int i;
+    for (i = 0; i < n; i++)
+        out[i] = tw_all(x[i]);
+#endif
+}
+
+/* n numbers set to +0 in every lane (all bits clear) */
+TW_INLINE void tw_zero_n(tw *out, int n)
+{
+    memset(out, 0, sizeof(tw) * (size_t)n);
+}
+
 /* a += x where mask is set; elsewhere a is left exactly as it was */
 #define TW_ADD_WHERE(mask, a, x) ((a) = tw_sel((mask), (a) + (x), (a)))
 
