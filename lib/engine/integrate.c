@@ -1,7 +1,7 @@
 /* Fixed-step integrators: RK4 (the paper's) and semi-implicit Euler. */
 #include "internal.h"
 #include "spatial.h"
-#include "stages1.h"
+#include "step1.h"
 
 void tn_q_rate(const tn_model *m, const double *q, const double *v, double *qdot)
 {
@@ -40,75 +40,9 @@ void tn_integrate_q(const tn_model *m, const double *q, const double *v, double 
         q_out[rq + j] = q[rq + j] + v[rv + j] * dt;
 }
 
-/* kinematics, unless the previous step already ended on exactly this model, q and v */
-static void kinematics_cached(const tn_model *m, tn_state *s)
-{
-    if (s->work.kin_model == m && !memcmp(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq) &&
-        !memcmp(s->work.kin_v, s->v, sizeof(double) * (size_t)m->nv))
-        return;
-    tn_kinematics(m, s);
-}
-
-/* the control's gains and targets of input in, if it has a control */
-static const double *gains(const tn_input *in)
-{
-    return in && in->control ? in->control->kp : NULL;
-}
-
-static const double *targets(const tn_input *in)
-{
-    return in && in->control ? in->control->target : NULL;
-}
-
-static int all_finite(const double *x, int n)
-{
-    int i;
-    for (i = 0; i < n; i++)
-        if (!isfinite(x[i]))
-            return 0;
-    return 1;
-}
-
-static void step_semi_implicit(const tn_model *m, const tn_input *in, tn_state *s)
-{
-    double h = m->opt.timestep;
-    int i;
-    kinematics_cached(m, s);
-    tw_evaluate(m, in, s, gains(in), targets(in));
-    for (i = 0; i < m->nv; i++)
-        s->v[i] += h * s->qacc[i];
-    tn_integrate_q(m, s->q, s->v, h, s->q);
-}
-
 tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
 {
-    double t0 = s->time;
-    s->work.step_start = t0;
-    memcpy(s->work.q0, s->q, sizeof(double) * (size_t)m->nq);
-    memcpy(s->work.v0, s->v, sizeof(double) * (size_t)m->nv);
-    if (m->opt.integrator == TN_SEMI_IMPLICIT)
-        step_semi_implicit(m, in, s);
-    else {
-        kinematics_cached(m, s);
-        tw_rk4(m, in, s, gains(in), targets(in));
-    }
-    if (!all_finite(s->q, m->nq) || !all_finite(s->v, m->nv)) {
-        memcpy(s->q, s->work.q0, sizeof(double) * (size_t)m->nq);
-        memcpy(s->v, s->work.v0, sizeof(double) * (size_t)m->nv);
-        s->time = t0;
-        s->work.kin_model = NULL;
-        tn_kinematics(m, s);
-        return TN_ERR_NONFINITE;
-    }
-    s->time = t0 + m->opt.timestep;
-    tn_kinematics(m, s);
-    memcpy(s->work.kin_q, s->q, sizeof(double) * (size_t)m->nq);
-    memcpy(s->work.kin_v, s->v, sizeof(double) * (size_t)m->nv);
-    s->work.kin_model = m;
-    /* record the floor forces of the end state and move the friction anchors */
-    if (m->opt.floor_enabled) {
-        tn_contact_forces(m, s);
-        tni_contact_commit(m, s);
-    }
-    return TN_OK;
+    if (TNI_STEP_AVX512)
+        return tni_step_avx512(m, in, s);
+    return step1_run(m, in, s);
 }

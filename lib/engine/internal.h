@@ -17,4 +17,13 @@ double tni_lowest_point(const tn_model *m, const tn_state *s);
 /* Moves the friction anchors after a completed step (needs tn_contact_forces at its end). */
 void tni_contact_commit(const tn_model *m, tn_state *s);
 
+
+/* tn_step's AVX-512 build (step_avx512.c), for the processors that have it (TNI_STEP_AVX512) */
+tn_status tni_step_avx512(const tn_model *m, const tn_input *in, tn_state *s);
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define TNI_STEP_AVX512 __builtin_cpu_supports("avx512f")
+#else
+#define TNI_STEP_AVX512 0
+#endif
+
 #endif

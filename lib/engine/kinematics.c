@@ -2,7 +2,7 @@
 #include "tentou/dynamics.h"
 #include "internal.h"
 #include "spatial.h"
-#include "stages1.h"
+#include "step1.h"
 
 void tni_kinematics_bodies(const tn_model *m, tn_state *s)
 {
@@ -12,16 +12,7 @@ void tni_kinematics_bodies(const tn_model *m, tn_state *s)
 /* The bodies, then the per-link outputs. */
 void tn_kinematics(const tn_model *m, tn_state *s)
 {
-    int l;
-    tw_kinematics_bodies(m, s);
-    for (l = 0; l < m->nlink; l++) {
-        int bl = m->link_body[l];
-        const double *R = s->work.R[bl], *vel = s->work.vel[bl];
-        memcpy(s->link_rot[l], R, sizeof s->link_rot[l]);
-        memcpy(s->link_pos[l], s->work.p[bl], sizeof s->link_pos[l]);
-        tni_mat_vec(R, vel + 3, s->link_vel[l]);
-        tni_mat_vec(R, vel, s->link_vel[l] + 3);
-    }
+    step1_kinematics(m, s);
 }
 
 void tn_point_world(const tn_model *m, const tn_state *s, int link, const double local[3],

@@ -275,12 +275,16 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
             /* corner k: bit a picks the -/+ half edge along the box's axis a */
             tw *p = s->work.point_pos[first + k];
             p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
-            for (a = 0; a < 3; a++) {
-                double sg = (k >> a) & 1 ? 1.0 : -1.0;
-                p[0] += sg * axis[a][0];
-                p[1] += sg * axis[a][1];
-                p[2] += sg * axis[a][2];
-            }
+            for (a = 0; a < 3; a++)
+                if ((k >> a) & 1) { /* p + x, p - x: what p + (+-1 * x) rounds to */
+                    p[0] += axis[a][0];
+                    p[1] += axis[a][1];
+                    p[2] += axis[a][2];
+                } else {
+                    p[0] -= axis[a][0];
+                    p[1] -= axis[a][1];
+                    p[2] -= axis[a][2];
+                }
             touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
         }
     }

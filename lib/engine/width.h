@@ -143,10 +143,17 @@ TW_INLINE void tw_all_n(const double *x, tw *out, int n)
 #endif
 }
 
-/* n numbers set to +0 in every lane (all bits clear) */
+/* n numbers set to +0 in every lane: one block with one lane, vector stores otherwise (a
+ * memset of many vectors would be a library call) */
 TW_INLINE void tw_zero_n(tw *out, int n)
 {
+#if TNI_W == 1
     memset(out, 0, sizeof(tw) * (size_t)n);
+#else
+    int i;
+    for (i = 0; i < n; i++)
+        out[i] = tw_all(0.0);
+#endif
 }
 
 /* a += x where mask is set; elsewhere a is left exactly as it was */
