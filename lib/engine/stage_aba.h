@@ -38,18 +38,9 @@ TW_INLINE void tw_external_forces(const tn_model *m, TW_STATE *s, const tw (*xfr
 /* Solves the 6x6 SPD system I x = b (I as inertia blocks) by Cholesky. */
 TW_INLINE void tw_solve_root(const tw I[21], const tw b[6], tw x[6])
 {
-    tw M[36], L[36], y[6], Au[9], Cu[9];
-    const tw *B = I + 6;
+    tw M[36], L[36], y[6];
     int i, j, k;
-    tw_sym_unpack(I, Au);
-    tw_sym_unpack(I + 15, Cu);
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++) {
-            M[6 * i + j] = Au[3 * i + j];
-            M[6 * i + 3 + j] = B[3 * i + j];
-            M[6 * (3 + i) + j] = B[3 * j + i];
-            M[6 * (3 + i) + 3 + j] = Cu[3 * i + j];
-        }
+    tw_inertia_full(I, M);
     for (i = 0; i < 6; i++)
         for (j = 0; j <= i; j++) {
             tw sum = M[6 * i + j];

@@ -1,5 +1,6 @@
-/* The spatial algebra of the stages, in the numbers of one width (width.h): the operations of
- * spatial.h that a step needs, written once for every width. Conventions as spatial.h:
+/* The spatial algebra of the stages, in the numbers of one width (width.h): the small
+ * operations shared with spatial.h (spatial_ops.h), and the transforms of a step, written
+ * once for every width. Conventions as spatial.h:
  * spatial vectors [angular; linear], inertia blocks {A, B, C} packed in 21 numbers, a revolute
  * body's transform E rotating by -angle about its axis k (cosine c, sine s): a coordinate axis
  * (k = 0, 1, 2), or k = TW_TILTED for the unit direction u (the model's body_dir, ignored for
@@ -9,79 +10,11 @@
 
 #include "width.h"
 
-TW_INLINE void tw_cross(const tw a[3], const tw b[3], tw out[3])
-{
-    tw x = a[1] * b[2] - a[2] * b[1];
-    tw y = a[2] * b[0] - a[0] * b[2];
-    tw z = a[0] * b[1] - a[1] * b[0];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
-TW_INLINE void tw_mat_vec(const tw M[9], const tw v[3], tw out[3])
-{
-    tw x = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
-    tw y = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
-    tw z = M[6] * v[0] + M[7] * v[1] + M[8] * v[2];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
-TW_INLINE void tw_mat_t_vec(const tw M[9], const tw v[3], tw out[3])
-{
-    tw x = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
-    tw y = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
-    tw z = M[2] * v[0] + M[5] * v[1] + M[8] * v[2];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
-/* Rotation matrix of a quaternion (w, x, y, z), normalized first. */
-TW_INLINE void tw_quat_to_mat(const tw q[4], tw R[9])
-{
-    tw n = tw_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    tw w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
-    R[0] = 1 - 2 * (y * y + z * z); R[1] = 2 * (x * y - w * z);     R[2] = 2 * (x * z + w * y);
-    R[3] = 2 * (x * y + w * z);     R[4] = 1 - 2 * (x * x + z * z); R[5] = 2 * (y * z - w * x);
-    R[6] = 2 * (x * z - w * y);     R[7] = 2 * (y * z + w * x);     R[8] = 1 - 2 * (x * x + y * y);
-}
-
-/* packed symmetric S times v */
-TW_INLINE void tw_sym_vec(const tw S[6], const tw v[3], tw out[3])
-{
-    tw x = S[0] * v[0] + S[3] * v[1] + S[4] * v[2];
-    tw y = S[3] * v[0] + S[1] * v[1] + S[5] * v[2];
-    tw z = S[4] * v[0] + S[5] * v[1] + S[2] * v[2];
-    out[0] = x; out[1] = y; out[2] = z;
-}
-
-TW_INLINE void tw_sym_unpack(const tw S[6], tw M[9])
-{
-    M[0] = S[0]; M[1] = S[3]; M[2] = S[4];
-    M[3] = S[3]; M[4] = S[1]; M[5] = S[5];
-    M[6] = S[4]; M[7] = S[5]; M[8] = S[2];
-}
-
-/* out = I [w; v] for inertia blocks I */
-TW_INLINE void tw_inertia_mul(const tw I[21], const tw m[6], tw out[6])
-{
-    const tw *A = I, *B = I + 6, *C = I + 15;
-    tw a[3], b[3], c[3], d[3];
-    tw_sym_vec(A, m, a);
-    tw_mat_vec(B, m + 3, b);
-    tw_mat_t_vec(B, m, c);
-    tw_sym_vec(C, m + 3, d);
-    out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
-    out[3] = c[0] + d[0]; out[4] = c[1] + d[1]; out[5] = c[2] + d[2];
-}
-
-/* force cross product: out = m x* f */
-TW_INLINE void tw_force_cross(const tw m[6], const tw f[6], tw out[6])
-{
-    tw a[3], b[3], c[3];
-    tw_cross(m, f, a);
-    tw_cross(m + 3, f + 3, b);
-    tw_cross(m, f + 3, c);
-    out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
-    out[3] = c[0]; out[4] = c[1]; out[5] = c[2];
-}
+#define SPATIAL_T tw
+#define SPATIAL_FN(name) tw_##name
+#define SPATIAL_INLINE TW_INLINE
+#define SPATIAL_SQRT(x) tw_sqrt(x)
+#include "spatial_ops.h"
 
 /* ---- the transforms of a revolute body about axis k (k a constant where they are used) ---- */
 
