@@ -27,10 +27,14 @@ static inline void tw_passive(const tn_model *m, const tw *q, const tw *v, tw *t
         tw qj = q[rq + j], qd = v[rv + j], t = -m->dof_damping[j] * qd;
         tw lo = tw_all(m->dof_range[j][0]), hi = tw_all(m->dof_range[j][1]);
         tw_mask below = TW_LT(qj, lo), above = TW_GT(qj, hi) & tw_not(below);
-        if (tw_any(below | above)) {
+        /* each side computed only where some lane needs it (with one lane: a plain branch) */
+        if (tw_any(below)) {
             tw t_lo = t + (m->dof_limit_stiffness[j] * (lo - qj) - m->dof_limit_damping[j] * qd);
+            t = tw_sel(below, t_lo, t);
+        }
+        if (tw_any(above)) {
             tw t_hi = t + (m->dof_limit_stiffness[j] * (hi - qj) - m->dof_limit_damping[j] * qd);
-            t = tw_sel(below, t_lo, tw_sel(above, t_hi, t));
+            t = tw_sel(above, t_hi, t);
         }
         tau[rv + j] = t;
     }
@@ -45,12 +49,17 @@ static inline void tw_control(const tn_model *m, const tn_control *c, const tw *
 {
     int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
     tw_mask react = TW_GE(t, onset);
+    /* the reflex and the hold each computed only where some lane has it (one lane: one) */
+    int reacting = tw_any(react), holding = tw_any(tw_not(react));
     for (j = 0; j < rv; j++)
         tau[j] = tw_all(0.0);
     for (j = 0; j < m->ndof; j++) {
         tw qj = q[rq + j], qd = v[rv + j], f, lim = tw_all(m->dof_torque_limit[j]);
-        tw reflex = kp[j] * (target[j] - qj) + c->kv[j] * (tw_all(c->target_vel[j]) - qd);
-        tw hold = c->stand_kp[j] * (c->stand_target[j] - qj) - c->stand_kv[j] * qd;
+        tw reflex = tw_all(0.0), hold = tw_all(0.0);
+        if (reacting)
+            reflex = kp[j] * (target[j] - qj) + c->kv[j] * (tw_all(c->target_vel[j]) - qd);
+        if (holding)
+            hold = c->stand_kp[j] * (c->stand_target[j] - qj) - c->stand_kv[j] * qd;
         f = tw_sel(react, reflex, hold);
         if (m->dof_torque_limit[j] > 0)
             f = tw_sel(TW_GT(f, lim), lim, tw_sel(TW_LT(f, -lim), -lim, f));
@@ -249,11 +258,13 @@ TW_INLINE int tw_floor_point(const tn_model *m, TW_STATE *s, int g, int k, int s
  * Returns the number of points pushing (with several lanes: of points pushing in some lane). */
 static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
 {
-    int g, k, a, touching = 0;
+    int l, g, k, a, i, touching = 0;
     tw_contact_list_clear(s);
     if (!m->opt.floor_enabled)
         return 0;
-    tw_zero_n(s->link_floor_force[0], 3 * m->nlink);
+    for (l = 0; l < m->nlink; l++)
+        for (i = 0; i < 3; i++)
+            s->link_floor_force[l][i] = tw_all(0.0);
     for (g = 0; g < m->ngeom; g++) {
         tw centre[3], axis[3][3], *total = s->link_floor_force[m->geom_link[g]];
         int first = m->geom_point_adr[g];
@@ -362,8 +373,10 @@ TW_INLINE void tw_push_of(const TW_STATE *s, int i, const tn_push *p, double h, 
 static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, const tw *kp,
                             const tw *target)
 {
-    int i, nv = m->nv, linked;
-    tw_zero_n(s->xfrc[0], 6 * m->nlink);
+    int i, j, nv = m->nv, linked;
+    for (i = 0; i < m->nlink; i++)
+        for (j = 0; j < 6; j++)
+            s->xfrc[i][j] = tw_all(0.0);
     tw_passive(m, s->q, s->v, s->qfrc_passive);
     for (i = 0; i < nv; i++)
         s->qfrc[i] = s->qfrc_passive[i];
