@@ -8,7 +8,7 @@ double tni_lowest_point(const tn_model *m, const tn_state *s)
     int g, k;
     for (g = 0; g < m->ngeom; g++)
         if (m->geom_type[g] == TN_GEOM_BOX) {
-            double z = tw_box_in_world(m, s, g, centre, axis);
+            double z = tw_box_lowest(m, s, g, centre, axis);
             if (z < low)
                 low = z;
         } else

@@ -86,30 +86,34 @@ TW_INLINE void tw_point_force(const tn_model *m, TW_STATE *s, int l, const tw p[
     TW_ADD_WHERE(mask, s->xfrc[l][5], t[2]);
 }
 
-/* Box geometry g in world: its centre, its three half edges (axis[a] along the box's axis a);
- * returns the height of its lowest corner. */
-TW_INLINE tw tw_box_in_world(const tn_model *m, const TW_STATE *s, int g, tw centre[3],
-                             tw axis[3][3])
+/* Row i (world x, y or z) of box geometry g: its centre's coordinate i and its three half
+ * edges' (axis[a][i], axis[a] along the box's axis a). */
+TW_INLINE void tw_box_row(const tn_model *m, const TW_STATE *s, int g, int i, tw centre[3],
+                          tw axis[3][3])
 {
     int b = m->link_body[m->geom_link[g]], a;
-    const tw *R = s->work.R[b], *origin = s->work.p[b];
-    tw_all3(m->geom_pos[g], centre);
-    tw_mat_vec(R, centre, centre);
-    if (!m->geom_rotated[g])
-        for (a = 0; a < 3; a++) {
-            double h = 0.5 * m->geom_size[g][a];
-            centre[a] += origin[a];
-            axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
-        }
-    else /* the box's axis a in the link frame, then in world */
-        for (a = 0; a < 3; a++) {
+    const tw *R = s->work.R[b] + 3 * i, *origin = s->work.p[b];
+    tw pos[3];
+    tw_all3(m->geom_pos[g], pos);
+    centre[i] = R[0] * pos[0] + R[1] * pos[1] + R[2] * pos[2] + origin[i];
+    for (a = 0; a < 3; a++) {
+        double h = 0.5 * m->geom_size[g][a];
+        if (!m->geom_rotated[g]) {
+            axis[a][i] = R[a] * h;
+        } else { /* the box's axis a in the link frame, then in world */
             const double *Rg = m->geom_rot[g];
-            double h = 0.5 * m->geom_size[g][a];
-            tw u[3];
-            centre[a] += origin[a];
-            u[0] = tw_all(Rg[a] * h); u[1] = tw_all(Rg[3 + a] * h); u[2] = tw_all(Rg[6 + a] * h);
-            tw_mat_vec(R, u, axis[a]);
+            tw u0 = tw_all(Rg[a] * h), u1 = tw_all(Rg[3 + a] * h), u2 = tw_all(Rg[6 + a] * h);
+            axis[a][i] = R[0] * u0 + R[1] * u1 + R[2] * u2;
         }
+    }
+}
+
+/* The height of box geometry g's lowest corner, from its world row z alone (tw_box_row: the
+ * rows x and y follow only for a box near the floor). */
+TW_INLINE tw tw_box_lowest(const tn_model *m, const TW_STATE *s, int g, tw centre[3],
+                           tw axis[3][3])
+{
+    tw_box_row(m, s, g, 2, centre, axis);
     return centre[2] - tw_fabs(axis[0][2]) - tw_fabs(axis[1][2]) - tw_fabs(axis[2][2]);
 }
 
@@ -276,25 +280,36 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
             }
             continue;
         }
-        if (!tw_any(tw_not(TW_GE(tw_box_in_world(m, s, g, centre, axis),
+        if (!tw_any(tw_not(TW_GE(tw_box_lowest(m, s, g, centre, axis),
                                  tw_all(m->opt.floor_height))))) {
             for (k = 0; k < TN_BOX_CORNERS; k++) /* no corner of it near the floor */
                 s->work.point_fz[first + k] = tw_all(0.0);
             continue;
         }
+        tw_box_row(m, s, g, 0, centre, axis);
+        tw_box_row(m, s, g, 1, centre, axis);
         for (k = 0; k < TN_BOX_CORNERS; k++) {
-            /* corner k: bit a picks the -/+ half edge along the box's axis a */
+            /* corner k: bit a picks the -/+ half edge along the box's axis a (p + x, p - x:
+             * what p + (+-1 * x) rounds to); its height first, and its x, y only where it
+             * touches in some lane -- elsewhere its floor force is 0, and the anchor update
+             * (tw_contact_commit) does not keep what it computes from the point */
             tw *p = s->work.point_pos[first + k];
-            p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
+            p[2] = centre[2];
             for (a = 0; a < 3; a++)
-                if ((k >> a) & 1) { /* p + x, p - x: what p + (+-1 * x) rounds to */
+                p[2] = (k >> a) & 1 ? p[2] + axis[a][2] : p[2] - axis[a][2];
+            if (!tw_any(tw_not(TW_LE(m->opt.floor_height - p[2], tw_all(0.0))))) {
+                s->work.point_fz[first + k] = tw_all(0.0);
+                continue;
+            }
+            p[0] = centre[0];
+            p[1] = centre[1];
+            for (a = 0; a < 3; a++)
+                if ((k >> a) & 1) {
                     p[0] += axis[a][0];
                     p[1] += axis[a][1];
-                    p[2] += axis[a][2];
                 } else {
                     p[0] -= axis[a][0];
                     p[1] -= axis[a][1];
-                    p[2] -= axis[a][2];
                 }
             touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
         }
