@@ -93,8 +93,10 @@ LANES4_FLAGS := $(if $(LANES_X86),-mavx2)
 LANES8_FLAGS := $(if $(LANES_X86),-mavx512f)
 $(B)/obj/lib/sim/lanes4.o $(B)/pic/lib/sim/lanes4.o: CFLAGS_EXTRA = $(LANES4_FLAGS)
 $(B)/obj/lib/sim/lanes8.o $(B)/pic/lib/sim/lanes8.o: CFLAGS_EXTRA = $(LANES8_FLAGS)
-# the one-by-one step once more for AVX-512's 32 registers (lib/engine/step1.h), run-time chosen
-$(B)/obj/lib/engine/step_avx512.o $(B)/pic/lib/engine/step_avx512.o: CFLAGS_EXTRA = $(LANES8_FLAGS)
+# the one-by-one step once more for AVX-512's 32 registers (lib/engine/step1.h), run-time
+# chosen, scheduled for the first AVX-512 cores (tuning picks instructions, never results)
+STEP512_FLAGS := $(if $(LANES_X86),-mavx512f -mtune=skylake-avx512)
+$(B)/obj/lib/engine/step_avx512.o $(B)/pic/lib/engine/step_avx512.o: CFLAGS_EXTRA = $(STEP512_FLAGS)
 $(B)/obj/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/pic/lib/io/loader%.o: CFLAGS_EXTRA = $(YAML_CFLAGS)
 $(B)/obj/lib/io/xml.o: CFLAGS_EXTRA = $(EXPAT_CFLAGS)

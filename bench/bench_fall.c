@@ -9,8 +9,9 @@
  * whose printed sum must not change when the step is made faster.
  *
  * Prints the median over REPS falls of ns per step and of wall time per simulated second, for
- * the whole fall (to rest) and for the first 0.7 s (standing, pushed, falling: the part that
- * decides the damage). When TN_BENCH_DIR is set it writes the body's URDF and the medians there
+ * the whole fall (to rest, as tn_episode_run steps it), and of a bare stepping loop over the
+ * fall's first second (standing, pushed, falling: the 1000 steps bench/mujoco_fall.py has
+ * MuJoCo step, so that their ratio compares the same work). When TN_BENCH_DIR is set it writes the body's URDF and the medians there
  * for bench/mujoco_fall.py, which steps the same body in MuJoCo. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,7 +54,7 @@ int main(int argc, char **argv)
     static tn_scenario sc;
     const char *path = "models/scenarios/paper-push.yaml";
     const char *dir = getenv("TN_BENCH_DIR");
-    double per_step[REPS], per_second[REPS], t_end = 0;
+    double per_step[REPS], per_second[REPS], t_end = 0, loop_ns = 0;
     tn_error err;
     tn_state *s;
     tn_input in;
@@ -111,7 +112,8 @@ int main(int argc, char **argv)
             loop[r] = (now_ns() - t0) / 1000;
         }
         qsort(loop, REPS, sizeof(double), cmp_double);
-        printf("  first second, bare loop    %9.1f ns per step\n", loop[REPS / 2]);
+        loop_ns = loop[REPS / 2];
+        printf("  first second, bare loop    %9.1f ns per step\n", loop_ns);
     }
     if (dir) {
         char p[600];
@@ -121,9 +123,9 @@ int main(int argc, char **argv)
         snprintf(p, sizeof p, "%s/fall.txt", dir);
         if ((f = fopen(p, "w"))) {
             int j;
-            fprintf(f, "step_ns %.3f\ntimestep %.17g\nstiffness %.17g\ndamping %.17g\n",
-                    per_step[REPS / 2], sc.model.opt.timestep, sc.model.opt.floor_stiffness,
-                    sc.model.opt.floor_damping);
+            fprintf(f, "step_ns %.3f\nloop_ns %.3f\n", per_step[REPS / 2], loop_ns);
+            fprintf(f, "timestep %.17g\nstiffness %.17g\ndamping %.17g\n",
+                    sc.model.opt.timestep, sc.model.opt.floor_stiffness, sc.model.opt.floor_damping);
             fprintf(f, "root");
             for (j = 0; j < 7; j++)
                 fprintf(f, " %.17g", sc.start_q[j]);

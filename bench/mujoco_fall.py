@@ -1,9 +1,10 @@
 """MuJoCo stepping the same body as bench_fall: the humanoid's URDF (box collision geometry),
 a free root, a floor plane, RK4 at the same timestep, from tentou's settled stance, with the
 paper's push applied for 0.1 s. Timed fairly: the steps run in MuJoCo's own C loop
-(mujoco.rollout, one thread, the push as a per-step applied force), and only the floor
-collides with the body (no link-link pairs, as tentou), so both do the same work. Prints
-MuJoCo's median nanoseconds per step and tentou's ratio.
+(mujoco.rollout, one thread, the push as a per-step applied force), only the floor collides
+with the body (no link-link pairs, as tentou), and the ratio is taken against tentou's bare
+loop over the same first second, so both do the same work. Prints MuJoCo's median nanoseconds
+per step and tentou's ratio.
 
 Reads $TN_BENCH_DIR/fall.urdf and fall.txt, written by bench_fall. Prints "skipped" rows when
 mujoco or numpy is missing."""
@@ -85,9 +86,15 @@ def main():
     print("  mujoco %s, nq %d nv %d, %d contacts at the end" % (mujoco.__version__, model.nq, model.nv, data.ncon))
     print("  MuJoCo RK4 step            %9.1f ns   (mujoco.rollout: a C loop, floor-only contacts)"
           % mj)
-    tn = values["step_ns"]
-    print("  tentou RK4 step, contacts  %9.1f ns   (bench_fall)" % tn)
-    print("  tentou / MuJoCo               %6.2f      (target <= 0.08)" % (tn / mj))
+    # the same work: tentou's bare loop over the same first second (1000 steps) from the same
+    # settled stance; the whole fall's episode figure (to rest, with its longer time on the
+    # floor and the episode's damage bookkeeping) beside it
+    tn, fall = values.get("loop_ns", values["step_ns"]), values["step_ns"]
+    print("  tentou RK4 step, contacts  %9.1f ns   (bench_fall: the same first second, bare loop)"
+          % tn)
+    print("  tentou, whole fall         %9.1f ns   (bench_fall: the episode to rest)" % fall)
+    print("  tentou / MuJoCo               %6.2f      (target <= 0.08; whole fall %.2f)"
+          % (tn / mj, fall / mj))
     return 0
 
 
