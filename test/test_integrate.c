@@ -4,7 +4,9 @@
  *   RK4: the classical four stages, weights 1 2 2 1, on q' = qdot(q, v), v' = a(q, v);
  * and over many periods of an undamped pendulum: semi-implicit Euler, being symplectic, keeps
  * the energy within a bound set by h omega (explicit Euler would multiply it by
- * (1 + (h omega)^2) every step: 50-fold here), RK4 keeps it to 1e-7. */
+ * (1 + (h omega)^2) every step: 50-fold here), RK4 keeps it to 1e-7. And tn_step's two builds
+ * (the baseline and the AVX-512 one, lib/engine/step1.h) step the paper's fall to the same bits.
+ */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,6 +15,8 @@
 #include <cmocka.h>
 
 #include "models.h"
+#include "engine/internal.h"
+#include "tentou/scenario.h"
 
 /* the right-hand side: qdot and the acceleration at (q, v), on the scratch state w */
 static void rhs(const tn_model *m, tn_state *w, const double *q, const double *v, double *qdot,
@@ -172,12 +176,49 @@ static void undamped_energy_stays_bounded(void **ctx)
     assert_true(rk4 < 1e-7);
 }
 
+/* The paper's fall, 1200 steps (standing, pushed, down on the floor) by the baseline build and
+ * by the one tn_step runs (the AVX-512 build where the processor has it): the same state and
+ * the same contacts after every step, to the bit. About 50 ms. */
+static void step_builds_agree(void **ctx)
+{
+    static tn_scenario sc;
+    tn_error err;
+    tn_state *a, *b;
+    tn_input in;
+    int i;
+    (void)ctx;
+    assert_int_equal(tn_scenario_load(&sc, "models/scenarios/paper-push.yaml", NULL, &err), TN_OK);
+    assert_int_equal(tn_scenario_prepare(&sc, &err), TN_OK);
+    a = tn_state_new(&sc.model);
+    b = tn_state_new(&sc.model);
+    tn_input_clear(&in);
+    in.npush = sc.npush;
+    memcpy(in.push, sc.push, sizeof in.push);
+    in.control = &sc.control;
+    tn_scenario_start(&sc, a, NULL);
+    tn_scenario_start(&sc, b, NULL);
+    printf("# tn_step runs the %s build\n", TNI_STEP_AVX512 ? "AVX-512" : "baseline");
+    for (i = 0; i < 1200; i++) {
+        assert_int_equal(tni_step_base(&sc.model, &in, a), TN_OK);
+        assert_int_equal(tn_step(&sc.model, &in, b), TN_OK);
+        assert_memory_equal(a->q, b->q, sizeof(double) * (size_t)sc.model.nq);
+        assert_memory_equal(a->v, b->v, sizeof(double) * (size_t)sc.model.nv);
+        assert_int_equal(a->ncontact, b->ncontact);
+        assert_memory_equal(a->contact, b->contact, sizeof(tn_contact) * (size_t)a->ncontact);
+        assert_memory_equal(a->link_floor_force, b->link_floor_force, sizeof a->link_floor_force);
+    }
+    assert_true(a->ncontact > 0); /* the fall reached the floor */
+    tn_state_free(a);
+    tn_state_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(semi_implicit_step_by_definition),
         cmocka_unit_test(rk4_step_by_definition),
         cmocka_unit_test(undamped_energy_stays_bounded),
+        cmocka_unit_test(step_builds_agree),
     };
     return cmocka_run_group_tests_name("integrate", tests, NULL, NULL);
 }

@@ -40,9 +40,14 @@ void tn_integrate_q(const tn_model *m, const double *q, const double *v, double 
         q_out[rq + j] = q[rq + j] + v[rv + j] * dt;
 }
 
+tn_status tni_step_base(const tn_model *m, const tn_input *in, tn_state *s)
+{
+    return step1_run(m, in, s);
+}
+
 tn_status tn_step(const tn_model *m, const tn_input *in, tn_state *s)
 {
     if (TNI_STEP_AVX512)
         return tni_step_avx512(m, in, s);
-    return step1_run(m, in, s);
+    return tni_step_base(m, in, s);
 }

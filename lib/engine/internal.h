@@ -18,7 +18,9 @@ double tni_lowest_point(const tn_model *m, const tn_state *s);
 void tni_contact_commit(const tn_model *m, tn_state *s);
 
 
-/* tn_step's AVX-512 build (step_avx512.c), for the processors that have it (TNI_STEP_AVX512) */
+/* tn_step's builds (step1.h): the baseline one (integrate.c), and the AVX-512 one
+ * (step_avx512.c) that tn_step runs on the processors that have it (TNI_STEP_AVX512) */
+tn_status tni_step_base(const tn_model *m, const tn_input *in, tn_state *s);
 tn_status tni_step_avx512(const tn_model *m, const tn_input *in, tn_state *s);
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define TNI_STEP_AVX512 __builtin_cpu_supports("avx512f")
