@@ -139,8 +139,7 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
 {
     int rv = m->floating ? 6 : 0, b, i;
     tw a0[6];
-
-    unsigned char forced[TN_MAX_BODIES];
+    unsigned char forced[TN_MAX_BODIES]; /* the bodies with an external force */
 
     tw_external_forces(m, s, xfrc, forced);
     /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext (massless bodies inside a
