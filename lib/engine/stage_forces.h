@@ -27,10 +27,14 @@ static inline void tw_passive(const tn_model *m, const tw *q, const tw *v, tw *t
         tw qj = q[rq + j], qd = v[rv + j], t = -m->dof_damping[j] * qd;
         tw lo = tw_all(m->dof_range[j][0]), hi = tw_all(m->dof_range[j][1]);
         tw_mask below = TW_LT(qj, lo), above = TW_GT(qj, hi) & tw_not(below);
-        if (tw_any(below | above)) {
+        /* each side computed only where some lane needs it (with one lane: a plain branch) */
+        if (tw_any(below)) {
             tw t_lo = t + (m->dof_limit_stiffness[j] * (lo - qj) - m->dof_limit_damping[j] * qd);
+            t = tw_sel(below, t_lo, t);
+        }
+        if (tw_any(above)) {
             tw t_hi = t + (m->dof_limit_stiffness[j] * (hi - qj) - m->dof_limit_damping[j] * qd);
-            t = tw_sel(below, t_lo, tw_sel(above, t_hi, t));
+            t = tw_sel(above, t_hi, t);
         }
         tau[rv + j] = t;
     }
@@ -45,12 +49,17 @@ static inline void tw_control(const tn_model *m, const tn_control *c, const tw *
 {
     int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
     tw_mask react = TW_GE(t, onset);
+    /* the reflex and the hold each computed only where some lane has it (one lane: one) */
+    int reacting = tw_any(react), holding = tw_any(tw_not(react));
     for (j = 0; j < rv; j++)
         tau[j] = tw_all(0.0);
     for (j = 0; j < m->ndof; j++) {
         tw qj = q[rq + j], qd = v[rv + j], f, lim = tw_all(m->dof_torque_limit[j]);
-        tw reflex = kp[j] * (target[j] - qj) + c->kv[j] * (tw_all(c->target_vel[j]) - qd);
-        tw hold = c->stand_kp[j] * (c->stand_target[j] - qj) - c->stand_kv[j] * qd;
+        tw reflex = tw_all(0.0), hold = tw_all(0.0);
+        if (reacting)
+            reflex = kp[j] * (target[j] - qj) + c->kv[j] * (tw_all(c->target_vel[j]) - qd);
+        if (holding)
+            hold = c->stand_kp[j] * (c->stand_target[j] - qj) - c->stand_kv[j] * qd;
         f = tw_sel(react, reflex, hold);
         if (m->dof_torque_limit[j] > 0)
             f = tw_sel(TW_GT(f, lim), lim, tw_sel(TW_LT(f, -lim), -lim, f));
@@ -77,30 +86,34 @@ TW_INLINE void tw_point_force(const tn_model *m, TW_STATE *s, int l, const tw p[
     TW_ADD_WHERE(mask, s->xfrc[l][5], t[2]);
 }
 
-/* Box geometry g in world: its centre, its three half edges (axis[a] along the box's axis a);
- * returns the height of its lowest corner. */
-TW_INLINE tw tw_box_in_world(const tn_model *m, const TW_STATE *s, int g, tw centre[3],
-                             tw axis[3][3])
+/* Row i (world x, y or z) of box geometry g: its centre's coordinate i and its three half
+ * edges' (axis[a][i], axis[a] along the box's axis a). */
+TW_INLINE void tw_box_row(const tn_model *m, const TW_STATE *s, int g, int i, tw centre[3],
+                          tw axis[3][3])
 {
     int b = m->link_body[m->geom_link[g]], a;
-    const tw *R = s->work.R[b], *origin = s->work.p[b];
-    tw_all3(m->geom_pos[g], centre);
-    tw_mat_vec(R, centre, centre);
-    if (!m->geom_rotated[g])
-        for (a = 0; a < 3; a++) {
-            double h = 0.5 * m->geom_size[g][a];
-            centre[a] += origin[a];
-            axis[a][0] = R[a] * h; axis[a][1] = R[3 + a] * h; axis[a][2] = R[6 + a] * h;
-        }
-    else /* the box's axis a in the link frame, then in world */
-        for (a = 0; a < 3; a++) {
+    const tw *R = s->work.R[b] + 3 * i, *origin = s->work.p[b];
+    tw pos[3];
+    tw_all3(m->geom_pos[g], pos);
+    centre[i] = R[0] * pos[0] + R[1] * pos[1] + R[2] * pos[2] + origin[i];
+    for (a = 0; a < 3; a++) {
+        double h = 0.5 * m->geom_size[g][a];
+        if (!m->geom_rotated[g]) {
+            axis[a][i] = R[a] * h;
+        } else { /* the box's axis a in the link frame, then in world */
             const double *Rg = m->geom_rot[g];
-            double h = 0.5 * m->geom_size[g][a];
-            tw u[3];
-            centre[a] += origin[a];
-            u[0] = tw_all(Rg[a] * h); u[1] = tw_all(Rg[3 + a] * h); u[2] = tw_all(Rg[6 + a] * h);
-            tw_mat_vec(R, u, axis[a]);
+            tw u0 = tw_all(Rg[a] * h), u1 = tw_all(Rg[3 + a] * h), u2 = tw_all(Rg[6 + a] * h);
+            axis[a][i] = R[0] * u0 + R[1] * u1 + R[2] * u2;
         }
+    }
+}
+
+/* The height of box geometry g's lowest corner, from its world row z alone (tw_box_row: the
+ * rows x and y follow only for a box near the floor). */
+TW_INLINE tw tw_box_lowest(const tn_model *m, const TW_STATE *s, int g, tw centre[3],
+                           tw axis[3][3])
+{
+    tw_box_row(m, s, g, 2, centre, axis);
     return centre[2] - tw_fabs(axis[0][2]) - tw_fabs(axis[1][2]) - tw_fabs(axis[2][2]);
 }
 
@@ -267,22 +280,37 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
             }
             continue;
         }
-        if (!tw_any(tw_not(TW_GE(tw_box_in_world(m, s, g, centre, axis),
+        if (!tw_any(tw_not(TW_GE(tw_box_lowest(m, s, g, centre, axis),
                                  tw_all(m->opt.floor_height))))) {
             for (k = 0; k < TN_BOX_CORNERS; k++) /* no corner of it near the floor */
                 s->work.point_fz[first + k] = tw_all(0.0);
             continue;
         }
+        tw_box_row(m, s, g, 0, centre, axis);
+        tw_box_row(m, s, g, 1, centre, axis);
         for (k = 0; k < TN_BOX_CORNERS; k++) {
-            /* corner k: bit a picks the -/+ half edge along the box's axis a */
+            /* corner k: bit a picks the -/+ half edge along the box's axis a (p + x, p - x:
+             * what p + (+-1 * x) rounds to); its height first, and its x, y only where it
+             * touches in some lane -- elsewhere its floor force is 0, and the anchor update
+             * (tw_contact_commit) does not keep what it computes from the point */
             tw *p = s->work.point_pos[first + k];
-            p[0] = centre[0]; p[1] = centre[1]; p[2] = centre[2];
-            for (a = 0; a < 3; a++) {
-                double sg = (k >> a) & 1 ? 1.0 : -1.0;
-                p[0] += sg * axis[a][0];
-                p[1] += sg * axis[a][1];
-                p[2] += sg * axis[a][2];
+            p[2] = centre[2];
+            for (a = 0; a < 3; a++)
+                p[2] = (k >> a) & 1 ? p[2] + axis[a][2] : p[2] - axis[a][2];
+            if (!tw_any(tw_not(TW_LE(m->opt.floor_height - p[2], tw_all(0.0))))) {
+                s->work.point_fz[first + k] = tw_all(0.0);
+                continue;
             }
+            p[0] = centre[0];
+            p[1] = centre[1];
+            for (a = 0; a < 3; a++)
+                if ((k >> a) & 1) {
+                    p[0] += axis[a][0];
+                    p[1] += axis[a][1];
+                } else {
+                    p[0] -= axis[a][0];
+                    p[1] -= axis[a][1];
+                }
             touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
         }
     }
