@@ -24,8 +24,11 @@ CC_IS_CLANG := $(shell $(CC) --version 2>/dev/null | grep -q clang && echo 1)
 FP_CFLAGS := -ffp-contract=off -fno-fast-math $(if $(CC_IS_CLANG),,-fno-tree-vectorize)
 ifeq ($(SAN),1)
 B := build-san
-REQ_CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-LDSAN := -fsanitize=address,undefined
+# float-cast-overflow too: GCC's "undefined" leaves it out (clang's includes it), and a double
+# out of an integer's range cast to it is undefined behaviour all the same
+REQ_CFLAGS += -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer \
+              -fno-sanitize-recover=all
+LDSAN := -fsanitize=address,undefined,float-cast-overflow
 else
 B := build
 endif
@@ -198,7 +201,8 @@ test-units: all $(TESTS)
 FUZZ_CC    ?= clang
 FUZZ_NAMES := $(patsubst fuzz/fuzz_%.c,%,$(sort $(wildcard fuzz/fuzz_*.c)))
 FZ         := build-fuzz
-FUZZ_FLAGS := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZ_FLAGS := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow \
+              -fno-sanitize-recover=all
 FUZZ_VIEW  := viewer/traj_csv.c viewer/gl.c
 FUZZ_OBJ   := $(patsubst %.c,$(FZ)/obj/%.o,$(LIB_SRC) $(BRIDGE_SRC) $(FUZZ_VIEW) fuzz/file.c)
 

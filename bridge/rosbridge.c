@@ -371,9 +371,9 @@ static void op_fragment(tn_bridge *b, tni_client *c, const tn_json *msg, const t
     }
     if (!id || !data || data->type != TN_JSON_STRING ||
         !tn_json_number(tn_json_get(msg, "num"), &num) ||
-        !tn_json_number(tn_json_get(msg, "total"), &total) || num != (int)num ||
-        total != (int)total || !(total >= 1 && total <= MAX_FRAGMENTS) ||
-        !(num >= 0 && num < total)) {
+        !tn_json_number(tn_json_get(msg, "total"), &total) ||
+        !(total >= 1 && total <= MAX_FRAGMENTS) || !(num >= 0 && num < total) ||
+        num != (int)num || total != (int)total) { /* in range before any cast to int */
         bad(b, c, id, "fragment: needs 'id', a string 'data' and whole 'num' < 'total' <= 1024%s",
             NULL);
         return;

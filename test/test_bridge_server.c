@@ -438,11 +438,14 @@ static void test_fragments(void **st)
     send_text(fd, "{\"op\":\"fragment\",\"id\":\"f2\",\"num\":0,\"total\":2,\"data\":\"{\"}");
     send_text(fd, "{\"op\":\"fragment\",\"id\":\"f3\",\"num\":1,\"total\":2,\"data\":\"}\"}");
     send_text(fd, "{\"op\":\"fragment\",\"id\":\"f4\",\"num\":0,\"total\":2000,\"data\":\"{\"}");
+    /* past int's range: refused by the range test before any cast (UBSan watches in SAN=1) */
+    send_text(fd, "{\"op\":\"fragment\",\"id\":\"f5\",\"num\":1e300,\"total\":3e11,\"data\":\"{\"}");
     n = pump(fx, fd, buf, sizeof buf - 1, 200, 300);
     k = split(buf, n, op, off, len, 8);
-    assert_int_equal(k, 2);
+    assert_int_equal(k, 3);
     assert_true(contains(buf + off[0], len[0], "fragment: out of order"));
     assert_true(contains(buf + off[1], len[1], "<= 1024"));
+    assert_true(contains(buf + off[2], len[2], "<= 1024"));
     close(fd);
     pump(fx, -1, buf, sizeof buf, 1, 5);
 }
