@@ -204,6 +204,34 @@ static void test_bad_files(void **state)
     expect(DIR "../urdf/ok-two.urdf", TN_ERR_SCHEMA, 0, 0, "STL, OBJ and Collada");
 }
 
+/* finite vertices scaled and placed past the largest double: refused, not an infinite box
+ * (Collada, then an OBJ whose vertex is 1e308 doubled) */
+static void test_overflow(void **state)
+{
+    static const double huge[3] = {1e308, 1e308, 1e308}, twice[3] = {2, 2, 2};
+    char dir[] = "/tmp/tn_mesh_XXXXXX", path[64];
+    double lo[3], hi[3];
+    tn_error err;
+    FILE *fp;
+    (void)state;
+    empty(lo, hi);
+    assert_int_equal(tni_mesh_bounds(DIR "box.dae", huge, I3, huge, lo, hi, &err),
+                     TN_ERR_SCHEMA); /* 1e308 x + 1e308, x = 1 m at the box's far corner */
+    assert_non_null(strstr(err.message, "beyond the finite numbers"));
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/v.obj", dir);
+    assert_non_null(fp = fopen(path, "w"));
+    fputs("v 0 0 0\nv 1e308 1 1\n", fp);
+    assert_int_equal(fclose(fp), 0);
+    empty(lo, hi);
+    assert_int_equal(tni_mesh_bounds(path, one, I3, zero, lo, hi, &err), TN_OK);
+    empty(lo, hi);
+    assert_int_equal(tni_mesh_bounds(path, twice, I3, zero, lo, hi, &err), TN_ERR_SCHEMA);
+    assert_non_null(strstr(err.message, "beyond the finite numbers"));
+    unlink(path);
+    rmdir(dir);
+}
+
 /* the URDF importer: the link's box is the mesh's, placed by the URDF, and says so */
 static void test_urdf(void **state)
 {
@@ -243,6 +271,7 @@ int main(void)
         cmocka_unit_test(test_buffer_boundary),
         cmocka_unit_test(test_up_axes),
         cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_overflow),
         cmocka_unit_test(test_urdf),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -103,9 +103,23 @@ static int ends_with(const char *s, const char *suffix)
     return n >= k && strcasecmp(s + n - k, suffix) == 0;
 }
 
+/* a box whose vertices, finite in the file, were scaled and placed past the largest double */
+static tn_status finite_box(const char *path, const double lo[3], const double hi[3],
+                            tn_error *err)
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        if (!isfinite(lo[i]) || !isfinite(hi[i]))
+            return tn_error_set(err, TN_ERR_SCHEMA, path, 0, 0,
+                                "a mesh vertex, scaled and placed, is beyond the finite numbers "
+                                "(its coordinates must stay within +-1.8e308)");
+    return TN_OK;
+}
+
 tn_status tni_mesh_bounds(const char *path, const double scale[3], const double R[9],
                           const double t[3], double lo[3], double hi[3], tn_error *err)
 {
+    tn_status st;
     extent x;
     FILE *fp;
     long size, bad_line = 0;
@@ -116,8 +130,10 @@ tn_status tni_mesh_bounds(const char *path, const double scale[3], const double 
     x.lo = lo;
     x.hi = hi;
     x.n = 0;
-    if (ends_with(path, ".dae"))
-        return tni_collada_bounds(path, scale, R, t, lo, hi, err);
+    if (ends_with(path, ".dae")) {
+        st = tni_collada_bounds(path, scale, R, t, lo, hi, err);
+        return st ? st : finite_box(path, lo, hi, err);
+    }
     if (!ends_with(path, ".stl") && !ends_with(path, ".obj"))
         return tn_error_set(err, TN_ERR_SCHEMA, path, 0, 0,
                             "mesh format not read (STL, OBJ and Collada are): give the "
@@ -144,5 +160,5 @@ tn_status tni_mesh_bounds(const char *path, const double scale[3], const double 
         return tn_error_set(err, TN_ERR_PARSE, path, (int)bad_line, 0, "unreadable mesh vertex");
     if (x.n == 0)
         return tn_error_set(err, TN_ERR_PARSE, path, 0, 0, "the mesh has no vertices");
-    return TN_OK;
+    return finite_box(path, lo, hi, err);
 }
