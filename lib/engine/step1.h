@@ -1,7 +1,7 @@
 /* The one-by-one step (tn_step) and the kinematics it ends on, written once here and compiled
- * twice: by integrate.c for the processor family's baseline, and by step_avx2.c with AVX2's
- * instruction encoding (three-operand scalar arithmetic, no register copies), which tn_step
- * runs where the processor has it. Both compile the same IEEE double operations in the same
+ * twice: by integrate.c for the processor family's baseline, and by step_avx512.c with
+ * AVX-512's instruction encoding (three-operand scalar arithmetic, no register copies), which
+ * tn_step runs where the processor has AVX-512F. Both compile the same IEEE double operations in the same
  * order under the build's floating-point contract (no contraction into FMA, no vectorizer),
  * so they give the same bits; only the instructions that carry them differ. */
 #ifndef TENTOU_STEP1_H
