@@ -92,6 +92,40 @@ static void test_boxes(void **unused)
     free(sc);
 }
 
+/* spheres and capsules keep their type, in the box around them: a renderer draws the shape
+ * from the box's centre, axes and edges (radius size[0] / 2, segment size[2] - size[0]) */
+static void test_round_types(void **unused)
+{
+    tn_model m;
+    tn_state *s;
+    tn_scene *sc = malloc(sizeof *sc);
+    tn_error err;
+    const double c[3] = {0, 0, -0.2}, sphere[3] = {0.05, 0, 0}, capsule[3] = {0.04, 0.3, 0};
+    const double along_x[9] = {0, 0, 1, 0, 1, 0, -1, 0, 0}; /* the capsule's z along link x */
+    (void)unused;
+    build(&m);
+    m.ngeom = 1; /* the pelvis box, then a sphere and a turned capsule on the thighs */
+    assert_int_equal(tn_model_add_geom(&m, 1, TN_GEOM_SPHERE, c, NULL, sphere, &err), 1);
+    assert_int_equal(tn_model_add_geom(&m, 2, TN_GEOM_CAPSULE, c, along_x, capsule, &err), 2);
+    assert_int_equal(tn_model_finish(&m, &err), TN_OK);
+    s = tn_state_new(&m);
+    assert_non_null(s);
+    assert_non_null(sc);
+    tn_kinematics(&m, s);
+    assert_int_equal(tn_scene_build(&m, s, sc, &err), TN_OK);
+    assert_int_equal(sc->nbox, 3);
+    assert_int_equal(sc->box[0].type, TN_GEOM_BOX);
+    assert_int_equal(sc->box[1].type, TN_GEOM_SPHERE);
+    assert_int_equal(sc->box[2].type, TN_GEOM_CAPSULE);
+    assert_true(sc->box[1].size[0] == 0.1 && sc->box[1].size[1] == 0.1 && sc->box[1].size[2] == 0.1);
+    assert_true(fabs(0.5 * sc->box[2].size[0] - 0.04) < 1e-15);
+    assert_true(fabs(sc->box[2].size[2] - sc->box[2].size[0] - 0.3) < 1e-15);
+    /* the capsule's axis (the box's z, column 2 of rot) is world x at the zero pose */
+    assert_true(fabs(sc->box[2].rot[2] - 1) < 1e-15 && fabs(sc->box[2].rot[8]) < 1e-15);
+    tn_state_free(s);
+    free(sc);
+}
+
 static void test_contacts_and_colours(void **unused)
 {
     tn_model m;
@@ -229,6 +263,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_boxes),
+        cmocka_unit_test(test_round_types),
         cmocka_unit_test(test_contacts_and_colours),
         cmocka_unit_test(test_bounds),
         cmocka_unit_test(test_camera),

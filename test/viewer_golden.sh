@@ -1,7 +1,10 @@
 #!/bin/sh
-# tentou-view --check against the golden images in test/golden/ (160x120, OSMesa, llvmpipe):
-# three moments of the built-in demo fall, exact when the renderer matches the one recorded in
-# each golden, through the default back end and through EGL. Then the check itself must fail on a wrong frame and write actual + diff images.
+# tentou-view --check against the golden images in test/golden/ (OSMesa, llvmpipe): three
+# moments of the built-in demo fall (160x120, boxes only), and two of a fall of a body whose head
+# is a sphere and whose limbs are capsules (test/data/viewer/round-fall.csv, 240x180: shaded,
+# shadowed, with the floor-force arrows, and coloured by peak force), exact when the renderer
+# matches the one recorded in each golden, through the default back end and through EGL. Then
+# the check itself must fail on a wrong frame and write actual + diff images. About 2 s.
 # Regenerate the goldens with:  sh test/viewer_golden.sh --update
 B=${B:-build}
 V=$B/bin/tentou-view
@@ -21,21 +24,33 @@ if ! "$V" "$T/demo.csv" --snapshot "$T/probe.png" --size 32x32 >"$T/probe.log" 2
 fi
 
 fail=0
-for t in 0.00 0.70 1.20; do
-    g=$G/demo_fall_t$t.png
-    if [ "$1" = --update ]; then
-        "$V" "$T/demo.csv" --snapshot "$g" --time $t --size 160x120 || fail=1
-        continue
+# golden IMAGE TRAJECTORY TIME SIZE [VIEWER OPTIONS...]: checked, or written with --update
+golden() {
+    g=$1 traj=$2 t=$3 size=$4
+    shift 4
+    if [ "$update" = 1 ]; then
+        "$V" "$traj" --snapshot "$g" --time $t --size $size "$@" || fail=1
+        return
     fi
-    if [ ! -f "$g" ]; then echo "missing golden $g"; fail=1; continue; fi
-    "$V" "$T/demo.csv" --check "$g" --time $t || { echo "golden mismatch: $g"; fail=1; }
+    if [ ! -f "$g" ]; then echo "missing golden $g"; fail=1; return; fi
+    "$V" "$traj" --check "$g" --time $t "$@" || { echo "golden mismatch: $g"; fail=1; }
     # the EGL back end on the same llvmpipe: the same pixels, exactly. Mesa's EGL driver is
     # unloaded before exit, so LeakSanitizer cannot tell its blocks from ours ("unknown
     # module"): leak checking is off for these runs, on for the OSMesa ones
-    LSAN_OPTIONS=detect_leaks=0 "$V" "$T/demo.csv" --check "$g" --time $t --backend egl ||
+    LSAN_OPTIONS=detect_leaks=0 "$V" "$traj" --check "$g" --time $t --backend egl "$@" ||
         { echo "golden mismatch through EGL: $g"; fail=1; }
+}
+update=0
+[ "$1" = --update ] && update=1
+for t in 0.00 0.70 1.20; do
+    golden "$G/demo_fall_t$t.png" "$T/demo.csv" $t 160x120
 done
-[ "$1" = --update ] && exit $fail
+# spheres and capsules: mid-fall with the arrows of the contacts reconstructed at the round
+# geometries' lowest points, and at rest coloured by each link's peak floor force
+R=test/data/viewer/round-fall.csv
+golden "$G/round_fall_t0.60.png" $R 0.60 240x180
+golden "$G/round_fall_t1.30_peaks.png" $R 1.30 240x180 --peaks
+[ "$update" = 1 ] && exit $fail
 
 # a check that cannot fail proves nothing: the t=0.70 golden against the t=1.20 frame
 cp "$G/demo_fall_t0.70.png" "$T/wrong.png"

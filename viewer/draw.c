@@ -1,7 +1,7 @@
 /* Draws a tn_scene with fixed-function OpenGL 1.x: a checkered floor, lit boxes with dark
- * edges, a planar shadow (stencilled so overlaps darken once), the centre of mass, contact-force
- * arrows and a caption in the built-in font. Geometry is transformed on the CPU, so the only
- * matrices GL sees are the camera's. */
+ * edges, smooth-shaded spheres and capsules (round.c), a planar shadow (stencilled so overlaps
+ * darken once), the centre of mass, contact-force arrows and a caption in the built-in font.
+ * Geometry is transformed on the CPU, so the only matrices GL sees are the camera's. */
 #include "viewer.h"
 
 #include <math.h>
@@ -122,6 +122,27 @@ static void box_faces(const tn_scene_box *b, double c[8][3])
     glEnd();
 }
 
+/* a sphere or capsule as lit quads between neighbouring rings, smooth-shaded by the normals */
+static void round_faces(const tn_scene_box *b)
+{
+    double p[TNV_ROUND_RINGS][TNV_ROUND_SLICES + 1][3];
+    double n[TNV_ROUND_RINGS][TNV_ROUND_SLICES + 1][3];
+    int i, j;
+    if (tnv_round_grid(b, p, n))
+        return;
+    glColor3f(b->color[0], b->color[1], b->color[2]);
+    for (i = 0; i + 1 < TNV_ROUND_RINGS; i++) {
+        glBegin(GL_QUAD_STRIP);
+        for (j = 0; j <= TNV_ROUND_SLICES; j++) {
+            glNormal3dv(n[i + 1][j]);
+            glVertex3dv(p[i + 1][j]);
+            glNormal3dv(n[i][j]);
+            glVertex3dv(p[i][j]);
+        }
+        glEnd();
+    }
+}
+
 static void box_edges(double c[8][3])
 {
     int e;
@@ -170,6 +191,28 @@ static void shadow_point(const double p[3], double h, double out[3])
     out[2] = h + 0.002;
 }
 
+/* a round geometry's surface cast onto the floor: every quad of its grid (the stencil lets
+ * each floor pixel darken once however many cover it) */
+static void round_shadow(const tn_scene_box *b, double h)
+{
+    double p[TNV_ROUND_RINGS][TNV_ROUND_SLICES + 1][3];
+    double n[TNV_ROUND_RINGS][TNV_ROUND_SLICES + 1][3];
+    int i, j;
+    if (tnv_round_grid(b, p, n))
+        return;
+    for (i = 0; i < TNV_ROUND_RINGS; i++)
+        for (j = 0; j <= TNV_ROUND_SLICES; j++)
+            shadow_point(p[i][j], h, p[i][j]);
+    for (i = 0; i + 1 < TNV_ROUND_RINGS; i++) {
+        glBegin(GL_QUAD_STRIP);
+        for (j = 0; j <= TNV_ROUND_SLICES; j++) {
+            glVertex3dv(p[i + 1][j]);
+            glVertex3dv(p[i][j]);
+        }
+        glEnd();
+    }
+}
+
 static void draw_shadow(const tn_scene *sc)
 {
     int i, f, k;
@@ -183,6 +226,8 @@ static void draw_shadow(const tn_scene *sc)
     glBegin(GL_QUADS);
     for (i = 0; i < sc->nbox; i++) {
         double c[8][3], s[8][3];
+        if (sc->box[i].type != TN_GEOM_BOX)
+            continue;
         tn_scene_box_corners(&sc->box[i], c);
         for (k = 0; k < 8; k++)
             shadow_point(c[k], sc->floor_height, s[k]);
@@ -191,6 +236,9 @@ static void draw_shadow(const tn_scene *sc)
                 glVertex3dv(s[faces[f][k]]);
     }
     glEnd();
+    for (i = 0; i < sc->nbox; i++)
+        if (sc->box[i].type != TN_GEOM_BOX)
+            round_shadow(&sc->box[i], sc->floor_height);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glDisable(GL_STENCIL_TEST);
@@ -467,6 +515,10 @@ void tnv_draw(const tn_scene *sc, const tnv_view *v)
     glPolygonOffset(1.0f, 1.0f);
     for (i = 0; i < sc->nbox; i++) {
         double c[8][3];
+        if (sc->box[i].type != TN_GEOM_BOX) {
+            round_faces(&sc->box[i]);
+            continue;
+        }
         tn_scene_box_corners(&sc->box[i], c);
         box_faces(&sc->box[i], c);
     }
@@ -475,6 +527,8 @@ void tnv_draw(const tn_scene *sc, const tnv_view *v)
     glColor3f(0.15f, 0.15f, 0.18f);
     for (i = 0; i < sc->nbox; i++) {
         double c[8][3];
+        if (sc->box[i].type != TN_GEOM_BOX)
+            continue; /* a round surface has no edges: its shading shows its form */
         tn_scene_box_corners(&sc->box[i], c);
         box_edges(c);
     }

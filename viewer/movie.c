@@ -196,56 +196,65 @@ int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevat
 
 /* ---- floor forces reconstructed from the poses ---- */
 
-/* every corner of each link's box (tn_model_link_bounds: exact for a link with one box, the
- * box around them for others) in frame f, world coordinates */
-static void corners(tnv_movie *mv, int f, double c[TN_MAX_LINKS][8][3])
+/* every contact point of every geometry in frame f, world coordinates, indexed as the
+ * engine's (geom_point_adr + k): a box's 8 corners, the lowest point of a sphere, the lowest
+ * point of each end sphere of a capsule (lib/engine/stage_forces.h places them so) */
+static void points(tnv_movie *mv, int f, double (*c)[3])
 {
     const tn_model *m = &mv->model;
-    int l, k, a;
+    int g, k, a;
     pose(mv, f);
-    for (l = 0; l < m->nlink; l++) {
-        double bc[3], bs[3];
-        tn_model_link_bounds(m, l, bc, bs);
-        for (k = 0; k < 8; k++) {
-            double local[3];
-            for (a = 0; a < 3; a++)
-                local[a] = bc[a] + ((k >> a) & 1 ? 0.5 : -0.5) * bs[a];
-            tn_point_world(m, mv->state, l, local, c[l][k]);
+    for (g = 0; g < m->ngeom; g++) {
+        const double *pos = m->geom_pos[g], *size = m->geom_size[g], *R = m->geom_rot[g];
+        int l = m->geom_link[g];
+        for (k = 0; k < m->geom_point_num[g]; k++) {
+            double local[3], *w = c[m->geom_point_adr[g] + k], u[3];
+            if (m->geom_type[g] == TN_GEOM_BOX) {
+                for (a = 0; a < 3; a++)
+                    u[a] = ((k >> a) & 1 ? 0.5 : -0.5) * size[a];
+                for (a = 0; a < 3; a++)
+                    local[a] = m->geom_rotated[g] ? pos[a] + (R[3 * a] * u[0] + R[3 * a + 1] * u[1] +
+                                                              R[3 * a + 2] * u[2])
+                                                  : pos[a] + u[a];
+                tn_point_world(m, mv->state, l, local, w);
+            } else { /* the centre of sphere k, then down by the radius */
+                double half = m->geom_type[g] == TN_GEOM_CAPSULE ? (k ? 0.5 : -0.5) * size[1] : 0;
+                for (a = 0; a < 3; a++)
+                    local[a] = pos[a] + half * R[3 * a + 2];
+                tn_point_world(m, mv->state, l, local, w);
+                w[2] -= size[0];
+            }
         }
     }
 }
 
-/* calls out(link, corner point, normal force) for every corner in contact in frame f */
+/* calls out(link, point, normal force) for every geometry point in contact in frame f */
 static void floor_forces(tnv_movie *mv, int f, void (*out)(void *, int, const double *, double),
                          void *ctx)
 {
     const tn_model *m = &mv->model;
-    double (*c)[8][3] = malloc(sizeof(double) * 3 * 8 * TN_MAX_LINKS * 3);
-    double (*cp)[8][3], (*cn)[8][3], dt;
-    int fp = f > 0 ? f - 1 : f, fn = f + 1 < mv->nframe ? f + 1 : f, l, k;
+    double (*c)[3] = malloc(sizeof(double) * 3 * TN_MAX_CONTACT_POINTS * 3);
+    double (*cp)[3], (*cn)[3], dt;
+    int fp = f > 0 ? f - 1 : f, fn = f + 1 < mv->nframe ? f + 1 : f, g, k;
     if (!c)
         return;
-    cp = c + TN_MAX_LINKS;
-    cn = c + 2 * TN_MAX_LINKS;
-    corners(mv, fp, cp);
-    corners(mv, fn, cn);
-    corners(mv, f, c);
+    cp = c + TN_MAX_CONTACT_POINTS;
+    cn = c + 2 * TN_MAX_CONTACT_POINTS;
+    points(mv, fp, cp);
+    points(mv, fn, cn);
+    points(mv, f, c);
     dt = mv->time[fn] - mv->time[fp];
-    for (l = 0; l < m->nlink; l++) {
-        double bc[3], sz[3];
-        tn_model_link_bounds(m, l, bc, sz);
-        if (!(sz[0] > 0 && sz[1] > 0 && sz[2] > 0))
-            continue;
-        for (k = 0; k < 8; k++) {
-            double depth = m->opt.floor_height - c[l][k][2], vz = 0, fz;
+    for (g = 0; g < m->ngeom; g++) {
+        for (k = m->geom_point_adr[g]; k < m->geom_point_adr[g] + m->geom_point_num[g]; k++) {
+            double depth = m->opt.floor_height - c[k][2], vz = 0, fz;
             if (depth <= 0)
                 continue;
             if (dt > 0)
-                vz = (cn[l][k][2] - cp[l][k][2]) / dt;
-            /* the floor of the paper's (3.6): a one-sided spring and damper per corner */
+                vz = (cn[k][2] - cp[k][2]) / dt;
+            /* the floor of the paper's (3.6): a one-sided spring and damper per point */
             fz = m->opt.floor_stiffness * depth - m->opt.floor_damping * vz;
             if (fz > 0)
-                out(ctx, l, c[l][k], fz);
+                out(ctx, m->geom_link[g], c[k], fz);
         }
     }
     free(c);

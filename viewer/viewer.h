@@ -34,6 +34,7 @@ int tnv_fail_at(const char *file, int line, const char *fmt, ...)
 int tnv_fail_error(const tn_error *err);
 
 typedef struct tnv_view tnv_view;
+typedef struct tnv_options tnv_options;
 
 /* ---- a trajectory with its model ---- */
 typedef struct tnv_movie {
@@ -74,8 +75,9 @@ int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevat
 int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t);
 
 /* ---- floor forces reconstructed from poses ---- */
-/* Adds to sc the normal floor force at each box corner below the floor in frame f, from the
- * model's floor stiffness and damping and the corner's speed between neighbouring frames. */
+/* Adds to sc the normal floor force at each geometry point below the floor in frame f (a box's
+ * corners, the lowest point of a sphere or of a capsule's end), from the movie's floor
+ * (model.opt: height, stiffness, damping) and the point's speed between neighbouring frames. */
 void tnv_contacts_estimate(tnv_movie *mv, int f, tn_scene *sc);
 /* Fills mv->peak and mv->peak_max with each link's peak summed normal floor force. */
 void tnv_contacts_peaks(tnv_movie *mv);
@@ -88,6 +90,18 @@ int tnv_demo_model(tn_model *m);
 int tnv_demo_write(const char *path);
 
 /* ---- drawing ---- */
+/* Round geometries' tessellation: rings from pole to equator of each half sphere, points
+ * round a ring. At 32 points a ring, the largest gap between the drawn outline and the true
+ * circle is r (1 - cos(pi / 32)) = 0.5 % of the radius: under a pixel for a sphere up to 200
+ * pixels across, smooth at the viewer's and the filmstrips' sizes. */
+#define TNV_ROUND_CAP 8                         /* ring steps of a half sphere */
+#define TNV_ROUND_SLICES 32                     /* points round a ring */
+#define TNV_ROUND_RINGS (2 * (TNV_ROUND_CAP + 1))
+/* The surface of a sphere or capsule b (b->type) as rings x (slices + 1) world points and unit
+ * outward normals (the last point of a ring repeats its first); -1 for any other type. */
+int tnv_round_grid(const tn_scene_box *b, double p[TNV_ROUND_RINGS][TNV_ROUND_SLICES + 1][3],
+                   double n[TNV_ROUND_RINGS][TNV_ROUND_SLICES + 1][3]);
+
 struct tnv_view {
     int width, height;                          /* viewport (pixels) */
     tn_camera cam;                              /* the camera */
@@ -162,7 +176,7 @@ int tnv_png_write(const char *path, const tnv_image *img);
 int tnv_png_read(const char *path, tnv_image *img);
 
 /* ---- modes (each returns the program's exit status) ---- */
-typedef struct tnv_options {
+struct tnv_options {
     const char *trajectory;                     /* trajectory file, or NULL */
     const char *model;                          /* --model, or NULL */
     const char *ranges;                         /* --ranges (for --dof-sheet), or NULL */
@@ -183,7 +197,7 @@ typedef struct tnv_options {
     double azimuth, elevation;                  /* camera direction (rad) */
     int frames;                                 /* window: close after this many, 0 = never */
     int offscreen;                              /* --offscreen */
-} tnv_options;
+};
 
 int tnv_run_offscreen(const tnv_options *o);
 int tnv_run_window(const tnv_options *o);

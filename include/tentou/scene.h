@@ -16,14 +16,16 @@ extern "C" {
 
 #define TN_SCENE_MAX_CONTACTS 256 /* contact points one scene holds (8 corners per link) */
 
-/* One link's box in world coordinates. */
+/* One contact geometry in world coordinates, with the box around it. */
 typedef struct tn_scene_box {
     int link;          /* link index in the model */
     double center[3];  /* box centre in world (m) */
     double rot[9];     /* box-to-world rotation, row-major (the geometry's axes) */
-    double size[3];    /* full edge lengths along the box axes (m); a sphere or capsule is
-                        * drawn as the box around it */
+    double size[3];    /* full edge lengths along the box axes (m): a box's own, or the box
+                        * around a sphere (radius size[0] / 2) or a capsule (radius size[0] / 2,
+                        * segment size[2] - size[0] along the box's z) */
     float color[3];    /* RGB in [0, 1] */
+    int type;          /* tn_geom_type: what to draw in that box (0, a box, when zeroed) */
 } tn_scene_box;
 
 /* A contact point with the force acting on the body there. */
@@ -65,8 +67,9 @@ typedef struct tn_camera {
  * judged from its name ("r_", "right", "l_", "left" prefixes); rgb gets 3 values in [0, 1]. */
 TN_API void tn_scene_link_color(const tn_model *m, int link, float rgb[3]);
 
-/* Fills sc from m and s (s must hold tn_kinematics of its q): boxes with their default colours,
- * floor at m->opt.floor_height centred under the root, centre of mass, no contacts. */
+/* Fills sc from m and s (s must hold tn_kinematics of its q): the geometries with their types
+ * and default colours, floor at m->opt.floor_height centred under the root, centre of mass,
+ * no contacts. */
 TN_API tn_status tn_scene_build(const tn_model *m, const tn_state *s, tn_scene *sc, tn_error *err);
 
 /* Appends a contact point (world point, world force in N); TN_ERR_ARG when sc is full or the

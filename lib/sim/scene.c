@@ -70,6 +70,7 @@ tn_status tn_scene_build(const tn_model *m, const tn_state *s, tn_scene *sc, tn_
         else
             memcpy(b->rot, s->link_rot[l], sizeof b->rot);
         memcpy(b->size, sz, sizeof b->size);
+        b->type = m->geom_type[g];
         tn_scene_link_color(m, l, b->color);
     }
     tn_com(m, s, sc->com);
