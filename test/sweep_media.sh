@@ -6,8 +6,8 @@
 # with its own body (body.yaml, the study's body scaled to the fall's subject): for a 1.45 m
 # and a 1.95 m subject the drawn bodies stand as high as their statures say, the pictures are
 # those tentou-view draws from the trajectory alone (its header names body.yaml), another
-# subject's body is refused, and a resume redraws only the missing picture. About 5 s (more
-# under the sanitizers). ffmpeg is optional for users; scripts/setup.sh installs it for the
+# subject's body is refused, and a resume redraws only the missing picture. Each fall is
+# drawn on its own floor too (below). About 7 s (more under the sanitizers). ffmpeg is optional for users; scripts/setup.sh installs it for the
 # suite.
 B=${B:-build}
 T="$B/bin/tentou"
@@ -96,5 +96,60 @@ cmp -s "$dir/again1.png" "$dir/s/falls/000001/filmstrip.png" || fail "the redraw
     fail "the resume rewrote a finished fall's filmstrip or body"
 cmp -s "$dir/b0-before.yaml" "$dir/s/falls/000000/body.yaml" || fail "the kept body changed"
 
+# each fall drawn on its own floor: the base scenario's floor raised to 0.25 m, a soft and a
+# stiff floor swept. The sweep's filmstrip is the viewer's picture of that floor (given by
+# its numbers or by the scenario file), the body stands on the drawn floor, and the arrows
+# (the floor forces the viewer reconstructs from the poses with the floor's stiffness and
+# damping) carry the body's weight at the settled start and reach the peak the fall recorded
+# (report.yaml): within 0.6-1.25 of it, the 100 Hz frames sampling a stiff floor's short
+# impact low. Drawn on the default floor (at 0 m) the body hovers; at the right height with
+# the default stiffness (50 kN/m) its arrows are off by the ratio of the stiffnesses.
+F="$dir/raised.yaml"
+sed -e "s|^body: \.\./|body: $(pwd)/models/|" -e "s|^ranges: \.\./|ranges: $(pwd)/models/|" \
+    -e 's|^  height: 0.0$|  height: 0.25|' models/scenarios/paper-push.yaml >"$F"
+grep -qx '  height: 0.25' "$F" || fail "the raised floor's scenario was not written"
+printf 'scenario: %s\ndesign: grid\nduration: 1.0\nvariables:\n  floor:\n    stiffness: [2.5e4, 2.0e5]\noutputs: [filmstrip, report]\n' "$F" >"$dir/floor.yaml"
+"$T" sweep "$dir/floor.yaml" -o "$dir/f" --threads 1 >/dev/null 2>"$dir/f.err" || { cat "$dir/f.err"; exit 1; }
+weight=$(awk 'BEGIN { print 65 * 9.81 }')  # the humanoid's 65 kg
+i=0
+for k in 25000 200000; do
+    f="$dir/f/falls/00000$i"
+    floor="--floor-height 0.25 --floor-stiffness $k --floor-damping 150"
+    # shellcheck disable=SC2086
+    "$V" --offscreen "$f/trajectory.csv" --filmstrip "$dir/own$i.png" --every 250 $floor >"$dir/own$i.out" 2>&1 ||
+        { cat "$dir/own$i.out"; fail "fall $i: the viewer cannot draw it on its floor"; }
+    cmp -s "$dir/own$i.png" "$f/filmstrip.png" || fail "fall $i: the sweep's filmstrip is not drawn on the fall's floor"
+    "$V" --offscreen "$f/trajectory.csv" --filmstrip "$dir/scen$i.png" --every 250 --scenario "$F" \
+        --floor-stiffness $k >/dev/null 2>&1 && cmp -s "$dir/scen$i.png" "$f/filmstrip.png" ||
+        fail "fall $i: the floor read from the scenario file (--scenario) is not the fall's"
+    "$V" --offscreen "$f/trajectory.csv" --filmstrip "$dir/def$i.png" --every 250 >"$dir/def$i.out" 2>&1 ||
+        { cat "$dir/def$i.out"; fail "fall $i: the viewer cannot draw it on the default floor"; }
+    cmp -s "$dir/def$i.png" "$f/filmstrip.png" && fail "fall $i: drawn on the default floor"
+    grep -q "floor at 0.2500 m, $k N/m, 150 N s/m" "$dir/own$i.out" || fail "fall $i: not drawn on its floor: $(cat "$dir/own$i.out")"
+    # the body stands on the floor drawn: its lowest point a few mm into the raised floor
+    low=$(sed -n 's/.*lowest at \([-0-9.]*\) m.*/\1/p' "$dir/own$i.out")
+    awk -v z="${low:-9}" 'BEGIN { exit !(z > 0.24 && z < 0.25) }' || fail "fall $i: its lowest point $low m is not on the 0.25 m floor"
+    # shellcheck disable=SC2086
+    start=$("$V" "$f/trajectory.csv" --snapshot "$dir/t0.png" --time 0 $floor | sed -n 's/.*floor force \([0-9.]*\) N.*/\1/p')
+    # the right height with the default stiffness: the depths are the fall's, the forces not
+    start_def=$("$V" "$f/trajectory.csv" --snapshot "$dir/t0.png" --time 0 --floor-height 0.25 | sed -n 's/.*floor force \([0-9.]*\) N.*/\1/p')
+    "$V" --offscreen "$f/trajectory.csv" --filmstrip "$dir/stiff$i.png" --every 250 --floor-height 0.25 >"$dir/stiff$i.out" 2>&1 ||
+        { cat "$dir/stiff$i.out"; fail "fall $i: the viewer cannot draw it on the default stiffness"; }
+    awk -v a="${start:-0}" -v w="$weight" 'BEGIN { exit !(a > 0.98 * w && a < 1.02 * w) }' ||
+        fail "fall $i: the arrows at the start carry ${start:-no} N, not the weight $weight N"
+    awk -v a="${start_def:-0}" -v w="$weight" 'BEGIN { exit !(a < 0.7 * w || a > 1.3 * w) }' ||
+        fail "fall $i: on the default stiffness the start's arrows carry $start_def N"
+    rec=$(sed -n 's/^ *peak_force: \([0-9.e+]*\).*/\1/p' "$f/report.yaml" | sort -g | tail -1)
+    own=$(sed -n 's/.*peak floor force \([0-9.]*\) N.*/\1/p' "$dir/own$i.out")
+    def=$(sed -n 's/.*peak floor force \([0-9.]*\) N.*/\1/p' "$dir/stiff$i.out")
+    awk -v a="${own:-0}" -v r="${rec:-1}" 'BEGIN { exit !(a > 0.6 * r && a < 1.25 * r) }' ||
+        fail "fall $i (k = $k N/m): the arrows' peak ${own:-?} N against the recorded peak ${rec:-?} N"
+    awk -v a="${def:-0}" -v r="${rec:-1}" 'BEGIN { exit !(a < 0.6 * r || a > 1.25 * r) }' ||
+        fail "fall $i (k = $k N/m): the default stiffness's arrows ($def N) fit the recorded peak $rec N"
+    echo "fall $i, floor $k N/m at 0.25 m: arrows at the start $start N (weight $weight N), peak $own N (recorded $rec N); at 50 kN/m $start_def N and $def N"
+    i=$((i + 1))
+done
+cmp -s "$dir/f/falls/000000/filmstrip.png" "$dir/f/falls/000001/filmstrip.png" && fail "the two floors' filmstrips are the same"
+
 [ "$fails" -eq 0 ] || exit 1
-echo "sweep media: filmstrips and videos per fall with the fall's own body, resumed, errors named"
+echo "sweep media: filmstrips and videos per fall with the fall's own body and floor, resumed, errors named"

@@ -29,6 +29,13 @@ expect "help hint" "(see 'tentou-view --help')" "$V" "$T/demo.csv" --foo
 expect "missing value" "option --time needs a value" "$V" "$T/demo.csv" --snapshot "$T/s.png" --time
 expect "value out of range" "--elevation: '95' is not a number in \[-10, 89\]" "$V" "$T/demo.csv" --elevation 95
 expect "two trajectories" "unexpected argument" "$V" "$T/demo.csv" "$T/demo.csv"
+# the floor: a scenario that is not there or not right is named, numbers out of range refused
+expect "floor scenario missing" "nope.yaml" "$V" "$T/demo.csv" --snapshot "$T/s.png" --scenario "$T/nope.yaml"
+printf 'body: %s/models/humanoid.yaml\nfloor: {stiffness: 5e4}\n' "$(pwd)" >"$T/badscen.yaml"
+expect "floor scenario bad" "badscen.yaml:1:1: error: missing key" "$V" "$T/demo.csv" --snapshot "$T/s.png" --scenario "$T/badscen.yaml"
+expect "floor stiffness range" "--floor-stiffness: '0' is not a number in \[1, 1e+07\]" "$V" "$T/demo.csv" --snapshot "$T/s.png" --floor-stiffness 0
+expect "floor damping range" "--floor-damping: '-1'" "$V" "$T/demo.csv" --snapshot "$T/s.png" --floor-damping -1
+[ ! -e "$T/s.png" ] || { echo "FAIL a refused floor left a snapshot"; fail=1; }
 "$V" --version | grep -qx "tentou-view [0-9][0-9.]*" || { echo "FAIL --version: $("$V" --version)"; fail=1; }
 printf 'time,a,b\n0,1,2\n' >"$T/plain.csv"
 expect "not a trajectory" "not a tentou trajectory" "$V" --offscreen "$T/plain.csv" -o "$T/f"

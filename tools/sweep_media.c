@@ -1,6 +1,7 @@
 /* The pictures and videos of a sweep's falls: each fall that asks for them (outputs:
  * filmstrip, video) drawn from its kept trajectory with its own body file (body.yaml: the
- * study's body scaled to the fall's subject, the model it ran) by tentou-view's offscreen
+ * study's body scaled to the fall's subject, the model it ran) and its own floor (the base
+ * scenario's height, the fall's stiffness and damping) by tentou-view's offscreen
  * renderer (its video through ffmpeg) into DIR/falls/NNNNNN/filmstrip.png and fall.mp4. The library never
  * draws, so the command does, after the sweep. The viewer writes each file atomically: one
  * that exists is whole, and a resumed sweep draws only the missing ones. */
@@ -38,12 +39,27 @@ static void viewer_path(char *out, size_t size)
     snprintf(out, size, "tentou-view");
 }
 
-/* runs the viewer on trajectory traj with the fall's body file, the option and value given,
- * out to `out`; its own messages go to stderr, its report line nowhere. 0 when it wrote out. */
-static int draw(const char *viewer, const char *traj, const char *body, const char *opt,
-                const char *out, const char *extra, const char *value)
+/* the floor fall fv ran on, as the viewer's options: the base scenario's height, and the
+ * stiffness and damping the fall's variables give (the base scenario's when not varied), in
+ * digits that read back to the same doubles */
+typedef struct floor_args {
+    char height[32], stiffness[32], damping[32];
+} floor_args;
+
+static void fall_floor(const tn_study *st, const tn_fall_values *fv, floor_args *fa)
 {
-    char *argv[11];
+    snprintf(fa->height, sizeof fa->height, "%.17g", st->base.model.opt.floor_height);
+    snprintf(fa->stiffness, sizeof fa->stiffness, "%.17g", fv->v[TN_VAR_FLOOR_STIFFNESS]);
+    snprintf(fa->damping, sizeof fa->damping, "%.17g", fv->v[TN_VAR_FLOOR_DAMPING]);
+}
+
+/* runs the viewer on trajectory traj with the fall's body file and floor, the option and
+ * value given, out to `out`; its own messages go to stderr, its report line nowhere. 0 when
+ * it wrote out. */
+static int draw(const char *viewer, const char *traj, const char *body, const floor_args *fl,
+                const char *opt, const char *out, const char *extra, const char *value)
+{
+    char *argv[17];
     posix_spawn_file_actions_t fa;
     pid_t pid;
     int status, e, k = 0;
@@ -52,6 +68,12 @@ static int draw(const char *viewer, const char *traj, const char *body, const ch
     argv[k++] = (char *)traj;
     argv[k++] = (char *)"--model";
     argv[k++] = (char *)body;
+    argv[k++] = (char *)"--floor-height";
+    argv[k++] = (char *)fl->height;
+    argv[k++] = (char *)"--floor-stiffness";
+    argv[k++] = (char *)fl->stiffness;
+    argv[k++] = (char *)"--floor-damping";
+    argv[k++] = (char *)fl->damping;
     argv[k++] = (char *)opt;
     argv[k++] = (char *)out;
     if (extra) {
@@ -86,31 +108,39 @@ int tnt_sweep_media(const tn_study *st, const char *dir, const volatile sig_atom
     } kind[] = {{TN_OUT_FILMSTRIP, "filmstrip.png", "--filmstrip", "--every", "250"},
                 {TN_OUT_VIDEO, "fall.mp4", "--video", NULL, NULL}};
     char viewer[TN_PATH_MAX + 16];
+    tn_fall_values *fv;
     long i, drawn = 0;
     size_t k;
+    int rc = 0;
     if (!(st->outputs & (TN_OUT_FILMSTRIP | TN_OUT_VIDEO)))
         return 0;
+    if (!(fv = tn_study_falls(st)))
+        return tnt_failf(PROG, dir, "out of memory for the falls' values");
     viewer_path(viewer, sizeof viewer);
     setenv("GALLIUM_DRIVER", "llvmpipe", 0); /* Mesa's software renderer, unless chosen */
-    for (i = 0; i < st->samples && !*stop; i++) {
+    for (i = 0; i < st->samples && !*stop && !rc; i++) {
         char traj[TN_PATH_MAX + 64], body[TN_PATH_MAX + 64], out[TN_PATH_MAX + 64];
         int want = tn_study_outputs(st, i);
+        floor_args fl;
         snprintf(traj, sizeof traj, "%s/falls/%06ld/trajectory.csv", dir, i);
         snprintf(body, sizeof body, "%s/falls/%06ld/body.yaml", dir, i);
         if (!(want & (TN_OUT_FILMSTRIP | TN_OUT_VIDEO)) || access(traj, R_OK) != 0)
             continue; /* not asked, or no trajectory: the fall blew up (its row says so) */
-        for (k = 0; k < sizeof kind / sizeof kind[0]; k++) {
+        fall_floor(st, &fv[i], &fl);
+        for (k = 0; k < sizeof kind / sizeof kind[0] && !rc; k++) {
             if (!(want & kind[k].flag))
                 continue;
             snprintf(out, sizeof out, "%s/falls/%06ld/%s", dir, i, kind[k].file);
             if (access(out, F_OK) == 0)
                 continue; /* drawn by an earlier run */
-            if (draw(viewer, traj, body, kind[k].opt, out, kind[k].extra, kind[k].value))
-                return 1;
-            drawn++;
+            if (draw(viewer, traj, body, &fl, kind[k].opt, out, kind[k].extra, kind[k].value))
+                rc = 1;
+            else
+                drawn++;
         }
     }
+    free(fv);
     if (drawn)
         fprintf(stderr, "sweep: drew %ld filmstrip and video files\n", drawn);
-    return *stop ? 130 : 0;
+    return rc ? rc : *stop ? 130 : 0;
 }

@@ -33,6 +33,10 @@ static const char usage[] =
     "  --azimuth DEG      camera direction about z (default: across the fall)\n"
     "  --elevation DEG    camera height angle (default 18)\n"
     "  --frames N         close the window after N frames (for scripts)\n"
+    "  --scenario FILE    draw the floor of this scenario (its height, and its stiffness\n"
+    "                     and damping for the floor-force arrows and peak colours)\n"
+    "  --floor-height M, --floor-stiffness N/M, --floor-damping NS/M\n"
+    "                     the floor's numbers, over the scenario's or the default floor\n"
     "window keys: space play/pause, left/right step, up/down speed, drag the bar to\n"
     "  scrub, mouse orbit/pan/zoom, f follow, c arrows, p peak colours, h help, q quit\n";
 
@@ -57,7 +61,7 @@ static int size_arg(const char *s, int *w, int *h)
 static int parse(int argc, char **argv, tnv_options *o, const char **demo, int *size_given)
 {
     const char *size = NULL, *pos[1];
-    int no_forces = 0, version = 0, npos, rc;
+    int no_forces = 0, version = 0, npos, rc, given[3] = {0, 0, 0};
     long tolerance = -1, frames = 0;
     double az = NAN, el = 18;
     const tnt_opt opts[] = {
@@ -82,6 +86,10 @@ static int parse(int argc, char **argv, tnv_options *o, const char **demo, int *
         {"elevation", 0, TNT_OPT_DOUBLE, &el, -10, 89, NULL},
         {"no-forces", 0, TNT_OPT_FLAG, &no_forces, 0, 0, NULL},
         {"peaks", 0, TNT_OPT_FLAG, &o->peaks, 0, 0, NULL},
+        {"scenario", 0, TNT_OPT_STRING, &o->scenario, 0, 0, NULL},
+        {"floor-height", 0, TNT_OPT_DOUBLE, &o->floor_height, -1e3, 1e3, &given[0]},
+        {"floor-stiffness", 0, TNT_OPT_DOUBLE, &o->floor_stiffness, 1, 1e7, &given[1]},
+        {"floor-damping", 0, TNT_OPT_DOUBLE, &o->floor_damping, 0, 1e5, &given[2]},
         {"version", 0, TNT_OPT_FLAG, &version, 0, 0, NULL},
         {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
     };
@@ -94,6 +102,7 @@ static int parse(int argc, char **argv, tnv_options *o, const char **demo, int *
     }
     if (size && size_arg(size, &o->width, &o->height))
         return 2;
+    o->floor_given = given[0] | given[1] << 1 | given[2] << 2;
     o->trajectory = npos ? pos[0] : NULL;
     o->forces = !no_forces;
     o->tolerance = (int)tolerance;

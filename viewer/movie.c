@@ -288,6 +288,19 @@ static void add_peak(void *ctx, int link, const double *p, double fz)
     pc->sum[link] += fz;
 }
 
+double tnv_contacts_total(tnv_movie *mv, int f)
+{
+    peak_ctx pc;
+    double total = 0;
+    int l;
+    memset(&pc, 0, sizeof pc);
+    floor_forces(mv, f, add_peak, &pc);
+    pose(mv, f);
+    for (l = 0; l < mv->model.nlink; l++)
+        total += pc.sum[l];
+    return total;
+}
+
 void tnv_contacts_peaks(tnv_movie *mv)
 {
     int f, l;
@@ -304,4 +317,36 @@ void tnv_contacts_peaks(tnv_movie *mv)
                 mv->peak_max = pc.sum[l];
         }
     }
+}
+
+/* ---- the floor ---- */
+
+int tnv_movie_floor(tnv_movie *mv, const tnv_options *o)
+{
+    tn_options *opt = &mv->model.opt;
+    if (o->scenario) {
+        tn_scenario *sc;
+        tn_error err;
+        if (tn_scenario_new(&sc, &err) != TN_OK)
+            return tnv_fail_error(&err);
+        if (tn_scenario_load(sc, o->scenario, NULL, &err) != TN_OK) {
+            tn_scenario_free(sc);
+            return tnv_fail_error(&err);
+        }
+        opt->floor_height = sc->model.opt.floor_height;
+        opt->floor_stiffness = sc->model.opt.floor_stiffness;
+        opt->floor_damping = sc->model.opt.floor_damping;
+        opt->floor_friction = sc->model.opt.floor_friction;
+        tn_scenario_free(sc);
+        snprintf(mv->scenario, sizeof mv->scenario, "%s", o->scenario);
+    }
+    if (o->floor_given & 1)
+        opt->floor_height = o->floor_height;
+    if (o->floor_given & 2)
+        opt->floor_stiffness = o->floor_stiffness;
+    if (o->floor_given & 4)
+        opt->floor_damping = o->floor_damping;
+    if (o->scenario || o->floor_given)
+        tnv_contacts_peaks(mv);
+    return 0;
 }

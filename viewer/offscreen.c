@@ -48,7 +48,7 @@ static int open_context(tnv_context *c, const char *backend, int w, int h)
 
 static int setup(const tnv_options *o, tnv_movie *mv, tnv_view *v, int w, int h)
 {
-    if (tnv_movie_load(mv, o->trajectory, o->model))
+    if (tnv_movie_load(mv, o->trajectory, o->model) || tnv_movie_floor(mv, o))
         return -1;
     tnv_view_init(v, w, h);
     v->forces = o->forces;
@@ -104,18 +104,27 @@ static int run_frames(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_imag
     return 0;
 }
 
-/* the body as drawn, for the report line: its name, stature and mass, and how high its
- * boxes stand in the first frame (m) */
+/* the body and floor as drawn, for the report line: the body's name, stature and mass, how
+ * high its geometries stand in the first frame and how low they reach (m); the floor's height,
+ * stiffness and damping, and the largest floor force the arrows show (N, summed over a link) */
 static const char *drawn_body(tnv_movie *mv, char *out, size_t size)
 {
     tn_scene *sc = malloc(sizeof *sc);
+    const tn_options *fl = &mv->model.opt;
     tn_bounds b;
+    int l, top = 0;
     tn_bounds_reset(&b);
     if (sc && tnv_movie_scene(mv, 0, sc) == 0)
         tn_bounds_add_scene(&b, sc);
     free(sc);
-    snprintf(out, size, "body %s of %.4g m, %.4g kg, %.4f m high at %.3f s", mv->model.name,
-             mv->model.stature, mv->model.total_mass, b.hi[2] - b.lo[2], mv->time[0]);
+    for (l = 1; l < mv->model.nlink; l++)
+        if (mv->peak[l] > mv->peak[top])
+            top = l;
+    snprintf(out, size, "body %s of %.4g m, %.4g kg, %.4f m high at %.3f s, lowest at %.4f m; "
+             "floor at %.4f m, %.6g N/m, %.6g N s/m; peak floor force %.1f N on %s",
+             mv->model.name, mv->model.stature, mv->model.total_mass, b.hi[2] - b.lo[2],
+             mv->time[0], b.lo[2], fl->floor_height, fl->floor_stiffness, fl->floor_damping,
+             mv->peak_max, mv->model.link_name[top]);
     return out;
 }
 
@@ -123,7 +132,7 @@ static int run_filmstrip(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_i
 {
     double t0 = mv->time[0], t1 = mv->time[mv->nframe - 1], step = o->every_ms / 1000.0;
     int n = (int)floor((t1 - t0) / step + 1e-6) + 1, k, y, rc;
-    char body[TN_NAME_MAX + 96];
+    char body[TN_NAME_MAX * 2 + 256];
     tnv_image strip;
     if (n > TNV_MAX_SIZE / v->width)
         return tnv_fail("--every %g ms gives %d tiles: too wide an image; take a larger step",
@@ -203,7 +212,7 @@ static int shell_quote(const char *s, char *out, size_t n)
 static int run_video(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_image *img)
 {
     const char *ext = strrchr(o->video, '.');
-    char qtmp[8300], cmd[9000], body[TN_NAME_MAX + 96];
+    char qtmp[8300], cmd[9000], body[TN_NAME_MAX * 2 + 256];
     int gif, n = frame_count(mv, o->fps), k, ok = 1;
     tn_atomic_file out;
     tn_error err;
@@ -542,7 +551,8 @@ int tnv_run_offscreen(const tnv_options *o)
             if (o->snapshot) {
                 rc = tnv_png_write(o->snapshot, &img);
                 if (!rc)
-                    printf("wrote %s (t = %.3f s, %s)\n", o->snapshot, mv.time[f], img.renderer);
+                    printf("wrote %s (t = %.3f s, floor force %.1f N, %s)\n", o->snapshot,
+                           mv.time[f], tnv_contacts_total(&mv, f), img.renderer);
             } else {
                 rc = run_check(o, &img);
             }

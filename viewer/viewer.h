@@ -70,6 +70,11 @@ int tnv_model_load(tn_model *m, const char *body, const char *ranges, const char
 int tnv_movie_camera(tnv_movie *mv, double aspect, double azimuth, double elevation,
                      double reserve, tn_camera *cam);
 
+/* The floor a movie is drawn on and its forces reconstructed with: the body file's (the
+ * default floor) unless the options name a scenario (its floor) or give the floor's height,
+ * stiffness or damping (over either). Recomputes the peaks. */
+int tnv_movie_floor(tnv_movie *mv, const tnv_options *o);
+
 /* Checks a trajectory t loaded from path for m: finite values, time in order, unit root
  * quaternions (normalized in place) and recorded link positions agreeing with m. */
 int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t);
@@ -79,6 +84,8 @@ int tnv_traj_verify(const char *path, const tn_model *m, tn_trajectory *t);
  * corners, the lowest point of a sphere or of a capsule's end), from the movie's floor
  * (model.opt: height, stiffness, damping) and the point's speed between neighbouring frames. */
 void tnv_contacts_estimate(tnv_movie *mv, int f, tn_scene *sc);
+/* The normal floor force of frame f summed over the body (N): what its arrows add up to. */
+double tnv_contacts_total(tnv_movie *mv, int f);
 /* Fills mv->peak and mv->peak_max with each link's peak summed normal floor force. */
 void tnv_contacts_peaks(tnv_movie *mv);
 
@@ -197,6 +204,11 @@ struct tnv_options {
     double azimuth, elevation;                  /* camera direction (rad) */
     int frames;                                 /* window: close after this many, 0 = never */
     int offscreen;                              /* --offscreen */
+    const char *scenario;                       /* --scenario: the floor's file, or NULL */
+    double floor_height;                        /* --floor-height (m), when floor_given & 1 */
+    double floor_stiffness;                     /* --floor-stiffness (N/m), ... & 2 */
+    double floor_damping;                       /* --floor-damping (N s/m), ... & 4 */
+    int floor_given;                            /* which of the three were given */
 };
 
 int tnv_run_offscreen(const tnv_options *o);

@@ -162,7 +162,8 @@ int tnv_run_window(const tnv_options *o)
     int ww, wh, drawn = 0;
     if (!a)
         return tnv_fail("out of memory"), 1;
-    if (tnv_movie_load(&a->mv, o->trajectory, o->model)) {
+    if (tnv_movie_load(&a->mv, o->trajectory, o->model) || tnv_movie_floor(&a->mv, o)) {
+        tnv_movie_free(&a->mv);
         free(a);
         return 1;
     }
