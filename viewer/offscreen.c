@@ -104,6 +104,32 @@ static int run_frames(const tnv_options *o, tnv_movie *mv, tnv_view *v, tnv_imag
     return 0;
 }
 
+/* grows b's z range to the highest and lowest points of sc's geometries: a box's corners, a
+ * round geometry's segment ends (the box's z, column 2 of rot) raised and lowered by its
+ * radius */
+static void geometry_heights(const tn_scene *sc, tn_bounds *b)
+{
+    int i, k;
+    for (i = 0; i < sc->nbox; i++) {
+        const tn_scene_box *g = &sc->box[i];
+        double c[8][3], r = 0.5 * g->size[0], half = 0;
+        if (g->type == TN_GEOM_BOX) {
+            tn_scene_box_corners(g, c);
+            for (k = 0; k < 8; k++)
+                tn_bounds_add_point(b, c[k]);
+            continue;
+        }
+        if (g->type == TN_GEOM_CAPSULE)
+            half = 0.5 * (g->size[2] - g->size[0]) * fabs(g->rot[8]);
+        memcpy(c[0], g->center, sizeof c[0]);
+        memcpy(c[1], g->center, sizeof c[1]);
+        c[0][2] += half + r;
+        c[1][2] -= half + r;
+        tn_bounds_add_point(b, c[0]);
+        tn_bounds_add_point(b, c[1]);
+    }
+}
+
 /* the body and floor as drawn, for the report line: the body's name, stature and mass, how
  * high its geometries stand in the first frame and how low they reach (m); the floor's height,
  * stiffness and damping, and the largest floor force the arrows show (N, summed over a link) */
@@ -115,7 +141,7 @@ static const char *drawn_body(tnv_movie *mv, char *out, size_t size)
     int l, top = 0;
     tn_bounds_reset(&b);
     if (sc && tnv_movie_scene(mv, 0, sc) == 0)
-        tn_bounds_add_scene(&b, sc);
+        geometry_heights(sc, &b);
     free(sc);
     for (l = 1; l < mv->model.nlink; l++)
         if (mv->peak[l] > mv->peak[top])
