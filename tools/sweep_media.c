@@ -1,10 +1,10 @@
 /* The pictures and videos of a sweep's falls: each fall that asks for them (outputs:
  * filmstrip, video) drawn from its kept trajectory with its own body file (body.yaml: the
  * study's body scaled to the fall's subject, the model it ran) and its own floor (the base
- * scenario's height, the fall's stiffness and damping) by tentou-view's offscreen
- * renderer (its video through ffmpeg) into DIR/falls/NNNNNN/filmstrip.png and fall.mp4. The library never
- * draws, so the command does, after the sweep. The viewer writes each file atomically: one
- * that exists is whole, and a resumed sweep draws only the missing ones. */
+ * scenario's height, the fall's stiffness and damping) by tentou-view's offscreen renderer
+ * (its video through ffmpeg) into DIR/falls/NNNNNN/filmstrip.png and fall.mp4. The library
+ * never draws, so the command does, after the sweep. The viewer writes each file atomically:
+ * one that exists is whole, and a resumed sweep draws only the missing ones. */
 #include "sweep_media.h"
 #include "tools.h"
 

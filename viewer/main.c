@@ -35,8 +35,9 @@ static const char usage[] =
     "  --frames N         close the window after N frames (for scripts)\n"
     "  --scenario FILE    draw the floor of this scenario (its height, and its stiffness\n"
     "                     and damping for the floor-force arrows and peak colours)\n"
-    "  --floor-height M, --floor-stiffness N/M, --floor-damping NS/M\n"
-    "                     the floor's numbers, over the scenario's or the default floor\n"
+    "  --floor-height Z   --floor-stiffness K   --floor-damping C\n"
+    "                     the floor's numbers (m, N/m, N s/m), over the scenario's or\n"
+    "                     the default floor\n"
     "window keys: space play/pause, left/right step, up/down speed, drag the bar to\n"
     "  scrub, mouse orbit/pan/zoom, f follow, c arrows, p peak colours, h help, q quit\n";
 

@@ -209,13 +209,15 @@ static void points(tnv_movie *mv, int f, double (*c)[3])
         int l = m->geom_link[g];
         for (k = 0; k < m->geom_point_num[g]; k++) {
             double local[3], *w = c[m->geom_point_adr[g] + k], u[3];
-            if (m->geom_type[g] == TN_GEOM_BOX) {
+            if (m->geom_type[g] == TN_GEOM_BOX) { /* corner k: bit a picks the -/+ half edge */
                 for (a = 0; a < 3; a++)
                     u[a] = ((k >> a) & 1 ? 0.5 : -0.5) * size[a];
-                for (a = 0; a < 3; a++)
-                    local[a] = m->geom_rotated[g] ? pos[a] + (R[3 * a] * u[0] + R[3 * a + 1] * u[1] +
-                                                              R[3 * a + 2] * u[2])
-                                                  : pos[a] + u[a];
+                for (a = 0; a < 3; a++) {
+                    double along = m->geom_rotated[g]
+                                       ? R[3 * a] * u[0] + R[3 * a + 1] * u[1] + R[3 * a + 2] * u[2]
+                                       : u[a];
+                    local[a] = pos[a] + along;
+                }
                 tn_point_world(m, mv->state, l, local, w);
             } else { /* the centre of sphere k, then down by the radius */
                 double half = m->geom_type[g] == TN_GEOM_CAPSULE ? (k ? 0.5 : -0.5) * size[1] : 0;
