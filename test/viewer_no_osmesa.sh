@@ -25,6 +25,13 @@ for t in 0.00 0.70 1.20; do
         { echo "golden mismatch without OSMesa at t=$t:"; cat "$T/check.log"; fail=1; }
     if grep -q "trying EGL" "$T/check.log"; then echo "an OSMesa attempt in a build without it"; fail=1; fi
 done
+for c in "0.60 round_fall_t0.60" "1.30 round_fall_t1.30_peaks --peaks"; do
+    set -- $c
+    g=test/golden/$2.png t=$1
+    shift 2
+    "$V" test/data/viewer/round-fall.csv --check "$g" --time $t "$@" >"$T/check.log" 2>&1 ||
+        { echo "golden mismatch without OSMesa: $g"; cat "$T/check.log"; fail=1; }
+done
 if "$V" "$T/demo.csv" --snapshot "$T/x.png" --backend osmesa >"$T/osmesa.log" 2>&1; then
     echo "--backend osmesa succeeded in a build without OSMesa"; fail=1
 fi

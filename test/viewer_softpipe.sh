@@ -1,8 +1,9 @@
 #!/bin/sh
 # The golden check's tolerance against a real second renderer: Mesa's softpipe rounds shaded
 # colours one step apart from llvmpipe and moves edge pixels, so the goldens (drawn by llvmpipe)
-# must pass within the tolerance through both offscreen back ends, and a wrong frame must still
-# fail. About 3 s.
+# must pass within the tolerance through both offscreen back ends (the demo's boxes, and the
+# spheres and capsules of test/data/viewer/round-fall.csv), and a wrong frame must still fail.
+# About 4 s.
 B=${B:-build}
 V=$B/bin/tentou-view
 G=test/golden
@@ -25,6 +26,19 @@ for be in default egl; do
             echo "ok   $be t=$t: $(cat "$T/log")"
         else
             echo "FAIL $be t=$t: softpipe is not within the tolerance (or not used):"; cat "$T/log"; fail=1
+        fi
+    done
+    # the spheres and capsules of the round-limbed fall: smooth shading, within it too
+    for c in "0.60 round_fall_t0.60" "1.30 round_fall_t1.30_peaks --peaks"; do
+        set -- $c
+        cp "$G/$2.png" "$T/g.png"
+        t=$1
+        shift 2
+        if "$V" test/data/viewer/round-fall.csv --check "$T/g.png" --time $t $opt "$@" >"$T/log" 2>&1 &&
+            grep -q "other renderer" "$T/log" && ! grep -q " 0 of" "$T/log"; then
+            echo "ok   $be round t=$t: $(cat "$T/log")"
+        else
+            echo "FAIL $be round t=$t: softpipe is not within the tolerance (or not used):"; cat "$T/log"; fail=1
         fi
     done
     # the t=0.70 golden against the t=1.20 frame: far past the tolerance
