@@ -22,7 +22,7 @@ double tni_lowest_point(const tn_model *m, const tn_state *s)
 
 int tn_contact_forces(const tn_model *m, tn_state *s)
 {
-    return tw_contact(m, s, 1);
+    return tw_contact(m, s, TW_CONTACT_APPLY);
 }
 
 void tni_contact_commit(const tn_model *m, tn_state *s)

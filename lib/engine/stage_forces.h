@@ -181,26 +181,34 @@ TW_INLINE void tw_roll_rate(const tn_model *m, const TW_STATE *s, int g, tw roll
     roll[1] = -m->geom_size[g][0] * ww[0];
 }
 
-/* the floor force at point k (world p, in slot) of geometry g, given its anchor state */
-TW_INLINE void tw_floor_point_force(const tn_model *m, TW_STATE *s, int g, int k, int slot,
-                                    const tw p[3], tw_mask *pushing, tw f[3])
+/* The normal part of the floor force at point k (world p) of geometry g: the point's world
+ * velocity v, its normal force fn and where it pushes (0 where it does not touch: v and fn
+ * are then not computed, and the tangential part is 0). */
+TW_INLINE void tw_floor_point_normal(const tn_model *m, const TW_STATE *s, int g, int k,
+                                     const tw p[3], tw v[3], tw *fn, tw_mask *pushing)
 {
     const tn_options *o = &m->opt;
-    tw local[3], v[3], depth, fn, fx, fy, ft, cap, slide[2], ax, ay;
-    tw_mask touch, stuck = s->contact_stuck[slot];
-    int l = m->geom_link[g];
-    depth = o->floor_height - p[2];
-    touch = tw_not(TW_LE(depth, tw_all(0.0)));
-    f[0] = f[1] = f[2] = tw_all(0.0);
+    tw local[3], depth = o->floor_height - p[2];
+    tw_mask touch = tw_not(TW_LE(depth, tw_all(0.0)));
     *pushing = touch;
     if (!tw_any(touch))
         return;
     tw_point_local(m, s, g, k, local);
-    tw_link_point_velocity(m, s, l, local, v);
-    fn = o->floor_stiffness * depth - o->floor_damping * v[2];
-    *pushing = touch & tw_not(TW_LE(fn, tw_all(0.0))); /* the floor never pulls */
-    if (!tw_any(*pushing))
-        return;
+    tw_link_point_velocity(m, s, m->geom_link[g], local, v);
+    *fn = o->floor_stiffness * depth - o->floor_damping * v[2];
+    *pushing = touch & tw_not(TW_LE(*fn, tw_all(0.0))); /* the floor never pulls */
+}
+
+/* The whole floor force f at point k (world p, velocity v, in slot) of geometry g from its
+ * normal part (tw_floor_point_normal; some lane pushing) and its anchor state: Coulomb
+ * friction, through the spring to the anchor where it sticks. */
+TW_INLINE void tw_floor_point_friction(const tn_model *m, const TW_STATE *s, int g, int slot,
+                                       const tw p[3], const tw v[3], tw fn, tw_mask pushing,
+                                       tw f[3])
+{
+    const tn_options *o = &m->opt;
+    tw fx, fy, ft, cap, slide[2], ax, ay;
+    tw_mask stuck = s->contact_stuck[slot];
     ax = s->contact_anchor[slot][0];
     ay = s->contact_anchor[slot][1];
     if (m->geom_type[g] != TN_GEOM_BOX) { /* the anchor rolls along since the step began */
@@ -213,7 +221,7 @@ TW_INLINE void tw_floor_point_force(const tn_model *m, TW_STATE *s, int g, int k
     fx = -o->floor_stiffness * (p[0] - ax) - o->floor_damping * v[0];
     fy = -o->floor_stiffness * (p[1] - ay) - o->floor_damping * v[1];
     slide[0] = slide[1] = tw_all(0.0);
-    if (tw_any(*pushing & stuck)) {
+    if (tw_any(pushing & stuck)) {
         tw_mask capped;
         ft = tw_sqrt(fx * fx + fy * fy);
         cap = o->floor_friction * fn;
@@ -224,46 +232,77 @@ TW_INLINE void tw_floor_point_force(const tn_model *m, TW_STATE *s, int g, int k
         }
     }
     /* first touch: regularized Coulomb until the anchor is set (at the step's end) */
-    if (tw_any(*pushing & tw_not(stuck))) {
+    if (tw_any(pushing & tw_not(stuck))) {
         tw vt = tw_sqrt(v[0] * v[0] + v[1] * v[1]), slip = tw_all(o->floor_slip);
         tw gain = o->floor_friction * fn / tw_sel(TW_GT(vt, slip), vt, slip);
         slide[0] = -gain * v[0];
         slide[1] = -gain * v[1];
     }
-    f[0] = tw_sel(*pushing, tw_sel(stuck, fx, slide[0]), tw_all(0.0));
-    f[1] = tw_sel(*pushing, tw_sel(stuck, fy, slide[1]), tw_all(0.0));
-    f[2] = tw_sel(*pushing, fn, tw_all(0.0));
+    f[0] = tw_sel(pushing, tw_sel(stuck, fx, slide[0]), tw_all(0.0));
+    f[1] = tw_sel(pushing, tw_sel(stuck, fy, slide[1]), tw_all(0.0));
+    f[2] = tw_sel(pushing, fn, tw_all(0.0));
 }
 
-/* Point k of geometry g at world p (in slot): its floor force, recorded for the commit and the
- * contact list, added to its link's total and with `apply` into xfrc. Returns whether it
- * pushes (in some lane). */
-TW_INLINE int tw_floor_point(const tn_model *m, TW_STATE *s, int g, int k, int slot,
-                             const tw p[3], tw *total, int apply)
+/* A pushing point's force f (in slot, where mask `pushing`), recorded for the contact list,
+ * added to its link's total and with `apply` into xfrc. */
+TW_INLINE void tw_floor_point_add(const tn_model *m, TW_STATE *s, int g, int k, const tw p[3],
+                                  const tw f[3], tw_mask pushing, tw *total, int apply)
 {
-    tw f[3];
-    tw_mask pushing;
     int i;
-    tw_floor_point_force(m, s, g, k, slot, p, &pushing, f); /* 0 where not pushing */
-    s->work.point_fz[slot] = f[2];
-    if (!tw_any(pushing))
-        return 0;
     tw_record_contact(m, s, g, k, p, f, pushing);
     for (i = 0; i < 3; i++)
         TW_ADD_WHERE(pushing, total[i], f[i]);
     if (apply)
         tw_point_force(m, s, m->geom_link[g], p, f, pushing);
+}
+
+/* what tw_contact does besides the floor forces: with TW_CONTACT_APPLY it adds them into xfrc;
+ * with TW_CONTACT_KEEP (a state that has the scratch, TW_CONTACT_REUSE) it keeps the normal
+ * part of every point that pushes, for tw_contact_again */
+#define TW_CONTACT_APPLY 1
+#define TW_CONTACT_KEEP 2
+
+/* Point k of geometry g at world p (in slot): its floor force, recorded for the commit and the
+ * contact list, added to its link's total, and as `mode` asks (TW_CONTACT_APPLY, _KEEP).
+ * Returns whether it pushes (in some lane). */
+TW_INLINE int tw_floor_point(const tn_model *m, TW_STATE *s, int g, int k, int slot,
+                             const tw p[3], tw *total, int mode)
+{
+    tw f[3], v[3], fn;
+    tw_mask pushing;
+    tw_floor_point_normal(m, s, g, k, p, v, &fn, &pushing);
+    if (!tw_any(pushing)) {
+        s->work.point_fz[slot] = tw_all(0.0);
+        return 0;
+    }
+#ifdef TW_CONTACT_REUSE
+    if (mode & TW_CONTACT_KEEP) {
+        int n = s->work.nkept++;
+        s->work.kept[n][0] = g;
+        s->work.kept[n][1] = k;
+        s->work.kept_push[n] = pushing;
+        memcpy(s->work.kept_vel[n], v, sizeof(tw) * 3);
+        s->work.kept_fn[n] = fn;
+    }
+#endif
+    tw_floor_point_friction(m, s, g, slot, p, v, fn, pushing, f);
+    s->work.point_fz[slot] = f[2];
+    tw_floor_point_add(m, s, g, k, p, f, pushing, total, mode & TW_CONTACT_APPLY);
     return 1;
 }
 
 /* Floor forces at every geometry point below the floor: the step's contacts (through
  * tw_record_contact, which the state's width defines), each point's position and normal force
- * in the scratch for tw_contact_commit, link_floor_force, and with `apply` into xfrc as well.
+ * in the scratch for tw_contact_commit, link_floor_force, and as `mode` asks (TW_CONTACT_APPLY:
+ * into xfrc as well; TW_CONTACT_KEEP: the pushing points kept for tw_contact_again).
  * Returns the number of points pushing (with several lanes: of points pushing in some lane). */
-static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
+static inline int tw_contact(const tn_model *m, TW_STATE *s, int mode)
 {
     int l, g, k, a, i, touching = 0;
     tw_contact_list_clear(s);
+#ifdef TW_CONTACT_REUSE
+    s->work.nkept = 0;
+#endif
     if (!m->opt.floor_enabled)
         return 0;
     for (l = 0; l < m->nlink; l++)
@@ -276,7 +315,7 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
             for (k = 0; k < m->geom_point_num[g]; k++) {
                 tw *p = s->work.point_pos[first + k];
                 tw_round_point(m, s, g, k, p);
-                touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
+                touching += tw_floor_point(m, s, g, k, first + k, p, total, mode);
             }
             continue;
         }
@@ -311,11 +350,42 @@ static inline int tw_contact(const tn_model *m, TW_STATE *s, int apply)
                     p[0] -= axis[a][0];
                     p[1] -= axis[a][1];
                 }
-            touching += tw_floor_point(m, s, g, k, first + k, p, total, apply);
+            touching += tw_floor_point(m, s, g, k, first + k, p, total, mode);
         }
     }
+#ifdef TW_CONTACT_REUSE
+    s->work.contact_current = (mode & TW_CONTACT_KEEP) != 0; /* until the kinematics change */
+#endif
     return touching;
 }
+
+#ifdef TW_CONTACT_REUSE
+/* tw_contact again at the state of the last one, which kept its points (TW_CONTACT_KEEP), the
+ * anchors moved since (tw_contact_commit): a pushing point's position, velocity and normal
+ * force are the ones that contact computed, by the same operations on the same numbers, so
+ * only the friction is computed anew, and the result is tw_contact's to the bit. */
+static inline int tw_contact_again(const tn_model *m, TW_STATE *s, int mode)
+{
+    int l, n, i;
+    tw_contact_list_clear(s);
+    if (!m->opt.floor_enabled)
+        return 0;
+    for (l = 0; l < m->nlink; l++)
+        for (i = 0; i < 3; i++)
+            s->link_floor_force[l][i] = tw_all(0.0);
+    for (n = 0; n < s->work.nkept; n++) { /* in tw_contact's order */
+        int g = s->work.kept[n][0], k = s->work.kept[n][1], slot = m->geom_point_adr[g] + k;
+        const tw *p = s->work.point_pos[slot];
+        tw f[3];
+        tw_floor_point_friction(m, s, g, slot, p, s->work.kept_vel[n], s->work.kept_fn[n],
+                                s->work.kept_push[n], f);
+        s->work.point_fz[slot] = f[2];
+        tw_floor_point_add(m, s, g, k, p, f, s->work.kept_push[n],
+                           s->link_floor_force[m->geom_link[g]], mode & TW_CONTACT_APPLY);
+    }
+    return s->work.nkept;
+}
+#endif
 
 /* Moves the friction anchors after a completed step, from the floor forces at its end (the
  * scratch of the last tw_contact). */
@@ -395,7 +465,12 @@ static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, 
     tw_passive(m, s->q, s->v, s->qfrc_passive);
     for (i = 0; i < nv; i++)
         s->qfrc[i] = s->qfrc_passive[i];
-    linked = tw_contact(m, s, 1) > 0;
+#ifdef TW_CONTACT_REUSE
+    linked = (s->work.contact_current ? tw_contact_again(m, s, TW_CONTACT_APPLY)
+                                      : tw_contact(m, s, TW_CONTACT_APPLY)) > 0;
+#else
+    linked = tw_contact(m, s, TW_CONTACT_APPLY) > 0;
+#endif
     if (!in)
         return linked;
     for (i = 0; i < nv; i++)

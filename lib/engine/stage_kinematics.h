@@ -156,6 +156,9 @@ static inline void tw_kinematics_bodies(const tn_model *m, TW_STATE *s)
 {
     const tw *q = s->q, *v = s->v;
     int b, i;
+#ifdef TW_CONTACT_REUSE
+    s->work.contact_current = 0; /* the points' scratch (stage_forces.h) is of other kinematics */
+#endif
     /* the root: free (position + quaternion, body-frame velocity) or fixed at the origin */
     if (m->floating) {
         tw_quat_to_mat(q + 3, s->work.R[0]);

@@ -86,7 +86,7 @@ static inline tn_status step1_run(const tn_model *m, const tn_input *in, tn_stat
     s->work.kin_model = m;
     /* record the floor forces of the end state and move the friction anchors */
     if (m->opt.floor_enabled) {
-        tw_contact(m, s, 1);
+        tw_contact(m, s, TW_CONTACT_APPLY);
         tw_contact_commit(m, s);
     }
     return TN_OK;

@@ -35,6 +35,12 @@ typedef struct tnl_state {
         tw kq[TN_MAX_NQ], sq[TN_MAX_NQ], sv[TN_MAX_NV], q0[TN_MAX_NQ], v0[TN_MAX_NV];
         tw step_start;
         tw point_pos[TN_MAX_CONTACT_POINTS][3], point_fz[TN_MAX_CONTACT_POINTS];
+        /* the normal part of each point pushing at the step's end (geometry, corner; where
+         * it pushes, velocity, normal force), current while contact_current: the next step's
+         * first evaluation is at that state (stage_forces.h's tw_contact_again) */
+        int kept[TN_MAX_CONTACT_POINTS][2], nkept, contact_current;
+        tw_mask kept_push[TN_MAX_CONTACT_POINTS];
+        tw kept_vel[TN_MAX_CONTACT_POINTS][3], kept_fn[TN_MAX_CONTACT_POINTS];
     } work;
     /* the genome's part of the control, the rest of the input as the one-by-one episode's */
     tw kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
@@ -53,6 +59,7 @@ typedef struct tnl_state {
 
 #define TW_STATE tnl_state
 #define TW_LANE_INPUT 1
+#define TW_CONTACT_REUSE 1 /* stage_forces.h's tw_contact_again */
 /* the lanes keep no contact list: the episode needs only the links' floor forces */
 static inline void tw_contact_list_clear(tnl_state *s)
 {
@@ -82,7 +89,7 @@ static tw_mask lanes_step(const tn_model *m, tnl_state *s)
         finite &= TW_EQ(s->v[i] - s->v[i], tw_all(0.0));
     s->time = s->time + m->opt.timestep;
     tw_kinematics_bodies(m, s);
-    tw_contact(m, s, 0);
+    tw_contact(m, s, TW_CONTACT_KEEP);
     tw_contact_commit(m, s);
     return finite;
 }
