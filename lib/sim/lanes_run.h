@@ -12,7 +12,8 @@
  *
  * Once the genomes run out, the few episodes still running may go on in a narrower width
  * (tnl_handoff: the 8 lanes hand 4 or fewer to the 4, lanes.c): each leaves as lanes_save
- * writes it and goes on from lanes_resume, to the same bits. */
+ * writes it and goes on from lanes_resume, to the same bits. A new episode enters a lane the
+ * same way, from its start as lanes_fresh writes it. */
 #ifndef TENTOU_LANES_RUN_H
 #define TENTOU_LANES_RUN_H
 
@@ -94,64 +95,45 @@ static tw_mask lanes_step(const tn_model *m, tnl_state *s)
     return finite;
 }
 
-/* lane `lane`'s pushes and onset: the scenario's, or the watch's for its ticket */
-static void lanes_input(const tn_scenario *sc, tnl_state *s, const tnl_source *src, int lane)
+/* The episode of genome `genes` (ticket) at its start, as lanes_save would give it: the
+ * scenario's settled start, the genome's kp and targets, the scenario's pushes and onset or
+ * the watch's for the ticket. */
+static void lanes_fresh(const tn_scenario *sc, const tnl_state *s, const tnl_source *src,
+                        int ticket, const double *genes, tnl_lane *out)
 {
-    double h = sc->model.opt.timestep, onset = s->control.onset;
+    const tn_model *m = &sc->model;
+    double h = m->opt.timestep, onset = s->control.onset;
     tn_push push[TN_MAX_PUSHES];
     int i, k;
     memcpy(push, sc->push, sizeof push);
-    if (src->watch && src->watch->input && s->ticket[lane] >= 0)
-        src->watch->input(src->user, s->ticket[lane], push, &onset);
+    if (src->watch && src->watch->input && ticket >= 0)
+        src->watch->input(src->user, ticket, push, &onset);
+    out->ticket = ticket;
+    out->steps = 0;
+    out->time = 0.0;
+    out->still = 0.0;
+    out->onset = onset;
+    out->quiet_from = tni_quiet_from(push, sc->npush, onset);
+    memcpy(out->q, sc->start_q, sizeof(double) * (size_t)m->nq);
+    memset(out->v, 0, sizeof(double) * (size_t)m->nv);
+    for (k = 0; k < m->npoint; k++) {
+        out->anchor[k][0] = sc->start_anchor[k][0];
+        out->anchor[k][1] = sc->start_anchor[k][1];
+        out->stuck[k] = sc->start_stuck[k] != 0;
+    }
+    memset(out->floor_force, 0, sizeof(double) * 3 * (size_t)m->nlink);
+    memset(out->peak, 0, sizeof(double) * (size_t)m->nlink);
+    memcpy(out->kp, genes, sizeof(double) * (size_t)m->ndof);
+    memcpy(out->target, genes + m->ndof, sizeof(double) * (size_t)m->ndof);
     for (i = 0; i < sc->npush; i++) { /* as tw_push_of computes them for one state */
         const tn_push *p = &push[i];
-        s->push_from[i][lane] = p->start - 0.5 * h;
-        s->push_until[i][lane] = p->start + p->duration - 0.5 * h;
+        out->push_from[i] = p->start - 0.5 * h;
+        out->push_until[i] = p->start + p->duration - 0.5 * h;
         for (k = 0; k < 3; k++) {
-            s->push_point[i][k][lane] = p->point[k];
-            s->push_force[i][k][lane] = p->force[k];
+            out->push_point[i][k] = p->point[k];
+            out->push_force[i][k] = p->force[k];
         }
     }
-    s->onset[lane] = onset;
-    s->quiet_from[lane] = tni_quiet_from(push, sc->npush, onset);
-}
-
-/* lane `lane` at the scenario's settled start, with the genome's kp and targets */
-static void lanes_load(const tn_scenario *sc, tnl_state *s, const tnl_source *src, int lane,
-                       const double *genes)
-{
-    const tn_model *m = &sc->model;
-    int i, l, k;
-    lanes_input(sc, s, src, lane);
-    for (i = 0; i < m->nq; i++)
-        s->q[i][lane] = sc->start_q[i];
-    for (i = 0; i < m->nv; i++)
-        s->v[i][lane] = 0.0;
-    for (i = 0; i < m->ndof; i++) {
-        s->kp[i][lane] = genes[i];
-        s->target[i][lane] = genes[m->ndof + i];
-    }
-    for (k = 0; k < m->npoint; k++) {
-        s->contact_anchor[k][0][lane] = sc->start_anchor[k][0];
-        s->contact_anchor[k][1][lane] = sc->start_anchor[k][1];
-        s->contact_stuck[k][lane] = sc->start_stuck[k] ? -1 : 0;
-    }
-    for (l = 0; l < m->nlink; l++) {
-        for (k = 0; k < 3; k++)
-            s->link_floor_force[l][k][lane] = 0.0;
-        s->peak[l][lane] = 0.0;
-    }
-    s->time[lane] = 0.0;
-    s->still[lane] = 0.0;
-    s->steps[lane] = 0;
-}
-
-/* the next genome into lane, or the lane idle (at the start pose) when there is none */
-static void lanes_refill(const tn_scenario *sc, tnl_state *s, const tnl_source *src, int lane,
-                         double *genes)
-{
-    s->ticket[lane] = src->take(src->user, genes);
-    lanes_load(sc, s, src, lane, genes);
 }
 
 /* lane's episode in flight into out (tnl_lane), to go on in another width */
@@ -193,7 +175,8 @@ static void lanes_save(const tn_scenario *sc, const tnl_state *s, int lane, tnl_
     }
 }
 
-/* lane goes on with the episode in (lanes_save); its kinematics are to be made current */
+/* lane goes on with the episode in (lanes_save, lanes_fresh); its kinematics are to be made
+ * current */
 static void lanes_resume(const tn_scenario *sc, tnl_state *s, int lane, const tnl_lane *in)
 {
     const tn_model *m = &sc->model;
@@ -230,6 +213,16 @@ static void lanes_resume(const tn_scenario *sc, tnl_state *s, int lane, const tn
             s->push_force[i][k][lane] = in->push_force[i][k];
         }
     }
+}
+
+/* the next genome into lane, or the lane idle (at the start pose) when there is none */
+static void lanes_refill(const tn_scenario *sc, tnl_state *s, const tnl_source *src, int lane,
+                         double *genes)
+{
+    tnl_lane fresh;
+    int ticket = src->take(src->user, genes);
+    lanes_fresh(sc, s, src, ticket, genes, &fresh);
+    lanes_resume(sc, s, lane, &fresh);
 }
 
 static double lanes_damage(const tn_model *m, const tnl_state *s, int lane)
