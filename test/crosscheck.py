@@ -1,13 +1,15 @@
 """Compares tentou's dynamics with Pinocchio's or MuJoCo's on the exported URDF.
 
-    python crosscheck.py ENGINE URDF DUMP [--tol T]
+    python crosscheck.py ENGINE URDF DUMP [--tol T] [--bound-mass KG] [--bound-inertia KGM2]
 
 ENGINE is "pinocchio" or "mujoco"; DUMP is the output of crosscheck_dump (JSON lines: a model
 line, then one line per state with q, v, tau, qacc = ABA, a, rnea = RNEA(a), M = CRBA, and
 qacc_x = ABA with random link forces xfrc). For each state and each of ABA, ABA with link forces
 (aba_xfrc), CRBA and RNEA the relative error is max|tentou - engine| divided by
 max|engine|; the script prints the largest over the states and exits 1 when one exceeds the
-tolerance (default 1e-8). With MuJoCo, ABA is checked as RNEA_mujoco(q, v, ABA_tentou(tau))
+tolerance (default 1e-8). --bound-mass and --bound-inertia give Pinocchio's bodies the lower
+bounds `tentou urdf` gives its links (MuJoCo's boundmass and boundinertia): a lighter body gets
+the bound at its centre of mass, a principal moment below the bound is raised to it. With MuJoCo, ABA is checked as RNEA_mujoco(q, v, ABA_tentou(tau))
 against tau, a backward error (see Mujoco.checked). It exits 77 when the engine cannot be imported.
 
 Conventions mapped here (tentou: include/tentou/dynamics.h):
@@ -39,7 +41,7 @@ class Pinocchio:
     checked = ("aba", "aba_xfrc", "crba", "rnea")
     notes = {}
 
-    def __init__(self, urdf, head):
+    def __init__(self, urdf, head, bound_mass=0.0, bound_inertia=0.0):
         import numpy as np
         import pinocchio as pin
         self.np, self.pin = np, pin
@@ -47,6 +49,15 @@ class Pinocchio:
             self.model = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
         else:
             self.model = pin.buildModelFromUrdf(urdf)
+        # each joint's body (its fixed children merged in, as tentou's link) bounded from below
+        for j in range(1, self.model.njoints):
+            Y = self.model.inertias[j]
+            mass, I = max(Y.mass, bound_mass), Y.inertia.copy()
+            lam, V = np.linalg.eigh(I)
+            if bound_inertia > 0 and lam.min() < bound_inertia:
+                I = V @ np.diag(np.maximum(lam, bound_inertia)) @ V.T
+            if mass != Y.mass or not np.array_equal(I, Y.inertia):
+                self.model.inertias[j] = pin.Inertia(mass, Y.lever, I)
         self.model.gravity.linear = np.array(head["gravity"], dtype=float)
         self.data = self.model.createData()
         nroot_q, nroot_v = (7, 6) if head["floating"] else (0, 0)
@@ -201,6 +212,8 @@ def main(argv):
     ap.add_argument("urdf")
     ap.add_argument("dump")
     ap.add_argument("--tol", type=float, default=1e-8)
+    ap.add_argument("--bound-mass", type=float, default=0.0)
+    ap.add_argument("--bound-inertia", type=float, default=0.0)
     args = ap.parse_args(argv)
     try:
         __import__(args.engine)
@@ -212,7 +225,13 @@ def main(argv):
     if head is None or not states:
         print("FAIL: %s holds no states to compare" % args.dump)
         return 1
-    eng = (Pinocchio if args.engine == "pinocchio" else Mujoco)(args.urdf, head)
+    if args.engine == "pinocchio":
+        eng = Pinocchio(args.urdf, head, args.bound_mass, args.bound_inertia)
+    elif args.bound_mass or args.bound_inertia:
+        print("FAIL: --bound-mass and --bound-inertia are for Pinocchio")
+        return 1
+    else:
+        eng = Mujoco(args.urdf, head)
     worst = {}
     for k, st in enumerate(states):
         for key, e in eng.run(st).items():

@@ -1,6 +1,7 @@
 /* URDF import (tn_urdf_load): a small robot whose every number is known by hand -- a fixed
  * joint merged with its inertia combined, an rpy-turned joint frame, each geometry's box --
- * and bad files, each refused with its line and column. */
+ * and bad files, each refused with its line and column; massless links refused, then
+ * bounded (tn_urdf_load_bounded). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -223,6 +224,92 @@ static void test_too_many_links(void **state)
     assert_int_equal(err.line, 1);
 }
 
+/* A finished model's forward dynamics at a random state are finite. */
+static void finite_dynamics(const tn_model *m)
+{
+    tn_state *s = tn_state_new(m);
+    int i;
+    assert_non_null(s);
+    for (i = 0; i < m->nv; i++)
+        s->v[i] = 0.3 * (i % 5) - 0.6;
+    for (i = 7; i < m->nq; i++)
+        s->q[i] = 0.2 * (i % 3) - 0.2;
+    tn_aba(m, s, NULL, NULL, s->qacc);
+    for (i = 0; i < m->nv; i++)
+        assert_true(isfinite(s->qacc[i]));
+    tn_state_free(s);
+}
+
+/* A massless leaf link and a link whose only mass lies on its joint's axis make the mass
+ * matrix singular: refused, the DOF named, the remedy given; the bounds make them whole,
+ * the links raised named, and the dynamics finite. */
+static void test_massless_links(void **state)
+{
+    static const char *const why = ": the mass matrix is singular; give them mass and inertia "
+                                   "(tentou urdf --bound-mass KG --bound-inertia KGM2)";
+    const tn_urdf_bounds both = {0.01, 1e-6}, mass_only = {0.01, 0.0}, inertia_only = {0, 1e-6};
+    tn_urdf_import info;
+    tn_error err;
+    char want[256];
+    int hand, rod, k;
+    (void)state;
+    snprintf(want, sizeof want, "link 'hand' and every link below it have no mass or no inertia "
+             "about the axis of DOF 'wrist'%s", why);
+    assert_int_equal(tn_urdf_load(&model, DIR "massless-leaf.urdf", NULL, NULL, &err),
+                     TN_ERR_MODEL);
+    assert_string_equal(err.message, want);
+    assert_string_equal(err.file, DIR "massless-leaf.urdf");
+    assert_int_equal(model.nlink, 0);
+    snprintf(want, sizeof want, "link 'rod' and every link below it have no mass or no inertia "
+             "about the axis of DOF 'spin'%s", why);
+    assert_int_equal(tn_urdf_load(&model, DIR "on-axis.urdf", NULL, NULL, &err), TN_ERR_MODEL);
+    assert_string_equal(err.message, want);
+
+    /* the hand gets 10 g at its origin and 1e-6 kg m^2 about every axis; the rest is as read */
+    assert_int_equal(tn_urdf_load_bounded(&model, DIR "massless-leaf.urdf", NULL, &both, &info,
+                                          &err), TN_OK);
+    hand = tn_model_link_index(&model, "hand");
+    assert_int_equal(info.bounded[hand], 3);
+    assert_int_equal(info.bounded[tn_model_link_index(&model, "arm")], 0);
+    assert_int_equal(info.bounded_mass, 1);
+    assert_int_equal(info.bounded_inertia, 1);
+    assert_non_null(strstr(info.note, "; the mass of 1 link raised to 0.01 kg; principal "
+                                      "inertias of 1 link raised to 1e-06 kg m^2"));
+    near(model.link_mass[hand], 0.01);
+    for (k = 0; k < 3; k++) {
+        near(model.link_com[hand][k], 0.0);
+        near(model.link_inertia[hand][k], 1e-6);
+        near(model.link_inertia[hand][3 + k], 0.0);
+    }
+    near(model.link_mass[tn_model_link_index(&model, "arm")], 1.0);
+    near(model.link_inertia[tn_model_link_index(&model, "arm")][2], 0.001);
+    finite_dynamics(&model);
+
+    /* the rod keeps its kilogram; its zero moments are raised about its own axes */
+    assert_int_equal(tn_urdf_load_bounded(&model, DIR "on-axis.urdf", NULL, &inertia_only,
+                                          &info, &err), TN_OK);
+    rod = tn_model_link_index(&model, "rod");
+    assert_int_equal(info.bounded[rod], 2);
+    assert_int_equal(info.bounded_mass, 0);
+    near(model.link_mass[rod], 1.0);
+    near(model.link_com[rod][2], 0.1);
+    near(model.link_inertia[rod][2], 1e-6);
+    finite_dynamics(&model);
+
+    /* a mass alone at the hand's joint centre turns about the wrist's axis without energy */
+    assert_int_equal(tn_urdf_load_bounded(&model, DIR "massless-leaf.urdf", NULL, &mass_only,
+                                          &info, &err), TN_ERR_MODEL);
+    assert_non_null(strstr(err.message, "about the axis of DOF 'wrist': the mass matrix is "
+                                        "singular; give them mass and inertia"));
+    /* bounds must be finite and not negative */
+    {
+        const tn_urdf_bounds bad = {-1.0, 0.0};
+        assert_int_equal(tn_urdf_load_bounded(&model, DIR "on-axis.urdf", NULL, &bad, NULL,
+                                              &err), TN_ERR_ARG);
+        assert_non_null(strstr(err.message, "finite value >= 0"));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -231,6 +318,7 @@ int main(void)
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_tilted_axis),
         cmocka_unit_test(test_too_many_links),
+        cmocka_unit_test(test_massless_links),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,6 +1,7 @@
 #!/bin/sh
 # `tentou urdf`: stdout and -o agree, --ranges sets the joint limits (degrees in the table,
-# radians in the URDF), bad input exits non-zero with a message and leaves no file.
+# radians in the URDF), bad input exits non-zero with a message and leaves no file; a robot
+# with a massless link is refused, and --bound-mass/--bound-inertia raise it, named.
 set -u
 B=${B:-build}
 T=$B/bin/tentou
@@ -50,5 +51,32 @@ grep -q 'missing.yaml' "$dir/err.txt" || fail "the error names the file"
 [ $? -eq 1 ] || fail "unwritable output: exit 1 expected"
 grep -q 'nonexistent-dir' "$dir/err.txt" || fail "the error names the output"
 "$T" urdf --help | grep -q 'usage: tentou urdf' || fail "--help"
-echo "tentou urdf: stdout = -o, 21 joints, ranges applied, bad input rejected"
+"$T" urdf --help | grep -q -- '--bound-mass KG' || fail "--help names --bound-mass"
+
+# a robot with a massless hand (test/data/urdf/massless-leaf.urdf): refused with the DOF named
+# and the remedy, no file; --bound-mass and --bound-inertia raise it, and the notes name it
+leaf=test/data/urdf/massless-leaf.urdf
+"$T" urdf $leaf -o "$dir/leaf.urdf" 2> "$dir/err.txt"
+[ $? -eq 1 ] || fail "massless hand: exit 1 expected"
+grep -q "massless-leaf.urdf: error: link 'hand' and every link below it have no mass or no inertia about the axis of DOF 'wrist': the mass matrix is singular; give them mass and inertia (tentou urdf --bound-mass KG --bound-inertia KGM2)" "$dir/err.txt" \
+    || fail "massless hand: $(cat "$dir/err.txt")"
+[ ! -e "$dir/leaf.urdf" ] || fail "output written for a refused robot"
+"$T" urdf $leaf --bound-mass 0.01 --bound-inertia 1e-6 -o "$dir/leaf.urdf" 2> "$dir/err.txt" \
+    || fail "bounded hand: $(cat "$dir/err.txt")"
+grep -qx "tentou urdf: $leaf: 0 fixed joints merged into their parents; no collision geometry: no link touches the floor; the mass of 1 link raised to 0.01 kg; principal inertias of 1 link raised to 1e-06 kg m^2" "$dir/err.txt" \
+    || fail "the bounds' note: $(cat "$dir/err.txt")"
+grep -qx "tentou urdf: $leaf: mass raised to 0.01 kg: hand" "$dir/err.txt" \
+    || fail "the link whose mass was raised: $(cat "$dir/err.txt")"
+grep -qx "tentou urdf: $leaf: principal inertia raised to 1e-06 kg m^2: hand" "$dir/err.txt" \
+    || fail "the link whose inertia was raised: $(cat "$dir/err.txt")"
+grep -A3 '<link name="hand">' "$dir/leaf.urdf" | grep -q '<mass value="0.01"/>' \
+    || fail "the hand's mass in the URDF written"
+"$T" urdf "$dir/leaf.urdf" -o "$dir/again.urdf" 2> "$dir/err.txt" \
+    || fail "the bounded robot read back: $(cat "$dir/err.txt")"
+grep -q "raised" "$dir/err.txt" && fail "a bound reported without bounds: $(cat "$dir/err.txt")"
+"$T" urdf models/humanoid.yaml --bound-mass 0.01 2> "$dir/err.txt"
+[ $? -eq 2 ] || fail "--bound-mass on a body file: exit 2 expected"
+grep -q "apply to a robot's URDF" "$dir/err.txt" || fail "bounds on a body: $(cat "$dir/err.txt")"
+"$T" urdf $leaf --bound-mass -1 2> /dev/null; [ $? -eq 2 ] || fail "--bound-mass -1: exit 2"
+echo "tentou urdf: stdout = -o, 21 joints, ranges applied, bad input rejected, massless links bounded"
 exit 0

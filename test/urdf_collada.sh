@@ -9,9 +9,9 @@
 # with link forces, CRBA, RNEA at 200 random states, 1e-9); its links' contact boxes and those
 # of Kinova's arm (11 Collada meshes) equal to 1e-6 m the boxes around Pinocchio's placed
 # collision geometry (test/urdf_boxes.py); and Romeo's three URDFs refused for
-# what they are, not for their meshes: romeo.urdf (its tilted axes taken, its 44 Collada meshes
-# as boxes) and romeo_laas_small read; romeo_small is refused for an inertia that breaks the
-# triangle inequality. About 5 s.
+# what they are, not for their meshes: romeo.urdf and romeo_laas_small for their massless hand
+# links, then read with bounds (tilted axes taken, romeo.urdf's 44 Collada meshes as boxes);
+# romeo_small for an inertia that breaks the triangle inequality. About 5 s.
 set -u
 B=${B:-build}
 PY=${TN_PYTHON:-.venv/bin/python}
@@ -91,13 +91,24 @@ for urdf in $hyq kinova_description/robots/kinova.urdf; do
     grep -q "boxes equal" "$dir/boxes.txt" || fail "$urdf: no comparison ran"
 done
 
-# Romeo: its meshes read (the dynamics are checked in urdf_pinocchio.sh); romeo_small refused
-# at the line at fault, for its inertia, not its meshes
-"$B/bin/tentou" mjcf "$robots/romeo_description/urdf/romeo.urdf" -o "$dir/romeo.xml" 2> "$dir/err" \
-    || fail "romeo.urdf: $(cat "$dir/err")"
-grep -q "44 meshes approximated by their bounding boxes" "$dir/err" || fail "romeo.urdf: $(cat "$dir/err")"
-"$B/bin/tentou" mjcf "$robots/romeo_description/urdf/romeo_laas_small.urdf" -o "$dir/rls.xml" \
-    2> "$dir/err" || fail "romeo_laas_small.urdf: $(cat "$dir/err")"
+# Romeo: romeo.urdf and romeo_laas_small refused for their massless hand links (the DOF named),
+# not for their meshes, then read with bounds on mass and inertia (the dynamics are checked in
+# urdf_pinocchio.sh) and the result written as MJCF; romeo_small refused at the line at fault,
+# for its inertia, not its meshes
+for urdf in romeo:LFinger11Link:LHand romeo_laas_small:l_gripper:l_gripper_joint; do
+    name=${urdf%%:*} link=${urdf#*:}
+    dof=${link#*:} link=${link%:*}
+    "$B/bin/tentou" mjcf "$robots/romeo_description/urdf/$name.urdf" -o "$dir/$name.xml" \
+        2> "$dir/err" && fail "$name.urdf with massless links accepted"
+    grep -q "$name.urdf: error: link '$link' and every link below it have no mass or no inertia about the axis of DOF '$dof'" "$dir/err" \
+        || fail "$name.urdf: $(cat "$dir/err")"
+    "$B/bin/tentou" urdf "$robots/romeo_description/urdf/$name.urdf" --bound-mass 0.01 \
+        --bound-inertia 1e-6 -o "$dir/$name.urdf" 2> "$dir/err" || fail "$name.urdf: $(cat "$dir/err")"
+    [ "$name" != romeo ] || grep -q "44 meshes approximated by their bounding boxes" "$dir/err" \
+        || fail "romeo.urdf: $(cat "$dir/err")"
+    "$B/bin/tentou" mjcf "$dir/$name.urdf" -o "$dir/$name.xml" 2> "$dir/err2" \
+        || fail "$name.urdf bounded, as MJCF: $(cat "$dir/err2")"
+done
 "$B/bin/tentou" mjcf "$robots/romeo_description/urdf/romeo_small.urdf" -o "$dir/rs.xml" 2> "$dir/err" \
     && fail "romeo_small.urdf accepted"
 grep -q "romeo_small.urdf:[0-9]*:[0-9]*: error: link 'RShoulderYawLink' has a non-physical inertia" \

@@ -45,9 +45,25 @@ typedef struct tn_urdf_import {
     int spheres;     /* sphere collision geometries, kept exactly */
     int cylinders;   /* cylinders, each approximated by the capsule of its radius and length */
     int meshes;      /* meshes, each approximated by its bounding box */
+    int bounded_mass;    /* links whose mass was raised to tn_urdf_bounds.mass */
+    int bounded_inertia; /* links with a principal inertia raised to tn_urdf_bounds.inertia */
+    unsigned char bounded[TN_MAX_LINKS]; /* per tentou link: 1 its mass raised, 2 its inertia,
+                                          * 3 both, 0 neither */
     char note[400];  /* all of it in one sentence, e.g. "3 fixed joints merged into their
                       * parents; 12 meshes approximated by their bounding boxes" */
 } tn_urdf_import;
+
+/* Lower bounds on every link's mass properties, as MuJoCo's <compiler boundmass="..."
+ * boundinertia="..."> bounds every body's: many robot files have massless moving links (the
+ * dummy links between the joints of a wrist or a finger), whose mass matrix is singular, and
+ * tn_model_finish refuses them. Each tentou link (its fixed children merged in, the root too)
+ * lighter than mass gets mass, at its centre of mass (a massless link's: its origin); each of
+ * its principal moments of inertia about the centre of mass below inertia is raised to it,
+ * the principal axes kept. 0 bounds nothing; a link at or above both is left exactly as read. */
+typedef struct tn_urdf_bounds {
+    double mass;    /* kg, >= 0 */
+    double inertia; /* kg m^2, >= 0 */
+} tn_urdf_bounds;
 
 /* Reads the URDF at path into m (finished, floating root = the URDF's root link) and applies
  * the range table ranges_path (may be NULL). Mapping: every link below a revolute,
@@ -65,9 +81,17 @@ typedef struct tn_urdf_import {
  * length (the cylinder capped by two half spheres), a mesh (STL, OBJ or Collada, package://
  * names looked up at and above the URDF's folder) as its bounding box in the link's axes; info
  * (may be NULL) counts what was merged and approximated. Errors name the file, line and
- * column of the element at fault. On failure m is left empty. */
+ * column of the element at fault; a model tn_model_finish refuses (e.g. a singular mass
+ * matrix: massless links, see tn_urdf_load_bounded) names the file. On failure m is left
+ * empty. */
 TN_API tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
                               tn_urdf_import *info, tn_error *err);
+/* tn_urdf_load with the links' masses and inertias bounded from below before the model is
+ * finished (bounds may be NULL: none); info (may be NULL) says which links were raised.
+ * Bounds that are negative or not finite are TN_ERR_ARG. */
+TN_API tn_status tn_urdf_load_bounded(tn_model *m, const char *path, const char *ranges_path,
+                                      const tn_urdf_bounds *bounds, tn_urdf_import *info,
+                                      tn_error *err);
 
 /* ---- export ---- */
 

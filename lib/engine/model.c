@@ -1,5 +1,6 @@
 /* The model builder: links and DOFs in, validated tree and internal bodies out. */
 #include "tentou/model.h"
+#include "tentou/dynamics.h"
 #include "spatial.h"
 
 #include <math.h>
@@ -286,6 +287,105 @@ static void inertia_about_origin(double mass, const double c[3], const double Ic
     Io[5] = Ic[5] - mass * c[1] * c[2];
 }
 
+/* A pivot of the mass matrix counts as zero below this fraction of its row's scale: far above
+ * the rounding a pivot carries (about 1e-16 of the scale) and far below any solid link (a rod
+ * 1 mm thick and 10 cm long turns about its own length with 1e-4 of its scale). */
+#define SINGULAR_PIVOT 1e-10
+
+/* The scale of each row of the mass matrix, which no entry of the row exceeds: the mass that
+ * row's DOF moves (a slide, the root's translations) or the trace of the inertia it turns
+ * about its joint centre (a hinge, the root's turns), from the links at the pose of s. */
+static void row_scales(const tn_model *m, const tn_state *s, double *scale)
+{
+    double cw[TN_MAX_LINKS][3];
+    unsigned char below[TN_MAX_LINKS];
+    int rv = 6 * m->floating, r, l, k;
+    for (l = 0; l < m->nlink; l++)
+        for (k = 0; k < 3; k++)
+            cw[l][k] = s->link_pos[l][k] + s->link_rot[l][3 * k] * m->link_com[l][0] +
+                       s->link_rot[l][3 * k + 1] * m->link_com[l][1] +
+                       s->link_rot[l][3 * k + 2] * m->link_com[l][2];
+    for (r = 0; r < m->nv; r++) {
+        int top = r < rv ? 0 : m->dof_link[r - rv];
+        int slides = r < rv ? r < 3 : m->dof_type[r - rv] == TN_JOINT_PRISMATIC;
+        const double *o = s->link_pos[top];
+        scale[r] = 0.0;
+        for (l = top; l < m->nlink; l++) { /* a parent comes before its children */
+            const double *I = m->link_inertia[l];
+            double d2 = 0.0;
+            below[l] = l == top || (l > top && below[m->link_parent[l]]);
+            if (!below[l])
+                continue;
+            for (k = 0; k < 3; k++)
+                d2 += (cw[l][k] - o[k]) * (cw[l][k] - o[k]);
+            scale[r] += slides ? m->link_mass[l] : I[0] + I[1] + I[2] + 2 * m->link_mass[l] * d2;
+        }
+    }
+}
+
+/* Refuses a model whose joint-space mass matrix is singular at the zero pose, where the
+ * articulated-body algorithm would divide by zero: the CRBA's matrix there, factored by
+ * Cholesky root first, names the first DOF whose pivot vanishes. */
+static tn_status check_mass_matrix(const tn_model *m, tn_error *err)
+{
+    static const char axis_name[3] = {'x', 'y', 'z'};
+    int nv = m->nv, rv = 6 * m->floating, i, j, k;
+    tn_state *s = nv ? calloc(1, sizeof *s) : NULL;
+    double *M = nv ? malloc(sizeof(double) * (size_t)nv * (size_t)nv) : NULL;
+    double scale[TN_MAX_NV];
+    tn_status st = TN_OK;
+    if (nv == 0)
+        return TN_OK;
+    if (!s || !M) {
+        free(s);
+        free(M);
+        return tn_error_set(err, TN_ERR_NOMEM, NULL, 0, 0, "model: out of memory");
+    }
+    if (m->floating)
+        s->q[3] = 1.0; /* the identity quaternion; everything else 0 */
+    tn_crba(m, s, M);
+    row_scales(m, s, scale);
+    for (j = 0; j < nv && !st; j++) {
+        double diag = M[j * nv + j], d = diag;
+        for (k = 0; k < j; k++)
+            d -= M[j * nv + k] * M[j * nv + k];
+        if (!(d > SINGULAR_PIVOT * scale[j])) {
+            const char *dof = j < rv ? "" : m->dof_name[j - rv];
+            const char *link = m->link_name[j < rv ? 0 : m->dof_link[j - rv]];
+            if (j < rv)
+                st = tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "the links have no %s the %c "
+                                  "axis of the floating root '%s' at the zero pose: the mass "
+                                  "matrix is singular; give them %s", j < 3 ? "mass along"
+                                  : "inertia about", axis_name[j % 3], link,
+                                  j < 3 ? "mass" : "inertia");
+            else if (!(diag > SINGULAR_PIVOT * scale[j]))
+                st = tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "link '%s' and every link "
+                                  "below it have no mass %s DOF '%s': the mass matrix is "
+                                  "singular; give them mass%s", link,
+                                  m->dof_type[j - rv] == TN_JOINT_PRISMATIC
+                                      ? "to slide along" : "or no inertia about the axis of",
+                                  dof, m->dof_type[j - rv] == TN_JOINT_PRISMATIC
+                                      ? "" : " and inertia");
+            else
+                st = tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "at the zero pose DOF '%s' "
+                                  "with the DOFs before it moves link '%s' and the links below "
+                                  "it without kinetic energy: the mass matrix is singular; give "
+                                  "those links mass and inertia", dof, link);
+            break;
+        }
+        M[j * nv + j] = d = sqrt(d);
+        for (i = j + 1; i < nv; i++) {
+            double e = M[i * nv + j];
+            for (k = 0; k < j; k++)
+                e -= M[i * nv + k] * M[j * nv + k];
+            M[i * nv + j] = e / d;
+        }
+    }
+    free(s);
+    free(M);
+    return st;
+}
+
 tn_status tn_model_finish(tn_model *m, tn_error *err)
 {
     int l, j, k;
@@ -377,6 +477,11 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
     }
     for (k = 0; k < m->nbody; k++)
         tni_inertia_rigid(m->body_mass[k], m->body_h[k], m->body_I[k], m->body_inertia[k]);
+    {
+        tn_status st = check_mass_matrix(m, err);
+        if (st)
+            return st;
+    }
     tn_error_clear(err);
     return TN_OK;
 }

@@ -45,6 +45,7 @@ typedef struct reader {
     tni_xfile f;
     tn_error *err;
     tn_urdf_import *info;
+    tn_urdf_bounds bounds; /* 0: none */
     char dir[512];      /* the URDF's folder */
     int nlink, njoint;
     ulink *link;
@@ -442,6 +443,86 @@ static tn_status add_collision(reader *r, const ulink *u, const tni_xel *col, in
     return TN_OK;
 }
 
+/* ---- bounds on mass and inertia ---- */
+
+/* The principal moments lam and axes (the columns of V, row-major) of the symmetric inertia
+ * I (xx yy zz xy xz yz), by cyclic Jacobi rotations: each zeroes one off-diagonal entry, and a
+ * few sweeps bring all three to rounding. */
+static void principal_moments(const double I[6], double lam[3], double V[9])
+{
+    double A[9];
+    int sweep, p, q, k;
+    A[0] = I[0]; A[1] = I[3]; A[2] = I[4];
+    A[3] = I[3]; A[4] = I[1]; A[5] = I[5];
+    A[6] = I[4]; A[7] = I[5]; A[8] = I[2];
+    memset(V, 0, 9 * sizeof(double));
+    V[0] = V[4] = V[8] = 1.0;
+    for (sweep = 0; sweep < 50; sweep++) {
+        double off = fabs(A[1]) + fabs(A[2]) + fabs(A[5]);
+        if (off <= 1e-300 || off <= 1e-17 * (fabs(A[0]) + fabs(A[4]) + fabs(A[8])))
+            break;
+        for (p = 0; p < 2; p++)
+            for (q = p + 1; q < 3; q++) {
+                double apq = A[3 * p + q], theta, t, c, sn;
+                if (apq == 0.0)
+                    continue;
+                theta = (A[3 * q + q] - A[3 * p + p]) / (2 * apq);
+                t = (theta >= 0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1));
+                c = 1 / sqrt(t * t + 1);
+                sn = t * c;
+                for (k = 0; k < 3; k++) { /* A = A J, then A = J^T A; V = V J */
+                    double akp = A[3 * k + p], akq = A[3 * k + q];
+                    A[3 * k + p] = c * akp - sn * akq;
+                    A[3 * k + q] = sn * akp + c * akq;
+                }
+                for (k = 0; k < 3; k++) {
+                    double apk = A[3 * p + k], aqk = A[3 * q + k];
+                    A[3 * p + k] = c * apk - sn * aqk;
+                    A[3 * q + k] = sn * apk + c * aqk;
+                }
+                for (k = 0; k < 3; k++) {
+                    double vkp = V[3 * k + p], vkq = V[3 * k + q];
+                    V[3 * k + p] = c * vkp - sn * vkq;
+                    V[3 * k + q] = sn * vkp + c * vkq;
+                }
+            }
+    }
+    for (k = 0; k < 3; k++)
+        lam[k] = A[4 * k];
+}
+
+/* Raises a link's mass and principal moments of inertia about its centre of mass to the
+ * bounds, as MuJoCo's compiler does with boundmass and boundinertia (its inertia is always
+ * principal): a raised mass stays at the centre of mass (a massless link's is its origin), a
+ * raised moment keeps its principal axis. Returns what it raised: 1 the mass, 2 the inertia. */
+static int apply_bounds(const tn_urdf_bounds *b, double *mass, double I[6])
+{
+    double lam[3], V[9];
+    int raised = 0, i, j, k;
+    if (*mass < b->mass) {
+        *mass = b->mass;
+        raised |= 1;
+    }
+    if (!(b->inertia > 0))
+        return raised;
+    principal_moments(I, lam, V);
+    if (lam[0] >= b->inertia && lam[1] >= b->inertia && lam[2] >= b->inertia)
+        return raised; /* left exactly as read */
+    for (k = 0; k < 3; k++)
+        if (lam[k] < b->inertia)
+            lam[k] = b->inertia;
+    {
+        static const int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+        for (i = 0; i < 6; i++) { /* I = V diag(lam) V^T */
+            double sum = 0.0;
+            for (j = 0; j < 3; j++)
+                sum += V[3 * row[i] + j] * lam[j] * V[3 * col[i] + j];
+            I[i] = sum;
+        }
+    }
+    return raised | 2;
+}
+
 /* ---- the model ---- */
 
 static tn_status add_joint(reader *r, tn_model *m, const ujoint *j, const ulink *u)
@@ -556,7 +637,8 @@ static tn_status build(reader *r, tn_model *m)
         int li = r->order[k], l, parent = -1;
         ulink *u = &r->link[li];
         const ujoint *j = u->joint >= 0 ? &r->joint[u->joint] : NULL;
-        double off[3] = {0, 0, 0}, com[3] = {0, 0, 0}, I[6];
+        double off[3] = {0, 0, 0}, com[3] = {0, 0, 0}, I[6], mass;
+        int raised;
         if (u->owner != li)
             continue;
         if (j) {
@@ -575,10 +657,15 @@ static tn_status build(reader *r, tn_model *m)
         I[3] = u->I[3] + u->mass * com[0] * com[1];
         I[4] = u->I[4] + u->mass * com[0] * com[2];
         I[5] = u->I[5] + u->mass * com[1] * com[2];
-        l = tn_model_add_link(m, u->name, parent, j ? j->name : NULL, off, u->mass, com, I,
+        mass = u->mass;
+        raised = apply_bounds(&r->bounds, &mass, I);
+        l = tn_model_add_link(m, u->name, parent, j ? j->name : NULL, off, mass, com, I,
                               r->err);
         if (l < 0)
             return tni_xml_error(&r->f, u->el, r->err, "%s", r->err ? r->err->message : "bad link");
+        r->info->bounded[l] = (unsigned char)raised;
+        r->info->bounded_mass += raised & 1;
+        r->info->bounded_inertia += (raised & 2) != 0;
         for (i = 0; i < r->ngeom; i++)
             if (r->geom[i].owner == li) {
                 const ugeom *g = &r->geom[i];
@@ -590,12 +677,19 @@ static tn_status build(reader *r, tn_model *m)
         if (j && (st = add_joint(r, m, j, u)))
             return st;
     }
-    if ((st = tn_model_finish(m, r->err)))
-        return tn_error_set(r->err, st, r->f.path, 0, 0, "%s", r->err ? r->err->message : "");
-    return TN_OK;
+    if ((st = tn_model_finish(m, r->err)) && r->err) {
+        /* the file's name before the model's reason (copied: the reason is in r->err), and for
+         * a singular mass matrix (massless links, as many robot files have) the remedy */
+        char why[sizeof r->err->message];
+        snprintf(why, sizeof why, "%s", r->err->message);
+        return tn_error_set(r->err, st, r->f.path, 0, 0, "%s%s", why,
+                            strstr(why, "mass matrix is singular") && !(r->bounds.mass > 0)
+                                ? " (tentou urdf --bound-mass KG --bound-inertia KGM2)" : "");
+    }
+    return st;
 }
 
-static void write_note(tn_urdf_import *in)
+static void write_note(tn_urdf_import *in, const tn_urdf_bounds *b)
 {
     int n = 0;
     n = snprintf(in->note, sizeof in->note, "%d fixed joint%s merged into %s parent%s",
@@ -613,13 +707,26 @@ static void write_note(tn_urdf_import *in)
                       "half spheres)", in->cylinders, in->cylinders == 1 ? "" : "s",
                       in->cylinders == 1 ? "" : "s");
     if (in->meshes > 0 && (size_t)n < sizeof in->note)
-        snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d mesh%s approximated by %s "
-                 "bounding box%s", in->meshes, in->meshes == 1 ? "" : "es",
-                 in->meshes == 1 ? "its" : "their", in->meshes == 1 ? "" : "es");
+        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; %d mesh%s approximated by "
+                      "%s bounding box%s", in->meshes, in->meshes == 1 ? "" : "es",
+                      in->meshes == 1 ? "its" : "their", in->meshes == 1 ? "" : "es");
+    if (in->bounded_mass > 0 && (size_t)n < sizeof in->note)
+        n += snprintf(in->note + n, sizeof in->note - (size_t)n, "; the mass of %d link%s raised "
+                      "to %g kg", in->bounded_mass, in->bounded_mass == 1 ? "" : "s", b->mass);
+    if (in->bounded_inertia > 0 && (size_t)n < sizeof in->note)
+        snprintf(in->note + n, sizeof in->note - (size_t)n, "; principal inertias of %d link%s "
+                 "raised to %g kg m^2", in->bounded_inertia, in->bounded_inertia == 1 ? "" : "s",
+                 b->inertia);
 }
 
 tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
                        tn_urdf_import *info, tn_error *err)
+{
+    return tn_urdf_load_bounded(m, path, ranges_path, NULL, info, err);
+}
+
+tn_status tn_urdf_load_bounded(tn_model *m, const char *path, const char *ranges_path,
+                               const tn_urdf_bounds *bounds, tn_urdf_import *info, tn_error *err)
 {
     reader r;
     tn_urdf_import scratch;
@@ -630,6 +737,16 @@ tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
     r.info = info ? info : &scratch;
     memset(r.info, 0, sizeof *r.info);
     tn_error_clear(err);
+    if (bounds) {
+        if (!(bounds->mass >= 0 && bounds->mass < HUGE_VAL) ||
+            !(bounds->inertia >= 0 && bounds->inertia < HUGE_VAL)) {
+            tn_model_init(m, "", 1);
+            return tn_error_set(err, TN_ERR_ARG, path, 0, 0, "bounds on mass %g kg and inertia "
+                                "%g kg m^2: each needs a finite value >= 0", bounds->mass,
+                                bounds->inertia);
+        }
+        r.bounds = *bounds;
+    }
     if (slash)
         snprintf(r.dir, sizeof r.dir, "%.*s", (int)(slash - path), path);
     else
@@ -640,7 +757,7 @@ tn_status tn_urdf_load(tn_model *m, const char *path, const char *ranges_path,
         goto done;
     if (ranges_path && (st = tn_model_apply_ranges(m, ranges_path, err)))
         goto done;
-    write_note(r.info);
+    write_note(r.info, &r.bounds);
 done:
     if (st)
         tn_model_init(m, "", 1);
