@@ -301,6 +301,23 @@ static void test_massless_links(void **state)
                                           &info, &err), TN_ERR_MODEL);
     assert_non_null(strstr(err.message, "about the axis of DOF 'wrist': the mass matrix is "
                                         "singular; give them mass and inertia"));
+    /* a thin rod turned off the axes: only its zero moment, about its length u, is raised,
+     * I = k (1 - u u^T) + b u u^T; the moments already above the bound stay */
+    {
+        const tn_urdf_bounds b = {0.0, 1e-4};
+        int l;
+        assert_int_equal(tn_urdf_load_bounded(&model, DIR "thin-rod.urdf", NULL, &b, &info,
+                                              &err), TN_OK);
+        l = tn_model_link_index(&model, "rod");
+        assert_int_equal(info.bounded[l], 2);
+        near(model.link_inertia[l][0], 0.005 + 0.5e-4);
+        near(model.link_inertia[l][1], 0.005 + 0.5e-4);
+        near(model.link_inertia[l][2], 0.01);
+        near(model.link_inertia[l][3], -0.005 + 0.5e-4);
+        near(model.link_inertia[l][4], 0.0);
+        near(model.link_inertia[l][5], 0.0);
+        near(model.link_mass[l], 1.0);
+    }
     /* bounds must be finite and not negative */
     {
         const tn_urdf_bounds bad = {-1.0, 0.0};
