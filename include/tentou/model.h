@@ -152,7 +152,10 @@ TN_API int tn_model_add_geom(tn_model *m, int link, tn_geom_type type, const dou
  * becomes that coordinate axis with its sign, any other a TN_AXIS_TILTED DOF of sign +1. */
 TN_API int tn_model_add_dof_along(tn_model *m, const char *name, tn_joint_type type,
                                   const double axis[3], const char *motion, tn_error *err);
-/* Validates m and derives the internal bodies and totals; call it once after building. */
+/* Validates m and derives the internal bodies and totals; call it once after building. A
+ * model whose mass matrix is singular at the zero pose (a link and those below it without mass
+ * or without inertia about a DOF's axis, as a robot file's dummy links often are) is refused
+ * (TN_ERR_MODEL), naming the first DOF whose Cholesky pivot, root first, vanishes and why. */
 TN_API tn_status tn_model_finish(tn_model *m, tn_error *err);
 
 /* What one unit of DOF dof's value in a file is in the model's units: pi / 180 for a
