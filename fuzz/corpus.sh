@@ -1,7 +1,8 @@
 #!/bin/sh
 # Lays out the seed corpus of every fuzz target under OUT/NAME, from the project's own files:
 #   sh fuzz/corpus.sh BIN OUT      (BIN: the folder of the built targets)
-# The YAML targets take models/ and test/data/, the Collada one test/data/mesh/; the others
+# The YAML targets take models/ and test/data/, the Collada one test/data/mesh/, the URDF one
+# test/data/urdf/, the study one models/studies/ and test/data/study/; the others
 # fuzz/seeds/NAME (hand-made sessions, requests and frames, the first rows of a fall's
 # trajectory); the JSON target one message a file from the rosbridge sessions; the checkpoint seed is written by its own target
 # (TN_FUZZ_SEED), as only a GA of the target's problem makes a checkpoint it accepts.
@@ -10,7 +11,7 @@ BIN=$1
 OUT=$2
 rm -rf "$OUT"
 mkdir -p "$OUT"
-for n in body ranges scenario keyframe ga_settings trajectory checkpoint json ws http rosbridge server collada; do
+for n in body ranges scenario keyframe ga_settings trajectory checkpoint json ws http rosbridge server collada study urdf; do
     mkdir -p "$OUT/$n"
 done
 for f in models/humanoid.yaml test/data/*.yaml; do
@@ -18,6 +19,11 @@ for f in models/humanoid.yaml test/data/*.yaml; do
 done
 cp models/ranges/*.yaml "$OUT/ranges/"
 cp test/data/mesh/*.dae "$OUT/collada/"
+cp test/data/urdf/*.urdf "$OUT/urdf/"
+cp models/studies/*.yaml "$OUT/study/"
+for f in test/data/study/*.yaml; do # their paths from test/data/study/ to models/, made ../
+    sed 's|\.\./\.\./\.\./models/|../|g' "$f" >"$OUT/study/$(basename "$f")"
+done
 cp models/scenarios/*.yaml "$OUT/scenario/"
 for f in test/data/scenario/*.yaml; do
     case $f in */keyframe-*) cp "$f" "$OUT/keyframe/" ;; *) cp "$f" "$OUT/scenario/" ;; esac

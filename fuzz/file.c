@@ -1,8 +1,10 @@
 /* The scratch folder and input files of fuzz.h. */
-#define _XOPEN_SOURCE 700 /* realpath */
+#define _XOPEN_SOURCE 700 /* realpath, nftw */
 #include "fuzz.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <ftw.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,19 +15,18 @@
 static char dir[64];
 static char path[sizeof dir + 64];
 
+static int remove_entry(const char *p, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb;
+    (void)flag;
+    (void)ftw;
+    return remove(p);
+}
+
+/* the links are removed, never followed (FTW_PHYS) */
 static void remove_workdir(void)
 {
-    static const char *const names[] = {"humanoid.yaml", "ranges", "input.yaml", "input.csv",
-                                        "input.ckpt", "input.dae", "scenarios/input.yaml",
-                                        "scenarios", NULL};
-    char p[sizeof path];
-    int i;
-    for (i = 0; names[i]; i++) {
-        snprintf(p, sizeof p, "%s/%s", dir, names[i]);
-        if (unlink(p))
-            rmdir(p);
-    }
-    rmdir(dir);
+    nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
 static int link_model(const char *what, const char *as)
@@ -39,9 +40,33 @@ static int link_model(const char *what, const char *as)
     return symlink(target, p);
 }
 
-const char *tnf_workdir(void)
+static int make_dir(const char *name)
 {
     char p[sizeof path];
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    return mkdir(p, 0700);
+}
+
+/* models/scenarios/ file by file into scenarios/, where a study's "../scenarios/..." looks */
+static int link_scenarios(void)
+{
+    char what[sizeof path], as[sizeof path];
+    struct dirent *e;
+    DIR *d = opendir("models/scenarios");
+    int bad = !d;
+    while (!bad && (e = readdir(d)))
+        if (e->d_name[0] != '.' && strlen(e->d_name) < 40) {
+            snprintf(what, sizeof what, "models/scenarios/%s", e->d_name);
+            snprintf(as, sizeof as, "scenarios/%s", e->d_name);
+            bad = link_model(what, as) != 0;
+        }
+    if (d)
+        closedir(d);
+    return bad;
+}
+
+const char *tnf_workdir(void)
+{
     if (dir[0])
         return dir;
     /* memory-backed when there is one: rewriting a file on a disk's file system can cost a
@@ -53,9 +78,10 @@ const char *tnf_workdir(void)
         exit(1);
     }
     atexit(remove_workdir);
-    snprintf(p, sizeof p, "%s/scenarios", dir);
-    if (mkdir(p, 0700) || link_model("models/humanoid.yaml", "humanoid.yaml") ||
-        link_model("models/ranges", "ranges"))
+    if (make_dir("scenarios") || make_dir("studies") || make_dir("urdf") ||
+        link_model("models/humanoid.yaml", "humanoid.yaml") ||
+        link_model("models/ranges", "ranges") || link_model("test/data/mesh", "mesh") ||
+        link_model("test/data/urdf/cube.stl", "urdf/cube.stl") || link_scenarios())
         exit(1);
     return dir;
 }

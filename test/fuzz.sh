@@ -14,6 +14,8 @@ dict() {
     trajectory) echo fuzz/csv.dict ;;
     checkpoint) echo fuzz/checkpoint.dict ;;
     collada) echo fuzz/collada.dict ;;
+    study) echo fuzz/study.dict ;;
+    urdf) echo fuzz/urdf.dict ;;
     json | rosbridge) echo fuzz/json.dict ;;
     http | server) echo fuzz/http.dict ;;
     *) echo fuzz/ws.dict ;;

@@ -1,7 +1,8 @@
 /* tn_model_finish refuses a model whose mass matrix is singular at the zero pose (where the
  * articulated-body algorithm would divide by zero), naming the first DOF whose pivot vanishes
  * and why: a massless joint centre inside a multi-DOF joint, a massless slide, two DOFs that
- * move a point mass along one line, a floating root with no inertia; a near miss is kept. */
+ * move a point mass along one line, a floating root with no inertia, an inertia without mass;
+ * a near miss is kept. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -87,6 +88,21 @@ static void test_floating_point_mass(void **state)
             "pose: the mass matrix is singular");
 }
 
+/* An inertia without mass (a URDF may say so): refused, as no rigid body has one and the
+ * dynamics take a massless link as empty (the fuzzer found it accepted, with infinite qacc). */
+static void test_inertia_without_mass(void **state)
+{
+    const double y[3] = {0, 1, 0};
+    (void)state;
+    tn_model_init(&model, "arm", 1);
+    tn_model_add_link(&model, "base", -1, NULL, zero, 1.0, zero, ball, NULL);
+    tn_model_add_link(&model, "arm", 0, "hinge", zero, 0.0, zero, ball, NULL);
+    tn_model_add_dof_along(&model, "hinge", TN_JOINT_REVOLUTE, y, "flexion", NULL);
+    refused("link 'arm' has an inertia but no mass: give it mass or no inertia");
+    model.link_mass[1] = 0.5;
+    assert_int_equal(tn_model_finish(&model, NULL), TN_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -94,6 +110,7 @@ int main(void)
         cmocka_unit_test(test_massless_slide),
         cmocka_unit_test(test_dofs_together),
         cmocka_unit_test(test_floating_point_mass),
+        cmocka_unit_test(test_inertia_without_mass),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

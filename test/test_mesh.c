@@ -197,6 +197,8 @@ static void test_bad_files(void **state)
     expect(DIR "bad-count.dae", TN_ERR_SCHEMA, 8, 11, "count=\"7\"> holds 6 numbers");
     expect(DIR "bad-url.dae", TN_ERR_SCHEMA, 19, 9, "no such <geometry>");
     expect(DIR "bad-index.dae", TN_ERR_SCHEMA, 12, 80, "vertex index 2: the mesh has 2");
+    expect(DIR "bad-index-huge.dae", TN_ERR_SCHEMA, 12, 80,
+           "vertex index 1111111111111111111111111111: the mesh has 2");
     expect(DIR "bad-up-axis.dae", TN_ERR_SCHEMA, 3, 27, "expected X_UP, Y_UP or Z_UP");
     expect(DIR "bad-rotate.dae", TN_ERR_SCHEMA, 18, 20, "<rotate> holds 3 numbers, not 4");
     expect(DIR "bad-lookat.dae", TN_ERR_SCHEMA, 18, 20, "<lookat> is not read");

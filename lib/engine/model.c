@@ -402,6 +402,12 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             I[1] + I[2] < I[0] * (1 - 1e-12) || I[0] + I[2] < I[1] * (1 - 1e-12))
             return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0,
                                 "link '%s' has a non-physical inertia", m->link_name[l]);
+        /* inertia is a sum of r^2 dm, so none without mass; the dynamics take a massless link
+         * as empty, and its inertia would hide a singular mass matrix from the check below */
+        if (!(m->link_mass[l] > 0) && (I[0] != 0 || I[1] != 0 || I[2] != 0 || I[3] != 0 ||
+                                       I[4] != 0 || I[5] != 0))
+            return tn_error_set(err, TN_ERR_MODEL, NULL, 0, 0, "link '%s' has an inertia but "
+                                "no mass: give it mass or no inertia", m->link_name[l]);
         m->total_mass += m->link_mass[l];
     }
     for (j = 0; j < m->ndof; j++) {

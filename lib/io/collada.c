@@ -299,7 +299,7 @@ static void fold_vertex(reader *r)
 static void mark_vertex(tni_xstream *s, reader *r, double x)
 {
     geometry *g = (geometry *)r->geometries.item + r->geometry;
-    long j = (long)x, byte;
+    long j, byte;
     if (x != floor(x) || x < 0 || x >= (double)r->prim_limit) {
         tni_xml_stream_fail(s, r->token_at.line, r->token_at.column, TN_ERR_SCHEMA,
                             "vertex index %s: the mesh has %ld vertices", r->token,
@@ -314,6 +314,7 @@ static void mark_vertex(tni_xstream *s, reader *r, double x)
                             "vertices", r->token);
         return;
     }
+    j = (long)x; /* only now: an index past every long would not convert */
     byte = j >> 3;
     if (byte >= g->used_bytes) {
         long size = byte + 1 > 2 * g->used_bytes ? byte + 1 : 2 * g->used_bytes;
