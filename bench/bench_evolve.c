@@ -14,9 +14,12 @@
  * compare equal work on the same machine moment.
  *
  * The whole experiment (skipped with --quick): both groups, population 30, 500 generations,
- * seed 1, as `make paper` runs them -- both groups at once, one GA per core, each on one
- * thread (no barrier between the cores at every generation), on the path tentou evolve takes
- * (printed). Its wall time is the target's number (<= 60 s on 2 cores). */
+ * seed 1, twice: as `make paper` runs them -- both groups at once, one GA per core, each on
+ * one thread (no barrier between the cores at every generation), on the path tentou evolve
+ * takes (printed) -- and with both GAs' evaluations on one set of lanes of 2 workers
+ * (tn_fitness_shared), so that neither a group that finishes first nor a generation's end
+ * idles a core. Its wall time is the target's number (<= 60 s on 2 cores); both ways must
+ * evolve the same best D. */
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,6 +44,42 @@ static int count_inherited(const tn_ga_progress *p, void *user)
     return 0;
 }
 
+/* seconds of the GA run of problem pb with p, -1 if it failed; the evaluations, of them the
+ * inherited ones (may be NULL), and the best D */
+static double evolve(const tn_ga_problem *pb, const tn_ga_params *p, long *evals,
+                     long *inherited, double *best)
+{
+    tn_ga_run_opts o;
+    tn_ga *ga;
+    double t0, t = -1.0;
+    long kept = 0;
+    if (tn_ga_new(&ga, pb, p, NULL) != TN_OK)
+        return -1.0;
+    memset(&o, 0, sizeof o);
+    o.callback = count_inherited;
+    o.callback_user = &kept;
+    t0 = now_s();
+    if (tn_ga_run(ga, &o, NULL) == TN_OK) {
+        t = now_s() - t0;
+        *evals = tn_ga_evaluations(ga);
+        if (inherited)
+            *inherited = kept;
+        if (best)
+            *best = tn_ga_best(ga, NULL);
+    }
+    tn_ga_free(ga);
+    return t;
+}
+
+static void ga_params(int pop, int gens, int threads, tn_ga_params *p)
+{
+    tn_ga_params_default(p);
+    p->population = pop;
+    p->generations = gens;
+    p->seed = 1;
+    p->threads = threads;
+}
+
 /* seconds of a GA run of pop x gens on `threads` workers, at most `lanes` side by side,
  * handing a generation's last episodes to narrower lanes or not (narrow); the evaluations, of
  * them the inherited ones (may be NULL), and the best D */
@@ -50,38 +89,14 @@ static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int 
     tn_fitness *f;
     tn_ga_problem pb;
     tn_ga_params p;
-    tn_ga_run_opts o;
-    tn_ga *ga;
-    tn_error err;
-    double t0, t = -1.0;
-    long kept = 0;
-    tn_ga_params_default(&p);
-    p.population = pop;
-    p.generations = gens;
-    p.seed = 1;
-    p.threads = threads;
-    if (tn_fitness_new(&f, sc, threads, &err) != TN_OK)
+    double t = -1.0;
+    ga_params(pop, gens, threads, &p);
+    if (tn_fitness_new(&f, sc, threads, NULL) != TN_OK)
         return -1.0;
-    if (tn_fitness_use_lanes(f, lanes, &err) != TN_OK) {
-        tn_fitness_free(f);
-        return -1.0;
-    }
-    tn_fitness_narrow_tail(f, narrow);
-    tn_fitness_problem(f, &p, &pb);
-    if (tn_ga_new(&ga, &pb, &p, &err) == TN_OK) {
-        memset(&o, 0, sizeof o);
-        o.callback = count_inherited;
-        o.callback_user = &kept;
-        t0 = now_s();
-        if (tn_ga_run(ga, &o, &err) == TN_OK) {
-            t = now_s() - t0;
-            *evals = tn_ga_evaluations(ga);
-            if (inherited)
-                *inherited = kept;
-            if (best)
-                *best = tn_ga_best(ga, NULL);
-        }
-        tn_ga_free(ga);
+    if (tn_fitness_use_lanes(f, lanes, NULL) == TN_OK) {
+        tn_fitness_narrow_tail(f, narrow);
+        tn_fitness_problem(f, &p, &pb);
+        t = evolve(&pb, &p, evals, inherited, best);
     }
     tn_fitness_free(f);
     return t;
@@ -89,6 +104,8 @@ static double run_ga(const tn_scenario *sc, int pop, int gens, int threads, int 
 
 typedef struct group_run {
     const tn_scenario *sc;
+    tn_fitness_shared *shared; /* NULL: a GA of its own on one thread */
+    int k;                     /* its scenario in shared */
     double seconds, best;
     long evals, inherited;
 } group_run;
@@ -96,8 +113,40 @@ typedef struct group_run {
 static void *full_run(void *arg)
 {
     group_run *g = arg;
-    g->seconds = run_ga(g->sc, 30, 500, 1, 8, 1, &g->evals, &g->inherited, &g->best);
+    tn_ga_problem pb;
+    tn_ga_params p;
+    if (!g->shared) {
+        g->seconds = run_ga(g->sc, 30, 500, 1, 8, 1, &g->evals, &g->inherited, &g->best);
+        return NULL;
+    }
+    ga_params(30, 500, 1, &p);
+    if (tn_fitness_shared_problem(g->shared, g->k, &p, &pb, NULL) == TN_OK)
+        g->seconds = evolve(&pb, &p, &g->evals, &g->inherited, &g->best);
     return NULL;
+}
+
+/* The paper's whole experiment: both groups at once, each GA on a core of its own (shared
+ * NULL) or both on shared's workers; its wall time, -1 if a run failed, the runs in g. */
+static double experiment(const tn_scenario *sc, tn_fitness_shared *shared, group_run g[2])
+{
+    pthread_t th[2];
+    double t0 = now_s();
+    int i;
+    for (i = 0; i < 2; i++) {
+        g[i].sc = &sc[i];
+        g[i].shared = shared;
+        g[i].k = i;
+        g[i].seconds = -1.0;
+        if (pthread_create(&th[i], NULL, full_run, &g[i]) != 0)
+            return -1.0;
+    }
+    for (i = 0; i < 2; i++)
+        pthread_join(th[i], NULL);
+    t0 = now_s() - t0;
+    for (i = 0; i < 2; i++)
+        if (!(g[i].seconds > 0.0))
+            return -1.0;
+    return t0;
 }
 
 static double median3(double *x)
@@ -114,7 +163,7 @@ int main(int argc, char **argv)
     /* the configurations: at most this many side by side, on threads, handing over or not */
     static const int most[CONFIGS] = {8, 8, 4, 1, 8}, threads[CONFIGS] = {1, 1, 1, 1, 2};
     static const int narrow[CONFIGS] = {1, 0, 1, 1, 1};
-    double secs[CONFIGS][ROUNDS], rate[CONFIGS], t0;
+    double secs[CONFIGS][ROUNDS], rate[CONFIGS];
     tn_error err;
     char buf[600], path[CONFIGS][120];
     int i, r, c, quick = 0, npos = 0, width[CONFIGS];
@@ -177,33 +226,43 @@ int main(int argc, char **argv)
            rate[4] / rate[0], sysconf(_SC_NPROCESSORS_ONLN));
     if (quick)
         return 0;
-    {
-        group_run g[2];
-        pthread_t th[2];
-        for (i = 0; i < 2; i++) {
-            g[i].sc = &sc[i];
-            g[i].seconds = -1.0;
+    { /* a GA per core, then both on one set of lanes of 2 workers, in the same command */
+        const tn_scenario *both[2] = {&sc[0], &sc[1]};
+        tn_fitness_shared *shared;
+        group_run g[2][2];
+        double wall[2];
+        int s;
+        if (tn_fitness_shared_new(&shared, both, 2, 2, 8, &err) != TN_OK) {
+            tn_error_format(&err, buf, sizeof buf);
+            fprintf(stderr, "bench_evolve: %s\n", buf);
+            return 1;
         }
-        t0 = now_s();
-        for (i = 0; i < 2; i++)
-            if (pthread_create(&th[i], NULL, full_run, &g[i]) != 0)
-                return 1;
-        for (i = 0; i < 2; i++)
-            pthread_join(th[i], NULL);
-        t0 = now_s() - t0;
-        for (i = 0; i < 2; i++) {
-            if (!(g[i].seconds > 0.0)) {
+        for (s = 0; s < 2; s++)
+            if (!((wall[s] = experiment(sc, s ? shared : NULL, g[s])) > 0.0)) {
                 fprintf(stderr, "bench_evolve: the full run failed\n");
                 return 1;
             }
-            printf("evolve: full run 30 x 500, %-27s %8.1f s  (%ld evaluations, %ld of them "
-                   "children that took a parent's D; %.1f eval/s, best D %.1f)\n", ranges[i],
-                   g[i].seconds, g[i].evals, g[i].inherited, (double)g[i].evals / g[i].seconds,
-                   g[i].best);
-        }
-        printf("evolve: %-38s %8.1f s = %.2f min  (both groups at once, a core each, GA "
-               "evaluations: %s; target <= 60 s)\n", "the paper's whole experiment, seed 1", t0,
-               t0 / 60.0, path[0]);
+        for (s = 0; s < 2; s++)
+            for (i = 0; i < 2; i++)
+                printf("evolve: full run 30 x 500, %-27s %8.1f s  (%s; %ld evaluations, %ld of "
+                       "them children that took a parent's D; %.1f eval/s, best D %.1f)\n",
+                       ranges[i], g[s][i].seconds, s ? "one set of lanes" : "a core each",
+                       g[s][i].evals, g[s][i].inherited,
+                       (double)g[s][i].evals / g[s][i].seconds, g[s][i].best);
+        printf("evolve: %-38s %8.1f s = %.2f min  (both groups at once, a GA per core, GA "
+               "evaluations: %s)\n", "the paper's whole experiment, seed 1", wall[0],
+               wall[0] / 60.0, path[0]);
+        printf("evolve: %-38s %8.1f s = %.2f min  (both GAs on one set of lanes, 2 workers: "
+               "%s; %.3f x the GA per core; target <= 60 s)\n",
+               "the paper's whole experiment, seed 1", wall[1], wall[1] / 60.0,
+               tn_fitness_shared_path(shared), wall[1] / wall[0]);
+        for (i = 0; i < 2; i++)
+            if (g[0][i].best != g[1][i].best || g[0][i].evals != g[1][i].evals) {
+                fprintf(stderr, "bench_evolve: %s: the shared lanes evolved another best D\n",
+                        ranges[i]);
+                return 1;
+            }
+        tn_fitness_shared_free(shared);
     }
     return 0;
 }

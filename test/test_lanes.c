@@ -12,6 +12,7 @@
 #include "tentou.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -356,6 +357,132 @@ static void tail_same_evolution(void **ctx)
            narrowed);
 }
 
+/* ---- several GAs on one set of lanes (tn_fitness_shared) ---- */
+
+typedef struct shared_run {
+    tn_fitness_shared *f;
+    int k;
+    ga_rows rows;
+    tn_status st;
+} shared_run;
+
+/* keep_row for a GA in a thread of its own, where cmocka cannot fail: a fifth row stops it */
+static int keep_row_quietly(const tn_ga_progress *p, void *user)
+{
+    ga_rows *r = user;
+    return r->n >= 4 || keep_row(p, user);
+}
+
+/* the evolution of tail_same_evolution for group k, its evaluations on f's workers */
+static void *shared_evolution(void *arg)
+{
+    shared_run *r = arg;
+    tn_ga_problem pb;
+    tn_ga_params p;
+    tn_ga_run_opts o;
+    tn_ga_params_default(&p);
+    p.population = 10;
+    p.generations = 2;
+    p.seed = 5;
+    p.threads = 1;
+    memset(&r->rows, 0, sizeof r->rows);
+    memset(&o, 0, sizeof o);
+    o.callback = keep_row_quietly;
+    o.callback_user = &r->rows;
+    if ((r->st = tn_fitness_shared_problem(r->f, r->k, &p, &pb, NULL)) == TN_OK &&
+        (r->st = tn_ga_new(&r->rows.ga, &pb, &p, NULL)) == TN_OK) {
+        r->st = tn_ga_run(r->rows.ga, &o, NULL);
+        tn_ga_free(r->rows.ga);
+    }
+    return NULL;
+}
+
+/* the same evolution of sc alone, on a plain evaluator */
+static void alone_evolution(const tn_scenario *sc, ga_rows *rows)
+{
+    tn_fitness *f;
+    tn_ga_problem pb;
+    tn_ga_params p;
+    tn_ga_run_opts o;
+    tn_ga_params_default(&p);
+    p.population = 10;
+    p.generations = 2;
+    p.seed = 5;
+    assert_int_equal(tn_fitness_new(&f, sc, 1, NULL), TN_OK);
+    tn_fitness_problem(f, &p, &pb);
+    memset(rows, 0, sizeof *rows);
+    assert_int_equal(tn_ga_new(&rows->ga, &pb, &p, NULL), TN_OK);
+    memset(&o, 0, sizeof o);
+    o.callback = keep_row;
+    o.callback_user = rows;
+    assert_int_equal(tn_ga_run(rows->ga, &o, NULL), TN_OK);
+    assert_int_equal(rows->n, 3);
+    tn_ga_free(rows->ga);
+    tn_fitness_free(f);
+}
+
+/* Both groups' evolutions at once on one set of lanes (2 workers, every width the processor
+ * has), the reflex 50 ms after the push so that the stance held before it counts too: each
+ * generation's row and every fitness the bits of the group's evolution alone, so each lane
+ * ran with its own group's ranges, stance and start (the groups' rows differ). */
+static void shared_same_evolution(void **ctx)
+{
+    static tn_scenario group[2];
+    const tn_scenario *both[2] = {&group[0], &group[1]};
+    static ga_rows alone[2];
+    int w[3], nw = widths(w), i, k;
+    (void)ctx;
+    group[0] = elderly;
+    group[1] = adult;
+    for (k = 0; k < 2; k++) {
+        group[k].control.onset = 0.05;
+        alone_evolution(&group[k], &alone[k]);
+    }
+    assert_true(memcmp(group[0].control.stand_target, group[1].control.stand_target,
+                       sizeof group[0].control.stand_target) != 0);
+    assert_true(memcmp(alone[0].fit, alone[1].fit, sizeof alone[0].fit) != 0);
+    for (i = 0; i < nw; i++) {
+        static shared_run run[2];
+        pthread_t th[2];
+        tn_fitness_shared *f;
+        assert_int_equal(tn_fitness_shared_new(&f, both, 2, 2, w[i], NULL), TN_OK);
+        for (k = 0; k < 2; k++) {
+            run[k].f = f;
+            run[k].k = k;
+            assert_int_equal(pthread_create(&th[k], NULL, shared_evolution, &run[k]), 0);
+        }
+        for (k = 0; k < 2; k++)
+            assert_int_equal(pthread_join(th[k], NULL), 0);
+        printf("    both groups on one set of %s: the generations of each alone\n",
+               tn_fitness_shared_path(f));
+        tn_fitness_shared_free(f);
+        for (k = 0; k < 2; k++) {
+            assert_int_equal(run[k].st, TN_OK);
+            assert_int_equal(run[k].rows.n, 3);
+            assert_memory_equal(run[k].rows.row, alone[k].row, sizeof alone[k].row);
+            assert_memory_equal(run[k].rows.fit, alone[k].fit, sizeof alone[k].fit);
+        }
+    }
+}
+
+/* Scenarios that differ in more than ranges and start do not share lanes: a longer step, a
+ * round body. */
+static void shared_refuses_other_scenarios(void **ctx)
+{
+    const tn_scenario *step[2] = {&elderly, &coarse}, *body[2] = {&elderly, &round_body};
+    tn_fitness_shared *f = NULL;
+    tn_error err;
+    char buf[600];
+    (void)ctx;
+    assert_int_equal(tn_fitness_shared_new(&f, step, 2, 1, 8, &err), TN_ERR_ARG);
+    assert_null(f);
+    tn_error_format(&err, buf, sizeof buf);
+    assert_non_null(strstr(buf, "scenario 2 differs from scenario 1"));
+    assert_int_equal(tn_fitness_shared_new(&f, body, 2, 1, 8, &err), TN_ERR_ARG);
+    assert_int_equal(tn_fitness_shared_new(&f, step, 2, 0, 8, &err), TN_ERR_ARG);
+    assert_int_equal(tn_fitness_shared_new(&f, step, 0, 1, 8, &err), TN_ERR_ARG);
+}
+
 /* ---- prismatic DOFs: the humanoid with a slide at each elbow ---- */
 
 /* Edits of a file copied line by line: a line equal to edit[0] becomes edit[1]. The slides
@@ -534,6 +661,8 @@ int main(void)
         cmocka_unit_test(ga_paths_identical),
         cmocka_unit_test(tail_hand_over),
         cmocka_unit_test(tail_same_evolution),
+        cmocka_unit_test(shared_same_evolution),
+        cmocka_unit_test(shared_refuses_other_scenarios),
         cmocka_unit_test(prismatic),
         cmocka_unit_test(tilted),
     };

@@ -88,6 +88,37 @@ TN_API void tn_fitness_problem(const tn_fitness *f, const tn_ga_params *p, tn_ga
  * threads). Paths are left out, so a run may be resumed from another working folder. */
 TN_API uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params *p);
 
+/* ---- several GAs on one set of lanes ----
+ * The paper evolves each age group's reflex in a GA of its own. Run side by side, a GA per
+ * core, the group whose falls end sooner finishes first and its core idles, and each
+ * generation ends with lanes emptying while its last falls run. A shared evaluator serves
+ * several GAs -- each run by tn_ga_run in a thread of the caller's, with threads 1 -- from
+ * one set of workers: a lane whose fall ends takes the next genome of whichever GA has one
+ * waiting (the GA with the fewest generations evaluated first), so every lane stays busy
+ * until the last GA's last generation. The scenarios may differ only in their range tables
+ * (an age group's movable ranges and stance) and so in their settled start; each lane
+ * carries its own. Every fitness
+ * is bit-identical to tn_fitness_eval's for its scenario, so each GA's results are those of
+ * the GA run alone. */
+typedef struct tn_fitness_shared tn_fitness_shared; /* opaque */
+#define TN_FITNESS_SHARED_MAX 16 /* GAs one evaluator serves */
+
+/* Creates an evaluator for the n scenarios sc[0..n-1] (borrowed; they must outlive it) with
+ * `workers` (>= 1) threads of its own, each running at most `most` falls side by side (8: the
+ * widest the processor has; 1: one by one). Fails, naming the scenario, when one differs from
+ * sc[0] in more than its range table. *out is owned by the caller. */
+TN_API tn_status tn_fitness_shared_new(tn_fitness_shared **out, const tn_scenario *const *sc,
+                                       int n, int workers, int most, tn_error *err);
+/* Joins the workers and frees f (f may be NULL); no GA may be running on it. */
+TN_API void tn_fitness_shared_free(tn_fitness_shared *f);
+/* Fills the GA problem of scenario k as tn_fitness_problem does for it alone (bounds, initial
+ * centre, fingerprint: a checkpoint of either resumes with the other), its evaluations going
+ * to f's workers. The GA's own threads only wait: run it with threads 1. */
+TN_API tn_status tn_fitness_shared_problem(tn_fitness_shared *f, int k, const tn_ga_params *p,
+                                           tn_ga_problem *pb, tn_error *err);
+/* What runs, in words: tn_fitness_path's words for the workers' lanes. */
+TN_API const char *tn_fitness_shared_path(const tn_fitness_shared *f);
+
 /* Reads GA parameters from a YAML file over *p (keys absent keep their value): population,
  * generations, tournament, crossover (sbx | blx), sbx_eta, blx_alpha, crossover_prob,
  * mutation_eta, mutation_prob, elites, seed, threads, init_spread. Unknown keys and bad values are errors

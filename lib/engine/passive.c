@@ -7,13 +7,14 @@
 
 void tn_passive_torques(const tn_model *m, const tn_state *s, double *tau)
 {
-    tw_passive(m, s->q, s->v, tau);
+    tw_passive(m, s, tau);
 }
 
 void tn_control_torques(const tn_model *m, const tn_state *s, const tn_control *c, double t,
                         double *tau)
 {
-    tw_control(m, c, s->q, s->v, t, tw_all(c->onset), c->kp, c->target, tau);
+    tw_control(m, c, s->q, s->v, t, tw_all(c->onset), c->stand_target, c->kp, c->target,
+               tau);
 }
 
 void tn_control_hold(const tn_model *m, tn_control *c, double kp, double kv)

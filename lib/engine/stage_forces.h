@@ -17,15 +17,26 @@
 #include "tentou/dynamics.h"
 #include "stage_kinematics.h"
 
-/* Joint friction inside the range, a restoring spring-damper past a limit; root entries 0. */
-static inline void tw_passive(const tn_model *m, const tw *q, const tw *v, tw *tau)
+/* DOF j's movable range, side 0 (min) or 1 (max): the model's, or a lane's own where the
+ * state carries each lane's (the lanes' state defines TW_LANE_RANGES: GAs of several age
+ * groups share the lanes, lib/evolve/fitness_shared.c) */
+#ifdef TW_LANE_RANGES
+#define TW_RANGE(s, m, j, side) ((s)->range[j][side])
+#else
+#define TW_RANGE(s, m, j, side) tw_all((m)->dof_range[j][side])
+#endif
+
+/* Joint friction inside the range, a restoring spring-damper past a limit, at s's q and v;
+ * root entries 0. */
+static inline void tw_passive(const tn_model *m, const TW_STATE *s, tw *tau)
 {
     int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
+    const tw *q = s->q, *v = s->v;
     for (j = 0; j < rv; j++)
         tau[j] = tw_all(0.0);
     for (j = 0; j < m->ndof; j++) {
         tw qj = q[rq + j], qd = v[rv + j], t = -m->dof_damping[j] * qd;
-        tw lo = tw_all(m->dof_range[j][0]), hi = tw_all(m->dof_range[j][1]);
+        tw lo = TW_RANGE(s, m, j, 0), hi = TW_RANGE(s, m, j, 1);
         tw_mask below = TW_LT(qj, lo), above = TW_GT(qj, hi) & tw_not(below);
         /* each side computed only where some lane needs it (with one lane: a plain branch) */
         if (tw_any(below)) {
@@ -41,11 +52,12 @@ static inline void tw_passive(const tn_model *m, const tw *q, const tw *v, tw *t
 }
 
 /* PD torques of control c at time t toward targets with gains kp (a state's own: the genome's
- * part of the control), or the standing hold before the onset (c's, or a lane's own: onset);
- * bounded by the torque limit.
+ * part of the control), or the standing hold of the stance `stand` before the onset (c's, or
+ * a lane's own: stand, onset); bounded by the torque limit.
  * Root entries 0. */
 static inline void tw_control(const tn_model *m, const tn_control *c, const tw *q, const tw *v,
-                              tw t, tw onset, const tw *kp, const tw *target, tw *tau)
+                              tw t, tw onset, const tw *stand, const tw *kp, const tw *target,
+                              tw *tau)
 {
     int rq = m->floating ? 7 : 0, rv = m->floating ? 6 : 0, j;
     tw_mask react = TW_GE(t, onset);
@@ -59,7 +71,7 @@ static inline void tw_control(const tn_model *m, const tn_control *c, const tw *
         if (reacting)
             reflex = kp[j] * (target[j] - qj) + c->kv[j] * (tw_all(c->target_vel[j]) - qd);
         if (holding)
-            hold = c->stand_kp[j] * (c->stand_target[j] - qj) - c->stand_kv[j] * qd;
+            hold = c->stand_kp[j] * (stand[j] - qj) - c->stand_kv[j] * qd;
         f = tw_sel(react, reflex, hold);
         if (m->dof_torque_limit[j] > 0)
             f = tw_sel(TW_GT(f, lim), lim, tw_sel(TW_LT(f, -lim), -lim, f));
@@ -424,7 +436,7 @@ static inline void tw_contact_commit(const tn_model *m, TW_STATE *s)
 
 /* Push p (input entry i) as evaluated at step size h: the window [from, until) its step's
  * start must lie in, its point (link frame) and force. A state may carry each lane's own
- * pushes and onset (the lanes' state, lib/sim/lanes_run.h, defines TW_LANE_INPUT): the
+ * pushes, onset and stance (the lanes' state, lib/sim/lanes_run.h, defines TW_LANE_INPUT): the
  * input's pushes then give only their links. */
 TW_INLINE void tw_push_of(const TW_STATE *s, int i, const tn_push *p, double h, tw *from,
                           tw *until, tw point[3], tw force[3])
@@ -448,8 +460,10 @@ TW_INLINE void tw_push_of(const TW_STATE *s, int i, const tn_push *p, double h, 
 
 #ifdef TW_LANE_INPUT
 #define TW_ONSET(s, c) ((s)->onset)
+#define TW_STAND(s, c) ((s)->stand_target)
 #else
 #define TW_ONSET(s, c) tw_all((c)->onset)
+#define TW_STAND(s, c) ((c)->stand_target)
 #endif
 
 /* Every force of one evaluation into s->qfrc and s->xfrc, for input in (may be NULL) with the
@@ -462,7 +476,7 @@ static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, 
     for (i = 0; i < m->nlink; i++)
         for (j = 0; j < 6; j++)
             s->xfrc[i][j] = tw_all(0.0);
-    tw_passive(m, s->q, s->v, s->qfrc_passive);
+    tw_passive(m, s, s->qfrc_passive);
     for (i = 0; i < nv; i++)
         s->qfrc[i] = s->qfrc_passive[i];
 #ifdef TW_CONTACT_REUSE
@@ -509,8 +523,8 @@ static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, 
         linked = 1;
     }
     if (in->control) {
-        tw_control(m, in->control, s->q, s->v, s->time, TW_ONSET(s, in->control), kp, target,
-                   s->qfrc_control);
+        tw_control(m, in->control, s->q, s->v, s->time, TW_ONSET(s, in->control),
+                   TW_STAND(s, in->control), kp, target, s->qfrc_control);
         for (i = 0; i < nv; i++)
             s->qfrc[i] += s->qfrc_control[i];
     }

@@ -249,7 +249,7 @@ void tn_fitness_eval_many(tn_fitness *f, const double *genes, int n, double *out
             out[i] = INFINITY;
     } else if (f->width > 1) {
         genome_list list = {genes, n, f->ngene, 0, out};
-        tnl_source src = {list_take, list_put, &list, NULL};
+        tnl_source src = {list_take, list_put, &list, NULL, NULL, NULL};
         tni_lanes_run(f->width, f->sc, f->lanes[worker], &src);
     } else {
         for (i = 0; i < n; i++)
@@ -281,7 +281,7 @@ static void fitness_many(tn_ga_queue *q, void *user, int worker)
     tn_fitness *f = user;
     double genes[2 * TN_MAX_DOFS];
     int ticket;
-    tnl_source src = {queue_take, queue_put, q, NULL};
+    tnl_source src = {queue_take, queue_put, q, NULL, NULL, NULL};
     if (worker >= 0 && worker < f->workers) {
         tni_lanes_run(f->width, f->sc, f->lanes[worker], &src);
         return;

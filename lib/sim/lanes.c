@@ -102,6 +102,15 @@ void tni_lanes_free(void *s)
     free(set);
 }
 
+#if TNI_LANES_X86
+static int take_none(void *user, double *genes)
+{
+    (void)user;
+    (void)genes;
+    return -1;
+}
+#endif
+
 void tni_lanes_run(int width, const tn_scenario *sc, void *s, const tnl_source *src)
 {
     lanes_set *set = s;
@@ -112,10 +121,14 @@ void tni_lanes_run(int width, const tn_scenario *sc, void *s, const tnl_source *
     if (width == 8 && set->width == 8) {
         h->narrow = set->hand_over ? set->narrow : 0;
         tni_lanes8_run(sc, set->wide, src, h);
-        if (h->n > 0) { /* the last few episodes, in 4 lanes */
+        if (h->n > 0) { /* the last few episodes, in 4 lanes, which take no new genome:
+                           those that come meanwhile are for the 8 (tnl_source.waiting) */
+            tnl_source tail = *src;
+            tail.take = take_none;
+            tail.waiting = NULL;
             set->handed += h->n;
             h->narrow = 0;
-            tni_lanes4_run(sc, set->tail, src, h);
+            tni_lanes4_run(sc, set->tail, &tail, h);
         }
     } else if (width == 4 && set->width == 4) {
         tni_lanes4_run(sc, set->wide, src, h);

@@ -47,6 +47,14 @@ typedef struct tnl_source {
     void (*put)(void *user, int ticket, double damage); /* +inf when the episode failed */
     void *user;
     const tnl_watch *watch; /* NULL: the scenario's pushes and onset, nothing watched */
+    /* Optional, for a source that several GAs feed (lib/evolve/fitness_shared.c): the
+     * scenario of a ticket's episode, of which its settled start, stance and movable ranges
+     * are taken (everything else is the run's scenario's; NULL: the run's), and whether genomes
+     * wait now (NULL: take's -1 is final). With `waiting`, an idle lane asks again at every
+     * step while genomes wait, and the 8 lanes hand over only once none waits, to a tail that
+     * takes no new genome. */
+    const tn_scenario *(*scenario)(void *user, int ticket);
+    int (*waiting)(void *user);
 } tnl_source;
 
 /* One lane's episode in flight, in no width's layout: what a narrower width needs to go on
@@ -59,7 +67,7 @@ typedef struct tnl_lane {
     double anchor[TN_MAX_CONTACT_POINTS][2];
     unsigned char stuck[TN_MAX_CONTACT_POINTS];
     double floor_force[TN_MAX_LINKS][3], peak[TN_MAX_LINKS];
-    double kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
+    double kp[TN_MAX_DOFS], target[TN_MAX_DOFS], range[TN_MAX_DOFS][2], stand[TN_MAX_DOFS];
     double push_from[TN_MAX_PUSHES], push_until[TN_MAX_PUSHES];
     double push_point[TN_MAX_PUSHES][3], push_force[TN_MAX_PUSHES][3];
 } tnl_lane;

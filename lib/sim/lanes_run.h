@@ -45,12 +45,15 @@ typedef struct tnl_state {
     } work;
     /* the genome's part of the control, the rest of the input as the one-by-one episode's */
     tw kp[TN_MAX_DOFS], target[TN_MAX_DOFS];
+    /* each lane's movable ranges: stage_forces.h's TW_LANE_RANGES */
+    tw range[TN_MAX_DOFS][2];
     tn_control control;
     tn_input in;
-    /* each lane's pushes (on in.push's links) and onset: stage_forces.h's TW_LANE_INPUT */
+    /* each lane's pushes (on in.push's links), onset and stance held before it:
+     * stage_forces.h's TW_LANE_INPUT */
     tw push_from[TN_MAX_PUSHES], push_until[TN_MAX_PUSHES];
     tw push_point[TN_MAX_PUSHES][3], push_force[TN_MAX_PUSHES][3];
-    tw onset, quiet_from;
+    tw onset, quiet_from, stand_target[TN_MAX_DOFS];
     /* the episode of each lane */
     tw peak[TN_MAX_LINKS], still;
     long steps[TNI_W];
@@ -60,6 +63,7 @@ typedef struct tnl_state {
 
 #define TW_STATE tnl_state
 #define TW_LANE_INPUT 1
+#define TW_LANE_RANGES 1
 #define TW_CONTACT_REUSE 1 /* stage_forces.h's tw_contact_again */
 /* the lanes keep no contact list: the episode needs only the links' floor forces */
 static inline void tw_contact_list_clear(tnl_state *s)
@@ -96,8 +100,8 @@ static tw_mask lanes_step(const tn_model *m, tnl_state *s)
 }
 
 /* The episode of genome `genes` (ticket) at its start, as lanes_save would give it: the
- * scenario's settled start, the genome's kp and targets, the scenario's pushes and onset or
- * the watch's for the ticket. */
+ * settled start, stance and movable ranges of the ticket's scenario (the source's, or sc),
+ * the genome's kp and targets, the scenario's pushes and onset or the watch's for the ticket. */
 static void lanes_fresh(const tn_scenario *sc, const tnl_state *s, const tnl_source *src,
                         int ticket, const double *genes, tnl_lane *out)
 {
@@ -105,6 +109,8 @@ static void lanes_fresh(const tn_scenario *sc, const tnl_state *s, const tnl_sou
     double h = m->opt.timestep, onset = s->control.onset;
     tn_push push[TN_MAX_PUSHES];
     int i, k;
+    if (src->scenario && ticket >= 0)
+        sc = src->scenario(src->user, ticket);
     memcpy(push, sc->push, sizeof push);
     if (src->watch && src->watch->input && ticket >= 0)
         src->watch->input(src->user, ticket, push, &onset);
@@ -125,6 +131,8 @@ static void lanes_fresh(const tn_scenario *sc, const tnl_state *s, const tnl_sou
     memset(out->peak, 0, sizeof(double) * (size_t)m->nlink);
     memcpy(out->kp, genes, sizeof(double) * (size_t)m->ndof);
     memcpy(out->target, genes + m->ndof, sizeof(double) * (size_t)m->ndof);
+    memcpy(out->range, sc->model.dof_range, sizeof(double) * 2 * (size_t)m->ndof);
+    memcpy(out->stand, sc->control.stand_target, sizeof(double) * (size_t)m->ndof);
     for (i = 0; i < sc->npush; i++) { /* as tw_push_of computes them for one state */
         const tn_push *p = &push[i];
         out->push_from[i] = p->start - 0.5 * h;
@@ -164,6 +172,9 @@ static void lanes_save(const tn_scenario *sc, const tnl_state *s, int lane, tnl_
     for (i = 0; i < m->ndof; i++) {
         out->kp[i] = s->kp[i][lane];
         out->target[i] = s->target[i][lane];
+        out->range[i][0] = s->range[i][0][lane];
+        out->range[i][1] = s->range[i][1][lane];
+        out->stand[i] = s->stand_target[i][lane];
     }
     for (i = 0; i < sc->npush; i++) {
         out->push_from[i] = s->push_from[i][lane];
@@ -204,6 +215,9 @@ static void lanes_resume(const tn_scenario *sc, tnl_state *s, int lane, const tn
     for (i = 0; i < m->ndof; i++) {
         s->kp[i][lane] = in->kp[i];
         s->target[i][lane] = in->target[i];
+        s->range[i][0][lane] = in->range[i][0];
+        s->range[i][1][lane] = in->range[i][1];
+        s->stand_target[i][lane] = in->stand[i];
     }
     for (i = 0; i < sc->npush; i++) {
         s->push_from[i][lane] = in->push_from[i];
@@ -213,6 +227,12 @@ static void lanes_resume(const tn_scenario *sc, tnl_state *s, int lane, const tn
             s->push_force[i][k][lane] = in->push_force[i][k];
         }
     }
+}
+
+/* whether src has genomes waiting for idle lanes now (tnl_source.waiting) */
+static int lanes_waiting(const tnl_source *src)
+{
+    return src->waiting && src->waiting(src->user);
 }
 
 /* the next genome into lane, or the lane idle (at the start pose) when there is none */
@@ -369,8 +389,9 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
     while (active > 0) {
         tw_mask finite, rest = TW_NONE;
         int reloaded = 0;
-        /* a lane idles only once src has no genome left: the rest in narrower lanes */
-        if (active <= hand->narrow) {
+        /* a lane idles only once src has no genome left (or none waiting): the rest in
+         * narrower lanes */
+        if (active <= hand->narrow && !lanes_waiting(src)) {
             for (lane = 0; lane < TNI_W; lane++)
                 if (s->ticket[lane] >= 0)
                     lanes_save(sc, s, lane, &hand->lane[hand->n++]);
@@ -406,6 +427,13 @@ static void lanes_run(const tn_scenario *sc, tnl_state *s, const tnl_source *src
             active -= s->ticket[lane] < 0;
             fresh[lane] = reloaded = 1;
         }
+        if (active < TNI_W && lanes_waiting(src)) /* genomes came for the idle lanes */
+            for (lane = 0; lane < TNI_W; lane++)
+                if (s->ticket[lane] < 0) {
+                    lanes_refill(sc, s, src, lane, genes);
+                    if (s->ticket[lane] >= 0)
+                        active++, fresh[lane] = reloaded = 1;
+                }
         if (reloaded) {
             tw_kinematics_bodies(m, s);
             if (lanes_start(sc, s, src, fresh, genes))

@@ -123,6 +123,7 @@ static tn_status run_lanes(const tnl_piece *p, tnl_runner *r, int width, long *f
     source src;
     tnl_source lanes;
     memset(&src, 0, sizeof src);
+    memset(&lanes, 0, sizeof lanes);
     src.p = p;
     src.r = r;
     src.err = err;
