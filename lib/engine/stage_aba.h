@@ -62,6 +62,37 @@ TW_INLINE void tw_solve_root(const tw I[21], const tw b[6], tw x[6])
     }
 }
 
+/* x . m without term k (k < 3; a constant where it is used) */
+TW_INLINE tw tw_dot3_but(int k, tw x0, tw x1, tw x2, const tw m[3])
+{
+    if (k == 0)
+        return x1 * m[1] + x2 * m[2];
+    if (k == 1)
+        return x0 * m[0] + x2 * m[2];
+    return x0 * m[0] + x1 * m[1];
+}
+
+/* out = I c for a body's velocity-product acceleration c about coordinate axis k, whose
+ * entries k and 3 + k are +0 by construction (tw_body_kinematics, turning or sliding): the
+ * products with them left out, the others summed in tw_inertia_mul's order (the same bits
+ * but for the sign of a zero sum, as stage_spatial.h's transforms at r = 0) */
+TW_INLINE void tw_inertia_mul_c(int k, const tw I[21], const tw c[6], tw out[6])
+{
+    static const int sym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed (a, b) */
+    const tw *A = I, *B = I + 6, *C = I + 15;
+    int a;
+    if (k == TW_TILTED) {
+        tw_inertia_mul(I, c, out);
+        return;
+    }
+    for (a = 0; a < 3; a++) {
+        out[a] = tw_dot3_but(k, A[sym[a][0]], A[sym[a][1]], A[sym[a][2]], c) +
+                 tw_dot3_but(k, B[3 * a], B[3 * a + 1], B[3 * a + 2], c + 3);
+        out[3 + a] = tw_dot3_but(k, B[a], B[3 + a], B[6 + a], c) +
+                     tw_dot3_but(k, C[sym[a][0]], C[sym[a][1]], C[sym[a][2]], c + 3);
+    }
+}
+
 /* pass 2 for body b about axis k: its articulated inertia and bias force into its parent's */
 TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw tau)
 {
@@ -104,12 +135,13 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     B[3] -= U[1] * w[3]; B[4] -= U[1] * w[4]; B[5] -= U[1] * w[5];
     B[6] -= U[2] * w[3]; B[7] -= U[2] * w[4]; B[8] -= U[2] * w[5];
     /* pa = pA + Ia c + U u / D */
-    tw_inertia_mul(IA, s->work.c[b], Ic);
+    tw_inertia_mul_c(k, IA, s->work.c[b], Ic);
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
     tw_inertia_to_parent_add(k, dir, s->work.cs[b][0], s->work.cs[b][1], r, m->body_shifted[b],
                              IA, s->work.IA[p]);
-    tw_force_to_parent(k, dir, s->work.cs[b][0], s->work.cs[b][1], r, pa, fp);
+    tw_force_to_parent(k, dir, s->work.cs[b][0], s->work.cs[b][1],
+                       m->body_shifted[b] ? r : NULL, pa, fp);
     for (i = 0; i < 6; i++)
         s->work.pA[p][i] += fp[i];
 }
@@ -120,10 +152,11 @@ TW_INLINE void tw_accelerate(int k, const tn_model *m, TW_STATE *s, int b, tw *q
     int p = m->body_parent[b], i;
     tw *a = s->work.acc[b], qdd;
     const tw *U = s->work.U[b], *r = s->work.r[b];
-    tw_motion_to_child(k, m->body_dir[b], s->work.cs[b][0], s->work.cs[b][1], r, s->work.acc[p],
-                       a);
+    tw_motion_to_child(k, m->body_dir[b], s->work.cs[b][0], s->work.cs[b][1],
+                       m->body_shifted[b] ? r : NULL, s->work.acc[p], a);
     for (i = 0; i < 6; i++)
-        a[i] += s->work.c[b][i];
+        if (k == TW_TILTED || i % 3 != k) /* c's entries k and 3 + k are 0: tw_inertia_mul_c */
+            a[i] += s->work.c[b][i];
     qdd = (s->work.u[b] - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] +
                            U[4] * a[4] + U[5] * a[5])) / s->work.D[b];
     tw_subspace_add(m, b, a, qdd);

@@ -114,8 +114,7 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
         s->work.p[b][0] = s->work.p[p][0];
         s->work.p[b][1] = s->work.p[p][1];
         s->work.p[b][2] = s->work.p[p][2];
-        tw_rot_axis(k, u, c, -sn, s->work.vel[p], vel);
-        tw_rot_axis(k, u, c, -sn, s->work.vel[p] + 3, vel + 3);
+        tw_motion_to_child(k, u, c, sn, NULL, s->work.vel[p], vel);
     }
     if (k == TW_TILTED) {
         /* vel += S qd; c = vel x S qd with S qd = [d; 0] (turn) or [0; d] (slide), d = u qd */

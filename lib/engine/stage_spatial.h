@@ -49,26 +49,39 @@ TW_INLINE void tw_rot_axis(int k, const double u[3], tw c, tw s, const tw v[3], 
     out[j] = s * vi + c * vj;
 }
 
+/* The two transforms of a body's motions and forces. r NULL: the body sits at its parent's
+ * origin (every DOF after a joint's first), and the products with r = 0, each +0 or -0, are
+ * left out -- x - 0 and x + 0 are x, so only a result that is itself zero may change sign,
+ * and a zero's sign never reaches a non-zero number of the step (no division by a result). */
+
 /* motion, parent -> child: [E w; E (v - r x w)] */
-TW_INLINE void tw_motion_to_child(int k, const double u[3], tw c, tw s, const tw r[3],
+TW_INLINE void tw_motion_to_child(int k, const double u[3], tw c, tw s, const tw *r,
                                   const tw m[6], tw out[6])
 {
     tw t[3];
-    tw_cross(r, m, t);
-    t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
+    if (r) {
+        tw_cross(r, m, t);
+        t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
+    } else {
+        t[0] = m[3]; t[1] = m[4]; t[2] = m[5];
+    }
     tw_rot_axis(k, u, c, -s, m, out);
     tw_rot_axis(k, u, c, -s, t, out + 3);
 }
 
 /* force, child -> parent: [E^T n + r x E^T f; E^T f] */
-TW_INLINE void tw_force_to_parent(int k, const double u[3], tw c, tw s, const tw r[3],
+TW_INLINE void tw_force_to_parent(int k, const double u[3], tw c, tw s, const tw *r,
                                   const tw f[6], tw out[6])
 {
     tw n[3], g[3], t[3];
     tw_rot_axis(k, u, c, s, f, n);
     tw_rot_axis(k, u, c, s, f + 3, g);
-    tw_cross(r, g, t);
-    out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
+    if (r) {
+        tw_cross(r, g, t);
+        out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
+    } else {
+        out[0] = n[0]; out[1] = n[1]; out[2] = n[2];
+    }
     out[3] = g[0]; out[4] = g[1]; out[5] = g[2];
 }
 
