@@ -311,42 +311,48 @@ static int keep_row(const tn_ga_progress *p, void *user)
     return 0;
 }
 
-/* A short fixed evolution of each group (10 x 2, seed 5, one thread), with and without the
- * hand-over: every generation's row and every individual's fitness the same bits. */
+/* A short fixed evolution of sc (10 x 2, seed 5, one thread) on an evaluator of its own,
+ * handing a generation's last episodes to 4 lanes or not (narrow): its rows into rows; returns
+ * the episodes handed over. */
+static long alone_evolution(const tn_scenario *sc, int narrow, ga_rows *rows)
+{
+    tn_fitness *f;
+    tn_ga_problem pb;
+    tn_ga_params p;
+    tn_ga_run_opts o;
+    long narrowed;
+    tn_ga_params_default(&p);
+    p.population = 10;
+    p.generations = 2;
+    p.seed = 5;
+    assert_int_equal(tn_fitness_new(&f, sc, 1, NULL), TN_OK);
+    tn_fitness_narrow_tail(f, narrow);
+    tn_fitness_problem(f, &p, &pb);
+    memset(rows, 0, sizeof *rows);
+    assert_int_equal(tn_ga_new(&rows->ga, &pb, &p, NULL), TN_OK);
+    memset(&o, 0, sizeof o);
+    o.callback = keep_row;
+    o.callback_user = rows;
+    assert_int_equal(tn_ga_run(rows->ga, &o, NULL), TN_OK);
+    assert_int_equal(rows->n, 3);
+    narrowed = tn_fitness_narrowed(f);
+    tn_ga_free(rows->ga);
+    tn_fitness_free(f);
+    return narrowed;
+}
+
+/* Each group's evolution with and without the hand-over: every generation's row and every
+ * individual's fitness the same bits. */
 static void tail_same_evolution(void **ctx)
 {
     const tn_scenario *group[2] = {&elderly, &adult};
     static ga_rows rows[2];
     long narrowed = 0;
-    int k, on;
+    int k;
     (void)ctx;
     for (k = 0; k < 2; k++) {
-        for (on = 0; on < 2; on++) {
-            tn_fitness *f;
-            tn_ga_problem pb;
-            tn_ga_params p;
-            tn_ga_run_opts o;
-            tn_ga_params_default(&p);
-            p.population = 10;
-            p.generations = 2;
-            p.seed = 5;
-            assert_int_equal(tn_fitness_new(&f, group[k], 1, NULL), TN_OK);
-            tn_fitness_narrow_tail(f, on);
-            tn_fitness_problem(f, &p, &pb);
-            memset(&rows[on], 0, sizeof rows[on]);
-            assert_int_equal(tn_ga_new(&rows[on].ga, &pb, &p, NULL), TN_OK);
-            memset(&o, 0, sizeof o);
-            o.callback = keep_row;
-            o.callback_user = &rows[on];
-            assert_int_equal(tn_ga_run(rows[on].ga, &o, NULL), TN_OK);
-            assert_int_equal(rows[on].n, 3);
-            if (on)
-                narrowed += tn_fitness_narrowed(f);
-            else
-                assert_int_equal(tn_fitness_narrowed(f), 0);
-            tn_ga_free(rows[on].ga);
-            tn_fitness_free(f);
-        }
+        assert_int_equal(alone_evolution(group[k], 0, &rows[0]), 0);
+        narrowed += alone_evolution(group[k], 1, &rows[1]);
         assert_true(isfinite(rows[0].row[2][1]));
         assert_memory_equal(rows[0].row, rows[1].row, sizeof rows[0].row);
         assert_memory_equal(rows[0].fit, rows[1].fit, sizeof rows[0].fit);
@@ -373,7 +379,7 @@ static int keep_row_quietly(const tn_ga_progress *p, void *user)
     return r->n >= 4 || keep_row(p, user);
 }
 
-/* the evolution of tail_same_evolution for group k, its evaluations on f's workers */
+/* alone_evolution's evolution of group k, its evaluations on f's workers */
 static void *shared_evolution(void *arg)
 {
     shared_run *r = arg;
@@ -397,30 +403,6 @@ static void *shared_evolution(void *arg)
     return NULL;
 }
 
-/* the same evolution of sc alone, on a plain evaluator */
-static void alone_evolution(const tn_scenario *sc, ga_rows *rows)
-{
-    tn_fitness *f;
-    tn_ga_problem pb;
-    tn_ga_params p;
-    tn_ga_run_opts o;
-    tn_ga_params_default(&p);
-    p.population = 10;
-    p.generations = 2;
-    p.seed = 5;
-    assert_int_equal(tn_fitness_new(&f, sc, 1, NULL), TN_OK);
-    tn_fitness_problem(f, &p, &pb);
-    memset(rows, 0, sizeof *rows);
-    assert_int_equal(tn_ga_new(&rows->ga, &pb, &p, NULL), TN_OK);
-    memset(&o, 0, sizeof o);
-    o.callback = keep_row;
-    o.callback_user = rows;
-    assert_int_equal(tn_ga_run(rows->ga, &o, NULL), TN_OK);
-    assert_int_equal(rows->n, 3);
-    tn_ga_free(rows->ga);
-    tn_fitness_free(f);
-}
-
 /* Both groups' evolutions at once on one set of lanes (2 workers, every width the processor
  * has), the reflex 50 ms after the push so that the stance held before it counts too: each
  * generation's row and every fitness the bits of the group's evolution alone, so each lane
@@ -436,7 +418,7 @@ static void shared_same_evolution(void **ctx)
     group[1] = adult;
     for (k = 0; k < 2; k++) {
         group[k].control.onset = 0.05;
-        alone_evolution(&group[k], &alone[k]);
+        alone_evolution(&group[k], 1, &alone[k]);
     }
     assert_true(memcmp(group[0].control.stand_target, group[1].control.stand_target,
                        sizeof group[0].control.stand_target) != 0);
