@@ -97,9 +97,8 @@ TN_API uint64_t tn_fitness_fingerprint(const tn_scenario *sc, const tn_ga_params
  * waiting (the GA with the fewest generations evaluated first), so every lane stays busy
  * until the last GA's last generation. The scenarios may differ only in their range tables
  * (an age group's movable ranges and stance) and so in their settled start; each lane
- * carries its own. Every fitness
- * is bit-identical to tn_fitness_eval's for its scenario, so each GA's results are those of
- * the GA run alone. */
+ * carries its own. Every fitness is bit-identical to tn_fitness_eval's for its scenario, so
+ * each GA's results are those of the GA run alone. */
 typedef struct tn_fitness_shared tn_fitness_shared; /* opaque */
 #define TN_FITNESS_SHARED_MAX 16 /* GAs one evaluator serves */
 
