@@ -102,20 +102,21 @@ typedef struct tn_state {
 
     /* scratch of the algorithms (private: layout may change) */
     struct {
-        double cs[TN_MAX_BODIES][2];    /* cosine and sine of the body's joint angle */
-        double r[TN_MAX_BODIES][3];     /* body origin in the parent frame */
-        double R[TN_MAX_BODIES][9];     /* body-to-world rotation */
-        double p[TN_MAX_BODIES][3];     /* body origin in world */
-        double vel[TN_MAX_BODIES][6];   /* spatial velocity [w; v], body coordinates */
-        double c[TN_MAX_BODIES][6];     /* velocity-product acceleration */
-        double IA[TN_MAX_BODIES][21];   /* articulated inertia, packed symmetric 6x6 */
-        double pA[TN_MAX_BODIES][6];    /* articulated bias force */
-        double U[TN_MAX_BODIES][6];
-        double D[TN_MAX_BODIES];
-        double u[TN_MAX_BODIES];
-        double acc[TN_MAX_BODIES][6];   /* spatial acceleration */
-        double f[TN_MAX_BODIES][6];     /* spatial force (RNEA) */
-        double fext[TN_MAX_BODIES][6];  /* external spatial force, body coordinates */
+        struct { /* a body's numbers together (fewer loads and address sums than an array
+                    of bodies a number: the same sums, 7 % of a lane step) */
+            double IA[21];   /* articulated inertia, packed symmetric 6x6 */
+            double pA[6];    /* articulated bias force */
+            double U[6], D, u; /* ABA's IA S, S^T U and tau - S^T pA */
+            double c[6];     /* velocity-product acceleration */
+            double cs[2];    /* cosine and sine of the body's joint angle */
+            double r[3];     /* body origin in the parent frame */
+            double acc[6];   /* spatial acceleration */
+            double vel[6];   /* spatial velocity [w; v], body coordinates */
+            double R[9];     /* body-to-world rotation */
+            double p[3];     /* body origin in world */
+            double f[6];     /* spatial force (RNEA) */
+            double fext[6];  /* external spatial force, body coordinates */
+        } body[TN_MAX_BODIES];
         double kq[TN_MAX_NQ];           /* RK4: the last stage's q rate (its v rate is qacc) */
         double sq[TN_MAX_NQ], sv[TN_MAX_NV]; /* RK4: their weighted sums */
         double q0[TN_MAX_NQ], v0[TN_MAX_NV];

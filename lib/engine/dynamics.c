@@ -23,7 +23,7 @@ static void root_to_spatial(const double *g, double s6[6])
 static void gravity_in_root(const tn_model *m, const tn_state *s, double g6[6])
 {
     g6[0] = g6[1] = g6[2] = 0.0;
-    tni_mat_t_vec(s->work.R[0], m->opt.gravity, g6 + 3);
+    tni_mat_t_vec(s->work.body[0].R, m->opt.gravity, g6 + 3);
 }
 
 void tn_aba(const tn_model *m, tn_state *s, const double *tau, const double (*xfrc)[6],
@@ -50,59 +50,60 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
     /* forward: accelerations and body forces f = I a + v x* I v - f_ext */
     if (m->floating) {
         double g6[6];
-        root_to_spatial(qacc, s->work.acc[0]);
+        root_to_spatial(qacc, s->work.body[0].acc);
         gravity_in_root(m, s, g6);
         for (i = 0; i < 6; i++)
-            s->work.acc[0][i] -= g6[i];
+            s->work.body[0].acc[i] -= g6[i];
     } else {
-        s->work.acc[0][0] = s->work.acc[0][1] = s->work.acc[0][2] = 0.0;
+        s->work.body[0].acc[0] = s->work.body[0].acc[1] = s->work.body[0].acc[2] = 0.0;
         for (i = 0; i < 3; i++)
-            s->work.acc[0][3 + i] = -m->opt.gravity[i];
+            s->work.body[0].acc[3 + i] = -m->opt.gravity[i];
     }
     for (b = 0; b < m->nbody; b++) {
-        double I[21], Ia[6], Iv[6], vf[6], *a = s->work.acc[b];
+        double I[21], Ia[6], Iv[6], vf[6], *a = s->work.body[b].acc;
         if (b > 0) {
             TW_AXIS_DISPATCH(m->body_axis[b], tw_motion_to_child, m->body_dir[b],
-                             s->work.cs[b][0], s->work.cs[b][1], s->work.r[b],
-                             s->work.acc[m->body_parent[b]], a);
+                             s->work.body[b].cs[0], s->work.body[b].cs[1], s->work.body[b].r,
+                             s->work.body[m->body_parent[b]].acc, a);
             for (i = 0; i < 6; i++)
-                a[i] += s->work.c[b][i];
+                a[i] += s->work.body[b].c[i];
             tw_subspace_add(m, b, a, m->body_sign[b] * qacc[rv + b - 1]);
         }
         tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], I);
         tni_inertia_mul(I, a, Ia);
-        tni_inertia_mul(I, s->work.vel[b], Iv);
-        tni_force_cross(s->work.vel[b], Iv, vf);
+        tni_inertia_mul(I, s->work.body[b].vel, Iv);
+        tni_force_cross(s->work.body[b].vel, Iv, vf);
         for (i = 0; i < 6; i++)
-            s->work.f[b][i] = forced[b] ? Ia[i] + vf[i] - s->work.fext[b][i] : Ia[i] + vf[i];
+            s->work.body[b].f[i] = forced[b] ? Ia[i] + vf[i] - s->work.body[b].fext[i]
+                                             : Ia[i] + vf[i];
     }
     /* backward: joint forces, leaves to root */
     for (b = m->nbody - 1; b >= 1; b--) {
         double fp[6];
         int p = m->body_parent[b];
-        tau[rv + b - 1] = m->body_sign[b] * tw_subspace_dot(m, b, s->work.f[b]);
-        TW_AXIS_DISPATCH(m->body_axis[b], tw_force_to_parent, m->body_dir[b], s->work.cs[b][0],
-                         s->work.cs[b][1], s->work.r[b], s->work.f[b], fp);
+        tau[rv + b - 1] = m->body_sign[b] * tw_subspace_dot(m, b, s->work.body[b].f);
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_force_to_parent, m->body_dir[b], s->work.body[b].cs[0],
+                         s->work.body[b].cs[1], s->work.body[b].r, s->work.body[b].f, fp);
         for (i = 0; i < 6; i++)
-            s->work.f[p][i] += fp[i];
+            s->work.body[p].f[i] += fp[i];
     }
     if (m->floating)
-        root_from_spatial(s->work.f[0], tau);
+        root_from_spatial(s->work.body[0].f, tau);
 }
 
 void tn_crba(const tn_model *m, tn_state *s, double *M)
 {
     int nv = m->nv, rv = m->floating ? 6 : 0, b, i, j;
-    double (*Ic)[21] = s->work.IA; /* composite inertias reuse the articulated scratch */
+#define Ic(b) (s->work.body[b].IA) /* composite inertias reuse the articulated scratch */
     tn_kinematics(m, s);
     for (b = 0; b < m->nbody; b++)
-        tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], Ic[b]);
+        tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], Ic(b));
     for (b = m->nbody - 1; b >= 1; b--) {
-        double I[21]; /* turned on the way: Ic[b] is needed again below */
-        memcpy(I, Ic[b], sizeof I);
+        double I[21]; /* turned on the way: Ic(b) is needed again below */
+        memcpy(I, Ic(b), sizeof I);
         TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, m->body_dir[b],
-                         s->work.cs[b][0], s->work.cs[b][1], s->work.r[b], m->body_shifted[b], I,
-                         Ic[m->body_parent[b]]);
+                         s->work.body[b].cs[0], s->work.body[b].cs[1], s->work.body[b].r,
+                         m->body_shifted[b], I, Ic(m->body_parent[b]));
     }
     memset(M, 0, sizeof(double) * (size_t)nv * (size_t)nv);
 
@@ -110,12 +111,13 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
         double F[6], e[6] = {0, 0, 0, 0, 0, 0};
         int col = rv + b - 1, k = b;
         tw_subspace_add(m, b, e, m->body_sign[b]);
-        tni_inertia_mul(Ic[b], e, F);
+        tni_inertia_mul(Ic(b), e, F);
         M[col * nv + col] = m->body_sign[b] * tw_subspace_dot(m, b, F);
         while (m->body_parent[k] >= 0) {
             double Fp[6];
             TW_AXIS_DISPATCH(m->body_axis[k], tw_force_to_parent, m->body_dir[k],
-                             s->work.cs[k][0], s->work.cs[k][1], s->work.r[k], F, Fp);
+                             s->work.body[k].cs[0], s->work.body[k].cs[1], s->work.body[k].r,
+                             F, Fp);
             memcpy(F, Fp, sizeof F);
             k = m->body_parent[k];
             if (k > 0) {
@@ -134,11 +136,12 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
         /* the root block is the whole body's composite inertia, reordered to [linear; angular] */
         double full[36];
         static const int perm[6] = {3, 4, 5, 0, 1, 2};
-        tni_inertia_full(Ic[0], full);
+        tni_inertia_full(Ic(0), full);
         for (i = 0; i < 6; i++)
             for (j = 0; j < 6; j++)
                 M[i * nv + j] = full[6 * perm[i] + perm[j]];
     }
+#undef Ic
 }
 
 void tn_energy(const tn_model *m, tn_state *s, double *kinetic, double *potential)
@@ -148,7 +151,7 @@ void tn_energy(const tn_model *m, tn_state *s, double *kinetic, double *potentia
     tn_kinematics(m, s);
     for (b = 0; b < m->nbody; b++) {
         double I[21], Iv[6], c[3], cw[3];
-        const double *v = s->work.vel[b];
+        const double *v = s->work.body[b].vel;
         if (m->body_mass[b] <= 0.0)
             continue;
         tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], I);
@@ -158,8 +161,8 @@ void tn_energy(const tn_model *m, tn_state *s, double *kinetic, double *potentia
         c[0] = m->body_h[b][0] / m->body_mass[b];
         c[1] = m->body_h[b][1] / m->body_mass[b];
         c[2] = m->body_h[b][2] / m->body_mass[b];
-        tni_mat_vec(s->work.R[b], c, cw);
-        cw[0] += s->work.p[b][0]; cw[1] += s->work.p[b][1]; cw[2] += s->work.p[b][2];
+        tni_mat_vec(s->work.body[b].R, c, cw);
+        cw[0] += s->work.body[b].p[0]; cw[1] += s->work.body[b].p[1]; cw[2] += s->work.body[b].p[2];
         pe -= m->body_mass[b] * tni_dot(m->opt.gravity, cw);
     }
     if (kinetic)
@@ -177,10 +180,10 @@ void tn_momentum(const tn_model *m, tn_state *s, double linear[3], double angula
     for (b = 0; b < m->nbody; b++) {
         double I[21], h[6], nw[3], fw[3], pf[3];
         tni_inertia_rigid(m->body_mass[b], m->body_h[b], m->body_I[b], I);
-        tni_inertia_mul(I, s->work.vel[b], h);
-        tni_mat_vec(s->work.R[b], h, nw);
-        tni_mat_vec(s->work.R[b], h + 3, fw);
-        tni_cross(s->work.p[b], fw, pf);
+        tni_inertia_mul(I, s->work.body[b].vel, h);
+        tni_mat_vec(s->work.body[b].R, h, nw);
+        tni_mat_vec(s->work.body[b].R, h + 3, fw);
+        tni_cross(s->work.body[b].p, fw, pf);
         for (i = 0; i < 3; i++) {
             linear[i] += fw[i];
             angular[i] += nw[i] + pf[i];

@@ -28,10 +28,10 @@ TW_INLINE void tw_external_forces(const tn_model *m, TW_STATE *s, const tw (*xfr
             continue;
         b = m->link_body[l];
         forced[b] = 1;
-        tw_mat_t_vec(s->work.R[b], f + 3, t);
-        tw_mat_t_vec(s->work.R[b], f, t + 3);
+        tw_mat_t_vec(s->work.body[b].R, f + 3, t);
+        tw_mat_t_vec(s->work.body[b].R, f, t + 3);
         for (i = 0; i < 6; i++)
-            s->work.fext[b][i] = tw_sel(none, zero, t[i]);
+            s->work.body[b].fext[i] = tw_sel(none, zero, t[i]);
     }
 }
 
@@ -98,9 +98,9 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
 {
     static const int col[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed (a, b) */
     int p = m->body_parent[b], i;
-    tw *IA = s->work.IA[b], *pA = s->work.pA[b], *U = s->work.U[b];
+    tw *IA = s->work.body[b].IA, *pA = s->work.body[b].pA, *U = s->work.body[b].U;
     tw *A = IA, *B = IA + 6, *C = IA + 15;
-    const tw *r = s->work.r[b];
+    const tw *r = s->work.body[b].r;
     tw pa[6], Ic[6], w[6], fp[6], D, u, inv;
     const double *dir = m->body_dir[b];
     int sd = tw_subspace(m, b);
@@ -121,8 +121,8 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
         D = U[sd];
         u = m->body_sign[b] * tau - pA[sd];
     }
-    s->work.D[b] = D;
-    s->work.u[b] = u;
+    s->work.body[b].D = D;
+    s->work.body[b].u = u;
     inv = 1.0 / D;
     for (i = 0; i < 6; i++)
         w[i] = U[i] * inv;
@@ -135,30 +135,30 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     B[3] -= U[1] * w[3]; B[4] -= U[1] * w[4]; B[5] -= U[1] * w[5];
     B[6] -= U[2] * w[3]; B[7] -= U[2] * w[4]; B[8] -= U[2] * w[5];
     /* pa = pA + Ia c + U u / D */
-    tw_inertia_mul_c(k, IA, s->work.c[b], Ic);
+    tw_inertia_mul_c(k, IA, s->work.body[b].c, Ic);
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
-    tw_inertia_to_parent_add(k, dir, s->work.cs[b][0], s->work.cs[b][1], r, m->body_shifted[b],
-                             IA, s->work.IA[p]);
-    tw_force_to_parent(k, dir, s->work.cs[b][0], s->work.cs[b][1],
+    tw_inertia_to_parent_add(k, dir, s->work.body[b].cs[0], s->work.body[b].cs[1], r,
+                             m->body_shifted[b], IA, s->work.body[p].IA);
+    tw_force_to_parent(k, dir, s->work.body[b].cs[0], s->work.body[b].cs[1],
                        m->body_shifted[b] ? r : NULL, pa, fp);
     for (i = 0; i < 6; i++)
-        s->work.pA[p][i] += fp[i];
+        s->work.body[p].pA[i] += fp[i];
 }
 
 /* pass 3 for body b about axis k: its acceleration and its DOF's qdd */
 TW_INLINE void tw_accelerate(int k, const tn_model *m, TW_STATE *s, int b, tw *qacc)
 {
     int p = m->body_parent[b], i;
-    tw *a = s->work.acc[b], qdd;
-    const tw *U = s->work.U[b], *r = s->work.r[b];
-    tw_motion_to_child(k, m->body_dir[b], s->work.cs[b][0], s->work.cs[b][1],
-                       m->body_shifted[b] ? r : NULL, s->work.acc[p], a);
+    tw *a = s->work.body[b].acc, qdd;
+    const tw *U = s->work.body[b].U, *r = s->work.body[b].r;
+    tw_motion_to_child(k, m->body_dir[b], s->work.body[b].cs[0], s->work.body[b].cs[1],
+                       m->body_shifted[b] ? r : NULL, s->work.body[p].acc, a);
     for (i = 0; i < 6; i++)
         if (k == TW_TILTED || i % 3 != k) /* c's entries k and 3 + k are 0: tw_inertia_mul_c */
-            a[i] += s->work.c[b][i];
-    qdd = (s->work.u[b] - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] +
-                           U[4] * a[4] + U[5] * a[5])) / s->work.D[b];
+            a[i] += s->work.body[b].c[i];
+    qdd = (s->work.body[b].u - (U[0] * a[0] + U[1] * a[1] + U[2] * a[2] + U[3] * a[3] +
+                           U[4] * a[4] + U[5] * a[5])) / s->work.body[b].D;
     tw_subspace_add(m, b, a, qdd);
     *qacc = m->body_sign[b] * qdd;
 }
@@ -178,13 +178,13 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
     /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext (massless bodies inside a
      * joint start empty) */
     for (b = 0; b < m->nbody; b++) {
-        tw *IA = s->work.IA[b], *pA = s->work.pA[b];
-        const tw *fext = s->work.fext[b];
+        tw *IA = s->work.body[b].IA, *pA = s->work.body[b].pA;
+        const tw *fext = s->work.body[b].fext;
         if (m->body_mass[b] > 0.0) {
             tw Iv[6];
             tw_all_n(m->body_inertia[b], IA, 21);
-            tw_inertia_mul(IA, s->work.vel[b], Iv);
-            tw_force_cross(s->work.vel[b], Iv, pA);
+            tw_inertia_mul(IA, s->work.body[b].vel, Iv);
+            tw_force_cross(s->work.body[b].vel, Iv, pA);
             if (forced[b])
                 for (i = 0; i < 6; i++)
                     pA[i] = pA[i] - fext[i];
@@ -203,12 +203,12 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
     if (m->floating) {
         tw rhs[6];
         for (i = 0; i < 6; i++)
-            rhs[i] = -s->work.pA[0][i];
+            rhs[i] = -s->work.body[0].pA[i];
         if (tau) {
             rhs[0] += tau[3]; rhs[1] += tau[4]; rhs[2] += tau[5];
             rhs[3] += tau[0]; rhs[4] += tau[1]; rhs[5] += tau[2];
         }
-        tw_solve_root(s->work.IA[0], rhs, a0);
+        tw_solve_root(s->work.body[0].IA, rhs, a0);
     } else {
         a0[0] = a0[1] = a0[2] = tw_all(0.0);
         a0[3] = tw_all(-m->opt.gravity[0]);
@@ -216,7 +216,7 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
         a0[5] = tw_all(-m->opt.gravity[2]);
     }
     for (i = 0; i < 6; i++)
-        s->work.acc[0][i] = a0[i];
+        s->work.body[0].acc[i] = a0[i];
     /* pass 3: accelerations, root to leaves */
     for (b = 1; b < m->nbody; b++)
         TW_AXIS_DISPATCH(m->body_axis[b], tw_accelerate, m, s, b, &qacc[rv + b - 1]);
@@ -225,7 +225,7 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
         tw g[6];
         g[0] = g[1] = g[2] = tw_all(0.0);
         tw_all3(m->opt.gravity, g + 3);
-        tw_mat_t_vec(s->work.R[0], g + 3, g + 3);
+        tw_mat_t_vec(s->work.body[0].R, g + 3, g + 3);
         for (i = 0; i < 6; i++)
             a0[i] += g[i];
         qacc[0] = a0[3]; qacc[1] = a0[4]; qacc[2] = a0[5];

@@ -84,7 +84,7 @@ static inline void tw_control(const tn_model *m, const tn_control *c, const tw *
 TW_INLINE void tw_point_force(const tn_model *m, TW_STATE *s, int l, const tw p[3],
                               const tw f[3], tw_mask mask)
 {
-    const tw *origin = s->work.p[m->link_body[l]];
+    const tw *origin = s->work.body[m->link_body[l]].p;
     tw d[3], t[3];
     d[0] = p[0] - origin[0];
     d[1] = p[1] - origin[1];
@@ -104,7 +104,7 @@ TW_INLINE void tw_box_row(const tn_model *m, const TW_STATE *s, int g, int i, tw
                           tw axis[3][3])
 {
     int b = m->link_body[m->geom_link[g]], a;
-    const tw *R = s->work.R[b] + 3 * i, *origin = s->work.p[b];
+    const tw *R = s->work.body[b].R + 3 * i, *origin = s->work.body[b].p;
     tw pos[3];
     tw_all3(m->geom_pos[g], pos);
     centre[i] = R[0] * pos[0] + R[1] * pos[1] + R[2] * pos[2] + origin[i];
@@ -157,7 +157,7 @@ TW_INLINE void tw_point_local(const tn_model *m, const TW_STATE *s, int g, int k
             local[a] = tw_all(m->geom_pos[g][a] + (Rg[3 * a] * u[0] + Rg[3 * a + 1] * u[1] +
                                                     Rg[3 * a + 2] * u[2]));
     } else { /* the centre less the radius along the world's down, in link axes (R's row 2) */
-        const tw *R = s->work.R[m->link_body[m->geom_link[g]]];
+        const tw *R = s->work.body[m->link_body[m->geom_link[g]]].R;
         double c[3], r = m->geom_size[g][0];
         tw_round_centre(m, g, k, c);
         for (a = 0; a < 3; a++)
@@ -169,7 +169,7 @@ TW_INLINE void tw_point_local(const tn_model *m, const TW_STATE *s, int g, int k
 TW_INLINE void tw_round_point(const tn_model *m, const TW_STATE *s, int g, int k, tw p[3])
 {
     int b = m->link_body[m->geom_link[g]];
-    const tw *R = s->work.R[b], *origin = s->work.p[b];
+    const tw *R = s->work.body[b].R, *origin = s->work.body[b].p;
     double c[3];
     tw cw[3];
     tw_round_centre(m, g, k, c);
@@ -186,7 +186,7 @@ TW_INLINE void tw_round_point(const tn_model *m, const TW_STATE *s, int g, int k
 TW_INLINE void tw_roll_rate(const tn_model *m, const TW_STATE *s, int g, tw roll[2])
 {
     int b = m->link_body[m->geom_link[g]];
-    const tw *R = s->work.R[b], *w = s->work.vel[b];
+    const tw *R = s->work.body[b].R, *w = s->work.body[b].vel;
     tw ww[3];
     tw_mat_vec(R, w, ww); /* the link's angular velocity in world */
     roll[0] = m->geom_size[g][0] * ww[1];
@@ -513,8 +513,8 @@ static inline int tw_forces(const tn_model *m, const tn_input *in, TW_STATE *s, 
         on = tw_not(TW_LT(t, from) | TW_GE(t, until));
         if (!tw_any(on))
             continue;
-        R = s->work.R[m->link_body[p->link]];
-        origin = s->work.p[m->link_body[p->link]];
+        R = s->work.body[m->link_body[p->link]].R;
+        origin = s->work.body[m->link_body[p->link]].p;
         tw_mat_vec(R, w, w);
         w[0] = origin[0] + w[0];
         w[1] = origin[1] + w[1];

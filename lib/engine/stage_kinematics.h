@@ -57,20 +57,20 @@ TW_INLINE void tw_subspace_add(const tn_model *m, int b, tw a[6], tw x)
  * sine (stage_spatial.h) and slides by x u. */
 TW_INLINE void tw_jcalc(int k, const tn_model *m, TW_STATE *s, int b, tw x)
 {
-    tw_all3(m->body_offset[b], s->work.r[b]);
+    tw_all3(m->body_offset[b], s->work.body[b].r);
     if (m->body_type[b] == TN_JOINT_PRISMATIC) {
-        s->work.cs[b][0] = tw_all(1.0);
-        s->work.cs[b][1] = tw_all(0.0);
+        s->work.body[b].cs[0] = tw_all(1.0);
+        s->work.body[b].cs[1] = tw_all(0.0);
         if (k == TW_TILTED) {
             const double *u = m->body_dir[b];
-            s->work.r[b][0] += u[0] * x;
-            s->work.r[b][1] += u[1] * x;
-            s->work.r[b][2] += u[2] * x;
+            s->work.body[b].r[0] += u[0] * x;
+            s->work.body[b].r[1] += u[1] * x;
+            s->work.body[b].r[2] += u[2] * x;
         } else {
-            s->work.r[b][k] += x;
+            s->work.body[b].r[k] += x;
         }
     } else {
-        tw_sincos(x, &s->work.cs[b][1], &s->work.cs[b][0]);
+        tw_sincos(x, &s->work.body[b].cs[1], &s->work.body[b].cs[0]);
     }
 }
 
@@ -79,12 +79,12 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
 {
     int p = m->body_parent[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
     tw qd = m->body_sign[b] * s->v[rv + b - 1];
-    tw c, sn, *vel = s->work.vel[b], *cc = s->work.c[b], *R = s->work.R[b];
-    const tw *Rp = s->work.R[p];
+    tw c, sn, *vel = s->work.body[b].vel, *cc = s->work.body[b].c, *R = s->work.body[b].R;
+    const tw *Rp = s->work.body[p].R;
     const double *u = m->body_dir[b];
     tw_jcalc(k, m, s, b, m->body_sign[b] * s->q[rq + b - 1]);
-    c = s->work.cs[b][0];
-    sn = s->work.cs[b][1];
+    c = s->work.body[b].cs[0];
+    sn = s->work.body[b].cs[1];
     if (k == TW_TILTED) { /* R = Rp Q(th), Q Rodrigues' matrix about u */
         tw Q[9];
         tw_tilted_rot(u, c, sn, Q);
@@ -103,18 +103,18 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
         }
     }
     if (m->body_shifted[b]) {
-        const tw *r = s->work.r[b];
+        const tw *r = s->work.body[b].r;
         tw rw[3];
         tw_mat_vec(Rp, r, rw);
-        s->work.p[b][0] = s->work.p[p][0] + rw[0];
-        s->work.p[b][1] = s->work.p[p][1] + rw[1];
-        s->work.p[b][2] = s->work.p[p][2] + rw[2];
-        tw_motion_to_child(k, u, c, sn, r, s->work.vel[p], vel);
+        s->work.body[b].p[0] = s->work.body[p].p[0] + rw[0];
+        s->work.body[b].p[1] = s->work.body[p].p[1] + rw[1];
+        s->work.body[b].p[2] = s->work.body[p].p[2] + rw[2];
+        tw_motion_to_child(k, u, c, sn, r, s->work.body[p].vel, vel);
     } else {
-        s->work.p[b][0] = s->work.p[p][0];
-        s->work.p[b][1] = s->work.p[p][1];
-        s->work.p[b][2] = s->work.p[p][2];
-        tw_motion_to_child(k, u, c, sn, NULL, s->work.vel[p], vel);
+        s->work.body[b].p[0] = s->work.body[p].p[0];
+        s->work.body[b].p[1] = s->work.body[p].p[1];
+        s->work.body[b].p[2] = s->work.body[p].p[2];
+        tw_motion_to_child(k, u, c, sn, NULL, s->work.body[p].vel, vel);
     }
     if (k == TW_TILTED) {
         /* vel += S qd; c = vel x S qd with S qd = [d; 0] (turn) or [0; d] (slide), d = u qd */
@@ -160,20 +160,20 @@ static inline void tw_kinematics_bodies(const tn_model *m, TW_STATE *s)
 #endif
     /* the root: free (position + quaternion, body-frame velocity) or fixed at the origin */
     if (m->floating) {
-        tw_quat_to_mat(q + 3, s->work.R[0]);
-        s->work.p[0][0] = q[0]; s->work.p[0][1] = q[1]; s->work.p[0][2] = q[2];
-        s->work.vel[0][0] = v[3]; s->work.vel[0][1] = v[4]; s->work.vel[0][2] = v[5];
-        s->work.vel[0][3] = v[0]; s->work.vel[0][4] = v[1]; s->work.vel[0][5] = v[2];
+        tw_quat_to_mat(q + 3, s->work.body[0].R);
+        s->work.body[0].p[0] = q[0]; s->work.body[0].p[1] = q[1]; s->work.body[0].p[2] = q[2];
+        s->work.body[0].vel[0] = v[3]; s->work.body[0].vel[1] = v[4]; s->work.body[0].vel[2] = v[5];
+        s->work.body[0].vel[3] = v[0]; s->work.body[0].vel[4] = v[1]; s->work.body[0].vel[5] = v[2];
     } else {
         for (i = 0; i < 9; i++)
-            s->work.R[0][i] = tw_all(i % 4 == 0 ? 1.0 : 0.0);
+            s->work.body[0].R[i] = tw_all(i % 4 == 0 ? 1.0 : 0.0);
         for (i = 0; i < 3; i++)
-            s->work.p[0][i] = tw_all(0.0);
+            s->work.body[0].p[i] = tw_all(0.0);
         for (i = 0; i < 6; i++)
-            s->work.vel[0][i] = tw_all(0.0);
+            s->work.body[0].vel[i] = tw_all(0.0);
     }
     for (i = 0; i < 6; i++)
-        s->work.c[0][i] = tw_all(0.0);
+        s->work.body[0].c[i] = tw_all(0.0);
     for (b = 1; b < m->nbody; b++)
         TW_AXIS_DISPATCH(m->body_axis[b], tw_body_kinematics, m, s, b, m->floating ? 7 : 0,
                          m->floating ? 6 : 0);
@@ -184,12 +184,12 @@ TW_INLINE void tw_link_point_velocity(const tn_model *m, const TW_STATE *s, int 
                                       const tw local[3], tw v[3])
 {
     int b = m->link_body[l];
-    const tw *vel = s->work.vel[b];
+    const tw *vel = s->work.body[b].vel;
     tw vb[3];
     /* body-frame velocity of the point: v_origin + w x local, then to world */
     tw_cross(vel, local, vb);
     vb[0] += vel[3]; vb[1] += vel[4]; vb[2] += vel[5];
-    tw_mat_vec(s->work.R[b], vb, v);
+    tw_mat_vec(s->work.body[b].R, vb, v);
 }
 
 /* The fastest speed of any link's centre of mass (m/s), from the body scratch: the
@@ -201,7 +201,7 @@ static inline tw tw_max_link_speed(const tn_model *m, const TW_STATE *s)
     int l;
     for (l = 0; l < m->nlink; l++) {
         int b = m->link_body[l];
-        const tw *R = s->work.R[b], *p = s->work.p[b], *vel = s->work.vel[b];
+        const tw *R = s->work.body[b].R, *p = s->work.body[b].p, *vel = s->work.body[b].vel;
         tw c[3], d[3], lin[3], ang[3], t[3], v[3], sp;
         tw_all3(m->link_com[l], t);
         tw_mat_vec(R, t, t);

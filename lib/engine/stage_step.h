@@ -67,7 +67,7 @@ static inline void tw_rk4(const tn_model *m, const tn_input *in, TW_STATE *s, co
         }
         s->time = t0 + a; /* forces that depend on time see the stage's time */
         tw_evaluate(m, in, s, kp, target);
-        tw_q_rate(m, s->q, s->v, s->work.R[0], kq); /* the stage's kinematics has R */
+        tw_q_rate(m, s->q, s->v, s->work.body[0].R, kq); /* the stage's kinematics has R */
         for (i = 0; i < nq; i++)
             sq[i] = st ? sq[i] + w * kq[i] : kq[i];
         for (i = 0; i < nv; i++)

@@ -17,9 +17,9 @@ static inline void step1_kinematics(const tn_model *m, tn_state *s)
     tw_kinematics_bodies(m, s);
     for (l = 0; l < m->nlink; l++) {
         int bl = m->link_body[l];
-        const double *R = s->work.R[bl], *vel = s->work.vel[bl];
+        const double *R = s->work.body[bl].R, *vel = s->work.body[bl].vel;
         memcpy(s->link_rot[l], R, sizeof s->link_rot[l]);
-        memcpy(s->link_pos[l], s->work.p[bl], sizeof s->link_pos[l]);
+        memcpy(s->link_pos[l], s->work.body[bl].p, sizeof s->link_pos[l]);
         tw_mat_vec(R, vel + 3, s->link_vel[l]);
         tw_mat_vec(R, vel, s->link_vel[l] + 3);
     }

@@ -29,10 +29,10 @@ typedef struct tnl_state {
     tw link_floor_force[TN_MAX_LINKS][3];
     tw qfrc_passive[TN_MAX_NV], qfrc_control[TN_MAX_NV];
     struct {
-        tw cs[TN_MAX_BODIES][2], r[TN_MAX_BODIES][3], R[TN_MAX_BODIES][9], p[TN_MAX_BODIES][3];
-        tw vel[TN_MAX_BODIES][6], c[TN_MAX_BODIES][6];
-        tw IA[TN_MAX_BODIES][21], pA[TN_MAX_BODIES][6], U[TN_MAX_BODIES][6];
-        tw D[TN_MAX_BODIES], u[TN_MAX_BODIES], acc[TN_MAX_BODIES][6], fext[TN_MAX_BODIES][6];
+        struct { /* a body's numbers together, as tn_state's */
+            tw IA[21], pA[6], U[6], D, u, c[6], cs[2], r[3], acc[6], vel[6], R[9], p[3];
+            tw fext[6];
+        } body[TN_MAX_BODIES];
         tw kq[TN_MAX_NQ], sq[TN_MAX_NQ], sv[TN_MAX_NV], q0[TN_MAX_NQ], v0[TN_MAX_NV];
         tw step_start;
         tw point_pos[TN_MAX_CONTACT_POINTS][3], point_fz[TN_MAX_CONTACT_POINTS];
@@ -286,12 +286,12 @@ static void lanes_view_more(const tn_model *m, tnl_state *s, int lane, int coord
         if (!(links >> l & 1))
             continue;
         for (k = 0; k < 9; k++)
-            R[k] = s->work.R[b][k][lane];
+            R[k] = s->work.body[b].R[k][lane];
         for (k = 0; k < 6; k++)
-            vel[k] = s->work.vel[b][k][lane];
+            vel[k] = s->work.body[b].vel[k][lane];
         memcpy(v->link_rot[l], R, sizeof R);
         for (k = 0; k < 3; k++)
-            v->link_pos[l][k] = s->work.p[b][k][lane];
+            v->link_pos[l][k] = s->work.body[b].p[k][lane];
         tni_mat_vec(R, vel + 3, v->link_vel[l]);
         tni_mat_vec(R, vel, v->link_vel[l] + 3);
     }
