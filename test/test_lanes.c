@@ -311,7 +311,17 @@ static int keep_row(const tn_ga_progress *p, void *user)
     return 0;
 }
 
-/* A short fixed evolution of sc (10 x 2, seed 5, one thread) on an evaluator of its own,
+/* the short fixed evolution of these tests: 10 x 2, seed 5, one thread */
+static void short_evolution(tn_ga_params *p)
+{
+    tn_ga_params_default(p);
+    p->population = 10;
+    p->generations = 2;
+    p->seed = 5;
+    p->threads = 1;
+}
+
+/* A short fixed evolution of sc (short_evolution) on an evaluator of its own,
  * handing a generation's last episodes to 4 lanes or not (narrow): its rows into rows; returns
  * the episodes handed over. */
 static long alone_evolution(const tn_scenario *sc, int narrow, ga_rows *rows)
@@ -321,10 +331,7 @@ static long alone_evolution(const tn_scenario *sc, int narrow, ga_rows *rows)
     tn_ga_params p;
     tn_ga_run_opts o;
     long narrowed;
-    tn_ga_params_default(&p);
-    p.population = 10;
-    p.generations = 2;
-    p.seed = 5;
+    short_evolution(&p);
     assert_int_equal(tn_fitness_new(&f, sc, 1, NULL), TN_OK);
     tn_fitness_narrow_tail(f, narrow);
     tn_fitness_problem(f, &p, &pb);
@@ -386,11 +393,7 @@ static void *shared_evolution(void *arg)
     tn_ga_problem pb;
     tn_ga_params p;
     tn_ga_run_opts o;
-    tn_ga_params_default(&p);
-    p.population = 10;
-    p.generations = 2;
-    p.seed = 5;
-    p.threads = 1;
+    short_evolution(&p);
     memset(&r->rows, 0, sizeof r->rows);
     memset(&o, 0, sizeof o);
     o.callback = keep_row_quietly;
