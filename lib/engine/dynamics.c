@@ -103,7 +103,7 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
         memcpy(I, Ic(b), sizeof I);
         TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, m->body_dir[b],
                          s->work.body[b].cs[0], s->work.body[b].cs[1], s->work.body[b].r,
-                         m->body_shifted[b], I, Ic(m->body_parent[b]));
+                         m->body_shifted[b], I, NULL, Ic(m->body_parent[b]));
     }
     memset(M, 0, sizeof(double) * (size_t)nv * (size_t)nv);
 

@@ -93,8 +93,16 @@ TW_INLINE void tw_inertia_mul_c(int k, const tw I[21], const tw c[6], tw out[6])
     }
 }
 
+/* body b's rigid inertia as inertia blocks: none for a massless body inside a joint */
+TW_INLINE const double *tw_rigid_inertia(const tn_model *m, int b)
+{
+    static const double none[21];
+    return m->body_mass[b] > 0.0 ? m->body_inertia[b] : none;
+}
+
 /* pass 2 for body b about axis k: its articulated inertia and bias force into its parent's */
-TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw tau)
+TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw tau,
+                             unsigned char started[TN_MAX_BODIES])
 {
     static const int col[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed (a, b) */
     int p = m->body_parent[b], i;
@@ -104,6 +112,8 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     tw pa[6], Ic[6], w[6], fp[6], D, u, inv;
     const double *dir = m->body_dir[b];
     int sd = tw_subspace(m, b);
+    if (!started[b]) /* no child: the body's own rigid inertia */
+        tw_all_n(tw_rigid_inertia(m, b), IA, 21);
     if (k == TW_TILTED) { /* U = IA S, the whole product */
         tw S[6];
         tw_subspace_vec(m, b, S);
@@ -126,7 +136,7 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     inv = 1.0 / D;
     for (i = 0; i < 6; i++)
         w[i] = U[i] * inv;
-    /* Ia = IA - U U^T / D, in place: IA is not needed again */
+    /* Ia = IA - U U^T / D, in place */
     A[0] -= U[0] * w[0]; A[1] -= U[1] * w[1]; A[2] -= U[2] * w[2];
     A[3] -= U[0] * w[1]; A[4] -= U[0] * w[2]; A[5] -= U[1] * w[2];
     C[0] -= U[3] * w[3]; C[1] -= U[4] * w[4]; C[2] -= U[5] * w[5];
@@ -139,7 +149,9 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
     tw_inertia_to_parent_add(k, dir, s->work.body[b].cs[0], s->work.body[b].cs[1], r,
-                             m->body_shifted[b], IA, s->work.body[p].IA);
+                             m->body_shifted[b], IA, started[p] ? NULL : tw_rigid_inertia(m, p),
+                             s->work.body[p].IA);
+    started[p] = 1;
     tw_force_to_parent(k, dir, s->work.body[b].cs[0], s->work.body[b].cs[1],
                        m->body_shifted[b] ? r : NULL, pa, fp);
     for (i = 0; i < 6; i++)
@@ -173,23 +185,23 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
     int rv = m->floating ? 6 : 0, b, i;
     tw a0[6];
     unsigned char forced[TN_MAX_BODIES]; /* the bodies with an external force */
+    unsigned char started[TN_MAX_BODIES]; /* the bodies whose IA holds a child's term */
 
     tw_external_forces(m, s, xfrc, forced);
-    /* pass 1: rigid inertias and bias forces pA = v x* I v - f_ext (massless bodies inside a
-     * joint start empty) */
+    /* pass 1: bias forces pA = v x* I v - f_ext (massless bodies inside a joint start
+     * empty); the articulated inertias start in pass 2, each from its first child's term */
+    memset(started, 0, (size_t)m->nbody);
     for (b = 0; b < m->nbody; b++) {
-        tw *IA = s->work.body[b].IA, *pA = s->work.body[b].pA;
+        tw *pA = s->work.body[b].pA;
         const tw *fext = s->work.body[b].fext;
         if (m->body_mass[b] > 0.0) {
             tw Iv[6];
-            tw_all_n(m->body_inertia[b], IA, 21);
-            tw_inertia_mul(IA, s->work.body[b].vel, Iv);
+            tw_c_inertia_mul(m->body_inertia[b], s->work.body[b].vel, Iv);
             tw_force_cross(s->work.body[b].vel, Iv, pA);
             if (forced[b])
                 for (i = 0; i < 6; i++)
                     pA[i] = pA[i] - fext[i];
         } else {
-            tw_zero_n(IA, 21);
             for (i = 0; i < 6; i++)
                 pA[i] = forced[b] ? -fext[i] : tw_all(-0.0);
         }
@@ -197,7 +209,9 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
     /* pass 2: articulated inertias, leaves to root */
     for (b = m->nbody - 1; b >= 1; b--)
         TW_AXIS_DISPATCH(m->body_axis[b], tw_articulate, m, s, b,
-                         tau ? tau[rv + b - 1] : tw_all(0.0));
+                         tau ? tau[rv + b - 1] : tw_all(0.0), started);
+    if (!started[0])
+        tw_all_n(tw_rigid_inertia(m, 0), s->work.body[0].IA, 21);
     /* the root: free (solve IA a = -pA + tau's root part as a spatial force) or fixed
      * (accelerating against gravity) */
     if (m->floating) {

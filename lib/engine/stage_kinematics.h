@@ -74,15 +74,15 @@ TW_INLINE void tw_jcalc(int k, const tn_model *m, TW_STATE *s, int b, tw x)
     }
 }
 
-/* body b, turning about or sliding along its own axis k (a constant here) by its DOF */
-TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, int rq, int rv)
+/* body b, turning about or sliding along its own axis k (a constant here) by its DOF, its
+ * joint routine (tw_jcalc) already run */
+TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, int rv)
 {
     int p = m->body_parent[b], i = (k + 1) % 3, j = (k + 2) % 3, a;
     tw qd = m->body_sign[b] * s->v[rv + b - 1];
     tw c, sn, *vel = s->work.body[b].vel, *cc = s->work.body[b].c, *R = s->work.body[b].R;
     const tw *Rp = s->work.body[p].R;
     const double *u = m->body_dir[b];
-    tw_jcalc(k, m, s, b, m->body_sign[b] * s->q[rq + b - 1]);
     c = s->work.body[b].cs[0];
     sn = s->work.body[b].cs[1];
     if (k == TW_TILTED) { /* R = Rp Q(th), Q Rodrigues' matrix about u */
@@ -174,9 +174,13 @@ static inline void tw_kinematics_bodies(const tn_model *m, TW_STATE *s)
     }
     for (i = 0; i < 6; i++)
         s->work.body[0].c[i] = tw_all(0.0);
+    /* the joint routine of every body first: their sines and cosines do not depend on each
+     * other, so the processor overlaps them, as it cannot along the chain of rotations */
     for (b = 1; b < m->nbody; b++)
-        TW_AXIS_DISPATCH(m->body_axis[b], tw_body_kinematics, m, s, b, m->floating ? 7 : 0,
-                         m->floating ? 6 : 0);
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_jcalc, m, s, b,
+                         m->body_sign[b] * q[(m->floating ? 7 : 0) + b - 1]);
+    for (b = 1; b < m->nbody; b++)
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_body_kinematics, m, s, b, m->floating ? 6 : 0);
 }
 
 /* The world velocity of a point given in link l's frame (local), from the body scratch. */

@@ -15,6 +15,14 @@
 #define SPATIAL_INLINE TW_INLINE
 #define SPATIAL_SQRT(x) tw_sqrt(x)
 #include "spatial_ops.h"
+/* the same with the matrix a model's constant (tw_c_inertia_mul...): its numbers read as they
+ * are, not first copied into every lane */
+#define SPATIAL_T tw
+#define SPATIAL_M double
+#define SPATIAL_FN(name) tw_c_##name
+#define SPATIAL_INLINE TW_INLINE
+#define SPATIAL_SQRT(x) tw_sqrt(x)
+#include "spatial_ops.h"
 
 /* ---- the transforms of a revolute body about axis k (k a constant where they are used) ---- */
 
@@ -144,7 +152,7 @@ TW_INLINE void tw_sandwich_sym(int k, const double u[3], tw c, tw s, tw S[6])
  * the body sits at its parent's origin, as every DOF after a joint's first does). I is turned
  * in place on the way (ABA needs it no more; CRBA passes a copy). */
 TW_INLINE void tw_inertia_to_parent_add(int k, const double u[3], tw c, tw s, const tw r[3],
-                                        int shifted, tw I[21], tw out[21])
+                                        int shifted, tw I[21], const double *base, tw out[21])
 {
     tw *A = I, *B = I + 6, *C = I + 15;
     int a, b;
@@ -174,6 +182,15 @@ TW_INLINE void tw_inertia_to_parent_add(int k, const double u[3], tw c, tw s, co
         A[0] = Af[0]; A[1] = Af[4]; A[2] = Af[8]; A[3] = Af[1]; A[4] = Af[2]; A[5] = Af[5];
         for (a = 0; a < 9; a++)
             B[a] += rxC[a];
+    }
+    if (base) {
+        for (a = 0; a < 6; a++) {
+            out[a] = base[a] + A[a];
+            out[15 + a] = base[15 + a] + C[a];
+        }
+        for (a = 0; a < 9; a++)
+            out[6 + a] = base[6 + a] + B[a];
+        return;
     }
     for (a = 0; a < 6; a++) {
         out[a] += A[a];
