@@ -235,9 +235,16 @@ TW_INLINE void tw_floor_point_friction(const tn_model *m, const TW_STATE *s, int
     slide[0] = slide[1] = tw_all(0.0);
     if (tw_any(pushing & stuck)) {
         tw_mask capped;
-        ft = tw_sqrt(fx * fx + fy * fy);
+        tw ft2 = fx * fx + fy * fy;
         cap = o->floor_friction * fn;
-        capped = TW_GT(ft, cap);
+        /* sqrt(ft2) > cap needs ft2 > cap^2 / (1 + 2^-53)^2, so no lane at or below
+         * cap^2 (1 - 1e-12) (the product's rounding included) is capped: the square root
+         * and the division are left out where every lane sticks well inside the cone */
+        capped = TW_GT(ft2, cap * cap * (1.0 - 1e-12)) | TW_LT(cap, tw_all(0.0));
+        if (tw_any(capped)) {
+            ft = tw_sqrt(ft2);
+            capped = TW_GT(ft, cap);
+        }
         if (tw_any(capped)) {
             fx = tw_sel(capped, fx * (cap / ft), fx);
             fy = tw_sel(capped, fy * (cap / ft), fy);
