@@ -1,12 +1,13 @@
-/* tentou batch LIST
+/* tentou batch [--shared [--threads N]] LIST
  * Many independent runs as one job: the commands of LIST, one a line, each run as `tentou`
  * would run it. Under mpirun the ranks take whole runs -- line k of the list goes to rank
  * k mod N, which runs it alone (MPI_COMM_SELF) with its own threads -- so each run's results
- * are those of the same command run by itself. The paper's group x seed grid is such a list
- * (scripts/paper.sh). */
+ * are those of the same command run by itself. With --shared the list's evolve runs go at once
+ * on one set of evaluation lanes (tools/cmd_batch_shared.c). The paper's group x seed grid is
+ * such a list (scripts/paper.sh). */
+#include "batch.h"
 #include "mpi.h"
 #include "opts.h"
-#include "tools.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -15,27 +16,31 @@
 #include <unistd.h>
 
 static const char usage[] =
-    "usage: tentou batch LIST\n"
+    "usage: tentou batch [--shared [--threads N]] LIST\n"
     "  Runs the tentou commands listed in LIST, one a line: `evolve ARGS`, `sweep ARGS` or\n"
     "  `fall ARGS`, words separated by spaces (no quoting); blank lines and lines starting\n"
     "  with # are skipped. A line may end with `> LOG` (or `>> LOG`, appended) to send that\n"
     "  run's output there. Under mpirun (make MPI=1) the ranks share the runs: the k-th run\n"
     "  goes to rank k mod N, which runs it alone with its own threads, so every run's\n"
     "  results are those of the command run by itself. A run that fails or is stopped\n"
-    "  (Ctrl-C) ends its rank's list; the exit status is the first such run's (0: all ran).\n";
+    "  (Ctrl-C) ends its rank's list; the exit status is the first such run's (0: all ran).\n"
+    "  --shared      the list's evolve runs at once, each GA in a thread of its own, every\n"
+    "                one's falls evaluated by one set of worker lanes (a lane whose fall\n"
+    "                ends takes the next genome of any run), up to 16 runs at a time, in\n"
+    "                list order; each run writes what its line alone writes. Every line must\n"
+    "                be an evolve (or evolve --resume DIR) of one scenario but for its range\n"
+    "                table; a line that is not is refused, naming it, before anything runs.\n"
+    "                A line's own --threads is not used; a run that fails does not stop\n"
+    "                the others. Ctrl-C saves every run's checkpoint (exit status 130).\n"
+    "                Not under mpirun.\n"
+    "  --threads N   the shared lanes' worker threads, 0 = all cores (default 0)\n";
 
 #define PROG "tentou batch"
-#define MAX_WORDS 64
-#define MAX_LINE 4096
+#define MAX_WORDS TNT_BATCH_WORDS
+#define MAX_LINE TNT_BATCH_LINE
 
-typedef struct run {
-    int line;
-    int argc;
-    char *argv[MAX_WORDS + 1];
-    const char *log; /* NULL: the program's own output */
-    int append;
-    char text[MAX_LINE];
-} run;
+typedef tnt_batch_run run;
+typedef tnt_batch_entry entry;
 
 /* the commands a list may hold: those that run alone on one rank */
 static int listable(const char *name)
@@ -43,8 +48,7 @@ static int listable(const char *name)
     return !strcmp(name, "evolve") || !strcmp(name, "sweep") || !strcmp(name, "fall");
 }
 
-/* one line into r (words split in place); 0 when it is a run, 1 when blank, -1 on an error */
-static int parse_line(const char *path, int line, const char *text, run *r, tn_error *err)
+int tnt_batch_parse_line(const char *path, int line, const char *text, run *r, tn_error *err)
 {
     char *p, *word;
     size_t n = strlen(text);
@@ -84,12 +88,6 @@ static int parse_line(const char *path, int line, const char *text, run *r, tn_e
     return 0;
 }
 
-/* a run as its line: parsed again when it runs (its words point into its own text) */
-typedef struct entry {
-    int line;
-    char text[MAX_LINE];
-} entry;
-
 /* every run of the list at path (malloc'ed, *n of them, each line checked), or NULL */
 static entry *read_list(const char *path, int *n, tn_error *err)
 {
@@ -104,7 +102,7 @@ static entry *read_list(const char *path, int *n, tn_error *err)
         return NULL;
     }
     while (fgets(text, sizeof text, f)) {
-        if ((rc = parse_line(path, ++line, text, &r, err)) < 0)
+        if ((rc = tnt_batch_parse_line(path, ++line, text, &r, err)) < 0)
             goto fail;
         if (rc > 0)
             continue;
@@ -133,38 +131,64 @@ fail:
     return NULL;
 }
 
+int tnt_batch_open_log(const run *r)
+{
+    int fd = open(r->log, O_WRONLY | O_CREAT | (r->append ? O_APPEND : O_TRUNC), 0666);
+    if (fd < 0)
+        tnt_failf(PROG, r->log, "cannot write the run's log: %s", strerror(errno));
+    return fd;
+}
+
+void tnt_batch_redirect(int fd, int saved[2])
+{
+    saved[0] = saved[1] = -1;
+    if (fd < 0)
+        return;
+    fflush(stdout);
+    fflush(stderr);
+    saved[0] = dup(1);
+    saved[1] = dup(2);
+    dup2(fd, 1);
+    dup2(fd, 2);
+}
+
+void tnt_batch_restore(int saved[2])
+{
+    if (saved[0] < 0)
+        return;
+    fflush(stdout);
+    fflush(stderr);
+    dup2(saved[0], 1);
+    dup2(saved[1], 2);
+    close(saved[0]);
+    close(saved[1]);
+    saved[0] = saved[1] = -1;
+}
+
 /* runs one listed command, its output to its log when it names one */
 static int run_one(run *r)
 {
-    int saved_out = -1, saved_err = -1, fd, status;
-    if (r->log) {
-        fd = open(r->log, O_WRONLY | O_CREAT | (r->append ? O_APPEND : O_TRUNC), 0666);
-        if (fd < 0)
-            return tnt_failf(PROG, r->log, "cannot write the run's log: %s", strerror(errno));
-        fflush(stdout);
-        fflush(stderr);
-        saved_out = dup(1);
-        saved_err = dup(2);
-        dup2(fd, 1);
-        dup2(fd, 2);
+    int fd = -1, saved[2], status;
+    if (r->log && (fd = tnt_batch_open_log(r)) < 0)
+        return 1;
+    tnt_batch_redirect(fd, saved);
+    if (fd >= 0)
         close(fd);
-    }
     status = tnt_command_find(r->argv[0])->run(r->argc, r->argv);
-    if (r->log) {
-        fflush(stdout);
-        fflush(stderr);
-        dup2(saved_out, 1);
-        dup2(saved_err, 2);
-        close(saved_out);
-        close(saved_err);
-    }
+    tnt_batch_restore(saved);
     return status;
 }
 
 int tnt_cmd_batch(int argc, char **argv)
 {
     const char *pos[1];
-    const tnt_opt opts[] = {{NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL}};
+    long threads = 0;
+    int shared = 0, threads_given = 0;
+    const tnt_opt opts[] = {
+        {"shared", 0, TNT_OPT_FLAG, &shared, 0, 0, NULL},
+        {"threads", 0, TNT_OPT_INT, &threads, 0, 4096, &threads_given},
+        {NULL, 0, TNT_OPT_FLAG, NULL, 0, 0, NULL},
+    };
     int npos, rc, n, k, rank = tnt_mpi_rank(), size = tnt_mpi_size(), status = 0;
     entry *list;
     tn_error err;
@@ -174,18 +198,32 @@ int tnt_cmd_batch(int argc, char **argv)
         return rc == TNT_OPTS_HELP ? 0 : 2;
     if (!npos)
         return tnt_opts_error(PROG, "needs a LIST file");
+    if (threads_given && !shared)
+        return tnt_opts_error(PROG, "--threads is the shared lanes' (--shared); each run of a "
+                              "list without it takes its own --threads");
+    /* one process's threads share the lanes: MPI ranks would each run the whole list */
+    if (shared && size > 1)
+        return tnt_mpi_leader() ? tnt_opts_error(PROG, "--shared runs in one process: under "
+                                                 "mpirun leave it out (each rank then takes "
+                                                 "whole runs)") : 2;
     tn_error_clear(&err);
     list = read_list(pos[0], &n, &err);
     if (!tnt_mpi_all(list != NULL)) { /* every rank reads the list; a bad one stops all */
         free(list);
         return list || !tnt_mpi_leader() ? 1 : tnt_fail(PROG, &err);
     }
+    if (shared) {
+        status = tnt_batch_shared(pos[0], list, n, (int)threads);
+        free(list);
+        return status;
+    }
     if (size > 1 && tnt_mpi_leader())
         printf("batch: %d runs over %d MPI ranks (%s), run k on rank k mod %d\n", n, size,
                tnt_mpi_name(), size);
     tnt_mpi_alone(1); /* each run by itself: its command sees one rank */
     for (k = rank; k < n && status == 0; k += size) {
-        parse_line(pos[0], list[k].line, list[k].text, &r, &err); /* checked by read_list */
+        /* checked by read_list */
+        tnt_batch_parse_line(pos[0], list[k].line, list[k].text, &r, &err);
         printf("batch: ");
         if (size > 1)
             printf("rank %d: ", rank);

@@ -39,23 +39,41 @@ static const char usage[] =
 
 #define MAX_SEED 9007199254740992.0 /* 2^53: every seed up to it is exact in the range check */
 
-/* set by SIGINT/SIGTERM: the GA stops after the generation being evaluated */
-static volatile sig_atomic_t stop_flag;
+volatile sig_atomic_t tnt_evolve_stop;
 static volatile sig_atomic_t stop_signal;
 
 static void on_signal(int sig)
 {
-    stop_flag = 1;
+    tnt_evolve_stop = 1;
     stop_signal = sig;
+}
+
+void tnt_evolve_signals(int on)
+{
+    static struct sigaction old_int, old_term;
+    struct sigaction sa;
+    if (!on) {
+        sigaction(SIGINT, &old_int, NULL);
+        sigaction(SIGTERM, &old_term, NULL);
+        return;
+    }
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    tnt_evolve_stop = 0;
+    stop_signal = 0;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+}
+
+int tnt_evolve_stop_status(void)
+{
+    return 128 + (stop_signal ? (int)stop_signal : SIGINT);
 }
 
 /* ---- options: the command line, on resume after the options the run was started with ---- */
 
-typedef struct options {
-    const char *scenario, *ranges, *ga_file, *dir;
-    long pop, gens, seed, threads;
-    int pop_given, gens_given, seed_given, threads_given, resume;
-} options;
+typedef tnt_evolve_opts options;
 
 static int is_folder(const char *path)
 {
@@ -191,35 +209,18 @@ static int read_args(const char *dir, char **buf, char **argv, int max)
     return argc;
 }
 
-/* ---- the per-generation callback: fitness.csv row, initial best, checkpoint, progress ---- */
+/* ---- a generation's work: fitness.csv row, initial best, checkpoint, progress ---- */
 
-typedef struct run_ctx {
-    tn_ga *ga;
-    const tn_scenario *sc;
-    const tn_ga_params *params;
-    tnt_evolve_paths paths;
-    FILE *csv;
-    tnt_progress progress;
-    tn_error err;
-    int failed;
-} run_ctx;
-
-static int on_generation(const tn_ga_progress *g, void *user)
+int tnt_evolve_generation(tnt_evolve_run *r, const tn_ga_progress *g)
 {
-    run_ctx *r = user;
-    tnt_mpi_unit("generation");
-    if (!tnt_mpi_leader()) /* the leader writes; every rank stops where any one must */
-        return tnt_mpi_any(stop_flag);
     if (g->generation == 0) {
         double genes[2 * TN_MAX_DOFS];
         double fit = tn_ga_best(r->ga, genes);
-        if (tnt_evolve_write_genome(r->paths.init_genes, r->sc, r->params, genes, fit,
+        if (tnt_evolve_write_genome(r->paths.init_genes, r->sc, &r->params, genes, fit,
                                     &r->err) != 0 ||
             tnt_evolve_write_keyframe(r->paths.init_yaml, r->sc, genes, fit,
-                                      "best of generation 0", r->params, &r->err) != 0) {
-            r->failed = 1;
-            return tnt_mpi_size() > 1 ? tnt_mpi_any(1) : 1;
-        }
+                                      "best of generation 0", &r->params, &r->err) != 0)
+            return r->failed = 1;
     }
     /* the row first, then the checkpoint: a checkpoint at generation g always has the rows
      * 0 .. g before it, and a resume drops any row past g */
@@ -234,7 +235,19 @@ static int on_generation(const tn_ga_progress *g, void *user)
     } else {
         tnt_progress_update(&r->progress, g);
     }
-    return tnt_mpi_size() > 1 ? tnt_mpi_any(r->failed || stop_flag) : r->failed;
+    return r->failed;
+}
+
+/* the command's callback: over MPI the leader writes, and every rank stops where any one
+ * must */
+static int on_generation(const tn_ga_progress *g, void *user)
+{
+    tnt_evolve_run *r = user;
+    tnt_mpi_unit("generation");
+    if (!tnt_mpi_leader())
+        return tnt_mpi_any(tnt_evolve_stop);
+    tnt_evolve_generation(r, g);
+    return tnt_mpi_size() > 1 ? tnt_mpi_any(r->failed || tnt_evolve_stop) : r->failed;
 }
 
 static int exists(const char *path)
@@ -277,92 +290,6 @@ static int gather_options(int argc, char **argv, options *o, char **args_buf)
     return -1;
 }
 
-/* Resumes the run in the folder from its checkpoint, or starts one there; 0 on success. */
-static int open_run(run_ctx *r, const options *o, int *resumed)
-{
-    tn_error err;
-    tn_error_clear(&err);
-    *resumed = 0;
-    /* resume: the checkpoint must load before anything in the folder is touched */
-    if (o->resume && exists(r->paths.checkpoint)) {
-        if (tn_ga_load(r->ga, r->paths.checkpoint, &err) != TN_OK) {
-            tnt_fail(PROG, &err);
-            if (strstr(err.message, "another problem"))
-                fprintf(stderr, "%s: note: the run in %s was made with another scenario or "
-                                "range table (its options are in run.args)\n", PROG, o->dir);
-            fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, o->dir);
-            return -1;
-        }
-        *resumed = 1;
-        if (tnt_evolve_check_genome(r->paths.init_genes, r->sc, r->params, NULL, NULL,
-                                    &err) != 0) {
-            tnt_fail(PROG, &err);
-            fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, o->dir);
-            return -1;
-        }
-        if (!tnt_mpi_leader())
-            return 0; /* the others only needed the checkpoint */
-        if (tnt_evolve_rebuild_csv(r->paths.csv, tn_ga_generation(r->ga), &err) != 0)
-            return tnt_fail(PROG, &err), -1;
-    } else {
-        if (!tnt_mpi_leader())
-            return 0;
-        if (tnt_make_dir(o->dir, &err) != 0 || tnt_evolve_new_csv(r->paths.csv, &err) != 0)
-            return tnt_fail(PROG, &err), -1;
-        if (o->resume)
-            fprintf(stderr, "%s: note: %s has no checkpoint yet; starting from generation 0\n",
-                    PROG, o->dir);
-    }
-    if (!*resumed && write_args(o->dir, o, &err) != 0)
-        return tnt_fail(PROG, &err), -1;
-    if (!(r->csv = fopen(r->paths.csv, "a")))
-        return tnt_failf(PROG, r->paths.csv, "cannot append: %s", strerror(errno)), -1;
-    if (*resumed)
-        fprintf(stderr, "evolve: resuming %s at generation %d of %d\n", o->dir,
-                tn_ga_generation(r->ga), r->params->generations);
-    if (tnt_mpi_size() > 1)
-        fprintf(stderr, "evolve: %d MPI ranks share every generation (%s)\n", tnt_mpi_size(),
-                tnt_mpi_name());
-    return 0;
-}
-
-/* Runs the GA to its end or to a signal, a row, checkpoint and progress line per generation;
- * returns the exit status. */
-static int run_generations(run_ctx *r, const char *dir)
-{
-    struct sigaction sa, old_int, old_term;
-    tn_ga_run_opts ropts;
-    tn_error err;
-    int rc;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    stop_flag = 0;
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    tnt_progress_init(&r->progress, stderr, "damage");
-    memset(&ropts, 0, sizeof ropts);
-    ropts.stop = tnt_mpi_size() > 1 ? NULL : &stop_flag; /* over MPI the callback agrees */
-    ropts.callback = on_generation;
-    ropts.callback_user = r;
-    tn_error_clear(&err);
-    rc = tn_ga_run(r->ga, &ropts, &err);
-    tnt_progress_finish(&r->progress);
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
-    if (r->failed)
-        return tnt_fail(PROG, &r->err);
-    if (rc == TN_GA_STOPPED && !tnt_mpi_leader())
-        return 128 + (stop_signal ? (int)stop_signal : SIGINT);
-    if (rc == TN_GA_STOPPED) {
-        fprintf(stderr, "evolve: stopped by signal %d after generation %d of %d; the checkpoint "
-                        "is saved: 'tentou evolve --resume %s' continues\n", (int)stop_signal,
-                tn_ga_generation(r->ga), r->params->generations, dir);
-        return 128 + (stop_signal ? (int)stop_signal : SIGINT);
-    }
-    return rc == TN_OK ? 0 : tnt_fail(PROG, &err);
-}
-
 /* evaluation threads: as asked, 0 meaning every core, never more than the population */
 static int worker_count(const tn_ga_params *p)
 {
@@ -374,67 +301,173 @@ static int worker_count(const tn_ga_params *p)
     return workers > p->population ? p->population : workers;
 }
 
-int tnt_cmd_evolve(int argc, char **argv)
+int tnt_evolve_prepare(tnt_evolve_run *r, int argc, char **argv)
 {
-    tn_scenario *sc = NULL;
-    char *args_buf = NULL;
-    options o;
-    tn_ga_params params;
-    tn_ga_problem problem;
-    tn_fitness *fit = NULL;
-    run_ctx r;
+    options *o = &r->o;
     tn_error err;
-    int rc, resumed, status = 1;
-
-    memset(&r, 0, sizeof r);
-    if ((rc = gather_options(argc, argv, &o, &args_buf)) >= 0 ||
-        (rc = resolve_params(&o, &params)) != 0)
-        goto out;
-    rc = 1;
-    tnt_evolve_paths_init(&r.paths, o.dir);
+    int rc;
+    memset(r, 0, sizeof *r);
+    if ((rc = gather_options(argc, argv, o, &r->args_buf)) >= 0 ||
+        (rc = resolve_params(o, &r->params)) != 0)
+        return rc;
+    r->threads = worker_count(&r->params);
+    tnt_evolve_paths_init(&r->paths, o->dir);
     tn_error_clear(&err);
     /* never start over a run's folder: its checkpoint and results are good data */
-    if (!o.resume && (exists(r.paths.checkpoint) || exists(r.paths.csv))) {
-        tnt_failf(PROG, o.dir, "the folder already holds a run (%s); continue it with --resume "
-                  "or choose another folder", exists(r.paths.checkpoint) ? "checkpoint.ga" :
+    if (!o->resume && (exists(r->paths.checkpoint) || exists(r->paths.csv))) {
+        tnt_failf(PROG, o->dir, "the folder already holds a run (%s); continue it with --resume "
+                  "or choose another folder", exists(r->paths.checkpoint) ? "checkpoint.ga" :
                   "fitness.csv");
-        rc = 2;
-    } else if (tn_scenario_new(&sc, &err) != TN_OK ||
-               tn_scenario_load(sc, o.scenario, o.ranges, &err) != TN_OK ||
-               tn_scenario_prepare(sc, &err) != TN_OK ||
-               tn_fitness_new(&fit, sc, worker_count(&params), &err) != TN_OK) {
+        return 2;
+    }
+    if (tn_scenario_new(&r->sc, &err) != TN_OK ||
+        tn_scenario_load(r->sc, o->scenario, o->ranges, &err) != TN_OK ||
+        tn_scenario_prepare(r->sc, &err) != TN_OK)
+        return tnt_fail(PROG, &err);
+    return -1;
+}
+
+int tnt_evolve_new_ga(tnt_evolve_run *r, const tn_ga_problem *pb)
+{
+    tn_error err;
+    tn_error_clear(&err);
+    if (tnt_mpi_leader())
+        tnt_body_note(r->sc);
+    if (tn_ga_new(&r->ga, pb, &r->params, &err) != TN_OK)
+        return tnt_fail(PROG, &err);
+    return 0;
+}
+
+int tnt_evolve_check(tnt_evolve_run *r)
+{
+    tn_error err;
+    tn_error_clear(&err);
+    r->resumed = 0;
+    if (!r->o.resume || !exists(r->paths.checkpoint))
+        return 0;
+    /* the checkpoint must load before anything in the folder is touched */
+    if (tn_ga_load(r->ga, r->paths.checkpoint, &err) != TN_OK) {
+        tnt_fail(PROG, &err);
+        if (strstr(err.message, "another problem"))
+            fprintf(stderr, "%s: note: the run in %s was made with another scenario or "
+                            "range table (its options are in run.args)\n", PROG, r->o.dir);
+        fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, r->o.dir);
+        return -1;
+    }
+    r->resumed = 1;
+    if (tnt_evolve_check_genome(r->paths.init_genes, r->sc, &r->params, NULL, NULL,
+                                &err) != 0) {
+        tnt_fail(PROG, &err);
+        fprintf(stderr, "%s: note: nothing in %s was changed\n", PROG, r->o.dir);
+        return -1;
+    }
+    return 0;
+}
+
+int tnt_evolve_open(tnt_evolve_run *r, FILE *progress)
+{
+    const options *o = &r->o;
+    tn_error err;
+    tn_error_clear(&err);
+    if (!tnt_mpi_leader())
+        return 0; /* the others only needed the checkpoint */
+    if (r->resumed) {
+        if (tnt_evolve_rebuild_csv(r->paths.csv, tn_ga_generation(r->ga), &err) != 0)
+            return tnt_fail(PROG, &err), -1;
+    } else {
+        if (tnt_make_dir(o->dir, &err) != 0 || tnt_evolve_new_csv(r->paths.csv, &err) != 0)
+            return tnt_fail(PROG, &err), -1;
+        if (o->resume)
+            fprintf(stderr, "%s: note: %s has no checkpoint yet; starting from generation 0\n",
+                    PROG, o->dir);
+    }
+    if (!r->resumed && write_args(o->dir, o, &err) != 0)
+        return tnt_fail(PROG, &err), -1;
+    if (!(r->csv = fopen(r->paths.csv, "a")))
+        return tnt_failf(PROG, r->paths.csv, "cannot append: %s", strerror(errno)), -1;
+    if (r->resumed)
+        fprintf(stderr, "evolve: resuming %s at generation %d of %d\n", o->dir,
+                tn_ga_generation(r->ga), r->params.generations);
+    if (tnt_mpi_size() > 1)
+        fprintf(stderr, "evolve: %d MPI ranks share every generation (%s)\n", tnt_mpi_size(),
+                tnt_mpi_name());
+    tnt_progress_init(&r->progress, progress, "damage");
+    return 0;
+}
+
+int tnt_evolve_end(tnt_evolve_run *r, int rc, const tn_error *err)
+{
+    int status;
+    tnt_progress_finish(&r->progress);
+    if (r->csv)
+        fclose(r->csv);
+    r->csv = NULL;
+    if (r->failed)
+        return tnt_fail(PROG, &r->err);
+    if (rc == TN_GA_STOPPED && !tnt_mpi_leader())
+        return tnt_evolve_stop_status();
+    if (rc == TN_GA_STOPPED) {
+        fprintf(stderr, "evolve: stopped by signal %d after generation %d of %d; the checkpoint "
+                        "is saved: 'tentou evolve --resume %s' continues\n", (int)stop_signal,
+                tn_ga_generation(r->ga), r->params.generations, r->o.dir);
+        return tnt_evolve_stop_status();
+    }
+    if (rc != TN_OK)
+        return tnt_fail(PROG, err);
+    status = 0;
+    if (tnt_mpi_leader())
+        status = tnt_evolve_finish(&r->paths, r->sc, r->o.scenario, r->o.ranges, r->ga,
+                                   &r->params, r->threads) ? 1 : 0;
+    return status;
+}
+
+void tnt_evolve_free(tnt_evolve_run *r)
+{
+    if (r->csv)
+        fclose(r->csv);
+    tn_ga_free(r->ga);
+    tn_scenario_free(r->sc);
+    free(r->args_buf);
+    memset(r, 0, sizeof *r);
+}
+
+int tnt_cmd_evolve(int argc, char **argv)
+{
+    tn_ga_problem problem;
+    tn_fitness *fit = NULL;
+    tn_ga_run_opts ropts;
+    tnt_evolve_run r;
+    tn_error err;
+    int rc;
+
+    if ((rc = tnt_evolve_prepare(&r, argc, argv)) >= 0)
+        goto out;
+    rc = 1;
+    tn_error_clear(&err);
+    if (tn_fitness_new(&fit, r.sc, r.threads, &err) != TN_OK) {
         tnt_fail(PROG, &err);
     } else {
-        if (tnt_mpi_leader())
-            tnt_body_note(sc);
         tn_fitness_problem(fit, NULL, &problem); /* the checkpoint checks the parameters */
         tnt_mpi_share(&problem);
-        if (tn_ga_new(&r.ga, &problem, &params, &err) != TN_OK)
-            tnt_fail(PROG, &err);
+        tnt_evolve_new_ga(&r, &problem);
     }
     /* over MPI: every rank has read its inputs before the leader writes anything */
-    if (!tnt_mpi_all(r.ga != NULL))
+    if (!tnt_mpi_all(r.ga != NULL) || !tnt_mpi_all(tnt_evolve_check(&r) == 0) ||
+        !tnt_mpi_all(tnt_evolve_open(&r, stderr) == 0))
         goto out;
-    r.sc = sc;
-    r.params = &params;
-    if (!tnt_mpi_all(open_run(&r, &o, &resumed) == 0))
-        goto out;
-    fprintf(stderr, "evolve: %d worker%s, each evaluating %s\n", worker_count(&params),
-            worker_count(&params) > 1 ? "s" : "", tn_fitness_path(fit));
+    fprintf(stderr, "evolve: %d worker%s, each evaluating %s\n", r.threads,
+            r.threads > 1 ? "s" : "", tn_fitness_path(fit));
     tnt_mpi_begin();
-    status = run_generations(&r, o.dir);
-    if (r.csv)
-        fclose(r.csv);
-    r.csv = NULL;
-    if (status == 0 && tnt_mpi_leader())
-        status = tnt_evolve_finish(&r.paths, sc, o.scenario, o.ranges, r.ga, &params) ? 1 : 0;
-    rc = status;
+    tnt_evolve_signals(1);
+    memset(&ropts, 0, sizeof ropts);
+    ropts.stop = tnt_mpi_size() > 1 ? NULL : &tnt_evolve_stop; /* over MPI the callback agrees */
+    ropts.callback = on_generation;
+    ropts.callback_user = &r;
+    rc = tn_ga_run(r.ga, &ropts, &err);
+    tnt_evolve_signals(0);
+    rc = tnt_evolve_end(&r, rc, &err);
 out:
-    if (r.csv)
-        fclose(r.csv);
-    tn_ga_free(r.ga);
+    tnt_evolve_free(&r);
     tn_fitness_free(fit);
-    tn_scenario_free(sc);
-    free(args_buf);
     return rc;
 }

@@ -4,6 +4,9 @@
 #define TENTOU_TOOLS_CMD_EVOLVE_H
 
 #include "tools.h"
+#include "progress.h"
+
+#include <signal.h>
 
 /* Every path of a run's folder. */
 typedef struct tnt_evolve_paths {
@@ -41,9 +44,62 @@ int tnt_evolve_new_csv(const char *path, tn_error *err);
 int tnt_evolve_rebuild_csv(const char *path, int generation, tn_error *err);
 
 /* After a complete run: best.yaml, the falls of the initial and final best (trajectory.csv,
- * report.yaml, trajectory.bvh in initial-best/ and best/) and summary.yaml. Prints a summary
- * line; returns 0 on success, non-zero after printing the error. */
+ * report.yaml, trajectory.bvh in initial-best/ and best/) and summary.yaml (threads: the
+ * evaluation threads). Prints a summary line; returns 0 on success, non-zero after printing
+ * the error. */
 int tnt_evolve_finish(const tnt_evolve_paths *p, const tn_scenario *sc, const char *scenario,
-                      const char *ranges, const tn_ga *ga, const tn_ga_params *params);
+                      const char *ranges, const tn_ga *ga, const tn_ga_params *params,
+                      int threads);
+
+/* ---- one run, as `tentou evolve` runs it and `tentou batch --shared` runs several at once
+ * (tools/cmd_evolve.c): prepare, new_ga, check, open, a generation's work, end ---- */
+
+typedef struct tnt_evolve_opts { /* the command line, on resume over the stored one */
+    const char *scenario, *ranges, *ga_file, *dir;
+    long pop, gens, seed, threads;
+    int pop_given, gens_given, seed_given, threads_given, resume;
+} tnt_evolve_opts;
+
+typedef struct tnt_evolve_run {
+    tnt_evolve_opts o;
+    char *args_buf;         /* run.args's strings, which o may point into */
+    tn_ga_params params;
+    tn_scenario *sc;
+    tn_ga *ga;
+    tnt_evolve_paths paths;
+    int resumed;            /* from a checkpoint (set by tnt_evolve_check) */
+    int threads;            /* evaluation threads, for summary.yaml */
+    FILE *csv;
+    tnt_progress progress;  /* its out NULL: no progress lines */
+    tn_error err;           /* what failed in a generation's work */
+    int failed;
+} tnt_evolve_run;
+
+/* Reads the options (on --resume DIR under those of DIR/run.args), the GA parameters and the
+ * scenario; refuses a folder holding another run. Writes nothing. Returns -1 to go on, else
+ * the exit status (0 after --help) with the error printed. */
+int tnt_evolve_prepare(tnt_evolve_run *r, int argc, char **argv);
+/* The run's GA over pb; 0 on success, else 1 with the error printed. */
+int tnt_evolve_new_ga(tnt_evolve_run *r, const tn_ga_problem *pb);
+/* On --resume: loads the checkpoint and checks generation 0's genome, changing nothing in the
+ * folder; 0 on success (a folder without a checkpoint too), -1 with the error printed. */
+int tnt_evolve_check(tnt_evolve_run *r);
+/* Then readies the folder: fitness.csv rebuilt up to the checkpoint, or the folder, run.args
+ * and fitness.csv's header made; progress lines go to `progress` (NULL: none). 0 on success,
+ * -1 with the error printed. */
+int tnt_evolve_open(tnt_evolve_run *r, FILE *progress);
+/* A generation's work (tn_ga_callback's): its fitness.csv row, generation 0's best genome and
+ * keyframe, the checkpoint, a progress line; 0, or non-zero with r->err set. */
+int tnt_evolve_generation(tnt_evolve_run *r, const tn_ga_progress *g);
+/* After tn_ga_run returned rc (err its error): prints what failed or the stop and how to
+ * resume, or writes the results (tnt_evolve_finish); returns the exit status. */
+int tnt_evolve_end(tnt_evolve_run *r, int rc, const tn_error *err);
+void tnt_evolve_free(tnt_evolve_run *r);
+
+/* SIGINT and SIGTERM set tnt_evolve_stop (GAs given it stop after the generation being
+ * evaluated) from tnt_evolve_signals(1) until tnt_evolve_signals(0). */
+extern volatile sig_atomic_t tnt_evolve_stop;
+void tnt_evolve_signals(int on);
+int tnt_evolve_stop_status(void); /* the exit status of a stopped run: 128 + the signal */
 
 #endif

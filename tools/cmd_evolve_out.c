@@ -212,8 +212,8 @@ static double search_seconds(const char *checkpoint)
 /* summary.yaml: the run's settings, its speed and both falls */
 static int write_summary(const tnt_evolve_paths *p, const tn_scenario *sc, const char *scenario,
                          const char *ranges, const tn_ga *ga, const tn_ga_params *params,
-                         const double fit[2], const tn_damage d[2], tn_state *const s[2],
-                         tn_error *err)
+                         int threads, const double fit[2], const tn_damage d[2],
+                         tn_state *const s[2], tn_error *err)
 {
     double secs = search_seconds(p->checkpoint), reduction;
     long evals = tn_ga_evaluations(ga);
@@ -238,7 +238,7 @@ static int write_summary(const tnt_evolve_paths *p, const tn_scenario *sc, const
     fprintf(f.fp, "kp_range: [%.9g, %.9g]   # N m/rad, log scale\n", sc->reflex_kp_range[0],
             sc->reflex_kp_range[1]);
     fprintf(f.fp, "threads: %d\nevaluations: %ld\nwall_time: %.3f   # s of search, resumes "
-                  "included\nevaluations_per_second: %.3f\n", tn_ga_threads(ga), evals, secs,
+                  "included\nevaluations_per_second: %.3f\n", threads, evals, secs,
             secs > 0 ? (double)evals / secs : 0.0);
     fprintf(f.fp, "initial_damage: %.17g   # best of generation 0\nfinal_damage: %.17g\n"
                   "reduction_percent: %.6f\n", fit[0], fit[1], reduction);
@@ -253,7 +253,8 @@ static int write_summary(const tnt_evolve_paths *p, const tn_scenario *sc, const
 }
 
 int tnt_evolve_finish(const tnt_evolve_paths *p, const tn_scenario *sc, const char *scenario,
-                      const char *ranges, const tn_ga *ga, const tn_ga_params *params)
+                      const char *ranges, const tn_ga *ga, const tn_ga_params *params,
+                      int threads)
 {
     static double best[2 * TN_MAX_DOFS], init[2 * TN_MAX_DOFS];
     tn_state *s[2];
@@ -284,7 +285,7 @@ int tnt_evolve_finish(const tnt_evolve_paths *p, const tn_scenario *sc, const ch
         fprintf(stderr, "%s: warning: replayed damage differs from the GA's (initial %.17g vs "
                         "%.17g, best %.17g vs %.17g)\n", PROG, d[0].damage, fit[0], d[1].damage,
                 fit[1]);
-    if (write_summary(p, sc, scenario, ranges, ga, params, fit, d, s, &err) != 0) {
+    if (write_summary(p, sc, scenario, ranges, ga, params, threads, fit, d, s, &err) != 0) {
         tnt_fail(PROG, &err);
         goto out;
     }

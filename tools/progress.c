@@ -1,6 +1,7 @@
 /* Progress display for long GA runs (see progress.h). */
 #include "progress.h"
 
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 #include <unistd.h>
@@ -68,6 +69,46 @@ void tnt_progress_update(tnt_progress *p, const tn_ga_progress *g)
                     "%.1f eval/s, %s elapsed, ETA %s\n",
             g->generation, g->generations, p->label, g->best_ever, g->mean, g->invalid,
             g->evaluations, rate, elapsed, last ? "0s" : eta);
+    fflush(p->out);
+}
+
+void tnt_progress_runs(tnt_progress *p, int done, int total, int level, int runs_done,
+                       int runs, long evaluations, double seconds)
+{
+    double rate = seconds > 0.0 ? (double)evaluations / seconds : 0.0;
+    int last = runs_done >= runs;
+    char eta[32], elapsed[32];
+    if (!p->out)
+        return;
+    tnt_format_duration(done > 0 ? seconds * (total - done) / done : -1.0, eta, sizeof eta);
+    tnt_format_duration(seconds, elapsed, sizeof elapsed);
+    if (p->tty) {
+        char bar[BAR + 1];
+        int fill = total > 0 ? (int)((long)BAR * done / total) : BAR, i;
+        if (!last && seconds < p->next_line)
+            return;
+        p->next_line = seconds + 0.1;
+        for (i = 0; i < BAR; i++)
+            bar[i] = i < fill ? '#' : '.';
+        bar[BAR] = '\0';
+        fprintf(p->out, "\r[%s] %d/%d generations  %d/%d runs done  %.0f eval/s  %s %s\033[K",
+                bar, done, total, runs_done, runs, rate, last ? "took" : "ETA",
+                last ? elapsed : eta);
+        p->drawn = 1;
+        fflush(p->out);
+        return;
+    }
+    if (last ? p->shown == INT_MAX : level < p->shown || seconds < p->next_line)
+        return;
+    p->shown = last ? INT_MAX : level + 1;
+    p->next_line = seconds + p->interval;
+    if (last)
+        fprintf(p->out, "batch: all %d runs done: %d generations, %ld evaluations, %.1f eval/s, "
+                        "%s\n", runs, done, evaluations, rate, elapsed);
+    else
+        fprintf(p->out, "batch: generation %d done by every run: %d/%d generations, %d/%d runs "
+                        "done, %ld evaluations, %.1f eval/s, %s elapsed, ETA %s\n",
+                level, done, total, runs_done, runs, evaluations, rate, elapsed, eta);
     fflush(p->out);
 }
 
