@@ -4,19 +4,23 @@
 # over several seeds, then Figures 2-7 and report.md in one folder.
 #
 #   scripts/paper.sh [--full] [--seeds N] [--gens N] [--pop N] [--jobs N] [--threads N]
-#                    [--scenario FILE] [--groups "TABLE TABLE"] [--ga FILE] [--no-mpi] [-o DIR]
+#                    [--scenario FILE] [--groups "TABLE TABLE"] [--ga FILE] [--no-mpi]
+#                    [--processes] [-o DIR]
 #
 # Default: the quick run, 5 seeds x 30 generations of 30; --full runs the paper's 500
-# generations. --jobs runs (default: one per core) go side by side, each on --threads
-# threads (default 1). Runs already in DIR/runs are reused: a complete one is skipped, an
-# interrupted or shorter one is resumed (so --full extends a quick run). --scenario replaces the
-# paper's push (models/scenarios/paper-push.yaml); --groups the two range tables (names in
-# models/ranges/, the elderly one first); --ga a GA parameter file (docs/evolve.md) for every
-# run. With an MPI launcher (mpirun) and the MPI build (make MPI=1: build-mpi/bin/tentou) the
-# runs go as one MPI job of --jobs ranks, each rank taking whole runs (tentou batch; the same
-# results; MPIRUN=srun, say, names another launcher taking -n); --no-mpi (or TN_PAPER_MPI=0 in
-# the environment) runs them side by side as processes. Needs gnuplot and python3
-# (scripts/setup.sh installs them); the filmstrips need tentou-view (OSMesa).
+# generations. The runs go at once, each GA in a thread of one `tentou batch --shared` whose
+# --jobs x --threads worker threads (default: one per core x 1) evaluate every run's falls, so
+# no core idles at a generation's end or once a run is done (at most 16 runs at a time);
+# --processes runs them instead as --jobs processes side by side, each on --threads threads.
+# The results are the same bits either way. Runs already in DIR/runs are reused: a complete one
+# is skipped, an interrupted or shorter one is resumed (so --full extends a quick run).
+# --scenario replaces the paper's push (models/scenarios/paper-push.yaml); --groups the two
+# range tables (names in models/ranges/, the elderly one first); --ga a GA parameter file
+# (docs/evolve.md) for every run. With an MPI launcher (mpirun) and the MPI build (make MPI=1:
+# build-mpi/bin/tentou) the runs go as one MPI job of --jobs ranks, each rank taking whole runs
+# (tentou batch; the same results; MPIRUN=srun, say, names another launcher taking -n);
+# --no-mpi (or TN_PAPER_MPI=0 in the environment) runs them on this machine as above. Needs
+# gnuplot and python3 (scripts/setup.sh installs them); the filmstrips need tentou-view.
 set -u
 OUT=out/paper
 SEEDS=5
@@ -36,9 +40,10 @@ MPI=auto
 LAUNCHER=processes
 M="$B-mpi/bin/tentou"
 MPIRUN=${MPIRUN:-mpirun}
+SHARED=yes
 
 die() { echo "paper: $*" >&2; exit 1; }
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
 num() { case $2 in '' | *[!0-9]*) die "$1 needs a non-negative integer, not '$2'" ;; esac; }
 
 while [ $# -gt 0 ]; do
@@ -53,6 +58,7 @@ while [ $# -gt 0 ]; do
     --groups) [ $# -ge 2 ] || die "--groups needs two range tables"; GROUPS_=$2; shift ;;
     --ga) [ $# -ge 2 ] || die "--ga needs a file"; GA=$2; shift ;;
     --no-mpi) MPI=no ;;
+    --processes) SHARED=no ;;
     -o) [ $# -ge 2 ] || die "-o needs a folder"; OUT=$2; shift ;;
     -h | --help) usage; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
@@ -130,8 +136,8 @@ while [ "$s" -le "$SEEDS" ]; do
 done
 if [ -t 1 ]; then every=2; else every=60; fi
 
-# ---- or: the runs as one MPI job, each rank taking whole runs (tentou batch) ----
-run_mpi() {
+# ---- or: the runs as one tentou batch list: all at once on shared lanes, or one MPI job ----
+write_list() { # the runs of $todo into $list, one evolve (or resume) line each, $count of them
     list="$OUT/runs/batch.list"
     count=0
     : >"$list"
@@ -148,14 +154,28 @@ run_mpi() {
         fi
         count=$((count + 1))
     done
-    ranks=$JOBS; [ "$ranks" -le "$count" ] || ranks=$count
-    # Open MPI's: as root it wants these, and more ranks than cores want oversubscribing
-    [ "$(id -u)" != 0 ] || export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-    export OMPI_MCA_rmaps_base_oversubscribe=1
-    echo "paper: the $count runs as one MPI job: $MPIRUN -n $ranks $M batch $list (log: $OUT/runs/mpi.log)"
-    $MPIRUN -n "$ranks" "$M" batch "$list" >"$OUT/runs/mpi.log" 2>&1 &
+}
+run_list() { # mpi | shared: the list as one MPI job, or at once on one set of lanes
+    write_list
+    if [ "$1" = mpi ]; then
+        ranks=$JOBS; [ "$ranks" -le "$count" ] || ranks=$count
+        # Open MPI's: as root it wants these, and more ranks than cores want oversubscribing
+        [ "$(id -u)" != 0 ] || export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+        export OMPI_MCA_rmaps_base_oversubscribe=1
+        joblog="$OUT/runs/mpi.log"
+        echo "paper: the $count runs as one MPI job: $MPIRUN -n $ranks $M batch $list (log: $joblog)"
+        $MPIRUN -n "$ranks" "$M" batch "$list" >"$joblog" 2>&1 &
+        LAUNCHER=mpi
+    else
+        # the cores the runs would take side by side, every run's falls on all of them
+        workers=$((JOBS * THREADS)); [ "$workers" -ge 1 ] || workers=1
+        joblog="$OUT/runs/batch.log"
+        echo "paper: the $count runs at once on $workers shared worker threads:" \
+            "$T batch --shared --threads $workers $list (log: $joblog)"
+        "$T" batch --shared --threads "$workers" "$list" >"$joblog" 2>&1 &
+        LAUNCHER=shared
+    fi
     mpid=$!
-    LAUNCHER=mpi
     running=""
     for r in $todo; do running="$running $mpid:$r"; done
     trap 'stop=130; kill -INT "$mpid" 2>/dev/null' INT TERM
@@ -176,17 +196,21 @@ run_mpi() {
     done
     if [ "$rc" -ne 0 ] && [ "$stop" -eq 0 ]; then
         stop=$rc
-        tail -n 5 "$OUT/runs/mpi.log" >&2
+        tail -n 5 "$joblog" >&2
     fi
     running=""; todo=""
 }
 if [ "$MPI" = auto ] && [ -n "$todo" ]; then
     if command -v "${MPIRUN%% *}" >/dev/null && [ -x "$M" ]; then
-        run_mpi
+        run_list mpi
+    elif [ "$SHARED" = yes ]; then
+        echo "paper: no MPI launcher and build ($M; make MPI=1): the runs share one set of lanes"
     else
         echo "paper: no MPI launcher and build ($M; make MPI=1): the runs go side by side"
     fi
 fi
+[ "$SHARED" = yes ] && [ -n "$todo" ] && run_list shared
+[ "$SHARED" = no ] || [ "$LAUNCHER" = mpi ] || LAUNCHER=shared
 
 n=0
 while :; do
@@ -225,10 +249,11 @@ done
 [ -t 1 ] && [ "$n" -ge "$every" ] && printf '\n'
 [ "$stop" -eq 0 ] || { echo "paper: stopped (exit $stop); run again to resume" >&2; exit "$stop"; }
 elapsed=$(($(date +%s) - start))
+rjobs=$JOBS; [ "$LAUNCHER" != shared ] || rjobs=$((JOBS * THREADS)) # shared: its workers
 
 # ---- numbers, figure data, report ----
 python3 scripts/paper_report.py --out "$OUT" --mode "$MODE" --seeds "$SEEDS" --gens "$GENS" \
-    --pop "$POP" --scenario "$SCENARIO" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$JOBS" \
+    --pop "$POP" --scenario "$SCENARIO" --groups $GROUPS_ --elapsed "$elapsed" --jobs "$rjobs" \
     --launcher "$LAUNCHER" || die "the report failed"
 
 # ---- figures ----

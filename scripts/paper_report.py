@@ -206,8 +206,9 @@ def main():
     ap.add_argument("--scenario", default="models/scenarios/paper-push.yaml")
     ap.add_argument("--elapsed", type=float, default=0.0)
     ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--launcher", choices=["processes", "mpi"], default="processes",
-                    help="how the runs went side by side: processes, or one MPI job")
+    ap.add_argument("--launcher", choices=["processes", "mpi", "shared"], default="processes",
+                    help="how the runs went: processes side by side, one MPI job, or at once "
+                         "on the shared lanes of tentou batch --shared (--jobs: its workers)")
     a = ap.parse_args()
     data = os.path.join(a.out, "data")
     os.makedirs(data, exist_ok=True)
@@ -292,8 +293,10 @@ def write_report(a, runs, rep, falls):
       f"{a.pop}, per group; scenario `{a.scenario}`, range tables "
       f"`models/ranges/{g_e}.yaml` and `models/ranges/{g_a}.yaml`.")
     w(f"- {evals} fitness evaluations in {secs / 60:.1f} min of search summed over the runs "
-      f"({evals / secs if secs else 0:.1f} evaluations/s per run, {a.jobs} run(s) side by "
-      f"side{' as the ranks of one MPI job' if a.launcher == 'mpi' else ''})" +
+      f"({evals / secs if secs else 0:.1f} evaluations/s per run, " +
+      (f"the runs at once on {a.jobs} shared worker thread(s), `tentou batch --shared`)"
+       if a.launcher == "shared" else f"{a.jobs} run(s) side by side"
+       f"{' as the ranks of one MPI job' if a.launcher == 'mpi' else ''})") +
       (f"; this invocation took {a.elapsed / 60:.1f} min." if a.elapsed > 0 else "."))
     w("- GA: binary tournament, SBX crossover (eta 15, p 0.9), polynomial mutation (eta 20, "
       "p 1/42), one elite; kp searched on a log scale in [1, 1000] N m/rad, targets inside each "

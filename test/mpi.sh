@@ -156,6 +156,10 @@ mpirun -n 2 $M batch "$tmp/bad.list" > "$tmp/bad.log" 2>&1 && fail "a bad list r
 [ "$(grep -c "bad.list:2:1: error: 'bridge' is not a command a list runs" "$tmp/bad.log")" = 1 ] ||
     fail "no one message for a bad list: $(cat "$tmp/bad.log")"
 [ -e "$tmp/never" ] && fail "a run of a bad list started"
+# the shared lanes are one process's: refused over ranks, by the leader alone
+mpirun -n 2 $M batch --shared "$tmp/bad.list" > "$tmp/shared.log" 2>&1 && fail "--shared ran on 2 ranks"
+[ "$(grep -c "error: --shared runs in one process" "$tmp/shared.log")" = 1 ] ||
+    fail "no one message for --shared over ranks: $(cat "$tmp/shared.log")"
 
 # the commands that run on one rank say so
 mpirun -n 2 $M fall $S -o "$tmp/fall" > "$tmp/fall.log" 2>&1 && fail "fall ran on 2 ranks"

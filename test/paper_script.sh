@@ -1,8 +1,9 @@
 #!/bin/sh
-# make paper's script (scripts/paper.sh) end to end on a tiny experiment: runs side by side,
-# the report and its figures; a signal to the script stops every run at a checkpoint (exit
-# 130), and a second call resumes them and ends with the fitness.csv and best.yaml of a call
-# never interrupted. (SIGTERM here: a background job of a non-interactive shell, as this one
+# make paper's script (scripts/paper.sh) end to end on a tiny experiment: runs at once on shared
+# lanes (tentou batch --shared), the report and its figures; a signal to the script stops every
+# run at a checkpoint (exit 130), and a second call resumes them and ends with the fitness.csv
+# and best.yaml of a call never interrupted; --processes (runs side by side as processes) gives
+# the same files. (SIGTERM here: a background job of a non-interactive shell, as this one
 # is, starts with SIGINT ignored, and Ctrl-C in a terminal reaches the runs directly anyway.)
 B=${B:-build}
 export B
@@ -13,7 +14,7 @@ trap 'rm -rf "$dir"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 if [ "${SAN:-0}" = 1 ]; then gens=4; else gens=10; fi
-args="--seeds 2 --pop 8 --jobs 2 --no-mpi" # processes side by side (test/mpi.sh: one MPI job)
+args="--seeds 2 --pop 8 --jobs 2 --no-mpi" # on shared lanes (test/mpi.sh: one MPI job)
 
 # bad options: a clear error, nothing started
 # shellcheck disable=SC2086
@@ -30,10 +31,28 @@ for f in report.md fig2-damage.png fig3-head.png data/runs.csv; do
     [ -s "$dir/a/$f" ] || fail "no $f"
 done
 grep -q "^## 1. The GA lowers the damage" "$dir/a/report.md" || fail "report.md lacks section 1"
-grep -q "2 run(s) side by side" "$dir/a/report.md" ||
-    fail "report.md does not say the runs went side by side"
+grep -q "the runs at once on 2 shared worker thread(s)" "$dir/a/report.md" ||
+    fail "report.md does not say the runs shared their lanes"
+grep -q "the 4 runs at once on 2 shared worker threads" "$dir/a.out" ||
+    fail "paper.sh does not say the runs share their lanes: $(cat "$dir/a.out")"
 [ "$(grep -c "evolving 8 x $gens" "$dir/a.out")" = 4 ] ||
     fail "not 4 runs started: $(cat "$dir/a.out")"
+
+# the same as processes side by side
+# shellcheck disable=SC2086
+sh scripts/paper.sh $args --processes --gens "$gens" -o "$dir/p" >"$dir/p.out" 2>&1 ||
+    { cat "$dir/p.out"; fail "the call with --processes failed"; }
+grep -q "2 run(s) side by side" "$dir/p/report.md" ||
+    fail "report.md does not say the runs went side by side"
+for g in elderly-65-85 adult-30-50; do
+    for s in 1 2; do
+        cut -d, -f1-6 "$dir/a/runs/$g/seed$s/fitness.csv" >"$dir/fa"
+        cut -d, -f1-6 "$dir/p/runs/$g/seed$s/fitness.csv" >"$dir/fb"
+        cmp -s "$dir/fa" "$dir/fb" || fail "$g seed $s: fitness.csv differs with --processes"
+        cmp -s "$dir/a/runs/$g/seed$s/best.yaml" "$dir/p/runs/$g/seed$s/best.yaml" ||
+            fail "$g seed $s: best.yaml differs with --processes"
+    done
+done
 
 # interrupted once the first two runs have checkpoints, then resumed by a second call
 # shellcheck disable=SC2086
@@ -57,10 +76,12 @@ for g in elderly-65-85 adult-30-50; do
     echo "$g seed 1 stopped at generation $c"
     [ "${c:-99}" -lt "$gens" ] || fail "$g stopped too late ($c) for the test"
 done
+saved=$(ls "$dir"/b/runs/*/seed*/checkpoint.ga | wc -l) # on shared lanes: all four started
 # shellcheck disable=SC2086
 sh scripts/paper.sh $args --gens "$gens" -o "$dir/b" >"$dir/b2.out" 2>&1 ||
     { cat "$dir/b2.out"; fail "the resuming call failed"; }
-[ "$(grep -c "resuming to $gens generations" "$dir/b2.out")" = 2 ] || fail "not 2 runs resumed"
+[ "$(grep -c "resuming to $gens generations" "$dir/b2.out")" = "$saved" ] ||
+    fail "not the $saved runs with a checkpoint resumed: $(cat "$dir/b2.out")"
 for g in elderly-65-85 adult-30-50; do
     for s in 1 2; do
         cut -d, -f1-6 "$dir/a/runs/$g/seed$s/fitness.csv" >"$dir/fa"
@@ -72,4 +93,4 @@ for g in elderly-65-85 adult-30-50; do
 done
 [ -s "$dir/b/report.md" ] || fail "no report after the resume"
 [ "$fails" = 0 ] || exit 1
-echo "4 runs 2 at a time; interrupted and resumed = never interrupted"
+echo "4 runs on shared lanes = side by side; interrupted and resumed = never interrupted"

@@ -7,10 +7,13 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+static pthread_mutex_t umask_lock = PTHREAD_MUTEX_INITIALIZER;
 
 tn_status tn_atomic_open(tn_atomic_file *f, const char *path, tn_error *err)
 {
@@ -26,9 +29,13 @@ tn_status tn_atomic_open(tn_atomic_file *f, const char *path, tn_error *err)
     if (fd < 0)
         return tn_error_set(err, TN_ERR_IO, path, 0, 0, "cannot create a file in its folder: %s",
                             strerror(errno));
-    /* mkstemp makes 0600; outputs are for other programs too, so the usual 0666 less umask */
+    /* mkstemp makes 0600; outputs are for other programs too, so the usual 0666 less umask.
+     * umask is read by setting it: one thread at a time, or another thread writing at once
+     * (several GAs' checkpoints) reads the 0 and leaves it set */
+    pthread_mutex_lock(&umask_lock);
     mask = umask(0);
     umask(mask);
+    pthread_mutex_unlock(&umask_lock);
     if (fchmod(fd, 0666 & ~mask) != 0 || !(f->fp = fdopen(fd, "w"))) {
         int e = errno;
         close(fd);
