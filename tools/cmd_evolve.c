@@ -2,7 +2,9 @@
  *               [--threads N] -o DIR [--resume]          (or: tentou evolve --resume DIR)
  * Evolves the reflex keyframe that minimises the damage of the scenario's fall (the paper's
  * GA), with a checkpoint after every generation so that a killed run resumes bit-identically.
- * The folder's files are described in docs/evolve.md. */
+ * The folder's files are described in docs/evolve.md. One run's steps -- prepare, check, open,
+ * a generation's work, end (cmd_evolve.h) -- are also those of each run of `tentou batch
+ * --shared` (cmd_batch_shared.c), which only evaluates the falls elsewhere. */
 #include "opts.h"
 #include "tools.h"
 #include "mpi.h"
