@@ -375,7 +375,7 @@ int tnt_batch_shared(const char *path, const tnt_batch_entry *list, int n, int t
         if (j < ngroup)
             fprintf(stderr, "batch: stopped: the runs of lines %d and after were not started\n",
                     m[j * TN_FITNESS_SHARED_MAX].line.line);
-        fprintf(stderr, "batch: stopped; every run's checkpoint is saved, and a list of its "
+        fprintf(stderr, "batch: stopped; every run's checkpoint is saved; a list of their "
                         "'evolve --resume DIR' lines continues them\n");
         status = tnt_evolve_stop_status();
     }

@@ -103,8 +103,9 @@ void tnt_progress_runs(tnt_progress *p, int done, int total, int level, int runs
     p->shown = last ? INT_MAX : level + 1;
     p->next_line = seconds + p->interval;
     if (last)
-        fprintf(p->out, "batch: all %d runs done: %d generations, %ld evaluations, %.1f eval/s, "
-                        "%s\n", runs, done, evaluations, rate, elapsed);
+        fprintf(p->out, "batch: all %d run%s done: %d generations, %ld evaluations, %.1f "
+                        "eval/s, %s\n", runs, runs > 1 ? "s" : "", done, evaluations, rate,
+                elapsed);
     else
         fprintf(p->out, "batch: generation %d done by every run: %d/%d generations, %d/%d runs "
                         "done, %ld evaluations, %.1f eval/s, %s elapsed, ETA %s\n",
