@@ -163,7 +163,8 @@ run_list() { # mpi | shared: the list as one MPI job, or at once on one set of l
         [ "$(id -u)" != 0 ] || export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
         export OMPI_MCA_rmaps_base_oversubscribe=1
         joblog="$OUT/runs/mpi.log"
-        echo "paper: the $count runs as one MPI job: $MPIRUN -n $ranks $M batch $list (log: $joblog)"
+        echo "paper: the $count runs as one MPI job: $MPIRUN -n $ranks $M batch $list" \
+            "(log: $joblog)"
         $MPIRUN -n "$ranks" "$M" batch "$list" >"$joblog" 2>&1 &
         LAUNCHER=mpi
     else
