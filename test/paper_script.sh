@@ -13,6 +13,19 @@ dir=$(mktemp -d "${TMPDIR:-/tmp}/tentou-paper-XXXXXX") || exit 1
 trap 'rm -rf "$dir"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+# every run of the paper folder $1 ends with the fitness.csv (but for its timing column) and
+# best.yaml of the uninterrupted call's ($dir/a); $2 says how $1 was made
+same_as_a() {
+    for g in elderly-65-85 adult-30-50; do
+        for s in 1 2; do
+            cut -d, -f1-6 "$dir/a/runs/$g/seed$s/fitness.csv" >"$dir/fa"
+            cut -d, -f1-6 "$1/runs/$g/seed$s/fitness.csv" >"$dir/fb"
+            cmp -s "$dir/fa" "$dir/fb" || fail "$g seed $s: fitness.csv differs $2"
+            cmp -s "$dir/a/runs/$g/seed$s/best.yaml" "$1/runs/$g/seed$s/best.yaml" ||
+                fail "$g seed $s: best.yaml differs $2"
+        done
+    done
+}
 if [ "${SAN:-0}" = 1 ]; then gens=4; else gens=10; fi
 args="--seeds 2 --pop 8 --jobs 2 --no-mpi" # on shared lanes (test/mpi.sh: one MPI job)
 
@@ -44,15 +57,7 @@ sh scripts/paper.sh $args --processes --gens "$gens" -o "$dir/p" >"$dir/p.out" 2
     { cat "$dir/p.out"; fail "the call with --processes failed"; }
 grep -q "2 run(s) side by side" "$dir/p/report.md" ||
     fail "report.md does not say the runs went side by side"
-for g in elderly-65-85 adult-30-50; do
-    for s in 1 2; do
-        cut -d, -f1-6 "$dir/a/runs/$g/seed$s/fitness.csv" >"$dir/fa"
-        cut -d, -f1-6 "$dir/p/runs/$g/seed$s/fitness.csv" >"$dir/fb"
-        cmp -s "$dir/fa" "$dir/fb" || fail "$g seed $s: fitness.csv differs with --processes"
-        cmp -s "$dir/a/runs/$g/seed$s/best.yaml" "$dir/p/runs/$g/seed$s/best.yaml" ||
-            fail "$g seed $s: best.yaml differs with --processes"
-    done
-done
+same_as_a "$dir/p" "with --processes"
 
 # interrupted once the first two runs have checkpoints, then resumed by a second call
 # shellcheck disable=SC2086
@@ -82,15 +87,7 @@ sh scripts/paper.sh $args --gens "$gens" -o "$dir/b" >"$dir/b2.out" 2>&1 ||
     { cat "$dir/b2.out"; fail "the resuming call failed"; }
 [ "$(grep -c "resuming to $gens generations" "$dir/b2.out")" = "$saved" ] ||
     fail "not the $saved runs with a checkpoint resumed: $(cat "$dir/b2.out")"
-for g in elderly-65-85 adult-30-50; do
-    for s in 1 2; do
-        cut -d, -f1-6 "$dir/a/runs/$g/seed$s/fitness.csv" >"$dir/fa"
-        cut -d, -f1-6 "$dir/b/runs/$g/seed$s/fitness.csv" >"$dir/fb"
-        cmp -s "$dir/fa" "$dir/fb" || fail "$g seed $s: fitness.csv differs after the resume"
-        cmp -s "$dir/a/runs/$g/seed$s/best.yaml" "$dir/b/runs/$g/seed$s/best.yaml" ||
-            fail "$g seed $s: best.yaml differs after the resume"
-    done
-done
+same_as_a "$dir/b" "after the resume"
 [ -s "$dir/b/report.md" ] || fail "no report after the resume"
 [ "$fails" = 0 ] || exit 1
 echo "4 runs on shared lanes = side by side; interrupted and resumed = never interrupted"
