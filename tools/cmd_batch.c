@@ -36,8 +36,6 @@ static const char usage[] =
     "  --threads N   the shared lanes' worker threads, 0 = all cores (default 0)\n";
 
 #define PROG "tentou batch"
-#define MAX_WORDS TNT_BATCH_WORDS
-#define MAX_LINE TNT_BATCH_LINE
 
 typedef tnt_batch_run run;
 typedef tnt_batch_entry entry;
@@ -56,14 +54,14 @@ int tnt_batch_parse_line(const char *path, int line, const char *text, run *r, t
     r->line = line;
     if (n >= sizeof r->text)
         return tn_error_set(err, TN_ERR_PARSE, path, line, 1, "a line of more than %d bytes",
-                            MAX_LINE - 1), -1;
+                            TNT_BATCH_LINE - 1), -1;
     memcpy(r->text, text, n + 1);
     for (p = r->text; (word = strtok(p, " \t\r\n")); p = NULL) {
         if (r->argc == 0 && word[0] == '#')
             return 1;
-        if (r->argc == MAX_WORDS)
+        if (r->argc == TNT_BATCH_WORDS)
             return tn_error_set(err, TN_ERR_PARSE, path, line, (int)(word - r->text) + 1,
-                                "more than %d words", MAX_WORDS), -1;
+                                "more than %d words", TNT_BATCH_WORDS), -1;
         r->argv[r->argc++] = word;
     }
     if (r->argc == 0)
@@ -91,7 +89,7 @@ int tnt_batch_parse_line(const char *path, int line, const char *text, run *r, t
 /* every run of the list at path (malloc'ed, *n of them, each line checked), or NULL */
 static entry *read_list(const char *path, int *n, tn_error *err)
 {
-    char text[MAX_LINE + 2];
+    char text[TNT_BATCH_LINE + 2];
     entry *list = NULL, *more;
     int cap = 0, line = 0, rc;
     run r;

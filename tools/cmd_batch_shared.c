@@ -194,6 +194,13 @@ static int check_lines(const char *path, const tnt_batch_entry *list, member *m,
 
 /* ---- a group of at most TN_FITNESS_SHARED_MAX runs on one evaluator ---- */
 
+/* the runs of group j of a list of n: from j * TN_FITNESS_SHARED_MAX, this many */
+static int group_size(int n, int j)
+{
+    int left = n - j * TN_FITNESS_SHARED_MAX;
+    return left < TN_FITNESS_SHARED_MAX ? left : TN_FITNESS_SHARED_MAX;
+}
+
 /* the evaluator of m[0..n-1] and their GAs, checkpoints loaded (nothing written yet) */
 static int new_group(const char *path, member *m, int n, int threads, tn_fitness_shared **f)
 {
@@ -205,12 +212,7 @@ static int new_group(const char *path, member *m, int n, int threads, tn_fitness
         sc[i] = m[i].run.sc;
         pop += m[i].run.params.population;
     }
-    if (threads == 0) {
-        long cores = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = cores < 1 ? 1 : (int)cores;
-    }
-    if (threads > pop) /* more workers than a generation of every run has genomes: idle */
-        threads = (int)pop;
+    threads = tnt_workers(threads, pop); /* more than a generation of every run: idle */
     tn_error_clear(&err);
     if (tn_fitness_shared_new(f, sc, n, threads, 8, &err) != TN_OK)
         return tnt_fail(BATCH, &err);
@@ -348,9 +350,8 @@ int tnt_batch_shared(const char *path, const tnt_batch_entry *list, int n, int t
         goto out;
     }
     for (j = 0; j < ngroup; j++) {
-        int at = j * TN_FITNESS_SHARED_MAX, size = n - at < TN_FITNESS_SHARED_MAX ?
-                                                   n - at : TN_FITNESS_SHARED_MAX;
-        if (new_group(path, m + at, size, threads, &f[j]) > 0)
+        if (new_group(path, m + j * TN_FITNESS_SHARED_MAX, group_size(n, j), threads,
+                      &f[j]) > 0)
             status = 1;
     }
     if (status) {
@@ -362,9 +363,8 @@ int tnt_batch_shared(const char *path, const tnt_batch_entry *list, int n, int t
     fflush(stdout);
     tnt_evolve_signals(1);
     for (j = 0; j < ngroup && !tnt_evolve_stop; j++) {
-        int at = j * TN_FITNESS_SHARED_MAX;
-        g.m = m + at;
-        g.n = n - at < TN_FITNESS_SHARED_MAX ? n - at : TN_FITNESS_SHARED_MAX;
+        g.m = m + j * TN_FITNESS_SHARED_MAX;
+        g.n = group_size(n, j);
         open_runs(g.m, g.n, f[j], &status);
         run_group(&g, &status);
         for (i = 0; i < g.n; i++)

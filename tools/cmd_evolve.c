@@ -292,17 +292,6 @@ static int gather_options(int argc, char **argv, options *o, char **args_buf)
     return -1;
 }
 
-/* evaluation threads: as asked, 0 meaning every core, never more than the population */
-static int worker_count(const tn_ga_params *p)
-{
-    int workers = p->threads;
-    if (workers == 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        workers = n < 1 ? 1 : (int)n;
-    }
-    return workers > p->population ? p->population : workers;
-}
-
 int tnt_evolve_prepare(tnt_evolve_run *r, int argc, char **argv)
 {
     options *o = &r->o;
@@ -312,7 +301,7 @@ int tnt_evolve_prepare(tnt_evolve_run *r, int argc, char **argv)
     if ((rc = gather_options(argc, argv, o, &r->args_buf)) >= 0 ||
         (rc = resolve_params(o, &r->params)) != 0)
         return rc;
-    r->threads = worker_count(&r->params);
+    r->threads = tnt_workers(r->params.threads, r->params.population); /* never idle ones */
     tnt_evolve_paths_init(&r->paths, o->dir);
     tn_error_clear(&err);
     /* never start over a run's folder: its checkpoint and results are good data */

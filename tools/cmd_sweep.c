@@ -100,10 +100,8 @@ int tnt_cmd_sweep(int argc, char **argv)
         return tnt_opts_error(PROG, "needs a STUDY file");
     if (!dir)
         return tnt_opts_error(PROG, "needs an output folder: -o DIR");
-    if (threads == 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = n > 0 ? (n > 256 ? 256 : n) : 1;
-    }
+    if (threads == 0)
+        threads = tnt_workers(0, 256);
     if (!(st = tn_study_new())) {
         return tnt_failf(PROG, NULL, "out of memory");
     }

@@ -44,6 +44,8 @@ void tnt_body_note(const tn_scenario *sc);
 void tnt_join(char *out, size_t size, const char *dir, const char *name);
 /* path without "./" and "dir/.." detours (lexically), into out */
 void tnt_clean_path(const char *path, char *out, size_t size);
+/* worker threads: as asked, 0 meaning every online core; never more than most (>= 1) */
+int tnt_workers(long asked, long most);
 
 /* Runs the scenario's episode under control c (from the settled start) into dir:
  * trajectory.csv, report.yaml (naming scenario and keyframe, which may be NULL) and, when bvh,

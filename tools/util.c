@@ -117,3 +117,12 @@ void tnt_body_note(const tn_scenario *sc)
     if (sc->body_note[0])
         fprintf(stderr, "tentou: %s: %s\n", sc->body_path, sc->body_note);
 }
+
+int tnt_workers(long asked, long most)
+{
+    if (asked == 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        asked = n < 1 ? 1 : n;
+    }
+    return (int)(asked > most ? most : asked);
+}

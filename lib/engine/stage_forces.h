@@ -244,10 +244,10 @@ TW_INLINE void tw_floor_point_friction(const tn_model *m, const TW_STATE *s, int
         if (tw_any(capped)) {
             ft = tw_sqrt(ft2);
             capped = TW_GT(ft, cap);
-        }
-        if (tw_any(capped)) {
-            fx = tw_sel(capped, fx * (cap / ft), fx);
-            fy = tw_sel(capped, fy * (cap / ft), fy);
+            if (tw_any(capped)) {
+                fx = tw_sel(capped, fx * (cap / ft), fx);
+                fy = tw_sel(capped, fy * (cap / ft), fy);
+            }
         }
     }
     /* first touch: regularized Coulomb until the anchor is set (at the step's end) */

@@ -149,8 +149,9 @@ TW_INLINE void tw_sandwich_sym(int k, const double u[3], tw c, tw s, tw S[6])
 }
 
 /* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
- * the body sits at its parent's origin, as every DOF after a joint's first does). I is turned
- * in place on the way (ABA needs it no more; CRBA passes a copy). */
+ * the body sits at its parent's origin, as every DOF after a joint's first does); with base
+ * (a model's rigid inertia, ABA's first child) out = base + X^T I X instead, out's old numbers
+ * unread. I is turned in place on the way (ABA needs it no more; CRBA passes a copy). */
 TW_INLINE void tw_inertia_to_parent_add(int k, const double u[3], tw c, tw s, const tw r[3],
                                         int shifted, tw I[21], const double *base, tw out[21])
 {
