@@ -113,8 +113,10 @@ typedef struct tn_model {
     double body_dir[TN_MAX_BODIES][3];          /* its dof_dir */
     double body_sign[TN_MAX_BODIES];            /* its dof_sign */
     double body_offset[TN_MAX_BODIES][3];       /* origin in the parent body frame at q = 0 (m) */
-    int body_shifted[TN_MAX_BODIES];            /* 1 when its origin may be off its parent's
-                                                 * (body_offset not zero, or prismatic) */
+    int body_shifted[TN_MAX_BODIES];            /* bit i set when its origin's coordinate i
+                                                 * in the parent frame may not be 0 (its
+                                                 * body_offset's, or a slide's); 0 at its
+                                                 * parent's origin */
     double body_mass[TN_MAX_BODIES];            /* mass (kg); 0 for bodies inside a joint */
     double body_h[TN_MAX_BODIES][3];            /* first moment m * c (kg m) */
     double body_I[TN_MAX_BODIES][6];            /* rotational inertia about the body origin */

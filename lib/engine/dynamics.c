@@ -62,9 +62,9 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
     for (b = 0; b < m->nbody; b++) {
         double I[21], Ia[6], Iv[6], vf[6], *a = s->work.body[b].acc;
         if (b > 0) {
-            TW_AXIS_DISPATCH(m->body_axis[b], tw_motion_to_child, m->body_dir[b],
-                             s->work.body[b].cs[0], s->work.body[b].cs[1], s->work.body[b].r,
-                             s->work.body[m->body_parent[b]].acc, a);
+            TW_AXIS_DISPATCH(m->body_axis[b], tw_motion_to_child, m->body_shifted[b],
+                             m->body_dir[b], s->work.body[b].cs[0], s->work.body[b].cs[1],
+                             s->work.body[b].r, s->work.body[m->body_parent[b]].acc, a);
             for (i = 0; i < 6; i++)
                 a[i] += s->work.body[b].c[i];
             tw_subspace_add(m, b, a, m->body_sign[b] * qacc[rv + b - 1]);
@@ -82,8 +82,9 @@ void tn_rnea(const tn_model *m, tn_state *s, const double *qacc, const double (*
         double fp[6];
         int p = m->body_parent[b];
         tau[rv + b - 1] = m->body_sign[b] * tw_subspace_dot(m, b, s->work.body[b].f);
-        TW_AXIS_DISPATCH(m->body_axis[b], tw_force_to_parent, m->body_dir[b], s->work.body[b].cs[0],
-                         s->work.body[b].cs[1], s->work.body[b].r, s->work.body[b].f, fp);
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_force_to_parent, m->body_shifted[b], m->body_dir[b],
+                         s->work.body[b].cs[0], s->work.body[b].cs[1], s->work.body[b].r,
+                         s->work.body[b].f, fp);
         for (i = 0; i < 6; i++)
             s->work.body[p].f[i] += fp[i];
     }
@@ -101,9 +102,9 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
     for (b = m->nbody - 1; b >= 1; b--) {
         double I[21]; /* turned on the way: Ic(b) is needed again below */
         memcpy(I, Ic(b), sizeof I);
-        TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, m->body_dir[b],
-                         s->work.body[b].cs[0], s->work.body[b].cs[1], s->work.body[b].r,
-                         m->body_shifted[b], I, NULL, Ic(m->body_parent[b]));
+        TW_AXIS_DISPATCH(m->body_axis[b], tw_inertia_to_parent_add, m->body_shifted[b],
+                         m->body_dir[b], s->work.body[b].cs[0], s->work.body[b].cs[1],
+                         s->work.body[b].r, I, NULL, Ic(m->body_parent[b]));
     }
     memset(M, 0, sizeof(double) * (size_t)nv * (size_t)nv);
 
@@ -115,9 +116,9 @@ void tn_crba(const tn_model *m, tn_state *s, double *M)
         M[col * nv + col] = m->body_sign[b] * tw_subspace_dot(m, b, F);
         while (m->body_parent[k] >= 0) {
             double Fp[6];
-            TW_AXIS_DISPATCH(m->body_axis[k], tw_force_to_parent, m->body_dir[k],
-                             s->work.body[k].cs[0], s->work.body[k].cs[1], s->work.body[k].r,
-                             F, Fp);
+            TW_AXIS_DISPATCH(m->body_axis[k], tw_force_to_parent, m->body_shifted[k],
+                             m->body_dir[k], s->work.body[k].cs[0], s->work.body[k].cs[1],
+                             s->work.body[k].r, F, Fp);
             memcpy(F, Fp, sizeof F);
             k = m->body_parent[k];
             if (k > 0) {

@@ -386,6 +386,19 @@ static tn_status check_mass_matrix(const tn_model *m, tn_error *err)
     return st;
 }
 
+/* A body's body_shifted: bit i set when coordinate i of its origin in the parent's frame may
+ * not be 0 -- its offset's, or the one a slide moves (all three along a tilted axis) -- so that
+ * the transforms leave out the products with the others (lib/engine/stage_spatial.h). */
+static int body_offset_mark(const double offset[3], int type, int axis)
+{
+    int i, mark = 0;
+    for (i = 0; i < 3; i++)
+        mark |= (offset[i] != 0.0) << i;
+    if (type == TN_JOINT_PRISMATIC)
+        mark |= axis == TN_AXIS_TILTED ? 7 : 1 << axis;
+    return mark;
+}
+
 tn_status tn_model_finish(tn_model *m, tn_error *err)
 {
     int l, j, k;
@@ -465,9 +478,8 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             m->body_sign[b] = m->dof_sign[j];
             if (k == 0)
                 memcpy(m->body_offset[b], m->link_offset[l], sizeof m->body_offset[b]);
-            m->body_shifted[b] = m->body_offset[b][0] != 0.0 || m->body_offset[b][1] != 0.0 ||
-                                 m->body_offset[b][2] != 0.0 ||
-                                 m->dof_type[j] == TN_JOINT_PRISMATIC;
+            m->body_shifted[b] = body_offset_mark(m->body_offset[b], m->dof_type[j],
+                                                  m->dof_axis[j]);
         }
         m->link_body[l] = first + n - 1;
     }

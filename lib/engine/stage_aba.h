@@ -148,12 +148,12 @@ TW_INLINE void tw_articulate(int k, const tn_model *m, TW_STATE *s, int b, tw ta
     tw_inertia_mul_c(k, IA, s->work.body[b].c, Ic);
     for (i = 0; i < 6; i++)
         pa[i] = pA[i] + Ic[i] + w[i] * u;
-    tw_inertia_to_parent_add(k, dir, s->work.body[b].cs[0], s->work.body[b].cs[1], r,
-                             m->body_shifted[b], IA, started[p] ? NULL : tw_rigid_inertia(m, p),
-                             s->work.body[p].IA);
+    tw_inertia_to_parent_add(k, m->body_shifted[b], dir, s->work.body[b].cs[0],
+                             s->work.body[b].cs[1], r, IA,
+                             started[p] ? NULL : tw_rigid_inertia(m, p), s->work.body[p].IA);
     started[p] = 1;
-    tw_force_to_parent(k, dir, s->work.body[b].cs[0], s->work.body[b].cs[1],
-                       m->body_shifted[b] ? r : NULL, pa, fp);
+    tw_force_to_parent(k, m->body_shifted[b], dir, s->work.body[b].cs[0], s->work.body[b].cs[1],
+                       r, pa, fp);
     for (i = 0; i < 6; i++)
         s->work.body[p].pA[i] += fp[i];
 }
@@ -164,8 +164,8 @@ TW_INLINE void tw_accelerate(int k, const tn_model *m, TW_STATE *s, int b, tw *q
     int p = m->body_parent[b], i;
     tw *a = s->work.body[b].acc, qdd;
     const tw *U = s->work.body[b].U, *r = s->work.body[b].r;
-    tw_motion_to_child(k, m->body_dir[b], s->work.body[b].cs[0], s->work.body[b].cs[1],
-                       m->body_shifted[b] ? r : NULL, s->work.body[p].acc, a);
+    tw_motion_to_child(k, m->body_shifted[b], m->body_dir[b], s->work.body[b].cs[0],
+                       s->work.body[b].cs[1], r, s->work.body[p].acc, a);
     for (i = 0; i < 6; i++)
         if (k == TW_TILTED || i % 3 != k) /* c's entries k and 3 + k are 0: tw_inertia_mul_c */
             a[i] += s->work.body[b].c[i];

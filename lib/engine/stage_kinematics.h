@@ -74,6 +74,20 @@ TW_INLINE void tw_jcalc(int k, const tn_model *m, TW_STATE *s, int b, tw x)
     }
 }
 
+/* p = q + R r for r of mark zr (stage_spatial.h) */
+TW_INLINE void tw_offset_place(int zr, const tw R[9], const tw r[3], const tw q[3], tw p[3])
+{
+    tw rw[3];
+    int i;
+    if (!zr) {
+        p[0] = q[0]; p[1] = q[1]; p[2] = q[2];
+        return;
+    }
+    tw_mat_vec_known(R, zr, r, rw);
+    for (i = 0; i < 3; i++)
+        p[i] = q[i] + rw[i];
+}
+
 /* body b, turning about or sliding along its own axis k (a constant here) by its DOF, its
  * joint routine (tw_jcalc) already run */
 TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, int rv)
@@ -102,20 +116,10 @@ TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, 
             R[3 * a + j] = -sn * Rp[3 * a + i] + c * Rp[3 * a + j];
         }
     }
-    if (m->body_shifted[b]) {
-        const tw *r = s->work.body[b].r;
-        tw rw[3];
-        tw_mat_vec(Rp, r, rw);
-        s->work.body[b].p[0] = s->work.body[p].p[0] + rw[0];
-        s->work.body[b].p[1] = s->work.body[p].p[1] + rw[1];
-        s->work.body[b].p[2] = s->work.body[p].p[2] + rw[2];
-        tw_motion_to_child(k, u, c, sn, r, s->work.body[p].vel, vel);
-    } else {
-        s->work.body[b].p[0] = s->work.body[p].p[0];
-        s->work.body[b].p[1] = s->work.body[p].p[1];
-        s->work.body[b].p[2] = s->work.body[p].p[2];
-        tw_motion_to_child(k, u, c, sn, NULL, s->work.body[p].vel, vel);
-    }
+    TW_OFFSET_DISPATCH(m->body_shifted[b], tw_offset_place, Rp, s->work.body[b].r,
+                       s->work.body[p].p, s->work.body[b].p);
+    tw_motion_to_child(k, m->body_shifted[b], u, c, sn, s->work.body[b].r, s->work.body[p].vel,
+                       vel);
     if (k == TW_TILTED) {
         /* vel += S qd; c = vel x S qd with S qd = [d; 0] (turn) or [0; d] (slide), d = u qd */
         tw d[3], t[3];

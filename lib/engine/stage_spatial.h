@@ -57,39 +57,122 @@ TW_INLINE void tw_rot_axis(int k, const double u[3], tw c, tw s, const tw v[3], 
     out[j] = s * vi + c * vj;
 }
 
-/* The two transforms of a body's motions and forces. r NULL: the body sits at its parent's
- * origin (every DOF after a joint's first), and the products with r = 0, each +0 or -0, are
- * left out -- x - 0 and x + 0 are x, so only a result that is itself zero may change sign,
- * and a zero's sign never reaches a non-zero number of the step (no division by a result). */
+/* ---- products with numbers known to be +0 left out ----
+ * A body's origin r in its parent's frame has coordinates that are 0 by construction: all
+ * three for every DOF after a joint's first (it sits at its parent's origin), two for a joint
+ * along its segment's axis, (0, 0, z). The model marks the coordinates of r that may not be 0
+ * (body_shifted, bit i for coordinate i), and the transforms below are compiled for each
+ * mark (TW_OFFSET_DISPATCH), the products with the others left out. Such a product is +0 or
+ * -0, and x + 0 and x - 0 are x: every non-zero number keeps its bits, only a result that is
+ * itself zero may change its sign, and a zero's sign never reaches a non-zero number of the
+ * step (no division by a result). zr = TW_OFFSET_ANY computes every product. */
+
+#define TW_OFFSET_ANY 7
+
+/* f(zr, ...) compiled for each mark, so that the known zeros fold away */
+#define TW_OFFSET_DISPATCH(zr, f, ...)                                                          \
+    do {                                                                                        \
+        switch (zr) {                                                                           \
+        case 0: f(0, __VA_ARGS__); break;                                                       \
+        case 1: f(1, __VA_ARGS__); break;                                                       \
+        case 2: f(2, __VA_ARGS__); break;                                                       \
+        case 3: f(3, __VA_ARGS__); break;                                                       \
+        case 4: f(4, __VA_ARGS__); break;                                                       \
+        case 5: f(5, __VA_ARGS__); break;                                                       \
+        case 6: f(6, __VA_ARGS__); break;                                                       \
+        default: f(TW_OFFSET_ANY, __VA_ARGS__); break;                                          \
+        }                                                                                       \
+    } while (0)
+
+/* coordinate i of a x b for a, b whose coordinates outside the masks za, zb are +0: a_j b_k -
+ * a_k b_j with the products of a known zero left out; *zo gets bit i where it may not be 0 */
+TW_INLINE tw tw_cross_part(int i, int za, const tw a[3], int zb, const tw b[3], int *zo)
+{
+    int j = (i + 1) % 3, k = (i + 2) % 3;
+    int hp = (za >> j & 1) && (zb >> k & 1), hq = (za >> k & 1) && (zb >> j & 1);
+    tw p = hp ? a[j] * b[k] : tw_all(0.0), q = hq ? a[k] * b[j] : tw_all(0.0);
+    *zo |= (hp || hq) << i;
+    return hp ? (hq ? p - q : p) : hq ? -q : tw_all(0.0);
+}
+
+/* a x b as tw_cross for a, b whose coordinates outside the masks za, zb are +0; the mask of
+ * the result's coordinates that may not be 0 into *zo */
+TW_INLINE void tw_cross_known(int za, const tw a[3], int zb, const tw b[3], tw out[3], int *zo)
+{
+    tw x, y, z;
+    *zo = 0;
+    x = tw_cross_part(0, za, a, zb, b, zo);
+    y = tw_cross_part(1, za, a, zb, b, zo);
+    z = tw_cross_part(2, za, a, zb, b, zo);
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+/* M v as tw_mat_vec for v whose coordinates outside the mask zv (not 0) are +0 */
+TW_INLINE void tw_mat_vec_known(const tw M[9], int zv, const tw v[3], tw out[3])
+{
+    tw o[3];
+    int i, j, have;
+    for (i = 0; i < 3; i++)
+        for (j = 0, have = 0, o[i] = tw_all(0.0); j < 3; j++)
+            if (zv >> j & 1) {
+                o[i] = have ? o[i] + M[3 * i + j] * v[j] : M[3 * i + j] * v[j];
+                have = 1;
+            }
+    out[0] = o[0]; out[1] = o[1]; out[2] = o[2];
+}
+
+/* e - x in a chain of differences that starts -x, the terms known to be +0 (h 0) left out;
+ * *have tells whether the chain has a term yet */
+TW_INLINE tw tw_less_known(int h, tw x, tw e, int *have)
+{
+    if (!h)
+        return e;
+    e = *have ? e - x : -x;
+    *have = 1;
+    return e;
+}
+
+/* t = v - r x w for r of mark zr */
+TW_INLINE void tw_offset_less_cross(int zr, const tw r[3], const tw w[3], const tw v[3], tw t[3])
+{
+    tw x[3];
+    int zx = 0, i;
+    tw_cross_known(zr, r, TW_OFFSET_ANY, w, x, &zx);
+    for (i = 0; i < 3; i++)
+        t[i] = zx >> i & 1 ? v[i] - x[i] : v[i];
+}
+
+/* n += r x g for r of mark zr */
+TW_INLINE void tw_offset_add_cross(int zr, const tw r[3], const tw g[3], tw n[3])
+{
+    tw x[3];
+    int zx = 0, i;
+    tw_cross_known(zr, r, TW_OFFSET_ANY, g, x, &zx);
+    for (i = 0; i < 3; i++)
+        if (zx >> i & 1)
+            n[i] = n[i] + x[i];
+}
+
+/* The two transforms of a body's motions and forces, r of mark zr. */
 
 /* motion, parent -> child: [E w; E (v - r x w)] */
-TW_INLINE void tw_motion_to_child(int k, const double u[3], tw c, tw s, const tw *r,
+TW_INLINE void tw_motion_to_child(int k, int zr, const double u[3], tw c, tw s, const tw *r,
                                   const tw m[6], tw out[6])
 {
     tw t[3];
-    if (r) {
-        tw_cross(r, m, t);
-        t[0] = m[3] - t[0]; t[1] = m[4] - t[1]; t[2] = m[5] - t[2];
-    } else {
-        t[0] = m[3]; t[1] = m[4]; t[2] = m[5];
-    }
+    TW_OFFSET_DISPATCH(zr, tw_offset_less_cross, r, m, m + 3, t);
     tw_rot_axis(k, u, c, -s, m, out);
     tw_rot_axis(k, u, c, -s, t, out + 3);
 }
 
 /* force, child -> parent: [E^T n + r x E^T f; E^T f] */
-TW_INLINE void tw_force_to_parent(int k, const double u[3], tw c, tw s, const tw *r,
+TW_INLINE void tw_force_to_parent(int k, int zr, const double u[3], tw c, tw s, const tw *r,
                                   const tw f[6], tw out[6])
 {
-    tw n[3], g[3], t[3];
-    tw_rot_axis(k, u, c, s, f, n);
+    tw g[3];
+    tw_rot_axis(k, u, c, s, f, out);
     tw_rot_axis(k, u, c, s, f + 3, g);
-    if (r) {
-        tw_cross(r, g, t);
-        out[0] = n[0] + t[0]; out[1] = n[1] + t[1]; out[2] = n[2] + t[2];
-    } else {
-        out[0] = n[0]; out[1] = n[1]; out[2] = n[2];
-    }
+    TW_OFFSET_DISPATCH(zr, tw_offset_add_cross, r, g, out);
     out[3] = g[0]; out[4] = g[1]; out[5] = g[2];
 }
 
@@ -148,42 +231,60 @@ TW_INLINE void tw_sandwich_sym(int k, const double u[3], tw c, tw s, tw S[6])
     S[jk] = s * Sik + c * Sjk;
 }
 
-/* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (skipped when
- * the body sits at its parent's origin, as every DOF after a joint's first does); with base
- * (a model's rigid inertia, ABA's first child) out = base + X^T I X instead, out's old numbers
- * unread. I is turned in place on the way (ABA needs it no more; CRBA passes a copy). */
-TW_INLINE void tw_inertia_to_parent_add(int k, const double u[3], tw c, tw s, const tw r[3],
-                                        int shifted, tw I[21], const double *base, tw out[21])
+/* inertia blocks {A, B, C} shifted by r of mark zr: A'' = A - B rx + rx B^T - rx C rx,
+ * B'' = B + rx C (row a of B rx is B_a x r). The rows zc of rx C and the columns zx of B rx
+ * may not be 0. */
+TW_INLINE void tw_inertia_shift(int zr, const tw r[3], tw A[6], tw B[9], const tw C[6])
+{
+    tw Cf[9], rxC[9], BrX[9], Af[9];
+    int zc = 0, zx = 0, a, b;
+    if (!zr)
+        return;
+    tw_sym_unpack(C, Cf);
+    for (b = 0; b < 3; b++) { /* column b of rx C is r x C[:,b] */
+        tw col[3], t[3];
+        col[0] = Cf[b]; col[1] = Cf[3 + b]; col[2] = Cf[6 + b];
+        tw_cross_known(zr, r, TW_OFFSET_ANY, col, t, &zc);
+        rxC[b] = t[0]; rxC[3 + b] = t[1]; rxC[6 + b] = t[2];
+    }
+    for (a = 0; a < 3; a++)
+        tw_cross_known(TW_OFFSET_ANY, B + 3 * a, zr, r, BrX + 3 * a, &zx);
+    /* rx C rx: row a of (rxC) rx is rxC_a x r; rx B^T = -(B rx)^T */
+    tw_sym_unpack(A, Af);
+    for (a = 0; a < 3; a++) {
+        tw t[3];
+        int zt, have;
+        tw_cross_known(zc >> a & 1 ? TW_OFFSET_ANY : 0, rxC + 3 * a, zr, r, t, &zt);
+        for (b = 0; b < 3; b++) { /* Af_ab += -BrX_ab - BrX_ba - t_b */
+            tw e = tw_all(0.0);
+            have = 0;
+            e = tw_less_known(zx >> b & 1, BrX[3 * a + b], e, &have);
+            e = tw_less_known(zx >> a & 1, BrX[3 * b + a], e, &have);
+            e = tw_less_known(zt >> b & 1, t[b], e, &have);
+            if (have)
+                Af[3 * a + b] += e;
+        }
+    }
+    A[0] = Af[0]; A[1] = Af[4]; A[2] = Af[8]; A[3] = Af[1]; A[4] = Af[2]; A[5] = Af[5];
+    for (a = 0; a < 9; a++)
+        if (zc >> (a / 3) & 1)
+            B[a] += rxC[a];
+}
+
+/* out += X^T I X for a revolute body: rotate the blocks, then shift them by r (of mark zr:
+ * none when the body sits at its parent's origin, as every DOF after a joint's first does);
+ * with base (a model's rigid inertia, ABA's first child) out = base + X^T I X instead, out's
+ * old numbers unread. I is turned in place on the way (ABA needs it no more; CRBA passes a
+ * copy). */
+TW_INLINE void tw_inertia_to_parent_add(int k, int zr, const double u[3], tw c, tw s,
+                                        const tw r[3], tw I[21], const double *base, tw out[21])
 {
     tw *A = I, *B = I + 6, *C = I + 15;
-    int a, b;
+    int a;
     tw_sandwich_sym(k, u, c, s, A);
     tw_sandwich(k, u, c, s, B);
     tw_sandwich_sym(k, u, c, s, C);
-    if (shifted) {
-        /* A'' = A - B rx + rx B^T - rx C rx, B'' = B + rx C; row a of (B rx) is B_a x r */
-        tw Cf[9], rxC[9], BrX[9], Af[9];
-        tw_sym_unpack(C, Cf);
-        for (b = 0; b < 3; b++) { /* column b of rx C is r x C[:,b] */
-            tw col[3], t[3];
-            col[0] = Cf[b]; col[1] = Cf[3 + b]; col[2] = Cf[6 + b];
-            tw_cross(r, col, t);
-            rxC[b] = t[0]; rxC[3 + b] = t[1]; rxC[6 + b] = t[2];
-        }
-        for (a = 0; a < 3; a++)
-            tw_cross(B + 3 * a, r, BrX + 3 * a);
-        /* rx C rx: row a of (rxC) rx is rxC_a x r; rx B^T = -(B rx)^T */
-        tw_sym_unpack(A, Af);
-        for (a = 0; a < 3; a++) {
-            tw t[3];
-            tw_cross(rxC + 3 * a, r, t);
-            for (b = 0; b < 3; b++)
-                Af[3 * a + b] += -BrX[3 * a + b] - BrX[3 * b + a] - t[b];
-        }
-        A[0] = Af[0]; A[1] = Af[4]; A[2] = Af[8]; A[3] = Af[1]; A[4] = Af[2]; A[5] = Af[5];
-        for (a = 0; a < 9; a++)
-            B[a] += rxC[a];
-    }
+    TW_OFFSET_DISPATCH(zr, tw_inertia_shift, r, A, B, C);
     if (base) {
         for (a = 0; a < 6; a++) {
             out[a] = base[a] + A[a];
