@@ -121,6 +121,9 @@ typedef struct tn_model {
     double body_h[TN_MAX_BODIES][3];            /* first moment m * c (kg m) */
     double body_I[TN_MAX_BODIES][6];            /* rotational inertia about the body origin */
     double body_inertia[TN_MAX_BODIES][21];     /* spatial inertia blocks [A B; B^T C] (internal) */
+    int body_inertia_mark[TN_MAX_BODIES];       /* which of body_inertia's numbers may not be
+                                                 * 0: a pattern of lib/engine/stage_spatial.h
+                                                 * (internal) */
 } tn_model;
 
 /* Fills m with an empty model: a floating root is added later by the first tn_model_add_link. */

@@ -399,6 +399,20 @@ static int body_offset_mark(const double offset[3], int type, int axis)
     return mark;
 }
 
+/* A body's body_inertia_mark: the first pattern of the rigid inertias' products
+ * (spatial.h, TNI_INERTIA_*) outside which its numbers are all 0 */
+static int inertia_mark(const double I[21])
+{
+    static const int pattern[] = {TNI_INERTIA_ALONG_Z, TNI_INERTIA_ALONG_X, TNI_INERTIA_ALONG_Y};
+    int i, mark = 0;
+    for (i = 0; i < 21; i++)
+        mark |= (I[i] != 0.0) << i;
+    for (i = 0; i < 3; i++)
+        if (!(mark & ~pattern[i]))
+            return pattern[i];
+    return TNI_INERTIA_ANY;
+}
+
 tn_status tn_model_finish(tn_model *m, tn_error *err)
 {
     int l, j, k;
@@ -493,8 +507,10 @@ tn_status tn_model_finish(tn_model *m, tn_error *err)
             m->body_h[b][k] = m->link_mass[l] * m->link_com[l][k];
         inertia_about_origin(m->link_mass[l], m->link_com[l], m->link_inertia[l], m->body_I[b]);
     }
-    for (k = 0; k < m->nbody; k++)
+    for (k = 0; k < m->nbody; k++) {
         tni_inertia_rigid(m->body_mass[k], m->body_h[k], m->body_I[k], m->body_inertia[k]);
+        m->body_inertia_mark[k] = inertia_mark(m->body_inertia[k]);
+    }
     {
         tn_status st = check_mass_matrix(m, err);
         if (st)

@@ -70,4 +70,14 @@ static inline void tni_inertia_rigid(double m, const double h[3], const double I
     C[3] = C[4] = C[5] = 0;
 }
 
+/* The marks of a rigid inertia's numbers that may not be 0 (bit i for number i of the blocks):
+ * a body whose principal axes are its frame's and whose centre of mass lies on its axis x, y
+ * or z (A and C diagonal, B with the two entries of m c's one coordinate), or any. The model
+ * marks each body's (tn_model.body_inertia_mark) and ABA's products leave out the others
+ * (stage_spatial.h, tw_rigid_mul). */
+#define TNI_INERTIA_ANY 0x1fffff
+#define TNI_INERTIA_ALONG_X 0x3a807
+#define TNI_INERTIA_ALONG_Y 0x39107
+#define TNI_INERTIA_ALONG_Z 0x38287
+
 #endif

@@ -6,14 +6,7 @@
  *   SPATIAL_FN(name) the function's name
  *   SPATIAL_INLINE   the functions' storage and inlining
  *   SPATIAL_SQRT(x)  the correctly rounded square root of a SPATIAL_T
- * and optionally
- *   SPATIAL_M        the type of the matrix operand of the products (default SPATIAL_T):
- *                    double for a model's constant in every lane, read as it is
  * and this undefines them again, so that both may be included in one file (no include guard). */
-#ifndef SPATIAL_M
-#define SPATIAL_M SPATIAL_T
-#endif
-
 SPATIAL_INLINE void SPATIAL_FN(cross)(const SPATIAL_T a[3], const SPATIAL_T b[3],
                                       SPATIAL_T out[3])
 {
@@ -23,7 +16,7 @@ SPATIAL_INLINE void SPATIAL_FN(cross)(const SPATIAL_T a[3], const SPATIAL_T b[3]
     out[0] = x; out[1] = y; out[2] = z;
 }
 
-SPATIAL_INLINE void SPATIAL_FN(mat_vec)(const SPATIAL_M M[9], const SPATIAL_T v[3],
+SPATIAL_INLINE void SPATIAL_FN(mat_vec)(const SPATIAL_T M[9], const SPATIAL_T v[3],
                                         SPATIAL_T out[3])
 {
     SPATIAL_T x = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
@@ -32,7 +25,7 @@ SPATIAL_INLINE void SPATIAL_FN(mat_vec)(const SPATIAL_M M[9], const SPATIAL_T v[
     out[0] = x; out[1] = y; out[2] = z;
 }
 
-SPATIAL_INLINE void SPATIAL_FN(mat_t_vec)(const SPATIAL_M M[9], const SPATIAL_T v[3],
+SPATIAL_INLINE void SPATIAL_FN(mat_t_vec)(const SPATIAL_T M[9], const SPATIAL_T v[3],
                                           SPATIAL_T out[3])
 {
     SPATIAL_T x = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
@@ -52,7 +45,7 @@ SPATIAL_INLINE void SPATIAL_FN(quat_to_mat)(const SPATIAL_T q[4], SPATIAL_T R[9]
 }
 
 /* packed symmetric S times v */
-SPATIAL_INLINE void SPATIAL_FN(sym_vec)(const SPATIAL_M S[6], const SPATIAL_T v[3],
+SPATIAL_INLINE void SPATIAL_FN(sym_vec)(const SPATIAL_T S[6], const SPATIAL_T v[3],
                                         SPATIAL_T out[3])
 {
     SPATIAL_T x = S[0] * v[0] + S[3] * v[1] + S[4] * v[2];
@@ -86,10 +79,10 @@ SPATIAL_INLINE void SPATIAL_FN(inertia_full)(const SPATIAL_T I[21], SPATIAL_T M[
 }
 
 /* out = I [w; v] for inertia blocks I */
-SPATIAL_INLINE void SPATIAL_FN(inertia_mul)(const SPATIAL_M I[21], const SPATIAL_T m[6],
+SPATIAL_INLINE void SPATIAL_FN(inertia_mul)(const SPATIAL_T I[21], const SPATIAL_T m[6],
                                             SPATIAL_T out[6])
 {
-    const SPATIAL_M *A = I, *B = I + 6, *C = I + 15;
+    const SPATIAL_T *A = I, *B = I + 6, *C = I + 15;
     SPATIAL_T a[3], b[3], c[3], d[3];
     SPATIAL_FN(sym_vec)(A, m, a);
     SPATIAL_FN(mat_vec)(B, m + 3, b);
@@ -112,7 +105,6 @@ SPATIAL_INLINE void SPATIAL_FN(force_cross)(const SPATIAL_T m[6], const SPATIAL_
 }
 
 #undef SPATIAL_T
-#undef SPATIAL_M
 #undef SPATIAL_FN
 #undef SPATIAL_INLINE
 #undef SPATIAL_SQRT

@@ -196,7 +196,8 @@ static inline void tw_aba(const tn_model *m, TW_STATE *s, const tw *tau, const t
         const tw *fext = s->work.body[b].fext;
         if (m->body_mass[b] > 0.0) {
             tw Iv[6];
-            tw_c_inertia_mul(m->body_inertia[b], s->work.body[b].vel, Iv);
+            TW_INERTIA_DISPATCH(m->body_inertia_mark[b], tw_rigid_mul, m->body_inertia[b],
+                                s->work.body[b].vel, Iv);
             tw_force_cross(s->work.body[b].vel, Iv, pA);
             if (forced[b])
                 for (i = 0; i < 6; i++)

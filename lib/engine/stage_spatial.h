@@ -8,6 +8,7 @@
 #ifndef TENTOU_STAGE_SPATIAL_H
 #define TENTOU_STAGE_SPATIAL_H
 
+#include "spatial.h"
 #include "width.h"
 
 #define SPATIAL_T tw
@@ -15,15 +16,6 @@
 #define SPATIAL_INLINE TW_INLINE
 #define SPATIAL_SQRT(x) tw_sqrt(x)
 #include "spatial_ops.h"
-/* the same with the matrix a model's constant (tw_c_inertia_mul...): its numbers read as they
- * are, not first copied into every lane */
-#define SPATIAL_T tw
-#define SPATIAL_M double
-#define SPATIAL_FN(name) tw_c_##name
-#define SPATIAL_INLINE TW_INLINE
-#define SPATIAL_SQRT(x) tw_sqrt(x)
-#include "spatial_ops.h"
-
 /* ---- the transforms of a revolute body about axis k (k a constant where they are used) ---- */
 
 #define TW_TILTED 3 /* TN_AXIS_TILTED: a unit direction u other than X, Y, Z */
@@ -130,6 +122,63 @@ TW_INLINE tw tw_less_known(int h, tw x, tw e, int *have)
     e = *have ? e - x : -x;
     *have = 1;
     return e;
+}
+
+/* m0 x0 + m1 x1 + m2 x2 of a model's numbers m at I[i0], I[i1], I[i2], the products of those
+ * outside the mark mi (known to be 0) left out; *have tells whether any is there */
+TW_INLINE tw tw_dot_known(int mi, const double *I, int i0, int i1, int i2, tw x0, tw x1, tw x2,
+                          int *have)
+{
+    int h0 = mi >> i0 & 1, h1 = mi >> i1 & 1, h2 = mi >> i2 & 1;
+    tw e = h0 ? I[i0] * x0 : tw_all(0.0);
+    if (h1)
+        e = h0 ? e + I[i1] * x1 : I[i1] * x1;
+    if (h2)
+        e = h0 || h1 ? e + I[i2] * x2 : I[i2] * x2;
+    *have = h0 || h1 || h2;
+    return e;
+}
+
+/* a + b, either left out where it is known to be 0 (ha, hb 0) */
+TW_INLINE tw tw_sum_known(int ha, tw a, int hb, tw b)
+{
+    return ha && hb ? a + b : hb ? b : a;
+}
+
+/* f(mi, ...) compiled for each mark of a rigid inertia (spatial.h, TNI_INERTIA_*) */
+#define TW_INERTIA_DISPATCH(mi, f, ...)                                                         \
+    do {                                                                                        \
+        switch (mi) {                                                                           \
+        case TNI_INERTIA_ALONG_X: f(TNI_INERTIA_ALONG_X, __VA_ARGS__); break;                   \
+        case TNI_INERTIA_ALONG_Y: f(TNI_INERTIA_ALONG_Y, __VA_ARGS__); break;                   \
+        case TNI_INERTIA_ALONG_Z: f(TNI_INERTIA_ALONG_Z, __VA_ARGS__); break;                   \
+        default: f(TNI_INERTIA_ANY, __VA_ARGS__); break;                                        \
+        }                                                                                       \
+    } while (0)
+
+/* row i of I v: A_i w + B_i v into out[i], (B^T)_i w + C_i v into out[3 + i] */
+TW_INLINE void tw_rigid_mul_row(int mi, const double I[21], const tw v[6], int i, tw out[6])
+{
+    static const int sym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}}; /* packed (a, b) */
+    const int *S = sym[i];
+    int ha, hb, hc, hd;
+    tw a = tw_dot_known(mi, I, S[0], S[1], S[2], v[0], v[1], v[2], &ha);
+    tw b = tw_dot_known(mi, I, 6 + 3 * i, 7 + 3 * i, 8 + 3 * i, v[3], v[4], v[5], &hb);
+    tw c = tw_dot_known(mi, I, 6 + i, 9 + i, 12 + i, v[0], v[1], v[2], &hc);
+    tw d = tw_dot_known(mi, I, 15 + S[0], 15 + S[1], 15 + S[2], v[3], v[4], v[5], &hd);
+    out[i] = tw_sum_known(ha, a, hb, b);
+    out[3 + i] = tw_sum_known(hc, c, hd, d);
+}
+
+/* out = I v as tw_inertia_mul for a model's rigid inertia I (its numbers read as they are, not
+ * first copied into every lane) whose numbers outside the mark mi are 0 */
+TW_INLINE void tw_rigid_mul(int mi, const double I[21], const tw v[6], tw out[6])
+{
+    tw o[6];
+    tw_rigid_mul_row(mi, I, v, 0, o);
+    tw_rigid_mul_row(mi, I, v, 1, o);
+    tw_rigid_mul_row(mi, I, v, 2, o);
+    memcpy(out, o, sizeof o);
 }
 
 /* t = v - r x w for r of mark zr */
