@@ -74,20 +74,6 @@ TW_INLINE void tw_jcalc(int k, const tn_model *m, TW_STATE *s, int b, tw x)
     }
 }
 
-/* p = q + R r for r of mark zr (stage_spatial.h) */
-TW_INLINE void tw_offset_place(int zr, const tw R[9], const tw r[3], const tw q[3], tw p[3])
-{
-    tw rw[3];
-    int i;
-    if (!zr) {
-        p[0] = q[0]; p[1] = q[1]; p[2] = q[2];
-        return;
-    }
-    tw_mat_vec_known(R, zr, r, rw);
-    for (i = 0; i < 3; i++)
-        p[i] = q[i] + rw[i];
-}
-
 /* body b, turning about or sliding along its own axis k (a constant here) by its DOF, its
  * joint routine (tw_jcalc) already run */
 TW_INLINE void tw_body_kinematics(int k, const tn_model *m, TW_STATE *s, int b, int rv)

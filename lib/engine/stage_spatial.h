@@ -53,25 +53,23 @@ TW_INLINE void tw_rot_axis(int k, const double u[3], tw c, tw s, const tw v[3], 
  * A body's origin r in its parent's frame has coordinates that are 0 by construction: all
  * three for every DOF after a joint's first (it sits at its parent's origin), two for a joint
  * along its segment's axis, (0, 0, z). The model marks the coordinates of r that may not be 0
- * (body_shifted, bit i for coordinate i), and the transforms below are compiled for each
- * mark (TW_OFFSET_DISPATCH), the products with the others left out. Such a product is +0 or
- * -0, and x + 0 and x - 0 are x: every non-zero number keeps its bits, only a result that is
- * itself zero may change its sign, and a zero's sign never reaches a non-zero number of the
- * step (no division by a result). zr = TW_OFFSET_ANY computes every product. */
+ * (body_shifted, bit i for coordinate i), and the transforms below are compiled for the
+ * common marks (TW_OFFSET_DISPATCH), the products with the others left out. Such a product
+ * is +0 or -0, and x + 0 and x - 0 are x: every non-zero number keeps its bits, only a result
+ * that is itself zero may change its sign, and a zero's sign never reaches a non-zero number
+ * of the step (no division by a result). zr = TW_OFFSET_ANY computes every product. */
 
 #define TW_OFFSET_ANY 7
 
-/* f(zr, ...) compiled for each mark, so that the known zeros fold away */
+/* f(zr, ...) compiled for the marks of an origin at its parent's and of an offset along one
+ * axis, and for any other (every product made) */
 #define TW_OFFSET_DISPATCH(zr, f, ...)                                                          \
     do {                                                                                        \
         switch (zr) {                                                                           \
         case 0: f(0, __VA_ARGS__); break;                                                       \
         case 1: f(1, __VA_ARGS__); break;                                                       \
         case 2: f(2, __VA_ARGS__); break;                                                       \
-        case 3: f(3, __VA_ARGS__); break;                                                       \
         case 4: f(4, __VA_ARGS__); break;                                                       \
-        case 5: f(5, __VA_ARGS__); break;                                                       \
-        case 6: f(6, __VA_ARGS__); break;                                                       \
         default: f(TW_OFFSET_ANY, __VA_ARGS__); break;                                          \
         }                                                                                       \
     } while (0)
@@ -200,6 +198,20 @@ TW_INLINE void tw_offset_add_cross(int zr, const tw r[3], const tw g[3], tw n[3]
     for (i = 0; i < 3; i++)
         if (zx >> i & 1)
             n[i] = n[i] + x[i];
+}
+
+/* p = q + R r for r of mark zr */
+TW_INLINE void tw_offset_place(int zr, const tw R[9], const tw r[3], const tw q[3], tw p[3])
+{
+    tw rw[3];
+    int i;
+    if (!zr) {
+        p[0] = q[0]; p[1] = q[1]; p[2] = q[2];
+        return;
+    }
+    tw_mat_vec_known(R, zr, r, rw);
+    for (i = 0; i < 3; i++)
+        p[i] = q[i] + rw[i];
 }
 
 /* The two transforms of a body's motions and forces, r of mark zr. */
