@@ -40,9 +40,11 @@ def pkg_config(flag, package, fallback):
 
 COMMON = ["-std=c99", "-O3", "-g", "-Wall", "-Wextra", "-ffp-contract=off", "-fno-fast-math",
           "-fno-tree-vectorize", "-fvisibility=hidden", "-D_POSIX_C_SOURCE=200809L"]
-# the lanes' files, each for its vector instructions, as the Makefile compiles them
+# the lanes' files and the AVX-512 build of the one-by-one step, each for its vector
+# instructions, as the Makefile compiles them
 X86 = platform.machine().lower() in ("x86_64", "amd64", "i386", "i486", "i586", "i686")
-LANE_FLAGS = {"lib/sim/lanes4.c": ["-mavx2"], "lib/sim/lanes8.c": ["-mavx512f"]} if X86 else {}
+LANE_FLAGS = {"lib/sim/lanes4.c": ["-mavx2"], "lib/sim/lanes8.c": ["-mavx512f"],
+              "lib/engine/step_avx512.c": ["-mavx512f", "-mtune=skylake-avx512"]} if X86 else {}
 LIB_FLAGS = COMMON + ["-pedantic"] + pkg_config("--cflags", "yaml-0.1", [])
 SAN_FLAGS = ["-O1", "-fsanitize=address,undefined", "-fno-omit-frame-pointer",
              "-fno-sanitize-recover=all"] if SANITIZE else []

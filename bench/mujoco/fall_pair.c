@@ -1,0 +1,174 @@
+/* tentou's fall step against MuJoCo's, both compiled loops in one process, in paired rounds.
+ *
+ *   fall_pair MODEL.mjb START.txt [SCENARIO]
+ *
+ * MODEL.mjb and START.txt are what bench/mujoco_fall.py writes: the paper's humanoid as
+ * MuJoCo compiles it from tentou's URDF (box geometry, a free root, a floor plane, RK4 at
+ * tentou's timestep, only the floor colliding with the body), its qpos at tentou's settled
+ * stance, and the push (its body, force and number of steps). Each round steps the same first
+ * second in both: 1000 tn_step calls from the scenario's start, and 1000 mj_step calls from
+ * that stance with the push applied through xfrc_applied, as mujoco.rollout applies it. The
+ * two alternate in order from round to round, so that a machine that changes speed during
+ * the run slows both alike; the ratio is taken within each round and its median printed.
+ * Built and run by bench/mujoco_pair.sh against the libmujoco.so of the mujoco wheel. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <mujoco/mujoco.h>
+
+#include "tentou.h"
+#include "../timing.h"
+
+#define ROUNDS 15
+#define STEPS 1000
+
+/* what START.txt says: "qpos N x1 .. xN", "push BODY STEPS FX FY FZ" */
+typedef struct {
+    double qpos[256];
+    int nq, body, steps;
+    double force[3];
+} start_info;
+
+static int read_start(const char *path, start_info *st)
+{
+    FILE *f = fopen(path, "r");
+    char key[32];
+    int i, ok = 1, seen = 0;
+    if (!f) {
+        fprintf(stderr, "fall_pair: %s: cannot open\n", path);
+        return 0;
+    }
+    memset(st, 0, sizeof *st);
+    while (ok && fscanf(f, "%31s", key) == 1) {
+        if (!strcmp(key, "qpos")) {
+            ok = fscanf(f, "%d", &st->nq) == 1 && st->nq > 0 && st->nq <= 256;
+            for (i = 0; ok && i < st->nq; i++)
+                ok = fscanf(f, "%lf", &st->qpos[i]) == 1;
+            seen |= 1;
+        } else if (!strcmp(key, "push")) {
+            ok = fscanf(f, "%d %d %lf %lf %lf", &st->body, &st->steps, &st->force[0],
+                        &st->force[1], &st->force[2]) == 5;
+            seen |= 2;
+        } else
+            ok = 0;
+    }
+    fclose(f);
+    if (!ok || seen != 3) {
+        fprintf(stderr, "fall_pair: %s: expected lines \"qpos N ...\" and \"push B S FX FY FZ\"\n",
+                path);
+        return 0;
+    }
+    return 1;
+}
+
+/* ns per step of tentou's first second (the bare loop of bench_fall) */
+static double tentou_second(tn_scenario *sc, tn_state *s, const tn_input *in)
+{
+    double t0;
+    int i;
+    tn_scenario_start(sc, s, NULL);
+    t0 = now_ns();
+    for (i = 0; i < STEPS; i++)
+        if (tn_step(&sc->model, in, s) != TN_OK) {
+            fprintf(stderr, "fall_pair: tentou's step %d failed\n", i);
+            exit(1);
+        }
+    return (now_ns() - t0) / STEPS;
+}
+
+/* ns per step of MuJoCo's first second from the same stance, pushed the same */
+static double mujoco_second(const mjModel *m, mjData *d, const start_info *st)
+{
+    double t0;
+    int i;
+    mj_resetData(m, d);
+    memcpy(d->qpos, st->qpos, sizeof(double) * (size_t)m->nq);
+    mj_forward(m, d);
+    t0 = now_ns();
+    for (i = 0; i < STEPS; i++) {
+        double *x = d->xfrc_applied + 6 * st->body;
+        int k;
+        for (k = 0; k < 3; k++)
+            x[k] = i < st->steps ? st->force[k] : 0.0;
+        mj_step(m, d);
+    }
+    return (now_ns() - t0) / STEPS;
+}
+
+static double median(double *x, int n)
+{
+    qsort(x, (size_t)n, sizeof(double), cmp_double);
+    return x[n / 2];
+}
+
+int main(int argc, char **argv)
+{
+    static tn_scenario sc;
+    const char *path = argc > 3 ? argv[3] : "models/scenarios/paper-push.yaml";
+    double tn[ROUNDS], mj[ROUNDS], ratio[ROUNDS];
+    start_info st;
+    tn_error err;
+    tn_state *s;
+    tn_input in;
+    mjModel *m;
+    mjData *d;
+    int r, ncon;
+    if (argc < 3) {
+        fprintf(stderr, "usage: fall_pair MODEL.mjb START.txt [SCENARIO]\n");
+        return 2;
+    }
+    if (!read_start(argv[2], &st))
+        return 1;
+    m = mj_loadModel(argv[1], NULL);
+    if (!m) {
+        fprintf(stderr, "fall_pair: %s: MuJoCo cannot load it\n", argv[1]);
+        return 1;
+    }
+    if (m->nq != st.nq || st.body < 0 || st.body >= m->nbody) {
+        fprintf(stderr, "fall_pair: %s does not fit %s (nq %ld, %ld bodies)\n", argv[2], argv[1],
+                (long)m->nq, (long)m->nbody);
+        return 1;
+    }
+    d = mj_makeData(m);
+    if (tn_scenario_load(&sc, path, NULL, &err) != TN_OK ||
+        tn_scenario_prepare(&sc, &err) != TN_OK) {
+        char buf[600];
+        tn_error_format(&err, buf, sizeof buf);
+        fprintf(stderr, "fall_pair: %s\n", buf);
+        return 1;
+    }
+    s = tn_state_new(&sc.model);
+    tn_input_clear(&in);
+    in.npush = sc.npush;
+    memcpy(in.push, sc.push, sizeof in.push);
+    in.control = &sc.control;
+    tentou_second(&sc, s, &in); /* both warm before the first round */
+    mujoco_second(m, d, &st);
+    for (r = 0; r < ROUNDS; r++) {
+        double a[3];
+        int i;
+        if (r % 2)
+            mj[r] = mujoco_second(m, d, &st);
+        for (i = 0; i < 3; i++)
+            a[i] = tentou_second(&sc, s, &in);
+        tn[r] = median(a, 3);
+        if (r % 2 == 0)
+            mj[r] = mujoco_second(m, d, &st);
+        ratio[r] = tn[r] / mj[r];
+    }
+    ncon = (int)d->ncon;
+    printf("tentou against MuJoCo %s, both in C loops in one process: the first second of the "
+           "fall, %d paired rounds\n", mj_versionString(), ROUNDS);
+    printf("  MuJoCo RK4 step, floor only %9.1f ns   (mj_step; %d contacts at the end)\n",
+           median(mj, ROUNDS), ncon);
+    printf("  tentou RK4 step, contacts   %9.1f ns   (tn_step; %d contacts at the end)\n",
+           median(tn, ROUNDS), s->ncontact);
+    median(ratio, ROUNDS);
+    printf("  tentou / MuJoCo                %6.3f      (median of the rounds' ratios, %.3f to "
+           "%.3f; target <= 0.08)\n", ratio[ROUNDS / 2], ratio[0], ratio[ROUNDS - 1]);
+    tn_state_free(s);
+    mj_deleteData(d);
+    mj_deleteModel(m);
+    return 0;
+}
