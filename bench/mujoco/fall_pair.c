@@ -96,6 +96,22 @@ static double mujoco_second(const mjModel *m, mjData *d, const start_info *st)
     return (now_ns() - t0) / STEPS;
 }
 
+/* MuJoCo's warnings on stderr, not in a MUJOCO_LOG.TXT of the current folder */
+static void mujoco_warning(const char *msg)
+{
+    fprintf(stderr, "fall_pair: MuJoCo: %s\n", msg);
+}
+
+/* how many warnings MuJoCo counted in d (a diverging step makes its times meaningless) */
+static long mujoco_warnings(const mjData *d)
+{
+    long n = 0;
+    int i;
+    for (i = 0; i < mjNWARNING; i++)
+        n += d->warning[i].number;
+    return n;
+}
+
 static double median(double *x, int n)
 {
     qsort(x, (size_t)n, sizeof(double), cmp_double);
@@ -120,6 +136,7 @@ int main(int argc, char **argv)
     }
     if (!read_start(argv[2], &st))
         return 1;
+    mju_user_warning = mujoco_warning;
     m = mj_loadModel(argv[1], NULL);
     if (!m) {
         fprintf(stderr, "fall_pair: %s: MuJoCo cannot load it\n", argv[1]);
@@ -158,6 +175,11 @@ int main(int argc, char **argv)
         ratio[r] = tn[r] / mj[r];
     }
     ncon = (int)d->ncon;
+    if (mujoco_warnings(d) > 0) {
+        fprintf(stderr, "fall_pair: MuJoCo warned %ld times in the last second: no timing\n",
+                mujoco_warnings(d));
+        return 1;
+    }
     printf("tentou against MuJoCo %s, both in C loops in one process: the first second of the "
            "fall, %d paired rounds\n", mj_versionString(), ROUNDS);
     printf("  MuJoCo RK4 step, floor only %9.1f ns   (mj_step; %d contacts at the end)\n",
