@@ -3,13 +3,13 @@
  *   fall_pair MODEL.mjb START.txt [SCENARIO]
  *
  * MODEL.mjb and START.txt are what bench/mujoco_fall.py writes: the paper's humanoid as
- * MuJoCo compiles it from tentou's URDF (box geometry, a free root, a floor plane, RK4 at
- * tentou's timestep, only the floor colliding with the body), its qpos at tentou's settled
+ * MuJoCo compiles it from tentou's URDF (its collision boxes, a free root, a floor plane, RK4
+ * at tentou's timestep, only the floor colliding with the body), its qpos at tentou's settled
  * stance, and the push (its body, force and number of steps). Each round steps the same first
  * second in both: 1000 tn_step calls from the scenario's start, and 1000 mj_step calls from
  * that stance with the push applied through xfrc_applied, as mujoco.rollout applies it. The
- * two alternate in order from round to round, so that a machine that changes speed during
- * the run slows both alike; the ratio is taken within each round and its median printed.
+ * two alternate in order from round to round and the ratio is taken within each round (its
+ * median printed): a machine's speed changes from minute to minute, and not alike for both.
  * Built and run by bench/mujoco_pair.sh against the libmujoco.so of the mujoco wheel. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,10 +22,11 @@
 
 #define ROUNDS 15
 #define STEPS 1000
+#define MAX_QPOS 256
 
 /* what START.txt says: "qpos N x1 .. xN", "push BODY STEPS FX FY FZ" */
 typedef struct {
-    double qpos[256];
+    double qpos[MAX_QPOS];
     int nq, body, steps;
     double force[3];
 } start_info;
@@ -42,7 +43,7 @@ static int read_start(const char *path, start_info *st)
     memset(st, 0, sizeof *st);
     while (ok && fscanf(f, "%31s", key) == 1) {
         if (!strcmp(key, "qpos")) {
-            ok = fscanf(f, "%d", &st->nq) == 1 && st->nq > 0 && st->nq <= 256;
+            ok = fscanf(f, "%d", &st->nq) == 1 && st->nq > 0 && st->nq <= MAX_QPOS;
             for (i = 0; ok && i < st->nq; i++)
                 ok = fscanf(f, "%lf", &st->qpos[i]) == 1;
             seen |= 1;
@@ -77,10 +78,27 @@ static double tentou_second(tn_scenario *sc, tn_state *s, const tn_input *in)
     return (now_ns() - t0) / STEPS;
 }
 
-/* ns per step of MuJoCo's first second from the same stance, pushed the same */
+/* MuJoCo's warnings on stderr, not in a MUJOCO_LOG.TXT of the current folder */
+static void mujoco_warning(const char *msg)
+{
+    fprintf(stderr, "fall_pair: MuJoCo: %s\n", msg);
+}
+
+/* how many warnings MuJoCo counted in d since its reset */
+static long mujoco_warnings(const mjData *d)
+{
+    long n = 0;
+    int i;
+    for (i = 0; i < mjNWARNING; i++)
+        n += d->warning[i].number;
+    return n;
+}
+
+/* ns per step of MuJoCo's first second from the same stance, pushed the same; none if
+ * MuJoCo warned (a diverging step makes its times meaningless) */
 static double mujoco_second(const mjModel *m, mjData *d, const start_info *st)
 {
-    double t0;
+    double t0, ns;
     int i;
     mj_resetData(m, d);
     memcpy(d->qpos, st->qpos, sizeof(double) * (size_t)m->nq);
@@ -93,23 +111,13 @@ static double mujoco_second(const mjModel *m, mjData *d, const start_info *st)
             x[k] = i < st->steps ? st->force[k] : 0.0;
         mj_step(m, d);
     }
-    return (now_ns() - t0) / STEPS;
-}
-
-/* MuJoCo's warnings on stderr, not in a MUJOCO_LOG.TXT of the current folder */
-static void mujoco_warning(const char *msg)
-{
-    fprintf(stderr, "fall_pair: MuJoCo: %s\n", msg);
-}
-
-/* how many warnings MuJoCo counted in d (a diverging step makes its times meaningless) */
-static long mujoco_warnings(const mjData *d)
-{
-    long n = 0;
-    int i;
-    for (i = 0; i < mjNWARNING; i++)
-        n += d->warning[i].number;
-    return n;
+    ns = (now_ns() - t0) / STEPS;
+    if (mujoco_warnings(d) > 0) {
+        fprintf(stderr, "fall_pair: MuJoCo warned %ld times in the first second: no timing\n",
+                mujoco_warnings(d));
+        exit(1);
+    }
+    return ns;
 }
 
 static double median(double *x, int n)
@@ -122,7 +130,7 @@ int main(int argc, char **argv)
 {
     static tn_scenario sc;
     const char *path = argc > 3 ? argv[3] : "models/scenarios/paper-push.yaml";
-    double tn[ROUNDS], mj[ROUNDS], ratio[ROUNDS];
+    double tn[ROUNDS], mj[ROUNDS], ratio[ROUNDS], mid;
     start_info st;
     tn_error err;
     tn_state *s;
@@ -175,20 +183,15 @@ int main(int argc, char **argv)
         ratio[r] = tn[r] / mj[r];
     }
     ncon = (int)d->ncon;
-    if (mujoco_warnings(d) > 0) {
-        fprintf(stderr, "fall_pair: MuJoCo warned %ld times in the last second: no timing\n",
-                mujoco_warnings(d));
-        return 1;
-    }
     printf("tentou against MuJoCo %s, both in C loops in one process: the first second of the "
            "fall, %d paired rounds\n", mj_versionString(), ROUNDS);
     printf("  MuJoCo RK4 step, floor only %9.1f ns   (mj_step; %d contacts at the end)\n",
            median(mj, ROUNDS), ncon);
     printf("  tentou RK4 step, contacts   %9.1f ns   (tn_step; %d contacts at the end)\n",
            median(tn, ROUNDS), s->ncontact);
-    median(ratio, ROUNDS);
+    mid = median(ratio, ROUNDS); /* ratio is sorted now */
     printf("  tentou / MuJoCo                %6.3f      (median of the rounds' ratios, %.3f to "
-           "%.3f; target <= 0.08)\n", ratio[ROUNDS / 2], ratio[0], ratio[ROUNDS - 1]);
+           "%.3f; target <= 0.08)\n", mid, ratio[0], ratio[ROUNDS - 1]);
     tn_state_free(s);
     mj_deleteData(d);
     mj_deleteModel(m);
