@@ -10,6 +10,13 @@
  * that stance with the push applied through xfrc_applied, as mujoco.rollout applies it. The
  * two alternate in order from round to round and the ratio is taken within each round (its
  * median printed): a machine's speed changes from minute to minute, and not alike for both.
+ *
+ * A round also times the same second as the GA runs many falls at its best: LANES copies of
+ * the fall side by side in SIMD lanes (tn_fitness_eval_many: the episode of the scenario's own
+ * reflex, cut at the same 1000 steps), per fall and step. MuJoCo has no such path on one
+ * core, so its figure is the same mj_step loop. Every lane's damage must be the one-by-one
+ * episode's to the bit.
+ *
  * Built and run by bench/mujoco_pair.sh against the libmujoco.so of the mujoco wheel. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,6 +29,7 @@
 
 #define ROUNDS 15
 #define STEPS 1000
+#define LANES 8
 #define MAX_QPOS 256
 
 /* what START.txt says: "qpos N x1 .. xN", "push BODY STEPS FX FY FZ" */
@@ -78,6 +86,22 @@ static double tentou_second(tn_scenario *sc, tn_state *s, const tn_input *in)
     return (now_ns() - t0) / STEPS;
 }
 
+/* ns per fall and step of n copies of the first second on f (side by side where f has lanes),
+ * their damages into out */
+static double episodes_second(tn_fitness *f, const double *genes, int n, double *out)
+{
+    double t0;
+    int i;
+    t0 = now_ns();
+    tn_fitness_eval_many(f, genes, n, out, 0);
+    for (i = 0; i < n; i++)
+        if (!(out[i] < 1e300)) {
+            fprintf(stderr, "fall_pair: episode %d of the first second failed\n", i);
+            exit(1);
+        }
+    return (now_ns() - t0) / ((double)n * STEPS);
+}
+
 /* MuJoCo's warnings on stderr, not in a MUJOCO_LOG.TXT of the current folder */
 static void mujoco_warning(const char *msg)
 {
@@ -130,14 +154,17 @@ int main(int argc, char **argv)
 {
     static tn_scenario sc;
     const char *path = argc > 3 ? argv[3] : "models/scenarios/paper-push.yaml";
-    double tn[ROUNDS], mj[ROUNDS], ratio[ROUNDS], mid;
+    double tn[ROUNDS], mj[ROUNDS], ln[ROUNDS], one[ROUNDS], ratio[ROUNDS], lratio[ROUNDS], mid;
+    double genes[LANES * 2 * TN_MAX_DOFS];
+    double d_lanes[LANES], d_one;
+    tn_fitness *f, *f1;
     start_info st;
     tn_error err;
     tn_state *s;
     tn_input in;
     mjModel *m;
     mjData *d;
-    int r, ncon;
+    int r, i, ncon, ngene;
     if (argc < 3) {
         fprintf(stderr, "usage: fall_pair MODEL.mjb START.txt [SCENARIO]\n");
         return 2;
@@ -164,23 +191,45 @@ int main(int argc, char **argv)
         return 1;
     }
     s = tn_state_new(&sc.model);
+    /* the episodes: the scenario's own reflex, the first second, no early stop */
+    sc.duration = STEPS * sc.model.opt.timestep;
+    sc.rest_time = 0.0;
+    ngene = tn_fitness_ngene(&sc);
+    for (i = 0; i < LANES; i++)
+        tn_fitness_genes(&sc, &sc.control, genes + i * ngene);
+    if (tn_fitness_new(&f, &sc, 1, &err) != TN_OK || tn_fitness_new(&f1, &sc, 1, &err) != TN_OK ||
+        tn_fitness_use_lanes(f1, 1, &err) != TN_OK) {
+        char buf[600];
+        tn_error_format(&err, buf, sizeof buf);
+        fprintf(stderr, "fall_pair: %s\n", buf);
+        return 1;
+    }
     tn_input_clear(&in);
     in.npush = sc.npush;
     memcpy(in.push, sc.push, sizeof in.push);
     in.control = &sc.control;
     tentou_second(&sc, s, &in); /* both warm before the first round */
     mujoco_second(m, d, &st);
+    episodes_second(f, genes, LANES, d_lanes);
     for (r = 0; r < ROUNDS; r++) {
         double a[3];
-        int i;
         if (r % 2)
             mj[r] = mujoco_second(m, d, &st);
         for (i = 0; i < 3; i++)
             a[i] = tentou_second(&sc, s, &in);
         tn[r] = median(a, 3);
+        ln[r] = episodes_second(f, genes, LANES, d_lanes);
+        one[r] = episodes_second(f1, genes, 1, &d_one);
+        for (i = 0; i < LANES; i++)
+            if (memcmp(&d_lanes[i], &d_one, sizeof d_one)) {
+                fprintf(stderr, "fall_pair: lane %d's damage %.17g is not the one-by-one %.17g\n",
+                        i, d_lanes[i], d_one);
+                return 1;
+            }
         if (r % 2 == 0)
             mj[r] = mujoco_second(m, d, &st);
         ratio[r] = tn[r] / mj[r];
+        lratio[r] = ln[r] / mj[r];
     }
     ncon = (int)d->ncon;
     printf("tentou against MuJoCo %s, both in C loops in one process: the first second of the "
@@ -192,6 +241,15 @@ int main(int argc, char **argv)
     mid = median(ratio, ROUNDS); /* ratio is sorted now */
     printf("  tentou / MuJoCo                %6.3f      (median of the rounds' ratios, %.3f to "
            "%.3f; target <= 0.08)\n", mid, ratio[0], ratio[ROUNDS - 1]);
+    printf("  tentou, the fall's episode    %9.1f ns   (a step; one by one, the damage kept)\n",
+           median(one, ROUNDS));
+    printf("  tentou, %d falls side by side %9.1f ns   (a fall's step; %s)\n", LANES,
+           median(ln, ROUNDS), tn_fitness_path(f));
+    mid = median(lratio, ROUNDS);
+    printf("  side by side / MuJoCo          %6.3f      (median of the rounds' ratios, %.3f to "
+           "%.3f)\n", mid, lratio[0], lratio[ROUNDS - 1]);
+    tn_fitness_free(f);
+    tn_fitness_free(f1);
     tn_state_free(s);
     mj_deleteData(d);
     mj_deleteModel(m);
