@@ -144,6 +144,25 @@ static double mujoco_second(const mjModel *m, mjData *d, const start_info *st)
     return ns;
 }
 
+/* what tentou said went wrong, on stderr; the exit status */
+static int tentou_failed(const tn_error *err)
+{
+    char buf[600];
+    tn_error_format(err, buf, sizeof buf);
+    fprintf(stderr, "fall_pair: %s\n", buf);
+    return 1;
+}
+
+/* whether START.txt pushes as the scenario does: its one push, from time 0, for as many steps
+ * and with the same force (the two are written apart, by the scenario and by mujoco_fall.py) */
+static int same_push(const tn_scenario *sc, const start_info *st)
+{
+    const tn_push *p = &sc->push[0];
+    long steps = (long)(p->duration / sc->model.opt.timestep + 0.5);
+    return sc->npush == 1 && p->start == 0.0 && steps == st->steps &&
+           !memcmp(p->force, st->force, sizeof p->force);
+}
+
 static double median(double *x, int n)
 {
     qsort(x, (size_t)n, sizeof(double), cmp_double);
@@ -185,9 +204,12 @@ int main(int argc, char **argv)
     d = mj_makeData(m);
     if (tn_scenario_load(&sc, path, NULL, &err) != TN_OK ||
         tn_scenario_prepare(&sc, &err) != TN_OK) {
-        char buf[600];
-        tn_error_format(&err, buf, sizeof buf);
-        fprintf(stderr, "fall_pair: %s\n", buf);
+        return tentou_failed(&err);
+    }
+    if (!same_push(&sc, &st)) {
+        fprintf(stderr, "fall_pair: %s pushes otherwise than %s (one push from 0 s of %d steps "
+                "with force %g %g %g)\n", path, argv[2], st.steps, st.force[0], st.force[1],
+                st.force[2]);
         return 1;
     }
     s = tn_state_new(&sc.model);
@@ -199,10 +221,7 @@ int main(int argc, char **argv)
         tn_fitness_genes(&sc, &sc.control, genes + i * ngene);
     if (tn_fitness_new(&f, &sc, 1, &err) != TN_OK || tn_fitness_new(&f1, &sc, 1, &err) != TN_OK ||
         tn_fitness_use_lanes(f1, 1, &err) != TN_OK) {
-        char buf[600];
-        tn_error_format(&err, buf, sizeof buf);
-        fprintf(stderr, "fall_pair: %s\n", buf);
-        return 1;
+        return tentou_failed(&err);
     }
     tn_input_clear(&in);
     in.npush = sc.npush;
